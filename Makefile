@@ -1,0 +1,41 @@
+# Thin wrapper over the CMake presets. `make demo` and `make test` are the quick start.
+.PHONY: all deps configure build demo test test-release test-asan bench format clean
+
+JOBS ?= $(shell nproc)
+
+all: build
+
+deps:
+	@scripts/install-deps
+
+build/release/build.ninja: CMakeLists.txt CMakePresets.json | deps
+	@cmake --preset release >/dev/null
+
+build/asan/build.ninja: CMakeLists.txt CMakePresets.json | deps
+	@cmake --preset asan >/dev/null
+
+configure: build/release/build.ninja
+
+build: deps build/release/build.ninja
+	@cmake --build --preset release -j $(JOBS)
+
+demo: build
+	build/release/tools/osr/osr demo
+
+test-release: build
+	ctest --preset release -j $(JOBS)
+
+test-asan: deps build/asan/build.ninja
+	@cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+test: test-release test-asan
+
+bench: build
+	build/release/tools/osr/osr bench all
+
+format:
+	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+clean:
+	rm -rf build

@@ -1,0 +1,42 @@
+#pragma once
+// The geometry part of `osr demo`: the LRF's forward scan at a fixed range mapped into both
+// camera images (Eq. 4, 8–10), and a picture of it for a person to check at a glance.
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "osr/geometry/head_geometry.hpp"
+#include "osr/lrf/urg_parameters.hpp"
+
+namespace osr::app {
+
+struct GeometryDemoOptions {
+  double range_m = 1.0;                // every beam returns at this range, metres
+  double field_deg = 170.0;            // the chapter's forward field of the URG-04LX
+  geometry::MotorAngles angles;        // head angles, rad
+};
+
+struct DemoBeam {
+  int step = 0;          // URG step index
+  double bearing = 0.0;  // rad in Σl, counter-clockwise from forward
+  geometry::HeadPoint point;
+};
+
+struct GeometryDemoResult {
+  std::vector<DemoBeam> beams;  // in step order
+  int left_hits = 0;            // beams with a pixel in the left image
+  int right_hits = 0;
+  int both_hits = 0;
+};
+
+GeometryDemoResult map_forward_scan(const geometry::HeadGeometry& head,
+                                    const lrf::UrgParameters& urg,
+                                    const GeometryDemoOptions& options);
+
+// left image | right image | top view of Σr; beams coloured by bearing, the same colour in
+// every panel, beams no camera sees drawn grey in the top view.
+cv::Mat render_geometry_demo(const geometry::HeadGeometry& head, const GeometryDemoResult& result,
+                             const GeometryDemoOptions& options);
+
+}  // namespace osr::app

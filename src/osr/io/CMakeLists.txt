@@ -1,0 +1,17 @@
+set(default_head_yaml "${OSR_SOURCE_ROOT}/config/sensor_head.yaml")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${default_head_yaml}")
+file(READ "${default_head_yaml}" OSR_DEFAULT_HEAD_YAML)
+configure_file(default_head_config.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp" @ONLY)
+
+osr_add_library(io
+  SOURCES
+    config_error.cpp
+    detail/yaml_reader.cpp
+    head_config.cpp
+    "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp"
+  DEPS osr_geometry
+  PRIVATE_DEPS yaml-cpp)
+
+osr_add_test(io_test
+  SOURCES head_config_test.cpp
+  DEPS osr_io)

@@ -1,0 +1,117 @@
+#include "osr/io/detail/yaml_reader.hpp"
+
+#include <cmath>
+
+#include "osr/io/config_error.hpp"
+
+namespace osr::io::detail {
+
+YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+YamlNode YamlNode::parse(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, "", "not valid YAML (line " + std::to_string(e.mark.line + 1) +
+                                   "): " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(file, "", "expected a YAML mapping at the top level");
+  return YamlNode(root, file, "");
+}
+
+std::string YamlNode::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void YamlNode::fail(const std::string& key, const std::string& what) const {
+  throw InputError(file_, key_path(key), what);
+}
+
+bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+YamlNode YamlNode::child(const std::string& key) const {
+  if (!has(key)) fail(key, "missing");
+  const YAML::Node c = node_[key];
+  if (!c.IsMap()) fail(key, "expected a mapping");
+  return YamlNode(c, file_, key_path(key));
+}
+
+namespace {
+bool parse_double(const YAML::Node& n, double* out) {
+  if (!n.IsScalar()) return false;
+  try {
+    *out = n.as<double>();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  return std::isfinite(*out);
+}
+}  // namespace
+
+double YamlNode::number(const std::string& key) const {
+  if (!has(key)) fail(key, "missing (expected a number)");
+  double v = 0;
+  if (!parse_double(node_[key], &v)) fail(key, "expected a finite number");
+  return v;
+}
+
+double YamlNode::number_or(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+double YamlNode::positive(const std::string& key) const {
+  const double v = number(key);
+  if (!(v > 0)) fail(key, "expected a number > 0, got " + node_[key].as<std::string>());
+  return v;
+}
+
+long long YamlNode::integer(const std::string& key) const {
+  if (!has(key)) fail(key, "missing (expected an integer)");
+  try {
+    return node_[key].as<long long>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected an integer");
+  }
+}
+
+std::string YamlNode::text(const std::string& key) const {
+  if (!has(key)) fail(key, "missing (expected a string)");
+  if (!node_[key].IsScalar()) fail(key, "expected a string");
+  return node_[key].as<std::string>();
+}
+
+std::vector<double> YamlNode::numbers_any(const std::string& key) const {
+  if (!has(key)) fail(key, "missing (expected a list of numbers)");
+  const YAML::Node list = node_[key];
+  if (!list.IsSequence()) fail(key, "expected a list of numbers");
+  std::vector<double> out;
+  for (const auto& item : list) {
+    double v = 0;
+    if (!parse_double(item, &v)) fail(key, "expected a list of finite numbers");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> YamlNode::numbers(const std::string& key, std::size_t count) const {
+  std::vector<double> out = numbers_any(key);
+  if (out.size() != count)
+    fail(key, "expected " + std::to_string(count) + " numbers, got " + std::to_string(out.size()));
+  return out;
+}
+
+Eigen::Vector3d YamlNode::vector3(const std::string& key) const {
+  const auto v = numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<double> YamlNode::matrix(const std::string& key, int rows, int cols) const {
+  const YamlNode m = child(key);
+  if (m.integer("rows") != rows) m.fail("rows", "expected " + std::to_string(rows));
+  if (m.integer("cols") != cols) m.fail("cols", "expected " + std::to_string(cols));
+  return m.numbers("data", static_cast<std::size_t>(rows * cols));
+}
+
+}  // namespace osr::io::detail

@@ -1,0 +1,117 @@
+#include "osr/io/head_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "osr/io/config_error.hpp"
+
+namespace osr::io {
+namespace {
+
+const std::string kShipped = std::string(OSR_SOURCE_DIR) + "/config/sensor_head.yaml";
+
+// The error message parse_head_config gives for the default text with one edit applied.
+std::string error_after(const std::string& pattern, const std::string& replacement) {
+  const std::string text =
+      std::regex_replace(default_head_config_yaml(), std::regex(pattern), replacement,
+                         std::regex_constants::format_first_only);
+  EXPECT_NE(text, default_head_config_yaml()) << "pattern not found: " << pattern;
+  try {
+    parse_head_config(text, "head.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(HeadConfigTest, ShippedFileLoadsAndMatchesTheInCodeDesign) {
+  const geometry::HeadGeometry head = load_head_config(kShipped);
+  const geometry::HeadGeometry design;
+  EXPECT_TRUE(head.kinematics.pivot_in_robot.isApprox(design.kinematics.pivot_in_robot));
+  EXPECT_TRUE(head.lrf_from_left_camera.isApprox(design.lrf_from_left_camera));
+  EXPECT_TRUE(head.lrf_from_right_camera.isApprox(design.lrf_from_right_camera));
+  EXPECT_DOUBLE_EQ(head.left_intrinsics.fx(), 540.0);
+  EXPECT_DOUBLE_EQ(head.left_intrinsics.focal_length, 0.004);
+  EXPECT_DOUBLE_EQ(head.left_intrinsics.scale_x, design.left_intrinsics.scale_x);
+  EXPECT_DOUBLE_EQ(head.right_intrinsics.cy, 239.5);
+  EXPECT_EQ(head.left_intrinsics.width, 640);
+  EXPECT_NEAR(head.kinematics.tilt.max_angle, 75.0 * M_PI / 180.0, 1e-12);
+}
+
+TEST(HeadConfigTest, EmbeddedDefaultIsTheShippedFile) {
+  std::ifstream in(kShipped);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, default_head_config_yaml());
+}
+
+TEST(HeadConfigTest, MissingKeyIsNamed) {
+  EXPECT_EQ(error_after("    focal_length: 0.004[^\n]*\n", ""),
+            "head.yaml: key 'cameras.left.focal_length': missing (expected a number)");
+  EXPECT_EQ(error_after("motors:", "motorz:"), "head.yaml: key 'motors': missing");
+}
+
+TEST(HeadConfigTest, WrongTypeIsNamed) {
+  EXPECT_EQ(error_after("image_width: 640", "image_width: wide"),
+            "head.yaml: key 'cameras.left.image_width': expected an integer");
+  EXPECT_EQ(error_after("pivot_in_robot: \\[0.0, 0.0, 0.40\\]", "pivot_in_robot: [0.0, 0.40]"),
+            "head.yaml: key 'head.pivot_in_robot': expected 3 numbers, got 2");
+  EXPECT_EQ(error_after("gear_ratio: 10", "gear_ratio: [10]"),
+            "head.yaml: key 'motors.pan.gear_ratio': expected a finite number");
+}
+
+TEST(HeadConfigTest, NegativeFocalLengthIsNamed) {
+  EXPECT_EQ(error_after("focal_length: 0.004", "focal_length: -0.004"),
+            "head.yaml: key 'cameras.left.focal_length': expected a number > 0, got -0.004");
+  EXPECT_EQ(error_after("data: \\[540.0", "data: [-540.0"),
+            "head.yaml: key 'cameras.left.camera_matrix.data': expected fx = data[0] > 0");
+}
+
+TEST(HeadConfigTest, BadValuesAreNamed) {
+  EXPECT_EQ(error_after("direction: 1", "direction: 0"),
+            "head.yaml: key 'motors.pan.direction': expected 1 or -1");
+  EXPECT_EQ(error_after("data: \\[0, 0, 1,", "data: [0, 0, 2,"),
+            "head.yaml: key 'cameras.left.rotation': expected a rotation matrix (orthonormal, "
+            "det +1)");
+  EXPECT_EQ(error_after("plumb_bob", "equidistant"),
+            "head.yaml: key 'cameras.left.distortion_model': expected plumb_bob, got equidistant");
+  EXPECT_EQ(error_after("cols: 5", "cols: 4"),
+            "head.yaml: key 'cameras.left.distortion_coefficients.cols': expected the length of "
+            "data");
+}
+
+TEST(HeadConfigTest, UnreadableFilesAreNamed) {
+  EXPECT_THROW(load_head_config("/nonexistent/head.yaml"), InputError);
+  try {
+    parse_head_config("head: [unclosed", "broken.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::string(e.what()).starts_with("broken.yaml: not valid YAML")) << e.what();
+  }
+}
+
+TEST(HeadConfigTest, IntrinsicsFileFromCalibrationToolsIsRead) {
+  const auto dir = std::filesystem::temp_directory_path() / "osr_head_config_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream info(dir / "left.yaml");  // as written by ROS camera_calibration
+    info << "image_width: 640\nimage_height: 480\ncamera_name: left\n"
+            "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [600, 0, 330, 0, 601, 250, 0, 0, 1]\n"
+            "distortion_model: plumb_bob\n"
+            "distortion_coefficients:\n  rows: 1\n  cols: 5\n  data: [-0.2, 0.05, 0, 0, 0]\n"
+            "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n";
+  }
+  std::string text = default_head_config_yaml();
+  text = std::regex_replace(text, std::regex("    camera_name: left\n"),
+                            "    intrinsics_file: left.yaml\n");
+  const auto head = parse_head_config(text, (dir / "head.yaml").string());
+  EXPECT_DOUBLE_EQ(head.left_intrinsics.fx(), 600.0);
+  EXPECT_DOUBLE_EQ(head.left_intrinsics.cy, 250.0);
+  EXPECT_DOUBLE_EQ(head.left_intrinsics.distortion.k1, -0.2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace osr::io

@@ -1,0 +1,13 @@
+#pragma once
+// One function per subcommand of `osr`, each in its own cmd_<name>.cpp. A subcommand's
+// callback throws io::InputError for a user error (exit 1) and CLI::ValidationError for a
+// usage error (exit 2).
+
+#include <CLI/CLI.hpp>
+
+namespace osr::tools {
+
+void add_demo_command(CLI::App& app);
+void add_project_command(CLI::App& app);
+
+}  // namespace osr::tools

@@ -1,0 +1,37 @@
+// osr: the one command-line program. See `osr --help` and README.md.
+
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "osr/io/config_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"osr: sensor head software for an outdoor litter-picking robot (OSR-02)."};
+  app.set_version_flag("--version", std::string("osr ") + OSR_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();
+  osr::tools::add_demo_command(app);
+  osr::tools::add_project_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // usage error
+  } catch (const osr::io::InputError& e) {
+    std::fprintf(stderr, "osr: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "osr: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
