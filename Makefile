@@ -2,6 +2,8 @@
 .PHONY: all deps configure build demo test test-release test-asan bench format clean
 
 JOBS ?= $(shell nproc)
+# `osr bench <what>` cases run by `make bench`; each method adds its name.
+BENCHES :=
 
 all: build
 
@@ -32,7 +34,7 @@ test-asan: deps build/asan/build.ninja
 test: test-release test-asan
 
 bench: build
-	build/release/tools/osr/osr bench all
+	@for what in $(BENCHES); do build/release/tools/osr/osr bench $$what || exit 1; done
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -1,8 +1,11 @@
 osr_add_library(app
   SOURCES
+    bench_harness.cpp
     geometry_demo.cpp
-  DEPS osr_geometry osr_lrf opencv_core opencv_imgproc)
+  DEPS osr_geometry osr_lrf opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 
 osr_add_test(app_test
-  SOURCES geometry_demo_test.cpp
+  SOURCES
+    bench_harness_test.cpp
+    geometry_demo_test.cpp
   DEPS osr_app)
