@@ -21,6 +21,7 @@ if(OSR_BUILD_TESTS)
 endif()
 
 add_subdirectory(src/osr/geometry)
+add_subdirectory(src/osr/cloud)
 add_subdirectory(src/osr/lrf)
 add_subdirectory(src/osr/io)
 add_subdirectory(src/osr/app)
@@ -32,6 +33,6 @@ endif()
 # osr::osr: everything a C++ user links.
 add_library(osr INTERFACE)
 add_library(osr::osr ALIAS osr)
-target_link_libraries(osr INTERFACE osr_geometry osr_lrf osr_io osr_app)
+target_link_libraries(osr INTERFACE osr_geometry osr_cloud osr_lrf osr_io osr_app)
 
 include(OsrInstall)

@@ -1,7 +1,7 @@
 osr_add_library(lrf
   SOURCES
     urg_parameters.cpp
-  DEPS osr_geometry)
+  DEPS osr_geometry osr_cloud)
 
 osr_add_test(lrf_test
   SOURCES
