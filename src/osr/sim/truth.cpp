@@ -1,0 +1,257 @@
+#include "osr/sim/truth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "osr/sim/ray_cast.hpp"
+
+namespace osr::sim {
+namespace {
+
+std::optional<Box> project_box(const LitterKind& k, const Primitive& p,
+                               const geometry::PinholeCamera& camera,
+                               const geometry::Transform& camera_from_world) {
+  const auto& in = camera.intrinsics();
+  double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
+  const int levels = 48, around = 48;
+  for (int i = 0; i <= levels; ++i) {
+    const double z = k.length * i / levels;
+    const double r = std::max(profile_radius(k, z), i == 0 || i == levels ? 0.0 : 0.0);
+    for (int j = 0; j < around; ++j) {
+      const double a = 2 * std::numbers::pi * j / around;
+      const Eigen::Vector3d local(r * std::cos(a), r * std::sin(a), z);
+      const Eigen::Vector3d w =
+          p.world_from_local_rotation * local + p.world_from_local_translation;
+      const geometry::Projection pr = camera.project_unbounded(camera_from_world * w);
+      if (!pr.ok()) continue;
+      umin = std::min(umin, pr.pixel.x());
+      umax = std::max(umax, pr.pixel.x());
+      vmin = std::min(vmin, pr.pixel.y());
+      vmax = std::max(vmax, pr.pixel.y());
+    }
+  }
+  if (umin > umax) return std::nullopt;
+  umin = std::max(umin, -0.5);
+  vmin = std::max(vmin, -0.5);
+  umax = std::min(umax, in.width - 0.5);
+  vmax = std::min(vmax, in.height - 0.5);
+  if (umin >= umax || vmin >= vmax) return std::nullopt;
+  return Box{umin, vmin, umax - umin, vmax - vmin};
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json box_json(const std::optional<Box>& b) {
+  if (!b) return nullptr;
+  return {(*b)[0], (*b)[1], (*b)[2], (*b)[3]};
+}
+
+std::optional<Box> pixel_box(const cv::Mat& ids, const std::vector<int>& prims) {
+  int umin = INT32_MAX, umax = -1, vmin = INT32_MAX, vmax = -1;
+  for (int v = 0; v < ids.rows; ++v) {
+    const int* row = ids.ptr<int>(v);
+    for (int u = 0; u < ids.cols; ++u)
+      if (std::find(prims.begin(), prims.end(), row[u]) != prims.end()) {
+        umin = std::min(umin, u);
+        umax = std::max(umax, u);
+        vmin = std::min(vmin, v);
+        vmax = std::max(vmax, v);
+      }
+  }
+  if (umax < 0) return std::nullopt;
+  return Box{umin - 0.5, vmin - 0.5, umax - umin + 1.0, vmax - vmin + 1.0};
+}
+
+}  // namespace
+
+SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
+                         const geometry::MotorAngles& angles,
+                         const geometry::Transform& world_from_robot, const StereoImages& images) {
+  SceneTruth t;
+  t.seed = scene.seed;
+  t.time_s = scene.time_s;
+  t.angles = angles;
+  t.pulses = head.kinematics.pulses_from_angles(angles);
+  t.world_from_robot = world_from_robot;
+  t.ground = to_string(scene.ground);
+  t.lighting = to_string(scene.lighting.kind);
+  const Eigen::Matrix3d r = world_from_robot.linear();
+  const Eigen::Vector3d tr = world_from_robot.translation();
+  t.floor_normal_robot = r.transpose() * Eigen::Vector3d::UnitZ();  // ground z_w = 0
+  t.floor_offset_robot = -Eigen::Vector3d::UnitZ().dot(tr);
+  const geometry::Transform robot_from_world = world_from_robot.inverse();
+  const geometry::PinholeCamera left_cam(head.left_intrinsics), right_cam(head.right_intrinsics);
+  const geometry::Transform left_from_world =
+      (world_from_robot * head.robot_from_left_camera(angles)).inverse();
+  const geometry::Transform right_from_world =
+      (world_from_robot * head.robot_from_right_camera(angles)).inverse();
+  // Visible pixel counts per primitive.
+  std::vector<int> count_left(scene.primitives.size(), 0), count_right(scene.primitives.size(), 0);
+  for (const auto& [ids, counts] : {std::pair{&images.left.primitive, &count_left},
+                                    std::pair{&images.right.primitive, &count_right}}) {
+    for (int v = 0; v < ids->rows; ++v)
+      for (int u = 0; u < ids->cols; ++u) {
+        const int id = ids->ptr<int>(v)[u];
+        if (id >= 0) ++(*counts)[static_cast<std::size_t>(id)];
+      }
+  }
+  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+    const Primitive& p = scene.primitives[i];
+    if (p.shape != Shape::kRevolution) continue;
+    const LitterObject& obj = scene.litter[static_cast<std::size_t>(p.owner)];
+    const LitterKind& k = litter_catalog()[static_cast<std::size_t>(obj.kind)];
+    ObjectTruth o;
+    o.index = p.owner;
+    o.kind = obj.kind;
+    o.kind_name = k.name;
+    o.cls = k.cls;
+    o.centre_world = obj.centre_world();
+    o.axis_world = obj.axis_world;
+    o.centre_robot = robot_from_world * o.centre_world;
+    o.axis_robot = robot_from_world.linear() * o.axis_world;
+    o.radius = k.radius;
+    o.length = k.length;
+    o.standing = obj.standing;
+    o.visible_pixels_left = count_left[i];
+    o.visible_pixels_right = count_right[i];
+    if (o.visible_pixels_left > 0) o.box_left = project_box(k, p, left_cam, left_from_world);
+    if (o.visible_pixels_right > 0) o.box_right = project_box(k, p, right_cam, right_from_world);
+    t.objects.push_back(o);
+  }
+  std::sort(t.objects.begin(), t.objects.end(),
+            [](const ObjectTruth& a, const ObjectTruth& b) { return a.index < b.index; });
+  for (std::size_t k = 0; k < scene.pedestrians.size(); ++k) {
+    PedestrianTruth pt;
+    pt.index = static_cast<int>(k);
+    const Eigen::Vector2d xy = scene.pedestrians[k].position(scene.time_s);
+    pt.position_world = {xy.x(), xy.y(), 0.0};
+    std::vector<int> prims;
+    for (std::size_t i = scene.first_dynamic; i < scene.primitives.size(); ++i)
+      if (scene.primitives[i].owner == static_cast<int>(k)) prims.push_back(static_cast<int>(i));
+    pt.box_left = pixel_box(images.left.primitive, prims);
+    pt.box_right = pixel_box(images.right.primitive, prims);
+    t.pedestrians.push_back(pt);
+  }
+  return t;
+}
+
+nlohmann::json truth_to_json(const SceneTruth& t) {
+  nlohmann::json j;
+  j["scene"] = t.scene;
+  j["seed"] = t.seed;
+  j["time_s"] = t.time_s;
+  j["frames"] = {{"robot", "Σr: x forward, y left, z up, on the ground under the pan axis"},
+                 {"world", "Σw: x along the street, y left, z up, ground z = 0"}};
+  j["head"] = {{"alpha", t.angles.alpha},
+               {"beta", t.angles.beta},
+               {"gamma", t.angles.gamma},
+               {"alpha_deg", t.angles.alpha * 180 / std::numbers::pi},
+               {"beta_deg", t.angles.beta * 180 / std::numbers::pi},
+               {"gamma_deg", t.angles.gamma * 180 / std::numbers::pi},
+               {"pulses", {t.pulses.pan, t.pulses.tilt, t.pulses.roll}}};
+  const Eigen::Vector3d tr = t.world_from_robot.translation();
+  const Eigen::Matrix3d r = t.world_from_robot.linear();
+  j["robot_pose_world"] = {{"x", tr.x()}, {"y", tr.y()}, {"yaw", std::atan2(r(1, 0), r(0, 0))}};
+  j["floor"] = {{"normal", vec(t.floor_normal_robot)}, {"offset", t.floor_offset_robot}};
+  j["ground"] = t.ground;
+  j["lighting"] = t.lighting;
+  j["objects"] = nlohmann::json::array();
+  for (const auto& o : t.objects) {
+    j["objects"].push_back({{"label", cloud::kLabelObjectBase + o.index},
+                            {"kind", o.kind_name},
+                            {"kind_index", o.kind},
+                            {"class", to_string(o.cls)},
+                            {"center", vec(o.centre_robot)},
+                            {"axis", vec(o.axis_robot)},
+                            {"center_world", vec(o.centre_world)},
+                            {"axis_world", vec(o.axis_world)},
+                            {"radius", o.radius},
+                            {"length", o.length},
+                            {"pose", o.standing ? "standing" : "lying"},
+                            {"box_left", box_json(o.box_left)},
+                            {"box_right", box_json(o.box_right)},
+                            {"visible_pixels_left", o.visible_pixels_left},
+                            {"visible_pixels_right", o.visible_pixels_right}});
+  }
+  j["pedestrians"] = nlohmann::json::array();
+  for (const auto& p : t.pedestrians)
+    j["pedestrians"].push_back({{"position_world", vec(p.position_world)},
+                                {"box_left", box_json(p.box_left)},
+                                {"box_right", box_json(p.box_right)}});
+  return j;
+}
+
+cv::Vec3b label_colour(std::uint32_t label) {
+  switch (label) {
+    case cloud::kLabelNone:
+      return {255, 255, 255};
+    case cloud::kLabelFloor:
+      return {130, 130, 130};
+    case cloud::kLabelWall:
+      return {60, 100, 170};
+    case cloud::kLabelKerb:
+      return {40, 200, 230};
+    case cloud::kLabelClutter:
+      return {60, 170, 60};
+    case cloud::kLabelPedestrian:
+      return {220, 60, 220};
+    default:
+      break;
+  }
+  static const cv::Vec3b palette[] = {{0, 0, 255},   {255, 128, 0}, {0, 255, 255}, {255, 0, 128},
+                                      {0, 255, 0},   {255, 255, 0}, {128, 0, 255}, {0, 128, 255},
+                                      {255, 0, 255}, {128, 255, 0}};
+  return palette[(label - cloud::kLabelObjectBase) % 10];
+}
+
+cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const cloud::PointGrid& grid,
+                  const SceneTruth& truth) {
+  const int h = left.rows;
+  cv::Mat l = left.clone(), r = right.clone();
+  for (const auto& o : truth.objects) {
+    const cv::Vec3b c = label_colour(cloud::kLabelObjectBase + o.index);
+    for (const auto& [img, box] : {std::pair{&l, o.box_left}, std::pair{&r, o.box_right}}) {
+      if (!box) continue;
+      cv::rectangle(*img,
+                    cv::Rect(static_cast<int>((*box)[0]), static_cast<int>((*box)[1]),
+                             static_cast<int>((*box)[2]), static_cast<int>((*box)[3])),
+                    cv::Scalar(c[0], c[1], c[2]), 1);
+      cv::putText(*img, std::to_string(o.index),
+                  {static_cast<int>((*box)[0]), std::max(10, static_cast<int>((*box)[1]) - 2)},
+                  cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(c[0], c[1], c[2]), 1);
+    }
+  }
+  cv::Mat top(h, h, CV_8UC3, cv::Scalar(30, 30, 30));
+  const double scale = h / 5.0;  // px per metre
+  auto to_px = [&](double x, double y) {
+    return cv::Point(static_cast<int>(std::lround(h / 2.0 - y * scale)),
+                     static_cast<int>(std::lround(h - x * scale)));
+  };
+  for (int m = 1; m < 5; ++m)
+    cv::line(top, to_px(m, -2.5), to_px(m, 2.5), cv::Scalar(60, 60, 60), 1);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const Eigen::Vector3f& p = grid.points[i];
+    if (!p.allFinite()) continue;
+    const cv::Point q = to_px(p.x(), p.y());
+    if (q.x < 0 || q.y < 0 || q.x >= h || q.y >= h) continue;
+    top.at<cv::Vec3b>(q) = label_colour(grid.has_labels() ? grid.labels[i] : 0);
+  }
+  for (const auto& o : truth.objects) {
+    const cv::Vec3b c = label_colour(cloud::kLabelObjectBase + o.index);
+    const Eigen::Vector3d a = o.centre_robot - o.axis_robot * (o.length / 2);
+    const Eigen::Vector3d b = o.centre_robot + o.axis_robot * (o.length / 2);
+    cv::circle(top, to_px(o.centre_robot.x(), o.centre_robot.y()),
+               std::max(2, static_cast<int>(o.length / 2 * scale)), cv::Scalar(c[0], c[1], c[2]),
+               1);
+    cv::line(top, to_px(a.x(), a.y()), to_px(b.x(), b.y()), cv::Scalar(255, 255, 255), 1);
+  }
+  cv::putText(top, "LRF from above (1 m grid)", {6, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(230, 230, 230), 1);
+  cv::Mat out;
+  cv::hconcat(std::vector<cv::Mat>{l, r, top}, out);
+  return out;
+}
+
+}  // namespace osr::sim
