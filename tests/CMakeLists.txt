@@ -4,3 +4,12 @@ osr_add_test(cli_test
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(cli_test osr_cli)
+
+# find_package(osr) after cmake --install; sanitizer builds skip it (the consumer would need
+# the same sanitizer flags).
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME install_test
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${OSR_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+  set_tests_properties(install_test PROPERTIES TIMEOUT 300)
+endif()

@@ -1,10 +1,11 @@
 #pragma once
 // Runs the osr program and captures what it prints.
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace osr::testing {
 
@@ -21,11 +22,13 @@ inline RunResult run_osr(const std::string& args) {
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer{};
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    r.out.append(buffer.data(), n);
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (FILE* f = std::fopen(err_file.c_str(), "r")) {
-    while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), f)) r.err.append(buffer.data(), n);
+    while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), f))
+      r.err.append(buffer.data(), n);
     std::fclose(f);
   }
   return r;

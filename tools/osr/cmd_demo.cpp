@@ -4,9 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <string>
-
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 #include "commands.hpp"
 #include "head_options.hpp"
@@ -39,8 +38,9 @@ void print_camera_summary(const char* name, const app::GeometryDemoResult& r, bo
     std::printf("  %-6s camera: no beam lands in the image\n", name);
     return;
   }
-  std::printf("  %-6s camera: %3d beams, bearings %+6.1f°..%+6.1f°, u %6.1f..%6.1f, v %6.1f..%6.1f\n",
-              name, hits, bmin * kRadToDeg, bmax * kRadToDeg, umin, umax, vmin, vmax);
+  std::printf(
+      "  %-6s camera: %3d beams, bearings %+6.1f°..%+6.1f°, u %6.1f..%6.1f, v %6.1f..%6.1f\n", name,
+      hits, bmin * kRadToDeg, bmax * kRadToDeg, umin, umax, vmin, vmax);
 }
 
 std::string pixel_text(const geometry::Projection& p) {

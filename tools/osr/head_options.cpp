@@ -10,10 +10,11 @@ namespace osr::tools {
 void HeadOptions::add_to(CLI::App& command) {
   command.add_option("--config", config, "sensor head YAML (default: the embedded default head)")
       ->check(CLI::ExistingFile);
-  auto* angles =
-      command.add_option("--angles", angles_deg, "motor angles pan,tilt,roll in degrees (default 0,0,0)")
-          ->delimiter(',')
-          ->expected(3);
+  auto* angles = command
+                     .add_option("--angles", angles_deg,
+                                 "motor angles pan,tilt,roll in degrees (default 0,0,0)")
+                     ->delimiter(',')
+                     ->expected(3);
   command.add_option("--pulses", pulses, "motor pulse counts pan,tilt,roll (instead of --angles)")
       ->delimiter(',')
       ->expected(3)

@@ -1,19 +1,18 @@
 #pragma once
 // Options shared by the subcommands that need the head: --config and the motor angles.
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "osr/geometry/head_geometry.hpp"
 
 namespace osr::tools {
 
 struct HeadOptions {
-  std::string config;               // empty: the embedded default head
-  std::vector<double> angles_deg;   // α, β, γ in degrees, or empty
-  std::vector<long long> pulses;    // pan, tilt, roll pulse counts, or empty
+  std::string config;              // empty: the embedded default head
+  std::vector<double> angles_deg;  // α, β, γ in degrees, or empty
+  std::vector<long long> pulses;   // pan, tilt, roll pulse counts, or empty
 
   void add_to(CLI::App& command);
   geometry::HeadGeometry load_head() const;

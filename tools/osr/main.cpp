@@ -1,9 +1,8 @@
 // osr: the one command-line program. See `osr --help` and README.md.
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-
-#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "osr/io/config_error.hpp"

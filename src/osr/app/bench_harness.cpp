@@ -59,7 +59,8 @@ const BenchCase* BenchReport::find(const std::string& name) const {
 void BenchReport::add_ratio(const std::string& numerator, const std::string& denominator) {
   const BenchCase* a = find(numerator);
   const BenchCase* b = find(denominator);
-  if (!a || !b) throw std::logic_error("bench ratio of unknown case " + numerator + "/" + denominator);
+  if (!a || !b)
+    throw std::logic_error("bench ratio of unknown case " + numerator + "/" + denominator);
   ratios_.emplace_back(numerator + "/" + denominator, a->median_ms() / b->median_ms());
 }
 

@@ -5,11 +5,10 @@
 // "max_ms", "runs"}], "ratios": {"a/b": median_a / median_b}}.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace osr::app {
 

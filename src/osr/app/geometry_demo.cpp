@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-
 #include <opencv2/imgproc.hpp>
 
 namespace osr::app {
@@ -49,15 +48,16 @@ cv::Mat image_panel(const geometry::CameraIntrinsics& in, const GeometryDemoResu
   cv::Mat img(in.height, in.width, CV_8UC3, kBackground);
   for (int x = 0; x < in.width; x += 80) cv::line(img, {x, 0}, {x, in.height}, kGrid);
   for (int y = 0; y < in.height; y += 80) cv::line(img, {0, y}, {in.width, y}, kGrid);
-  const cv::Point centre(static_cast<int>(std::lround(in.cx)), static_cast<int>(std::lround(in.cy)));
+  const cv::Point centre(static_cast<int>(std::lround(in.cx)),
+                         static_cast<int>(std::lround(in.cy)));
   cv::drawMarker(img, centre, kText, cv::MARKER_CROSS, 16, 1);
   int hits = 0;
   for (const DemoBeam& beam : result.beams) {
     const geometry::Projection& p = left ? beam.point.left : beam.point.right;
     if (!p.ok()) continue;
     ++hits;
-    cv::circle(img, cv::Point2d(p.pixel.x(), p.pixel.y()), 3, bearing_colour(beam.bearing, half_field),
-               cv::FILLED, cv::LINE_AA);
+    cv::circle(img, cv::Point2d(p.pixel.x(), p.pixel.y()), 3,
+               bearing_colour(beam.bearing, half_field), cv::FILLED, cv::LINE_AA);
   }
   char line[128];
   std::snprintf(line, sizeof line, "%s camera: %d beams land", left ? "left" : "right", hits);
@@ -93,7 +93,8 @@ cv::Mat top_view(const geometry::HeadGeometry& head, const GeometryDemoResult& r
   for (const DemoBeam& beam : result.beams) {
     const bool seen = beam.point.left.ok() || beam.point.right.ok();
     cv::circle(img, to_px(beam.point.robot), seen ? 3 : 1,
-               seen ? bearing_colour(beam.bearing, half_field) : kGrid * 2, cv::FILLED, cv::LINE_AA);
+               seen ? bearing_colour(beam.bearing, half_field) : kGrid * 2, cv::FILLED,
+               cv::LINE_AA);
   }
   cv::drawMarker(img, origin, kText, cv::MARKER_TRIANGLE_UP, 12, 2);
   char line[128];

@@ -2,9 +2,8 @@
 // The geometry part of `osr demo`: the LRF's forward scan at a fixed range mapped into both
 // camera images (Eq. 4, 8–10), and a picture of it for a person to check at a glance.
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/lrf/urg_parameters.hpp"
@@ -12,9 +11,9 @@
 namespace osr::app {
 
 struct GeometryDemoOptions {
-  double range_m = 1.0;                // every beam returns at this range, metres
-  double field_deg = 170.0;            // the chapter's forward field of the URG-04LX
-  geometry::MotorAngles angles;        // head angles, rad
+  double range_m = 1.0;          // every beam returns at this range, metres
+  double field_deg = 170.0;      // the chapter's forward field of the URG-04LX
+  geometry::MotorAngles angles;  // head angles, rad
 };
 
 struct DemoBeam {

@@ -1,9 +1,8 @@
 #include "osr/geometry/distortion.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/LU>
 
 namespace osr::geometry {
 

@@ -2,10 +2,9 @@
 // Radial-tangential lens distortion (OpenCV's "plumb_bob" model, k1 k2 p1 p2 k3), acting on
 // normalised image coordinates (x/z, y/z). The chapter assumes none; real lenses need it.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace osr::geometry {
 

@@ -21,9 +21,9 @@ enum class Frame {
 };
 
 inline constexpr std::array kAllFrames = {
-    Frame::kWorld,      Frame::kRobot,       Frame::kLrf,
-    Frame::kLeftCamera, Frame::kRightCamera, Frame::kLeftScreen,
-    Frame::kRightScreen, Frame::kRightHand,  Frame::kRightHandScreen};
+    Frame::kWorld,       Frame::kRobot,       Frame::kLrf,
+    Frame::kLeftCamera,  Frame::kRightCamera, Frame::kLeftScreen,
+    Frame::kRightScreen, Frame::kRightHand,   Frame::kRightHandScreen};
 
 // Machine name, as used in files and on the command line: "world", "robot", "lrf", …
 std::string_view frame_name(Frame frame);

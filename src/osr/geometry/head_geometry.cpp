@@ -37,7 +37,7 @@ HeadPoint locate_lrf_point(const HeadGeometry& head, const MotorAngles& angles,
                            const Eigen::Vector3d& p_lrf) {
   HeadPoint out;
   out.lrf = p_lrf;
-  out.robot = transform_point(head.kinematics.robot_from_lrf(angles), p_lrf);  // Eq. 4
+  out.robot = transform_point(head.kinematics.robot_from_lrf(angles), p_lrf);    // Eq. 4
   out.left_camera = transform_point(inverse(head.lrf_from_left_camera), p_lrf);  // Eq. 8
   out.right_camera = transform_point(inverse(head.lrf_from_right_camera), p_lrf);
   out.left = PinholeCamera(head.left_intrinsics).project(out.left_camera);  // Eq. 9–10

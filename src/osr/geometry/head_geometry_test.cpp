@@ -12,7 +12,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 TEST(HeadGeometryTest, ChapterDesignHasSymmetricCamerasParallelToScanPlane) {
   const HeadGeometry head;
   EXPECT_TRUE(head.lrf_from_left_camera.translation().isApprox(
-      -head.lrf_from_right_camera.translation()));  // p^l_cl = −p^l_cr
+      -head.lrf_from_right_camera.translation()));              // p^l_cl = −p^l_cr
   EXPECT_GT(head.lrf_from_left_camera.translation().y(), 0.0);  // left at +y
   // Both optical axes are the LRF's forward axis: parallel to the scan plane z = 0.
   const Eigen::Vector3d axis = head.lrf_from_left_camera.linear() * Eigen::Vector3d::UnitZ();

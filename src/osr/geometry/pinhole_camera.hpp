@@ -5,24 +5,23 @@
 //   → pixel: (s_x·x_s + c_x, s_y·y_s + c_y) (Eq. 10); f·s_x is the usual f_x in pixels.
 // Distortion acts on the normalised coordinates x_s/f between screen and pixel.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "osr/geometry/distortion.hpp"
 
 namespace osr::geometry {
 
 struct CameraIntrinsics {
-  int width = 640;                      // M, pixels
-  int height = 480;                     // N, pixels
-  double focal_length = 0.004;          // f, metres
-  double scale_x = 135000.0;            // s_x, pixels per metre on the sensor (7.4 µm pitch)
-  double scale_y = 135000.0;            // s_y, pixels per metre on the sensor
-  double cx = 319.5;                    // principal point, pixels
-  double cy = 239.5;                    // principal point, pixels
-  RadialTangential distortion;          // zero: the chapter's ideal pinhole
+  int width = 640;              // M, pixels
+  int height = 480;             // N, pixels
+  double focal_length = 0.004;  // f, metres
+  double scale_x = 135000.0;    // s_x, pixels per metre on the sensor (7.4 µm pitch)
+  double scale_y = 135000.0;    // s_y, pixels per metre on the sensor
+  double cx = 319.5;            // principal point, pixels
+  double cy = 239.5;            // principal point, pixels
+  RadialTangential distortion;  // zero: the chapter's ideal pinhole
 
   double fx() const { return focal_length * scale_x; }  // pixels
   double fy() const { return focal_length * scale_y; }  // pixels

@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/LU>
 
 namespace osr::geometry {
 namespace {
@@ -47,8 +46,7 @@ TEST(RotationTest, OrderIsZThenYThenX) {
   const double a = 0.3, b = -0.4, g = 0.7;
   EXPECT_TRUE(
       rotation_zyx(a, b, g).isApprox(rotation_z(a) * rotation_y(b) * rotation_x(g), kExact));
-  EXPECT_FALSE(
-      rotation_zyx(a, b, g).isApprox(rotation_x(g) * rotation_y(b) * rotation_z(a), 1e-3));
+  EXPECT_FALSE(rotation_zyx(a, b, g).isApprox(rotation_x(g) * rotation_y(b) * rotation_z(a), 1e-3));
 }
 
 TEST(RotationTest, BodyFromOpticalMapsOpticalAxisToForward) {

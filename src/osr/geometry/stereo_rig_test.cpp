@@ -30,9 +30,8 @@ TEST(StereoRigTest, TriangulationRecoversProjectedPoints) {
   // A verged, slightly rolled, distorted rig: any pose is allowed.
   head.lrf_from_left_camera =
       make_transform(rotation_z(-0.05) * body_from_optical(), Eigen::Vector3d(0.01, 0.1, 0.03));
-  head.lrf_from_right_camera =
-      make_transform(rotation_zyx(0.04, 0.0, 0.02) * body_from_optical(),
-                     Eigen::Vector3d(0.0, -0.09, 0.03));
+  head.lrf_from_right_camera = make_transform(rotation_zyx(0.04, 0.0, 0.02) * body_from_optical(),
+                                              Eigen::Vector3d(0.0, -0.09, 0.03));
   head.left_intrinsics.distortion = {-0.2, 0.05, 0.0, 0.0, 0.0};
   const StereoRig rig = head.stereo_rig();
   std::mt19937_64 rng(11);

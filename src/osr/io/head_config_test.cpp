@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "osr/io/config_error.hpp"
 
@@ -13,12 +12,18 @@ namespace {
 
 const std::string kShipped = std::string(OSR_SOURCE_DIR) + "/config/sensor_head.yaml";
 
+// The default text with the first occurrence of `from` replaced by `to`. (Plain text, not
+// std::regex: GCC 12's regex trips -Wmaybe-uninitialized under the sanitizers.)
+std::string replace_first(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "not found: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
 // The error message parse_head_config gives for the default text with one edit applied.
-std::string error_after(const std::string& pattern, const std::string& replacement) {
-  const std::string text =
-      std::regex_replace(default_head_config_yaml(), std::regex(pattern), replacement,
-                         std::regex_constants::format_first_only);
-  EXPECT_NE(text, default_head_config_yaml()) << "pattern not found: " << pattern;
+std::string error_after(const std::string& from, const std::string& to) {
+  const std::string text = replace_first(default_head_config_yaml(), from, to);
   try {
     parse_head_config(text, "head.yaml");
   } catch (const InputError& e) {
@@ -48,7 +53,8 @@ TEST(HeadConfigTest, EmbeddedDefaultIsTheShippedFile) {
 }
 
 TEST(HeadConfigTest, MissingKeyIsNamed) {
-  EXPECT_EQ(error_after("    focal_length: 0.004[^\n]*\n", ""),
+  EXPECT_EQ(error_after(
+                "    focal_length: 0.004                   # f (m); s_x = f_x / f (Eq. 10)\n", ""),
             "head.yaml: key 'cameras.left.focal_length': missing (expected a number)");
   EXPECT_EQ(error_after("motors:", "motorz:"), "head.yaml: key 'motors': missing");
 }
@@ -56,7 +62,7 @@ TEST(HeadConfigTest, MissingKeyIsNamed) {
 TEST(HeadConfigTest, WrongTypeIsNamed) {
   EXPECT_EQ(error_after("image_width: 640", "image_width: wide"),
             "head.yaml: key 'cameras.left.image_width': expected an integer");
-  EXPECT_EQ(error_after("pivot_in_robot: \\[0.0, 0.0, 0.40\\]", "pivot_in_robot: [0.0, 0.40]"),
+  EXPECT_EQ(error_after("pivot_in_robot: [0.0, 0.0, 0.40]", "pivot_in_robot: [0.0, 0.40]"),
             "head.yaml: key 'head.pivot_in_robot': expected 3 numbers, got 2");
   EXPECT_EQ(error_after("gear_ratio: 10", "gear_ratio: [10]"),
             "head.yaml: key 'motors.pan.gear_ratio': expected a finite number");
@@ -65,14 +71,14 @@ TEST(HeadConfigTest, WrongTypeIsNamed) {
 TEST(HeadConfigTest, NegativeFocalLengthIsNamed) {
   EXPECT_EQ(error_after("focal_length: 0.004", "focal_length: -0.004"),
             "head.yaml: key 'cameras.left.focal_length': expected a number > 0, got -0.004");
-  EXPECT_EQ(error_after("data: \\[540.0", "data: [-540.0"),
+  EXPECT_EQ(error_after("data: [540.0", "data: [-540.0"),
             "head.yaml: key 'cameras.left.camera_matrix.data': expected fx = data[0] > 0");
 }
 
 TEST(HeadConfigTest, BadValuesAreNamed) {
   EXPECT_EQ(error_after("direction: 1", "direction: 0"),
             "head.yaml: key 'motors.pan.direction': expected 1 or -1");
-  EXPECT_EQ(error_after("data: \\[0, 0, 1,", "data: [0, 0, 2,"),
+  EXPECT_EQ(error_after("data: [0, 0, 1,", "data: [0, 0, 2,"),
             "head.yaml: key 'cameras.left.rotation': expected a rotation matrix (orthonormal, "
             "det +1)");
   EXPECT_EQ(error_after("plumb_bob", "equidistant"),
@@ -104,8 +110,7 @@ TEST(HeadConfigTest, IntrinsicsFileFromCalibrationToolsIsRead) {
             "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n";
   }
   std::string text = default_head_config_yaml();
-  text = std::regex_replace(text, std::regex("    camera_name: left\n"),
-                            "    intrinsics_file: left.yaml\n");
+  text = replace_first(text, "    camera_name: left\n", "    intrinsics_file: left.yaml\n");
   const auto head = parse_head_config(text, (dir / "head.yaml").string());
   EXPECT_DOUBLE_EQ(head.left_intrinsics.fx(), 600.0);
   EXPECT_DOUBLE_EQ(head.left_intrinsics.cy, 250.0);

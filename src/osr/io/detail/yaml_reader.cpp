@@ -14,8 +14,8 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file, "", "not valid YAML (line " + std::to_string(e.mark.line + 1) +
-                                   "): " + e.msg);
+    throw InputError(file, "",
+                     "not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
   }
   if (!root.IsMap()) throw InputError(file, "", "expected a YAML mapping at the top level");
   return YamlNode(root, file, "");

@@ -2,11 +2,11 @@
 // Typed access to a YAML tree that reports every problem as an InputError naming the file
 // and the dotted key path ("cameras.left.camera_matrix.data").
 
-#include <string>
-#include <vector>
+#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
+#include <string>
+#include <vector>
 
 namespace osr::io::detail {
 
