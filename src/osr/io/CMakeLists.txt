@@ -8,10 +8,12 @@ osr_add_library(io
     config_error.cpp
     detail/yaml_reader.cpp
     head_config.cpp
+    pcd.cpp
+    detail/lzf.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp"
-  DEPS osr_geometry
+  DEPS osr_geometry osr_cloud
   PRIVATE_DEPS yaml-cpp)
 
 osr_add_test(io_test
-  SOURCES head_config_test.cpp
+  SOURCES head_config_test.cpp pcd_test.cpp
   DEPS osr_io)

@@ -1,0 +1,400 @@
+#include "osr/io/pcd.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "osr/io/config_error.hpp"
+#include "osr/io/detail/lzf.hpp"
+
+namespace osr::io {
+
+namespace {
+
+struct Field {
+  std::string name;
+  int size = 0;
+  char type = 0;
+  int count = 1;
+  std::size_t offset = 0;  // byte offset in a binary record
+};
+
+struct Header {
+  std::vector<Field> fields;
+  int width = -1;
+  int height = -1;
+  long long points = -1;
+  std::string data;
+  std::size_t data_start = 0;  // byte offset of the data after the DATA line
+  std::size_t record_size = 0;
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  std::string word;
+  while (in >> word) out.push_back(word);
+  return out;
+}
+
+long long to_integer(const std::string& text, const std::string& file, const std::string& key) {
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) {
+    throw InputError(file, key, "expected an integer, got '" + text + "'");
+  }
+  return v;
+}
+
+Header parse_header(const std::string& bytes, const std::string& file) {
+  Header h;
+  std::vector<std::string> sizes, types, counts;
+  std::size_t pos = 0;
+  bool have_fields = false;
+  while (pos < bytes.size()) {
+    std::size_t eol = bytes.find('\n', pos);
+    if (eol == std::string::npos) eol = bytes.size();
+    std::string line = bytes.substr(pos, eol - pos);
+    pos = eol + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> words = split(line);
+    if (words.empty()) continue;
+    const std::string& key = words[0];
+    const std::vector<std::string> values(words.begin() + 1, words.end());
+    if (key == "VERSION" || key == "VIEWPOINT") {
+      continue;
+    } else if (key == "FIELDS" || key == "COLUMNS") {
+      for (const auto& v : values) h.fields.push_back(Field{v});
+      have_fields = true;
+    } else if (key == "SIZE") {
+      sizes = values;
+    } else if (key == "TYPE") {
+      types = values;
+    } else if (key == "COUNT") {
+      counts = values;
+    } else if (key == "WIDTH" && values.size() == 1) {
+      h.width = static_cast<int>(to_integer(values[0], file, key));
+    } else if (key == "HEIGHT" && values.size() == 1) {
+      h.height = static_cast<int>(to_integer(values[0], file, key));
+    } else if (key == "POINTS" && values.size() == 1) {
+      h.points = to_integer(values[0], file, key);
+    } else if (key == "DATA" && values.size() == 1) {
+      h.data = values[0];
+      h.data_start = std::min(pos, bytes.size());
+      break;
+    } else {
+      throw InputError(file, key, "unknown or malformed PCD header line '" + line + "'");
+    }
+  }
+  if (h.data.empty()) throw InputError(file, "DATA", "missing (not a PCD file, or header cut)");
+  if (!have_fields || h.fields.empty()) throw InputError(file, "FIELDS", "missing");
+  if (sizes.size() != h.fields.size()) {
+    throw InputError(file, "SIZE",
+                     "has " + std::to_string(sizes.size()) + " entries for " +
+                         std::to_string(h.fields.size()) + " fields");
+  }
+  if (types.size() != h.fields.size()) {
+    throw InputError(file, "TYPE",
+                     "has " + std::to_string(types.size()) + " entries for " +
+                         std::to_string(h.fields.size()) + " fields");
+  }
+  if (!counts.empty() && counts.size() != h.fields.size()) {
+    throw InputError(file, "COUNT",
+                     "has " + std::to_string(counts.size()) + " entries for " +
+                         std::to_string(h.fields.size()) + " fields");
+  }
+  std::size_t offset = 0;
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    Field& f = h.fields[k];
+    f.size = static_cast<int>(to_integer(sizes[k], file, "SIZE"));
+    if (types[k].size() != 1 || std::string("IUF").find(types[k][0]) == std::string::npos) {
+      throw InputError(
+          file, "TYPE",
+          "unknown field type '" + types[k] + "' of field '" + f.name + "' (expected I, U or F)");
+    }
+    f.type = types[k][0];
+    const bool size_ok = f.type == 'F' ? (f.size == 4 || f.size == 8)
+                                       : (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8);
+    if (!size_ok) {
+      throw InputError(file, "SIZE",
+                       "field '" + f.name + "' of type " + std::string(1, f.type) +
+                           " cannot have size " + std::to_string(f.size));
+    }
+    f.count = counts.empty() ? 1 : static_cast<int>(to_integer(counts[k], file, "COUNT"));
+    if (f.count < 1) throw InputError(file, "COUNT", "field '" + f.name + "' has count < 1");
+    f.offset = offset;
+    offset += static_cast<std::size_t>(f.size) * f.count;
+  }
+  h.record_size = offset;
+  if (h.width < 0) throw InputError(file, "WIDTH", "missing or negative");
+  if (h.height < 0) h.height = 1;
+  if (h.points < 0) h.points = static_cast<long long>(h.width) * h.height;
+  if (h.points != static_cast<long long>(h.width) * h.height) {
+    throw InputError(file, "POINTS",
+                     std::to_string(h.points) + " disagrees with WIDTH×HEIGHT = " +
+                         std::to_string(h.width) + "×" + std::to_string(h.height));
+  }
+  if (h.points > 200'000'000) throw InputError(file, "POINTS", "too many points");
+  if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed") {
+    throw InputError(file, "DATA", "unknown encoding '" + h.data + "'");
+  }
+  return h;
+}
+
+double read_binary_value(const std::uint8_t* p, const Field& f) {
+  auto get = [p]<typename T>(T) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  };
+  switch (f.type) {
+    case 'F':
+      return f.size == 4 ? get(float{}) : get(double{});
+    case 'U':
+      switch (f.size) {
+        case 1:
+          return get(std::uint8_t{});
+        case 2:
+          return get(std::uint16_t{});
+        case 4:
+          return get(std::uint32_t{});
+        default:
+          return get(std::uint64_t{});
+      }
+    default:
+      switch (f.size) {
+        case 1:
+          return get(std::int8_t{});
+        case 2:
+          return get(std::int16_t{});
+        case 4:
+          return get(std::int32_t{});
+        default:
+          return get(std::int64_t{});
+      }
+  }
+}
+
+int field_index(const Header& h, const std::string& name) {
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    if (h.fields[k].name == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+std::uint32_t to_label(double v) {
+  return std::isfinite(v) && v >= 0 && v <= std::numeric_limits<std::uint32_t>::max()
+             ? static_cast<std::uint32_t>(v)
+             : 0u;
+}
+
+}  // namespace
+
+cloud::PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
+  const Header h = parse_header(bytes, file);
+  const int ix = field_index(h, "x"), iy = field_index(h, "y"), iz = field_index(h, "z");
+  if (ix < 0 || iy < 0 || iz < 0) throw InputError(file, "FIELDS", "needs x, y and z");
+  for (int k : {ix, iy, iz}) {
+    if (h.fields[k].type != 'F') {
+      throw InputError(file, "TYPE", "field '" + h.fields[k].name + "' must be of type F");
+    }
+  }
+  const int il = field_index(h, "label");
+  cloud::PointGrid grid(h.width, h.height);
+  if (il >= 0) grid.labels.assign(grid.size(), cloud::kLabelNone);
+  const std::size_t n = grid.size();
+
+  if (h.data == "ascii") {
+    std::size_t pos = h.data_start;
+    std::size_t values_per_point = 0;
+    for (const Field& f : h.fields) values_per_point += f.count;
+    for (std::size_t p = 0; p < n; ++p) {
+      // One point per non-empty line.
+      std::size_t eol;
+      std::string line;
+      do {
+        if (pos >= bytes.size()) {
+          throw InputError(
+              file, "DATA",
+              "truncated: " + std::to_string(p) + " of " + std::to_string(n) + " points present");
+        }
+        eol = bytes.find('\n', pos);
+        if (eol == std::string::npos) eol = bytes.size();
+        line = bytes.substr(pos, eol - pos);
+        pos = eol + 1;
+      } while (line.find_first_not_of(" \t\r") == std::string::npos);
+      const std::vector<std::string> words = split(line);
+      if (words.size() != values_per_point) {
+        throw InputError(file, "DATA",
+                         "point " + std::to_string(p) + " has " + std::to_string(words.size()) +
+                             " values, expected " + std::to_string(values_per_point));
+      }
+      auto value = [&](int field) {
+        std::size_t first = 0;
+        for (int k = 0; k < field; ++k) first += h.fields[k].count;
+        const std::string& w = words[first];
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0') {
+          throw InputError(file, "DATA",
+                           "point " + std::to_string(p) + ": '" + w + "' is not a number");
+        }
+        return v;
+      };
+      grid.points[p] = Eigen::Vector3f(static_cast<float>(value(ix)), static_cast<float>(value(iy)),
+                                       static_cast<float>(value(iz)));
+      if (il >= 0) grid.labels[p] = to_label(value(il));
+    }
+  } else if (h.data == "binary") {
+    const std::size_t need = n * h.record_size;
+    if (bytes.size() - h.data_start < need) {
+      throw InputError(file, "DATA",
+                       "truncated binary data: " + std::to_string(bytes.size() - h.data_start) +
+                           " bytes for " + std::to_string(need));
+    }
+    const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
+    for (std::size_t p = 0; p < n; ++p) {
+      const std::uint8_t* rec = base + p * h.record_size;
+      grid.points[p] = Eigen::Vector3f(
+          static_cast<float>(read_binary_value(rec + h.fields[ix].offset, h.fields[ix])),
+          static_cast<float>(read_binary_value(rec + h.fields[iy].offset, h.fields[iy])),
+          static_cast<float>(read_binary_value(rec + h.fields[iz].offset, h.fields[iz])));
+      if (il >= 0)
+        grid.labels[p] = to_label(read_binary_value(rec + h.fields[il].offset, h.fields[il]));
+    }
+  } else {
+    if (bytes.size() - h.data_start < 8) {
+      throw InputError(file, "DATA", "truncated: no compressed sizes");
+    }
+    const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
+    std::uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, base, 4);
+    std::memcpy(&uncompressed, base + 4, 4);
+    if (uncompressed != n * h.record_size) {
+      throw InputError(file, "DATA",
+                       "uncompressed size " + std::to_string(uncompressed) +
+                           " disagrees with the header's " + std::to_string(n * h.record_size) +
+                           " bytes");
+    }
+    if (bytes.size() - h.data_start - 8 < compressed) {
+      throw InputError(
+          file, "DATA",
+          "truncated compressed data: " + std::to_string(bytes.size() - h.data_start - 8) +
+              " bytes for " + std::to_string(compressed));
+    }
+    const auto data = detail::lzf_decompress(base + 8, compressed, uncompressed);
+    if (!data) throw InputError(file, "DATA", "corrupt LZF data");
+    // Field-major: all points' values of field 0, then of field 1, ...
+    std::vector<std::size_t> field_start(h.fields.size());
+    std::size_t start = 0;
+    for (std::size_t k = 0; k < h.fields.size(); ++k) {
+      field_start[k] = start;
+      start += n * static_cast<std::size_t>(h.fields[k].size) * h.fields[k].count;
+    }
+    auto value = [&](int k, std::size_t p) {
+      const Field& f = h.fields[k];
+      return read_binary_value(data->data() + field_start[k] + p * f.size * f.count, f);
+    };
+    for (std::size_t p = 0; p < n; ++p) {
+      grid.points[p] =
+          Eigen::Vector3f(static_cast<float>(value(ix, p)), static_cast<float>(value(iy, p)),
+                          static_cast<float>(value(iz, p)));
+      if (il >= 0) grid.labels[p] = to_label(value(il, p));
+    }
+  }
+  // Infinite coordinates are holes as well.
+  for (auto& p : grid.points) {
+    if (!p.allFinite()) p = cloud::PointGrid::hole();
+  }
+  return grid;
+}
+
+cloud::PointGrid read_pcd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_pcd(text.str(), path);
+}
+
+std::string format_pcd(const cloud::PointGrid& grid, PcdEncoding encoding) {
+  if (!grid.consistent()) throw InputError("<point grid>", "", "inconsistent sizes");
+  const bool labels = grid.has_labels();
+  const std::size_t n = grid.size();
+  std::ostringstream out;
+  out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
+      << (labels ? "FIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n"
+                 : "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n")
+      << "WIDTH " << grid.width << "\nHEIGHT " << grid.height
+      << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA "
+      << (encoding == PcdEncoding::kAscii    ? "ascii"
+          : encoding == PcdEncoding::kBinary ? "binary"
+                                             : "binary_compressed")
+      << "\n";
+  if (encoding == PcdEncoding::kAscii) {
+    char buf[96];
+    for (std::size_t p = 0; p < n; ++p) {
+      const Eigen::Vector3f& v = grid.points[p];
+      if (v.allFinite()) {
+        std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", v.x(), v.y(), v.z());
+      } else {
+        std::snprintf(buf, sizeof buf, "nan nan nan");
+      }
+      out << buf;
+      if (labels) out << ' ' << grid.labels[p];
+      out << '\n';
+    }
+    return out.str();
+  }
+  const std::size_t record = labels ? 16 : 12;
+  std::vector<std::uint8_t> data(n * record);
+  for (std::size_t p = 0; p < n; ++p) {
+    const float xyz[3] = {grid.points[p].x(), grid.points[p].y(), grid.points[p].z()};
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t at =
+          encoding == PcdEncoding::kBinary ? p * record + 4 * k : (k * n + p) * 4;
+      std::memcpy(&data[at], &xyz[k], 4);
+    }
+    if (labels) {
+      const std::size_t at = encoding == PcdEncoding::kBinary ? p * record + 12 : (3 * n + p) * 4;
+      std::memcpy(&data[at], &grid.labels[p], 4);
+    }
+  }
+  std::string header = out.str();
+  if (encoding == PcdEncoding::kBinary) {
+    header.append(reinterpret_cast<const char*>(data.data()), data.size());
+    return header;
+  }
+  const std::vector<std::uint8_t> packed = detail::lzf_compress(data);
+  const std::uint32_t sizes[2] = {static_cast<std::uint32_t>(packed.size()),
+                                  static_cast<std::uint32_t>(data.size())};
+  header.append(reinterpret_cast<const char*>(sizes), sizeof sizes);
+  header.append(reinterpret_cast<const char*>(packed.data()), packed.size());
+  return header;
+}
+
+void write_pcd(const std::string& path, const cloud::PointGrid& grid, PcdEncoding encoding) {
+  const std::string bytes = format_pcd(grid, encoding);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, "", "cannot write");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw InputError(path, "", "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(path, "", "cannot write");
+  }
+}
+
+}  // namespace osr::io

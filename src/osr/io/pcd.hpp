@@ -1,0 +1,34 @@
+#pragma once
+// PCD point-cloud files as the Point Cloud Library writes them (format v0.7): `DATA ascii`,
+// `binary` and `binary_compressed` (LZF, field-major). Organised clouds keep WIDTH×HEIGHT
+// with NaN holes; an unorganised cloud (HEIGHT 1) loads as width = N, height = 1.
+
+#include <string>
+
+#include "osr/cloud/point_grid.hpp"
+
+namespace osr::io {
+
+enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
+
+// Reads fields x y z (required, type F size 4 or 8) and `label` (kept when present, type U
+// or I); other fields (rgb, normals, padding `_`) are skipped. Throws InputError naming the
+// file and what is wrong: a missing or unknown header key, an unknown field type, header
+// entries that disagree (POINTS ≠ WIDTH·HEIGHT, SIZE/TYPE/COUNT lengths), truncated or
+// undecodable data.
+cloud::PointGrid read_pcd(const std::string& path);
+
+// The same from the bytes of a file; `file` names it in errors.
+cloud::PointGrid parse_pcd(const std::string& bytes, const std::string& file);
+
+// Writes x y z (F 4) and, when the grid has labels, `label` (U 4), organised WIDTH×HEIGHT,
+// readable by PCL. Writes to a temporary file beside `path` and renames it, so a failed
+// write leaves any existing file untouched. Throws InputError when the grid is inconsistent
+// or the file cannot be written.
+void write_pcd(const std::string& path, const cloud::PointGrid& grid,
+               PcdEncoding encoding = PcdEncoding::kBinaryCompressed);
+
+// The bytes write_pcd would write.
+std::string format_pcd(const cloud::PointGrid& grid, PcdEncoding encoding);
+
+}  // namespace osr::io

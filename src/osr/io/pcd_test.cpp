@@ -1,0 +1,172 @@
+#include "osr/io/pcd.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "osr/io/config_error.hpp"
+#include "osr/io/detail/lzf.hpp"
+
+namespace osr::io {
+namespace {
+
+cloud::PointGrid sample_grid(bool labels) {
+  cloud::PointGrid grid(7, 5);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> u(-2.f, 2.f);
+  for (std::size_t p = 0; p < grid.size(); ++p) {
+    if (p % 6 != 2) grid.points[p] = {u(rng), u(rng), u(rng)};
+  }
+  if (labels) {
+    grid.labels.resize(grid.size());
+    for (std::size_t p = 0; p < grid.size(); ++p)
+      grid.labels[p] = static_cast<std::uint32_t>(p % 4 + 100 * (p % 2));
+  }
+  return grid;
+}
+
+void expect_same(const cloud::PointGrid& a, const cloud::PointGrid& b) {
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  ASSERT_EQ(a.labels, b.labels);
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    ASSERT_EQ(a.points[p].allFinite(), b.points[p].allFinite()) << p;
+    if (a.points[p].allFinite()) {
+      EXPECT_EQ(a.points[p], b.points[p]) << p;
+    }
+  }
+}
+
+std::string error_of(const std::string& bytes) {
+  try {
+    parse_pcd(bytes, "bad.pcd");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LzfTest, RoundTripsRandomAndRepetitiveData) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<std::uint8_t> in(static_cast<std::size_t>(rng() % 20000));
+    const int alphabet = 1 + trial * 13;
+    for (auto& b : in) b = static_cast<std::uint8_t>(rng() % alphabet);
+    const auto packed = detail::lzf_compress(in);
+    const auto back = detail::lzf_decompress(packed.data(), packed.size(), in.size());
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(*back, in);
+    if (alphabet == 1 && in.size() > 1000) {
+      EXPECT_LT(packed.size(), in.size() / 20);
+    }
+  }
+}
+
+TEST(LzfTest, RejectsCorruptStreams) {
+  std::vector<std::uint8_t> in(5000, 42);
+  auto packed = detail::lzf_compress(in);
+  EXPECT_FALSE(detail::lzf_decompress(packed.data(), packed.size(), in.size() + 1));
+  EXPECT_FALSE(detail::lzf_decompress(packed.data(), packed.size() - 1, in.size()));
+  const std::uint8_t back_ref_before_start[] = {0xE0, 0x05, 0x10};
+  EXPECT_FALSE(detail::lzf_decompress(back_ref_before_start, 3, 12));
+}
+
+TEST(PcdTest, RoundTripsEveryEncodingWithLabelsAndHoles) {
+  for (bool labels : {false, true}) {
+    for (PcdEncoding e :
+         {PcdEncoding::kAscii, PcdEncoding::kBinary, PcdEncoding::kBinaryCompressed}) {
+      const cloud::PointGrid grid = sample_grid(labels);
+      expect_same(grid, parse_pcd(format_pcd(grid, e), "x.pcd"));
+    }
+  }
+}
+
+TEST(PcdTest, WritesAndReadsAFile) {
+  const auto path = std::filesystem::temp_directory_path() / "osr_pcd_test.pcd";
+  const cloud::PointGrid grid = sample_grid(true);
+  write_pcd(path.string(), grid, PcdEncoding::kBinaryCompressed);
+  expect_same(grid, read_pcd(path.string()));
+  std::filesystem::remove(path);
+  EXPECT_THROW(read_pcd(path.string()), InputError);
+}
+
+TEST(PcdTest, ReadsPclsOrganisedCompressedCloud) {
+  const std::string path =
+      std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data missing: " << path;
+  const cloud::PointGrid grid = read_pcd(path);
+  EXPECT_EQ(grid.width, 640);
+  EXPECT_EQ(grid.height, 480);
+  EXPECT_FALSE(grid.has_labels());
+  const std::size_t valid = grid.count_valid();
+  EXPECT_GT(valid, grid.size() / 4);
+  EXPECT_LT(valid, grid.size());  // stereo leaves holes
+  // A table scene a metre or so in front of the camera.
+  for (std::size_t p = 0; p < grid.size(); p += 97) {
+    if (grid.points[p].allFinite()) {
+      EXPECT_GT(grid.points[p].z(), 0.2f);
+      EXPECT_LT(grid.points[p].z(), 5.0f);
+    }
+  }
+}
+
+TEST(PcdTest, UnorganisedCloudLoadsAsOneRowAndSkipsOtherFields) {
+  const std::string text =
+      "VERSION .7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT "
+      "1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n1 2 3 4.2e-38\nnan nan nan 0\n0.5 -1 2 "
+      "0\n";
+  const cloud::PointGrid grid = parse_pcd(text, "a.pcd");
+  EXPECT_EQ(grid.width, 3);
+  EXPECT_EQ(grid.height, 1);
+  EXPECT_EQ(grid.points[0], Eigen::Vector3f(1, 2, 3));
+  EXPECT_FALSE(grid.valid(1, 0));
+  EXPECT_EQ(grid.points[2], Eigen::Vector3f(0.5f, -1, 2));
+}
+
+TEST(PcdTest, MalformedFilesGiveOneClearError) {
+  const std::string head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  auto with = [&](const std::string& size_line, const std::string& data) {
+    return head + size_line + data;
+  };
+  EXPECT_NE(error_of(with("WIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n", "")).find("POINTS"),
+            std::string::npos);
+  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nDATA ascii\n0 0 0\n")
+                .find("unknown field type 'Q'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("FIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 0 0\n").find("SIZE"),
+      std::string::npos);
+  EXPECT_NE(error_of(with("WIDTH 2\nHEIGHT 1\nDATA ascii\n", "1 2 3\n")).find("truncated"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2\n")).find("2 values"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2 x\n")).find("not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("FIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 0 0\n")
+                .find("x, y and z"),
+            std::string::npos);
+  EXPECT_NE(error_of("hello world\n").find("bad.pcd"), std::string::npos);
+  EXPECT_NE(error_of("").find("DATA"), std::string::npos);
+  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA lzma\n", "")).find("lzma"), std::string::npos);
+
+  const cloud::PointGrid grid = sample_grid(true);
+  const std::string binary = format_pcd(grid, PcdEncoding::kBinary);
+  EXPECT_NE(error_of(binary.substr(0, binary.size() - 5)).find("truncated binary"),
+            std::string::npos);
+  const std::string packed = format_pcd(grid, PcdEncoding::kBinaryCompressed);
+  EXPECT_NE(error_of(packed.substr(0, packed.size() - 5)).find("truncated compressed"),
+            std::string::npos);
+  std::string corrupt = packed;
+  corrupt[corrupt.size() - 3] = static_cast<char>(0xFF);
+  corrupt[corrupt.size() - 2] = static_cast<char>(0xFF);
+  EXPECT_NE(error_of(corrupt), "no error");
+  std::string wrong_size = packed;
+  const std::size_t sizes_at = packed.find("DATA binary_compressed\n") + 23;
+  wrong_size[sizes_at + 4] = static_cast<char>(wrong_size[sizes_at + 4] + 1);
+  EXPECT_NE(error_of(wrong_size).find("uncompressed size"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace osr::io
