@@ -8,3 +8,5 @@ target_link_libraries(osr_cli PRIVATE osr_app osr_io osr_geometry osr_lrf CLI11:
                       nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_compile_definitions(osr_cli PRIVATE OSR_VERSION="${PROJECT_VERSION}")
 osr_set_target_options(osr_cli)
+target_sources(osr_cli PRIVATE cmd_sim.cpp cmd_bench_sim.cpp)
+target_link_libraries(osr_cli PRIVATE osr_sim)

@@ -13,4 +13,8 @@ void add_project_command(CLI::App& app);
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
 // (created in main.cpp). Benchmarks report with app::BenchReport.
 
+// osr sim scene|templates|sequence (cmd_sim.cpp); osr bench sim (cmd_bench_sim.cpp).
+void add_sim_command(CLI::App& app);
+void add_bench_sim_command(CLI::App& bench);
+
 }  // namespace osr::tools

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   eval->require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
+  osr::tools::add_sim_command(app);
+  osr::tools::add_bench_sim_command(*bench);
   (void)eval;
   (void)bench;
   try {

@@ -6,7 +6,20 @@ osr_add_library(sim
     lrf_simulator.cpp
     ray_cast.cpp
     scene.cpp
+    sequence.cpp
     simulated_head.cpp
+    templates.cpp
     truth.cpp
   DEPS osr_geometry osr_lrf osr_cloud osr_head opencv_core opencv_imgproc
        nlohmann_json::nlohmann_json)
+
+osr_add_test(sim_test
+  SOURCES
+    camera_renderer_test.cpp
+    lrf_simulator_test.cpp
+    ray_cast_test.cpp
+    scene_test.cpp
+    sequence_test.cpp
+    simulated_head_test.cpp
+    templates_test.cpp
+  DEPS osr_sim osr_io)

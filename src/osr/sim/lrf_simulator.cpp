@@ -133,7 +133,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
         truth.flags |= kStepPetPass;
       } else if (x < model.pet_pass_probability + model.pet_weak_probability) {
         value = 1;  // too weak
-        truth.flags |= kStepBlackSpot;
+        truth.flags |= kStepBlackSpot | kStepWeak;
         prev_mm = -1;
         continue;
       } else {
@@ -149,7 +149,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
     const double cos_inc = std::abs(hit.normal.dot(centre_ray.direction));
     if (cos_inc < model.grazing_cos) {
       value = u01(rng) < 0.7 ? 1 : 2;
-      truth.flags |= kStepBlackSpot;
+      truth.flags |= kStepBlackSpot | kStepWeak;
       prev_mm = -1;
       continue;
     }

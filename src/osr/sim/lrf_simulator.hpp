@@ -55,6 +55,7 @@ enum StepFlag : std::uint8_t {
   kStepRepeated = 16,  // the previous step's value was repeated
   kStepSunlit = 32,    // the surface was in direct sun (more noise)
   kStepNoReturn = 64,  // nothing within range: code 0
+  kStepWeak = 128,     // too weak a return: grazing incidence or clear PET (code 1/2)
 };
 
 // The truth of one step of a simulated scan.

@@ -204,8 +204,10 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
                                    : (uniform(rng, 0, 1) < 0.6 ? Light::kSunny : Light::kOvercast);
   s.lighting.kind = light;
   if (light == Light::kSunny) {
-    const double azimuth = uniform(rng, 0.6, 2.6);  // the sun over the shops' side
-    const double elevation = uniform(rng, 0.45, 0.95);
+    // The sun over the road's side (the shop fronts' shadow then falls on them, not the street),
+    // high enough that the far building's shadow ends at the kerb.
+    const double azimuth = uniform(rng, -2.7, 0.2);
+    const double elevation = uniform(rng, 0.6, 1.05);
     s.lighting.to_sun = {std::cos(azimuth) * std::cos(elevation),
                          std::sin(azimuth) * std::cos(elevation), std::sin(elevation)};
     s.lighting.sun = uniform(rng, 2.6, 3.6);
@@ -216,10 +218,9 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
     s.lighting.sky_colour = {0.95f, 0.97f, 1.0f};
   }
   s.tile_size = uniform(rng, 0.2, 0.4);
-  s.ground_colour =
-      s.ground == Ground::kTiles
-          ? srgb(uniform(rng, 150, 190), uniform(rng, 140, 175), uniform(rng, 125, 160))
-          : srgb(uniform(rng, 80, 100), uniform(rng, 80, 100), uniform(rng, 82, 104));
+  const double grey = s.ground == Ground::kTiles ? uniform(rng, 135, 175) : uniform(rng, 80, 100);
+  const double warm = s.ground == Ground::kTiles ? uniform(rng, 0, 14) : uniform(rng, 0, 4);
+  s.ground_colour = srgb(grey, grey - 0.4 * warm, grey - warm);
   s.noise = make_noise(rng);
   const int stains = static_cast<int>(uniform(rng, 8, 16));
   for (int i = 0; i < stains; ++i) {
@@ -236,7 +237,7 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
                Surface::kFacade, cloud::kLabelWall, srgb(200, 190, 170));
   wall.kind = 0;
   s.primitives.push_back(wall);
-  Primitive far_right = make_box({far_x / 2 - 3, -9.25, 3.0}, {far_x / 2 + 3, 0.25, 3.0}, 0.0,
+  Primitive far_right = make_box({far_x / 2 - 3, -9.25, 2.0}, {far_x / 2 + 3, 0.25, 2.0}, 0.0,
                                  Surface::kFacade, cloud::kLabelWall, srgb(170, 160, 150));
   far_right.kind = 1;
   s.primitives.push_back(far_right);

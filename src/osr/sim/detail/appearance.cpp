@@ -51,7 +51,10 @@ Eigen::Vector3f ground_albedo(const Scene& s, double x, double y) {
       c = s.ground_colour * (0.86f + 0.28f * tile + 0.10f * fine + 0.06f * mid) * bevel;
     }
   } else {
-    const float speck = fine > 0.55f ? 1.5f : (fine < -0.6f ? 0.7f : 1.0f);
+    // Aggregate: light and dark stones a few mm across.
+    const float stone = hash01(static_cast<std::uint64_t>(std::floor(x / 0.004) + 1e7),
+                               static_cast<std::uint64_t>(std::floor(y / 0.004) + 1e7), s.seed);
+    const float speck = stone > 0.93f ? 1.6f : (stone < 0.08f ? 0.6f : 1.0f);
     const Eigen::Vector3f asphalt = road ? Eigen::Vector3f(0.075f, 0.075f, 0.08f) : s.ground_colour;
     c = asphalt * (speck * (0.9f + 0.18f * fine) + 0.12f * mid);
   }
@@ -264,8 +267,11 @@ Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const 
     if (lit) sun_term = static_cast<float>(light.sun * ndl);
   }
   const float sky_term = static_cast<float>(light.sky * (0.55 + 0.45 * n.z()));
+  // Clear plastic scatters little light itself: most of what it shows comes through it.
+  const float diffuse_share = transparency > 0 ? 1.0f - 0.8f * transparency : 1.0f;
   Eigen::Vector3f colour =
-      albedo.cwiseProduct(light.sun_colour * sun_term + light.sky_colour * sky_term);
+      albedo.cwiseProduct(light.sun_colour * sun_term + light.sky_colour * sky_term) *
+      diffuse_share;
   const Eigen::Vector3d v = -ray.direction;
   const double cos_v = std::clamp(n.dot(v), 0.0, 1.0);
   if (specular > 0) {
@@ -276,14 +282,14 @@ Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const 
       colour += light.sun_colour *
                 (specular * static_cast<float>(light.sun * std::pow(rv, shininess)) * 6.0f);
     // Sky reflected at grazing angles (what outlines clear bottles and glass).
-    colour += light.sky_colour * static_cast<float>(light.sky) * (specular * fresnel * 1.2f);
+    colour += light.sky_colour * static_cast<float>(light.sky) * (specular * fresnel * 0.8f);
   }
   if (transparency > 0 && depth < 2) {
     const float t_eff = transparency * static_cast<float>(0.15 + 0.85 * std::pow(cos_v, 0.6));
     const Ray through{p + ray.direction * 1e-4, ray.direction};
     const Hit behind = cast_ray(scene, through, 1e3, {}, false, hit.primitive);
     const Eigen::Vector3f back = shade(scene, through, behind, grid, shadows, depth + 1);
-    colour = colour * (1.0f - t_eff) + back.cwiseProduct(albedo) * t_eff;
+    colour = colour * (1.0f - 0.5f * t_eff) + back.cwiseProduct(albedo) * t_eff;
   }
   return colour;
 }

@@ -1,0 +1,153 @@
+#include "osr/sim/lrf_simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "osr/sim/ray_cast.hpp"
+#include "osr/sim/sim_test_util.hpp"
+#include "osr/sim/simulated_head.hpp"
+
+namespace osr::sim {
+namespace {
+
+constexpr double kOnSurfaceTolerance = 1e-3;  // m: the 1 mm (integer-mm rounding ≤ 0.5 mm)
+
+SimulatedTiltScan scan_of(Scene scene, const UrgErrorModel& model, std::uint64_t seed = 1) {
+  SimulatedHeadOptions o;
+  o.urg_model = model;
+  o.seed = seed;
+  SimulatedHead head(std::move(scene), io::default_head_geometry(), {}, o);
+  head::TiltSweep sweep;
+  sweep.lines = 40;
+  return simulate_tilt_scan(head, sweep);
+}
+
+TEST(LrfSimulatorTest, NoiseFreePointsLieOnTheSurfaceTheyAreLabelledWith) {
+  const Scene scene = testing::still_scene(21);
+  const SimulatedTiltScan scan = scan_of(scene, UrgErrorModel::noise_free());
+  ASSERT_EQ(scan.grid.width, 682);
+  ASSERT_EQ(scan.grid.height, 40);
+  std::map<std::uint32_t, int> per_label;
+  for (std::size_t i = 0; i < scan.grid.size(); ++i) {
+    if (!scan.grid.points[i].allFinite()) continue;
+    const std::uint32_t label = scan.grid.labels[i];
+    ASSERT_NE(label, cloud::kLabelNone) << "noise-free points all have a surface";
+    const Eigen::Vector3d p = scan.grid.points[i].cast<double>();  // Σr = Σw here
+    ASSERT_LT(distance_to_label(scene, label, p), kOnSurfaceTolerance)
+        << "point " << i << " label " << label;
+    ++per_label[label];
+  }
+  EXPECT_GT(per_label[cloud::kLabelFloor], 5000);
+  EXPECT_GT(per_label[cloud::kLabelWall], 100);
+  EXPECT_GT(per_label[cloud::kLabelKerb], 20);
+  EXPECT_GT(per_label[cloud::kLabelPedestrian], 20);
+  int objects = 0;
+  for (const auto& [label, n] : per_label) objects += label >= cloud::kLabelObjectBase ? 1 : 0;
+  EXPECT_GE(objects, 3);
+}
+
+TEST(LrfSimulatorTest, RangeResidualsFollowTheErrorModel) {
+  const Scene scene = testing::still_scene(22, static_cast<int>(Light::kOvercast));
+  const UrgErrorModel model;
+  const SimulatedTiltScan scan = scan_of(scene, model);
+  double near_sum2 = 0, far_sum2 = 0, sum = 0;
+  int near_n = 0, far_n = 0;
+  for (std::size_t j = 0; j < scan.raw.lines.size(); ++j)
+    for (std::size_t i = 0; i < scan.truth[j].size(); ++i) {
+      const StepTruth& t = scan.truth[j][i];
+      const int mm = scan.raw.lines[j].ranges_mm[i];
+      if (mm < 20 || t.flags != 0) continue;  // plain returns only
+      const double r = t.true_range_m;
+      const double z = (mm / 1000.0 - r) / model.sigma(r);
+      sum += z;
+      (r < 1.0 ? near_sum2 : far_sum2) += z * z;
+      ++(r < 1.0 ? near_n : far_n);
+    }
+  ASSERT_GT(near_n, 2000);
+  ASSERT_GT(far_n, 2000);
+  // Normalised residuals: unit spread on both sides of 1 m, no bias (5 % on the spread, with
+  // a few thousand samples the standard error is ≈ 1.5 %).
+  EXPECT_NEAR(std::sqrt(near_sum2 / near_n), 1.0, 0.05);
+  EXPECT_NEAR(std::sqrt(far_sum2 / far_n), 1.0, 0.05);
+  EXPECT_NEAR(sum / (near_n + far_n), 0.0, 0.05);
+}
+
+TEST(LrfSimulatorTest, SunlitSurfacesAreNoisier) {
+  const Scene scene = testing::still_scene(22, static_cast<int>(Light::kSunny));
+  const UrgErrorModel model;
+  const SimulatedTiltScan scan = scan_of(scene, model);
+  double sum2 = 0;
+  int n = 0;
+  for (std::size_t j = 0; j < scan.raw.lines.size(); ++j)
+    for (std::size_t i = 0; i < scan.truth[j].size(); ++i) {
+      const StepTruth& t = scan.truth[j][i];
+      const int mm = scan.raw.lines[j].ranges_mm[i];
+      if (mm < 20 || t.flags != kStepSunlit) continue;
+      const double z = (mm / 1000.0 - t.true_range_m) / model.sigma(t.true_range_m);
+      sum2 += z * z;
+      ++n;
+    }
+  ASSERT_GT(n, 2000);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 1.0 + model.sunlight_noise_gain, 0.08);
+}
+
+TEST(LrfSimulatorTest, EdgesGiveBlackSpotsAndMixedReturnsAndPetLetsTheBeamThrough) {
+  const Scene scene = testing::still_scene(23);
+  const UrgErrorModel model;
+  const SimulatedTiltScan scan = scan_of(scene, model);
+  int edges = 0, black = 0, mixed = 0, pet_pass = 0, codes = 0, repeats = 0;
+  for (std::size_t j = 0; j < scan.raw.lines.size(); ++j)
+    for (std::size_t i = 0; i < scan.truth[j].size(); ++i) {
+      const StepTruth& t = scan.truth[j][i];
+      const int mm = scan.raw.lines[j].ranges_mm[i];
+      // Edge steps whose centre beam returned normally: black with the edge probability.
+      if ((t.flags & kStepEdge) && !(t.flags & (kStepWeak | kStepNoReturn | kStepPetPass))) {
+        ++edges;
+        black += (t.flags & kStepBlackSpot) ? 1 : 0;
+      }
+      mixed += (t.flags & kStepMixed) ? 1 : 0;
+      pet_pass += (t.flags & kStepPetPass) ? 1 : 0;
+      repeats += (t.flags & kStepRepeated) ? 1 : 0;
+      if (t.flags & kStepBlackSpot) {
+        EXPECT_LT(mm, 20) << "black spots are URG error codes";
+        ++codes;
+      }
+      if (t.flags & kStepMixed) {
+        EXPECT_EQ(t.label, cloud::kLabelNone);
+      }
+    }
+  ASSERT_GT(edges, 200);
+  // About edge_black_spot_probability of the edge steps are black.
+  EXPECT_NEAR(static_cast<double>(black) / edges, model.edge_black_spot_probability, 0.05);
+  EXPECT_GT(mixed, 20);
+  EXPECT_GT(pet_pass, 5);
+  EXPECT_GT(codes, 100);
+  EXPECT_GT(repeats, 1000);
+}
+
+TEST(LrfSimulatorTest, EveryStepIsMeasuredAtItsOwnTimeAndTilt) {
+  SimulatedHead head(testing::still_scene(24), io::default_head_geometry());
+  ASSERT_TRUE(head.move_to({0.0, 0.2, 0.0}));
+  const head::Duration before = head.now();
+  const lrf::RawScanLine line = head.scan();
+  EXPECT_DOUBLE_EQ(line.time_s, head::to_seconds(before));
+  EXPECT_EQ(head.now() - before, head::Duration(std::chrono::milliseconds(100)));
+  EXPECT_EQ(line.ranges_mm.size(), 682u);
+  EXPECT_DOUBLE_EQ(line.tilt_start, head.angles().beta);
+  EXPECT_DOUBLE_EQ(line.tilt_end, head.angles().beta);
+}
+
+TEST(LrfSimulatorTest, RejectsInvalidErrorModels) {
+  UrgErrorModel m;
+  EXPECT_TRUE(m.validate().empty());
+  m.pet_pass_probability = 0.9;
+  EXPECT_FALSE(m.validate().empty());
+  m = {};
+  m.edge_jump_m = 0;
+  EXPECT_FALSE(m.validate().empty());
+}
+
+}  // namespace
+}  // namespace osr::sim

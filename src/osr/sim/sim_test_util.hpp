@@ -1,0 +1,24 @@
+#pragma once
+// Shared fixtures of the sim tests: the default head and a scene whose pedestrians stand still
+// (so a point can be checked against where its pedestrian was).
+
+#include "osr/io/head_config.hpp"
+#include "osr/sim/scene.hpp"
+
+namespace osr::sim::testing {
+
+inline Scene still_scene(std::uint64_t seed, int light = -1) {
+  SceneOptions o;
+  o.light = light;
+  Scene s = make_street_scene(seed, o);
+  for (auto& p : s.pedestrians) {
+    p.speed = 0.0;
+    p.x = 2.2;  // in the LRF's and cameras' view
+  }
+  s.set_time(0.0);
+  return s;
+}
+
+inline constexpr double kImageTilt = 0.4363323;  // β = 25°, the images' default
+
+}  // namespace osr::sim::testing
