@@ -1,6 +1,7 @@
 // osr bench sim: the simulated head's speed — a 640×480 stereo pair and one 682×100 tilt scan.
 
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <thread>
 
@@ -48,6 +49,20 @@ void run(const BenchSimOptions& o) {
     (void)head.move_to({0.0, 0.0, 0.0});
     (void)sim::simulate_tilt_scan(head, sweep);
   });
+  // CPU time of one single-threaded stereo render: on a shared machine the wall times above
+  // include waiting for a core; this is what a frame costs.
+  {
+    sim::CameraOptions co;
+    co.threads = 1;
+    const sim::StereoRenderer renderer(geo, co);
+    const std::clock_t c0 = std::clock();
+    for (int i = 0; i < 3; ++i) (void)renderer.render(scene, robot, angles, 100 + i);
+    report.add_figure("render_stereo_cpu_ms", 1000.0 * (std::clock() - c0) / CLOCKS_PER_SEC / 3);
+    const std::clock_t c1 = std::clock();
+    (void)head.move_to({0.0, 0.0, 0.0});
+    (void)sim::simulate_tilt_scan(head, sweep);
+    report.add_figure("tilt_scan_cpu_ms", 1000.0 * (std::clock() - c1) / CLOCKS_PER_SEC);
+  }
   const std::string main_case = "render_stereo_640x480_threads" + std::to_string(o.threads);
   double median = 0;
   for (const auto& c : report.cases())

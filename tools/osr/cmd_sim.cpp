@@ -83,6 +83,11 @@ void run_scene(const SceneCmd& o) {
   } catch (const std::invalid_argument& e) {
     throw io::InputError("--scene", o.scene, e.what());
   }
+  head::TiltSweep sweep{o.tilt_from_deg * kDeg, o.tilt_to_deg * kDeg, o.lines};
+  if (auto why = sweep.validate(); !why.empty()) throw io::InputError("--lines/--tilt", "", why);
+  if (!geo.kinematics.within_limits({angles.alpha, sweep.beta_start, angles.gamma}) ||
+      !geo.kinematics.within_limits({angles.alpha, sweep.beta_end, angles.gamma}))
+    throw io::InputError("--tilt", "", "the sweep leaves the tilt motor's limits");
   const std::vector<std::string> files = {"left.png",     "right.png",  "scan.pcd",
                                           "scan_raw.txt", "truth.json", "quicklook.png"};
   prepare_out_dir(o.out, files, o.force);
@@ -95,11 +100,6 @@ void run_scene(const SceneCmd& o) {
   sim::SceneTruth truth = sim::compute_truth(head.scene(), geo, frame.angles,
                                              head.world_from_robot(), head.last_render());
   truth.scene = o.scene;
-  head::TiltSweep sweep{o.tilt_from_deg * kDeg, o.tilt_to_deg * kDeg, o.lines};
-  if (auto why = sweep.validate(); !why.empty()) throw io::InputError("--lines/--tilt", "", why);
-  if (!geo.kinematics.within_limits({angles.alpha, sweep.beta_start, angles.gamma}) ||
-      !geo.kinematics.within_limits({angles.alpha, sweep.beta_end, angles.gamma}))
-    throw io::InputError("--tilt", "", "the sweep leaves the tilt motor's limits");
   const sim::SimulatedTiltScan scan = sim::simulate_tilt_scan(head, sweep);
   const fs::path dir(o.out);
   write_png(dir / "left.png", frame.left);

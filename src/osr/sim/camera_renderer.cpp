@@ -1,6 +1,7 @@
 #include "osr/sim/camera_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -17,13 +18,18 @@ constexpr int kTile = 16;  // px, screen tiles of the culling lists
 // Per tile of the image, the primitives whose bounding sphere may cover it.
 std::vector<std::vector<int>> tile_lists(const Scene& scene, const geometry::PinholeCamera& camera,
                                          const geometry::Transform& camera_from_world, int tiles_x,
-                                         int tiles_y) {
+                                         int tiles_y, const std::array<Eigen::Vector3d, 4>& sides) {
   std::vector<std::vector<int>> lists(static_cast<std::size_t>(tiles_x) * tiles_y);
   const auto& in = camera.intrinsics();
   for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& p = scene.primitives[i];
     const Eigen::Vector3d c = camera_from_world * p.bound_centre;
     const double r = p.bound_radius;
+    // Outside the view frustum (behind the camera, or beyond a side plane): never seen.
+    if (c.z() + r < 0) continue;
+    bool outside = false;
+    for (const Eigen::Vector3d& n : sides) outside = outside || n.dot(c) < -r;
+    if (outside) continue;
     double umin = 0, umax = in.width - 1, vmin = 0, vmax = in.height - 1;
     bool whole = c.z() - r < 0.05;
     if (!whole) {
@@ -103,6 +109,28 @@ CameraRenderer::CameraRenderer(const geometry::CameraIntrinsics& intrinsics,
           ray ? Eigen::Vector3f(ray->cast<float>())
               : Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
     }
+  // The frustum's side planes through the camera centre, from rays a little outside the image
+  // corners (lens distortion bends the edges between them), normals pointing inward.
+  const double w = intrinsics.width, h = intrinsics.height;
+  const double mx = 0.08 * w, my = 0.08 * h;
+  const Eigen::Vector2d corners[4] = {{-mx, -my}, {w + mx, -my}, {w + mx, h + my}, {-mx, h + my}};
+  std::array<Eigen::Vector3d, 4> rays;
+  bool ok = true;
+  for (int i = 0; i < 4; ++i) {
+    const auto r = camera.back_project(corners[i]);
+    ok = ok && r.has_value();
+    if (r) rays[static_cast<std::size_t>(i)] = *r;
+  }
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();  // no culling when a corner has no ray
+    if (ok) {
+      n = rays[static_cast<std::size_t>(i)]
+              .cross(rays[static_cast<std::size_t>((i + 1) % 4)])
+              .normalized();
+      if (n.z() < 0) n = -n;  // the optical axis lies inside
+    }
+    side_planes_[static_cast<std::size_t>(i)] = n;
+  }
 }
 
 RenderedImage CameraRenderer::render(const Scene& scene,
@@ -111,7 +139,8 @@ RenderedImage CameraRenderer::render(const Scene& scene,
   const int w = intrinsics_.width, h = intrinsics_.height;
   const geometry::PinholeCamera camera(intrinsics_);
   const int tiles_x = (w + kTile - 1) / kTile, tiles_y = (h + kTile - 1) / kTile;
-  const auto lists = tile_lists(scene, camera, world_from_camera.inverse(), tiles_x, tiles_y);
+  const auto lists =
+      tile_lists(scene, camera, world_from_camera.inverse(), tiles_x, tiles_y, side_planes_);
   const detail::ShadowGrid grid(scene);
   const double exposure = options_.exposure > 0
                               ? options_.exposure

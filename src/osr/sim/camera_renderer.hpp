@@ -5,6 +5,7 @@
 // Radiometry: sun and sky light with hard shadows, specular and see-through PET, an exposure
 // that lets bright surfaces saturate in sun, optical blur, and shot + read noise.
 
+#include <array>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
@@ -52,6 +53,7 @@ class CameraRenderer {
   geometry::CameraIntrinsics intrinsics_;
   CameraOptions options_;
   std::vector<Eigen::Vector3f> rays_;  // camera frame, unit; NaN where back-projection fails
+  std::array<Eigen::Vector3d, 4> side_planes_;  // frustum side planes, inward unit normals
 };
 
 struct StereoImages {

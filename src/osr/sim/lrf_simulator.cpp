@@ -79,6 +79,27 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
   const double max_range = urg.max_range_mm / 1000.0;
   const double d_theta = 2.0 * 3.14159265358979323846 / urg.angular_resolution;
   const bool sunny = scene.lighting.sun > 0;
+  // Only primitives whose bounding sphere reaches the scan plane (within range) can be hit;
+  // pedestrians get a margin for how far they walk during the scan, the plane one for the
+  // tilt's change within it.
+  std::vector<int> candidates;
+  {
+    geometry::MotorAngles mid = pose.start;
+    mid.beta = 0.5 * (pose.start.beta + pose.tilt_end);
+    const geometry::Transform w_from_l = pose.world_from_robot * kinematics.robot_from_lrf(mid);
+    const Eigen::Vector3d o = w_from_l.translation();
+    const Eigen::Vector3d n = w_from_l.linear().col(2);
+    const double tilt_margin =
+        (max_range + 0.5) * std::abs(std::sin(0.5 * (pose.tilt_end - pose.start.beta)));
+    for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+      const Primitive& p = scene.primitives[i];
+      const double moving = i >= scene.first_dynamic ? 0.25 : 0.0;
+      const Eigen::Vector3d d = p.bound_centre - o;
+      const double r = p.bound_radius + moving + 1e-3;
+      if (std::abs(n.dot(d)) <= r + tilt_margin && d.norm() - r <= max_range + 0.5)
+        candidates.push_back(static_cast<int>(i));
+    }
+  }
   int prev_mm = -1;
   double prev_true = -1;
   std::uint32_t prev_label = 0;
@@ -98,7 +119,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
       return Ray{origin, world_from_lrf.linear() * d_l};
     };
     const Ray centre_ray = beam(theta);
-    Hit hit = cast_ray(scene, centre_ray, max_range + 0.5);
+    Hit hit = cast_ray(scene, centre_ray, max_range + 0.5, candidates, true);
     StepTruth& truth = out.truth[static_cast<std::size_t>(k)];
     std::uint16_t& value = out.line.ranges_mm[static_cast<std::size_t>(k)];
     // The beam footprint: two sub-beams beside the centre find depth edges.
@@ -108,7 +129,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
     if (model.beam_half_width_steps > 0) {
       for (double side : {-1.0, 1.0}) {
         const Hit h = cast_ray(scene, beam(theta + side * model.beam_half_width_steps * d_theta),
-                               max_range + 0.5);
+                               max_range + 0.5, candidates, true);
         const double r = h.hit() ? h.t : std::numeric_limits<double>::infinity();
         r_lo = std::min(r_lo, r);
         r_hi = std::max(r_hi, r);
@@ -122,7 +143,8 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
       if (x < model.pet_pass_probability) {
         const Ray through{centre_ray.origin + centre_ray.direction * (hit.t + 1e-4),
                           centre_ray.direction};
-        const Hit behind = cast_ray(scene, through, max_range + 0.5, {}, false, hit.primitive);
+        const Hit behind =
+            cast_ray(scene, through, max_range + 0.5, candidates, true, hit.primitive);
         if (behind.hit()) {
           const double t_total = hit.t + 1e-4 + behind.t;
           hit = behind;
@@ -187,7 +209,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
       mm = prev_mm;
       label = prev_label;
       range = prev_true;
-      truth.flags |= kStepRepeated;
+      truth.flags = static_cast<std::uint8_t>((truth.flags & ~kStepMixed) | kStepRepeated);
     }
     if (mm < urg.min_range_mm) {
       value = 19;  // not measurable

@@ -33,7 +33,7 @@ struct UrgErrorModel {
   double pet_pass_probability = 0.35;  // a beam on clear PET passes to what lies behind
   double pet_weak_probability = 0.25;  // a beam on clear PET returns too weakly (code 1)
   double pet_range_bias_m = 0.006;     // m, PET returns come from inside the wall: longer
-  double repeat_probability = 0.25;    // a step repeats the previous step's value (real
+  double repeat_probability = 0.30;    // a step repeats the previous step's value (real
                                        // URG-04LX data: 30 % of valid values equal their
                                        // predecessor)
   double repeat_max_jump_m = 0.03;     // m, only where the surface is that continuous

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
+#include <sstream>
+#include <string>
 
 #include "osr/sim/ray_cast.hpp"
 #include "osr/sim/sim_test_util.hpp"
@@ -147,6 +151,81 @@ TEST(LrfSimulatorTest, RejectsInvalidErrorModels) {
   m = {};
   m.edge_jump_m = 0;
   EXPECT_FALSE(m.validate().empty());
+}
+
+}  // namespace
+}  // namespace osr::sim
+
+namespace osr::sim {
+namespace {
+
+// Shares of a scan's values: URG error codes (1…19) among all non-zero values, and valid
+// values equal to their predecessor.
+struct ScanShape {
+  double code_share = 0;
+  double repeat_share = 0;
+  bool has_code_7 = false;
+};
+
+template <typename Lines>
+ScanShape shape_of(const Lines& lines) {
+  long nonzero = 0, codes = 0, valid = 0, repeats = 0;
+  ScanShape s;
+  for (const auto& line : lines) {
+    int prev = -1;
+    for (int v : line) {
+      if (v != 0) ++nonzero;
+      if (v > 0 && v < 20) {
+        ++codes;
+        s.has_code_7 = s.has_code_7 || v == 7;
+      }
+      if (v >= 20) {
+        ++valid;
+        repeats += v == prev ? 1 : 0;
+      }
+      prev = v;
+    }
+  }
+  s.code_share = static_cast<double>(codes) / std::max(1L, nonzero);
+  s.repeat_share = static_cast<double>(repeats) / std::max(1L, valid);
+  return s;
+}
+
+// Held against the real URG-04LX scans of ../shared/data/lrf: the simulated scans have error
+// codes (with 7, "neighbours also bad", among them) and runs of repeated values in shares of
+// the same order. Bands, not a fit: the scenes differ (a hall seen level vs. a street seen
+// tilted).
+TEST(LrfSimulatorTest, ScansLookLikeRealUrg04lxScans) {
+  const std::string path = std::string(OSR_SHARED_DIR) + "/data/lrf/urg04lx_exp2.dat";
+  std::ifstream f(path);
+  if (!f) GTEST_SKIP() << "no real scans at " << path;
+  std::vector<std::vector<int>> real;
+  std::string text;
+  while (std::getline(f, text)) {
+    std::istringstream in(text);
+    std::vector<std::string> tokens;
+    for (std::string t; in >> t;) tokens.push_back(t);
+    if (tokens.size() < 24 + 682) continue;
+    std::vector<int> ranges;
+    for (std::size_t i = 24; i < 24 + 682; ++i) ranges.push_back(std::stoi(tokens[i]));
+    real.push_back(ranges);
+  }
+  ASSERT_GT(real.size(), 600u);
+  const SimulatedTiltScan scan = scan_of(testing::still_scene(25), UrgErrorModel{});
+  std::vector<std::vector<int>> sim;
+  for (const auto& line : scan.raw.lines)
+    sim.emplace_back(line.ranges_mm.begin(), line.ranges_mm.end());
+  const ScanShape r = shape_of(real), s = shape_of(sim);
+  EXPECT_TRUE(r.has_code_7);
+  EXPECT_TRUE(s.has_code_7);
+  for (const ScanShape* x : {&r, &s}) {
+    EXPECT_GT(x->code_share, 0.01);
+    EXPECT_LT(x->code_share, 0.15);
+    EXPECT_GT(x->repeat_share, 0.15);
+    EXPECT_LT(x->repeat_share, 0.45);
+  }
+  std::printf("real: codes %.3f repeats %.3f | sim: codes %.3f repeats %.3f\n", r.code_share,
+              r.repeat_share, s.code_share, s.repeat_share);
 }
 
 }  // namespace

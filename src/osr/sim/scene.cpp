@@ -231,24 +231,32 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
   }
 
   const double far_x = o.street_end_x;
-  // Shop fronts on the left, a far building on the right beyond the road, the street's end.
-  Primitive wall =
-      make_box({far_x / 2 - 3, o.wall_left_y + 0.25, 2.25}, {far_x / 2 + 3, 0.25, 2.25}, 0.0,
-               Surface::kFacade, cloud::kLabelWall, srgb(200, 190, 170));
-  wall.kind = 0;
-  s.primitives.push_back(wall);
-  Primitive far_right = make_box({far_x / 2 - 3, -9.25, 2.0}, {far_x / 2 + 3, 0.25, 2.0}, 0.0,
-                                 Surface::kFacade, cloud::kLabelWall, srgb(170, 160, 150));
-  far_right.kind = 1;
-  s.primitives.push_back(far_right);
-  Primitive end = make_box({far_x + 0.25, (o.wall_left_y - 9.5) / 2, 3.0},
-                           {0.25, (o.wall_left_y + 9.5) / 2, 3.0}, 0.0, Surface::kFacade,
-                           cloud::kLabelWall, srgb(190, 180, 165));
-  end.kind = 2;
-  s.primitives.push_back(end);
-  s.primitives.push_back(make_box({far_x / 2 - 3, o.kerb_right_y - 0.075, 0.06},
-                                  {far_x / 2 + 3, 0.075, 0.06}, 0.0, Surface::kKerbStone,
-                                  cloud::kLabelKerb, srgb(175, 175, 170)));
+  // Shop fronts on the left, a far building on the right beyond the road, the street's end,
+  // the kerb. Long boxes are cut into 1.5 m pieces so that culling by bounding sphere (screen
+  // tiles, shadow grid) keeps working for them.
+  auto add_long_box = [&](const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
+                          Surface surface, std::uint32_t label, const Eigen::Vector3f& colour,
+                          int kind) {
+    const int axis = half.x() >= half.y() ? 0 : 1;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(2 * half[axis] / 1.5)));
+    for (int i = 0; i < pieces; ++i) {
+      Eigen::Vector3d c = centre, h = half;
+      h[axis] = half[axis] / pieces;
+      c[axis] = centre[axis] - half[axis] + (2 * i + 1) * h[axis];
+      Primitive b = make_box(c, h, 0.0, surface, label, colour);
+      b.kind = kind;
+      s.primitives.push_back(b);
+    }
+  };
+  add_long_box({far_x / 2 - 3, o.wall_left_y + 0.25, 2.25}, {far_x / 2 + 3, 0.25, 2.25},
+               Surface::kFacade, cloud::kLabelWall, srgb(200, 190, 170), 0);
+  add_long_box({far_x / 2 - 3, -9.25, 2.0}, {far_x / 2 + 3, 0.25, 2.0}, Surface::kFacade,
+               cloud::kLabelWall, srgb(170, 160, 150), 1);
+  add_long_box({far_x + 0.25, (o.wall_left_y - 9.5) / 2, 3.0},
+               {0.25, (o.wall_left_y + 9.5) / 2, 3.0}, Surface::kFacade, cloud::kLabelWall,
+               srgb(190, 180, 165), 2);
+  add_long_box({far_x / 2 - 3, o.kerb_right_y - 0.075, 0.06}, {far_x / 2 + 3, 0.075, 0.06},
+               Surface::kKerbStone, cloud::kLabelKerb, srgb(175, 175, 170), -1);
 
   // Litter: non-overlapping footprints in the window ahead.
   std::vector<int> kinds;

@@ -1,5 +1,6 @@
 #include "osr/sim/sequence.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -34,6 +35,18 @@ void run_sequence(Scene scene, const geometry::HeadGeometry& head, const Sequenc
   if (target >= 0) goal = scene.litter[static_cast<std::size_t>(target)].centre_world().head<2>();
   const double yaw = std::atan2(goal.y(), goal.x());
   const double travel = std::max(0.0, goal.norm() - o.stop_distance_m);
+  // Pedestrians cross the line of sight at times spread over the sequence, behind the target
+  // and (the first) in front of it when there is room: moving occluders for the tracker.
+  const double duration = o.frames * o.frame_period_s;
+  for (std::size_t k = 0; k < scene.pedestrians.size(); ++k) {
+    Pedestrian& p = scene.pedestrians[k];
+    const double front = goal.norm() > 1.6 ? 0.5 * goal.norm() + 0.4 : goal.norm() + 0.8;
+    p.x = k == 0 ? front : goal.norm() + 0.8 + 0.7 * static_cast<double>(k);
+    const double t_cross = duration * static_cast<double>(k + 1) / (scene.pedestrians.size() + 1);
+    const double y_line = p.x * std::tan(yaw);
+    p.y0 = std::clamp(y_line - p.speed * t_cross, p.y_min, p.y_max);
+  }
+  scene.set_time(0.0);
   SimulatedHeadOptions ho;
   ho.seed = seed;
   ho.frame_period_s = o.frame_period_s;
