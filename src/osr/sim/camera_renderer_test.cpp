@@ -17,8 +17,16 @@ namespace {
 constexpr double kBoxSlack = 1.0;  // px: the box is sampled on the surface, pixels are centres
 
 TEST(CameraRendererTest, EveryRenderedObjectPixelFallsInsideItsTruthBox) {
-  const geometry::HeadGeometry head = io::default_head_geometry();
-  for (std::uint64_t seed : {31u, 32u}) {
+  geometry::HeadGeometry head = io::default_head_geometry();
+  for (std::uint64_t seed : {31u, 32u, 33u}) {
+    if (seed == 33u) {  // a real lens: barrel distortion, off-centre principal point
+      for (auto* in : {&head.left_intrinsics, &head.right_intrinsics}) {
+        in->distortion.k1 = -0.25;
+        in->distortion.k2 = 0.08;
+        in->distortion.p1 = 0.001;
+        in->cx = 331.0;
+      }
+    }
     const Scene scene = make_street_scene(seed);
     const geometry::MotorAngles angles{0.0, testing::kImageTilt, 0.0};
     const StereoImages images =
@@ -54,39 +62,45 @@ TEST(CameraRendererTest, EveryRenderedObjectPixelFallsInsideItsTruthBox) {
 // The renderer and the geometry module agree: an LRF point of object k in scan.pcd, projected
 // with locate_robot_point (Eq. 4, 8–10), lands on object k's pixels of the left image.
 TEST(CameraRendererTest, ScanPointsOfAnObjectProjectOntoItsPixelsInTheLeftImage) {
-  const geometry::HeadGeometry head = io::default_head_geometry();
-  SimulatedHeadOptions o;
-  o.urg_model = UrgErrorModel::noise_free();
-  SimulatedHead sim(testing::still_scene(33), head, {}, o);
-  const geometry::MotorAngles angles{0.0, testing::kImageTilt, 0.0};
-  ASSERT_TRUE(sim.move_to(angles));
-  (void)sim.grab_stereo();
-  const cv::Mat ids = sim.last_render().left.primitive.clone();
-  const geometry::MotorAngles image_angles = sim.angles();
-  const SimulatedTiltScan scan = simulate_tilt_scan(sim, {});
-  const std::string path = std::string(::testing::TempDir()) + "sim_projection_scan.pcd";
-  io::write_pcd(path, scan.grid);
-  const cloud::PointGrid grid = io::read_pcd(path);
-  std::filesystem::remove(path);
-  ASSERT_TRUE(grid.has_labels());
-  int inside = 0, on_object = 0;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const std::uint32_t label = grid.labels[i];
-    if (!grid.points[i].allFinite() || label < cloud::kLabelObjectBase) continue;
-    const geometry::HeadPoint hp =
-        geometry::locate_robot_point(head, image_angles, grid.points[i].cast<double>());
-    if (!hp.left.ok()) continue;
-    ++inside;
-    const int u = static_cast<int>(std::lround(hp.left.pixel.x()));
-    const int v = static_cast<int>(std::lround(hp.left.pixel.y()));
-    const int prim = ids.at<int>(v, u);
-    if (prim >= 0 && sim.scene().primitives[static_cast<std::size_t>(prim)].label == label)
-      ++on_object;
+  for (bool distorted : {false, true}) {
+    geometry::HeadGeometry head = io::default_head_geometry();
+    if (distorted) {
+      head.left_intrinsics.distortion.k1 = -0.25;
+      head.left_intrinsics.distortion.k2 = 0.08;
+    }
+    SimulatedHeadOptions o;
+    o.urg_model = UrgErrorModel::noise_free();
+    SimulatedHead sim(testing::still_scene(33), head, {}, o);
+    const geometry::MotorAngles angles{0.0, testing::kImageTilt, 0.0};
+    ASSERT_TRUE(sim.move_to(angles));
+    (void)sim.grab_stereo();
+    const cv::Mat ids = sim.last_render().left.primitive.clone();
+    const geometry::MotorAngles image_angles = sim.angles();
+    const SimulatedTiltScan scan = simulate_tilt_scan(sim, {});
+    const std::string path = std::string(::testing::TempDir()) + "sim_projection_scan.pcd";
+    io::write_pcd(path, scan.grid);
+    const cloud::PointGrid grid = io::read_pcd(path);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(grid.has_labels());
+    int inside = 0, on_object = 0;
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      const std::uint32_t label = grid.labels[i];
+      if (!grid.points[i].allFinite() || label < cloud::kLabelObjectBase) continue;
+      const geometry::HeadPoint hp =
+          geometry::locate_robot_point(head, image_angles, grid.points[i].cast<double>());
+      if (!hp.left.ok()) continue;
+      ++inside;
+      const int u = static_cast<int>(std::lround(hp.left.pixel.x()));
+      const int v = static_cast<int>(std::lround(hp.left.pixel.y()));
+      const int prim = ids.at<int>(v, u);
+      if (prim >= 0 && sim.scene().primitives[static_cast<std::size_t>(prim)].label == label)
+        ++on_object;
+    }
+    ASSERT_GT(inside, 300);
+    // The LRF sits 6 cm from the left camera, so a few points are hidden from it by another
+    // object, and points on an outline may round onto the neighbour pixel.
+    EXPECT_GT(static_cast<double>(on_object) / inside, 0.9) << (distorted ? "distorted" : "ideal");
   }
-  ASSERT_GT(inside, 300);
-  // The LRF sits 6 cm from the left camera, so a few points are hidden from it by another
-  // object, and points on an outline may round onto the neighbour pixel.
-  EXPECT_GT(static_cast<double>(on_object) / inside, 0.9);
 }
 
 TEST(CameraRendererTest, SameSeedSameBytesDifferentSeedsDifferentImages) {

@@ -7,9 +7,10 @@ namespace {
 
 TEST(TemplatesTest, BottleCentredOnABlackBackground) {
   TemplateOptions o;
-  o.rotation_step_deg = 90;  // 4 rotations keep the test quick
+  o.rotation_step_deg = 90;  // 4 rotations and the extreme depressions keep the test quick
+  o.depressions_deg = {10, 40};
   const auto images = render_templates(o);
-  ASSERT_EQ(images.size(), 12u * 4u * 4u);
+  ASSERT_EQ(images.size(), 12u * 2u * 4u);
   for (const auto& t : images) {
     ASSERT_EQ(t.image.cols, 150);
     ASSERT_EQ(t.image.rows, 110);

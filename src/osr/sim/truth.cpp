@@ -80,7 +80,7 @@ SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
   const Eigen::Matrix3d r = world_from_robot.linear();
   const Eigen::Vector3d tr = world_from_robot.translation();
   t.floor_normal_robot = r.transpose() * Eigen::Vector3d::UnitZ();  // ground z_w = 0
-  t.floor_offset_robot = -Eigen::Vector3d::UnitZ().dot(tr);
+  t.floor_offset_robot = 0.0 - Eigen::Vector3d::UnitZ().dot(tr);    // 0.0 −: no "-0" in JSON
   const geometry::Transform robot_from_world = world_from_robot.inverse();
   const geometry::PinholeCamera left_cam(head.left_intrinsics), right_cam(head.right_intrinsics);
   const geometry::Transform left_from_world =
@@ -236,7 +236,13 @@ cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const cloud::PointG
     if (!p.allFinite()) continue;
     const cv::Point q = to_px(p.x(), p.y());
     if (q.x < 0 || q.y < 0 || q.x >= h || q.y >= h) continue;
-    top.at<cv::Vec3b>(q) = label_colour(grid.has_labels() ? grid.labels[i] : 0);
+    const std::uint32_t label = grid.has_labels() ? grid.labels[i] : 0;
+    if (label >= cloud::kLabelPedestrian) {  // small things drawn larger, to be seen
+      const cv::Vec3b c = label_colour(label);
+      cv::circle(top, q, 1, cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
+    } else {
+      top.at<cv::Vec3b>(q) = label_colour(label);
+    }
   }
   for (const auto& o : truth.objects) {
     const cv::Vec3b c = label_colour(cloud::kLabelObjectBase + o.index);
