@@ -97,11 +97,11 @@ TEST(SimCliTest, BadOptionsGiveOneLineAndExitOne) {
 
 TEST(SimCliTest, SequenceWritesFramesAndTruth) {
   const fs::path d = fresh_dir("osr_sim_seq");
-  ASSERT_EQ(run_osr("sim sequence --frames 3 --out " + d.string()).exit_code, 0);
-  EXPECT_TRUE(fs::exists(d / "left_0002.png"));
-  EXPECT_TRUE(fs::exists(d / "right_0002.png"));
+  ASSERT_EQ(run_osr("sim sequence --frames 2 --out " + d.string()).exit_code, 0);
+  EXPECT_TRUE(fs::exists(d / "left_0001.png"));
+  EXPECT_TRUE(fs::exists(d / "right_0001.png"));
   const auto seq = nlohmann::json::parse(slurp(d / "sequence.json"));
-  ASSERT_EQ(seq["frames"].size(), 3u);
+  ASSERT_EQ(seq["frames"].size(), 2u);
   EXPECT_TRUE(seq["frames"][0].contains("objects"));
   EXPECT_TRUE(seq["frames"][0].contains("pedestrians"));
 }

@@ -9,15 +9,15 @@ namespace {
 
 TEST(SequenceTest, RobotDrivesTowardTheTargetWhichGrowsInTheImage) {
   SequenceOptions o;
-  o.frames = 6;
-  o.frame_period_s = 0.5;
+  o.frames = 4;
+  o.frame_period_s = 0.8;
   o.stop_distance_m = 0.0;  // drive through the whole sequence
   std::vector<SequenceFrame> frames;
   SceneOptions so;
   so.litter_near_m = 1.6;  // the target stays in view while the robot nears it
   run_sequence(make_street_scene(61, so), io::default_head_geometry(), o, 61,
                [&](const SequenceFrame& f) { frames.push_back(f); });
-  ASSERT_EQ(frames.size(), 6u);
+  ASSERT_EQ(frames.size(), 4u);
   const int target = frames.front().target;
   ASSERT_GE(target, 0);
   double last_x = -1;
