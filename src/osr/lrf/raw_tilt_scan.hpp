@@ -14,12 +14,13 @@ struct RawScanLine {
   double tilt_start = 0.0;  // β at the scan's first step, rad
   double tilt_end = 0.0;    // β at its last step, rad (= tilt_start when the head stood still)
   double roll = 0.0;        // γ, rad
-  std::vector<std::uint16_t> ranges_mm;  // one per step first_step..last_step; < 20 = URG error code
+  std::vector<std::uint16_t>
+      ranges_mm;  // one per step first_step..last_step; < 20 = URG error code
 };
 
 struct RawTiltScan {
-  int first_step = 44;   // URG step of ranges_mm[0]
-  int last_step = 725;   // URG step of ranges_mm.back()
+  int first_step = 44;             // URG step of ranges_mm[0]
+  int last_step = 725;             // URG step of ranges_mm.back()
   std::vector<RawScanLine> lines;  // in time order: the rows J of the point grid
 
   int steps() const { return last_step - first_step + 1; }
