@@ -1,7 +1,9 @@
 osr_add_library(lrf
   SOURCES
     scip_codec.cpp
+    serial_port.cpp
     tilt_assembly.cpp
+    urg_driver.cpp
     urg_parameters.cpp
   DEPS osr_geometry osr_cloud)
 
