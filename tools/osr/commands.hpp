@@ -9,6 +9,9 @@ namespace osr::tools {
 
 void add_demo_command(CLI::App& app);
 void add_project_command(CLI::App& app);
+void add_urg_command(CLI::App& app);
+void add_urg_emulator_command(CLI::App& app);
+void add_bench_lrf_command(CLI::App& bench);
 
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
 // (created in main.cpp). Benchmarks report with app::BenchReport.

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   (void)eval;
   (void)bench;
+  osr::tools::add_urg_command(app);
+  osr::tools::add_urg_emulator_command(app);
+  osr::tools::add_bench_lrf_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
