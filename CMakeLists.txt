@@ -4,6 +4,7 @@ project(osr VERSION 0.1.0 DESCRIPTION "Sensor head software for an outdoor litte
 
 option(OSR_BUILD_TESTS "Build the unit and integration tests" ON)
 option(OSR_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OSR_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OsrTarget)
@@ -18,6 +19,9 @@ if(OSR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   include(GoogleTest)
+endif()
+if(OSR_BUILD_FUZZERS)
+  enable_testing()
 endif()
 
 add_subdirectory(src/osr/geometry)

@@ -13,3 +13,15 @@ osr_add_test(lrf_test
     tilt_assembly_test.cpp
     urg_parameters_test.cpp
   DEPS osr_lrf)
+
+# libFuzzer target of the frame parser (preset `fuzz`: clang, the library built with
+# -fsanitize=fuzzer-no-link,address). `scip_frame_fuzzer_corpus` runs it once over the seeds.
+if(OSR_BUILD_FUZZERS)
+  add_executable(scip_frame_fuzzer scip_frame_fuzzer.cpp)
+  target_link_libraries(scip_frame_fuzzer PRIVATE osr_lrf)
+  target_compile_options(scip_frame_fuzzer PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(scip_frame_fuzzer PRIVATE -fsanitize=fuzzer,address)
+  osr_set_target_options(scip_frame_fuzzer)
+  add_test(NAME scip_frame_fuzzer_corpus
+           COMMAND scip_frame_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus)
+endif()
