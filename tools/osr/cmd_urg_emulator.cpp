@@ -27,6 +27,7 @@ struct EmulatorCliOptions {
   std::string link;
   double duration_s = 0.0;
   std::uint64_t fault_seed = 1;
+  bool scip1 = false;
 };
 
 void run(const EmulatorCliOptions& o) {
@@ -50,6 +51,7 @@ void run(const EmulatorCliOptions& o) {
     throw io::InputError(o.link, "", "already exists (the emulator makes --link itself)");
   options.link = o.link;
   options.fault_seed = o.fault_seed;
+  options.boot_scip1 = o.scip1;
   options.max_log = 0;
   urg_emulator::SyntheticRoom room(room_options);
   urg_emulator::PtyEmulator emulator(options, room);
@@ -104,6 +106,7 @@ void add_urg_emulator_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--fault-seed", o->fault_seed, "seed of the fault injection")
       ->capture_default_str();
+  cmd->add_flag("--scip1", o->scip1, "power on speaking SCIP 1.1 (the host must send SCIP2.0)");
   cmd->callback([o] { run(*o); });
 }
 

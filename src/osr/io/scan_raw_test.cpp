@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "osr/io/config_error.hpp"
+#include "osr/lrf/tilt_assembly.hpp"
 
 namespace osr::io {
 namespace {
@@ -114,6 +116,35 @@ TEST(ScanRawTest, MissingFileAndBadWriteAreInputErrors) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/dir/x.txt: scan 0 holds 0 ranges, expected 682");
   }
+}
+
+TEST(ScanRawTest, AFloorSweepThroughTheFileAssemblesFlat) {
+  // A tilt sweep over the floor z = 0 (pivot 0.4 m up), written, read back and assembled: the
+  // points lie on the floor to the file's millimetre rounding.
+  const geometry::HeadKinematics head;
+  const lrf::UrgParameters urg;
+  lrf::RawTiltScan scan;
+  for (int j = 0; j < 8; ++j) {
+    lrf::RawScanLine line{0.1 * j, 0.0, 0.4 + 0.02 * j, 0.42 + 0.02 * j, 0.0, {}};
+    for (int s = scan.first_step; s <= scan.last_step; ++s) {
+      const geometry::Transform h = head.robot_from_lrf({0.0, scan.tilt_at(line, s), 0.0});
+      const Eigen::Vector3d d = h.linear() * urg.point(s, 1.0);
+      const double t = d.z() < -1e-6 ? -h.translation().z() / d.z() : 1e9;
+      line.ranges_mm.push_back(t < 5.0 ? static_cast<std::uint16_t>(std::lround(t * 1000)) : 0);
+    }
+    scan.lines.push_back(line);
+  }
+  const auto path = std::filesystem::temp_directory_path() / "osr_scan_raw_floor.txt";
+  write_scan_raw(path.string(), scan);
+  const cloud::PointGrid grid = lrf::assemble_tilt_scan(read_scan_raw(path.string()), head, urg);
+  std::filesystem::remove(path);
+  ASSERT_EQ(grid.width, 682);
+  ASSERT_EQ(grid.height, 8);
+  EXPECT_GT(grid.count_valid(), 1000u);
+  for (const Eigen::Vector3f& p : grid.points)
+    if (p.allFinite()) {
+      EXPECT_NEAR(p.z(), 0.0, 1e-3);
+    }
 }
 
 }  // namespace

@@ -296,11 +296,9 @@ std::size_t UrgDriver::stream(scip::ScanRequest request, std::size_t count,
         const scip::Frame f = read_frame(frame_timeout);
         if (f.echo.size() != command.size() ||
             f.echo.compare(0, kCountDigits, command, 0, kCountDigits) != 0) {
-          if (f.echo.size() >= 2 && f.echo[0] == 'M') {
-            // An MD frame mangled in its echo: a dropped scan.
-            ++stats_.dropped_scans;
-            emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
-          }
+          // Once the stream runs only its frames come: this is one mangled in its echo.
+          ++stats_.dropped_scans;
+          emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
           continue;
         }
         int remaining = -1;

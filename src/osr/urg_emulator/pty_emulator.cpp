@@ -104,6 +104,7 @@ PtyEmulator::PtyEmulator(PtyEmulatorOptions options, RangeSource& ranges, lrf::U
       rng_(options_.fault_seed) {
   if (const std::string why = options_.validate(); !why.empty())
     throw std::invalid_argument("urg emulator: " + why);
+  protocol_.set_boot_in_scip1(options_.boot_scip1);
 }
 
 PtyEmulator::~PtyEmulator() {

@@ -37,6 +37,7 @@ struct PtyEmulatorOptions {
   std::string link;              // when set: a symlink kept pointing at the current pty slave
   std::uint64_t fault_seed = 1;  // seed of the fault injection
   FaultOptions faults;
+  bool boot_scip1 = false;       // power on speaking SCIP 1.1 (the host must send SCIP2.0)
   std::size_t max_log = 100000;  // sent scans kept in the log
   std::string validate() const;
 };

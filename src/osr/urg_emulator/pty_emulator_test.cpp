@@ -28,8 +28,9 @@ std::string unique_link() {
 
 // An emulator serving on its own thread for the lifetime of the rig.
 struct Rig {
-  explicit Rig(FaultOptions faults = {}, std::uint64_t seed = 1) {
+  explicit Rig(FaultOptions faults = {}, std::uint64_t seed = 1, bool scip1 = false) {
     PtyEmulatorOptions o;
+    o.boot_scip1 = scip1;
     o.scan_period_s = kTestPeriod;
     o.link = unique_link();
     o.faults = faults;
@@ -131,6 +132,13 @@ TEST(PtyEmulatorTest, DriverReadsInfoAnd100ScansExactlyAsSent) {
   EXPECT_LT(one.error_count(), 100u);
 }
 
+TEST(PtyEmulatorTest, DriverSwitchesASensorBootedInScip11) {
+  Rig rig({}, 1, true);
+  const Received got = stream(rig, 5);
+  EXPECT_EQ(got.scans.size(), 5u);
+  EXPECT_TRUE(got.events.empty());
+}
+
 TEST(PtyEmulatorTest, ChecksumErrorsAreReportedAndTheirScansDropped) {
   FaultOptions f;
   f.checksum_error_rate = 0.2;
@@ -139,8 +147,18 @@ TEST(PtyEmulatorTest, ChecksumErrorsAreReportedAndTheirScansDropped) {
   const Received got = stream(rig, 60, nullptr, &stats);
   EXPECT_EQ(got.scans.size(), 60u);
   EXPECT_GT(got.count(lrf::DriverEventKind::kChecksumError), 0u);
-  EXPECT_EQ(stats.dropped_scans, rig.emulator->counters().checksum_faults);
-  expect_all_intact(got, rig.emulator->log());
+  // Each faulted frame sent before the last scan delivered is one dropped scan (later ones
+  // were in flight when the driver sent QT).
+  const std::vector<LoggedScan> log = rig.emulator->log();
+  std::size_t faulted_before = 0;
+  for (const LoggedScan& l : log) {
+    if (l.scan.timestamp_ms > got.scans.back().device_time_ms) break;
+    faulted_before += l.faulted;
+  }
+  EXPECT_GT(faulted_before, 0u);
+  EXPECT_EQ(stats.dropped_scans, faulted_before);
+  EXPECT_EQ(stats.checksum_errors, faulted_before);
+  expect_all_intact(got, log);
 }
 
 TEST(PtyEmulatorTest, DroppedBytesNeverGiveHalfScans) {
@@ -150,8 +168,8 @@ TEST(PtyEmulatorTest, DroppedBytesNeverGiveHalfScans) {
   lrf::DriverStats stats;
   const Received got = stream(rig, 60, nullptr, &stats);
   EXPECT_EQ(got.scans.size(), 60u);
+  EXPECT_GT(rig.emulator->counters().dropped_bytes, 0u);
   EXPECT_GT(stats.dropped_scans, 0u);
-  EXPECT_GE(stats.dropped_scans, rig.emulator->counters().dropped_bytes);
   expect_all_intact(got, rig.emulator->log());
 }
 

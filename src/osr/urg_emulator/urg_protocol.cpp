@@ -19,6 +19,7 @@ void UrgProtocol::power_on(double now_s) {
   laser_on_ = false;
   time_adjust_ = false;
   streaming_ = false;
+  scip1_ = boot_scip1_;
 }
 
 std::uint32_t UrgProtocol::timer_ms(double t_s) const {
@@ -59,6 +60,13 @@ std::string UrgProtocol::handle(std::string_view line, double now_s) {
   if (line.empty()) return {};
   const scip::Command cmd = scip::parse_command(line);
   const std::string echo(line);
+  if (scip1_) {
+    // SCIP 1.1 answers what it does not know with a one-character status, which is how a
+    // host tells the versions apart (SCIP2.md §1) [INF: the 1.1 reply texts are not modelled].
+    if (cmd.symbol != "SCIP2.0") return echo + "\nE\n\n";
+    scip1_ = false;
+    return echo + "\n0\n\n";
+  }
   if (cmd.has_tag && cmd.tag.size() > 16) return scip::encode_reply(echo, "0G");
   if (time_adjust_ && cmd.symbol != "TM") return scip::encode_reply(echo, "0B");
 

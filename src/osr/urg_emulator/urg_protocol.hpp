@@ -46,8 +46,11 @@ class UrgProtocol {
   std::vector<SentScan> due_frames(double now_s);
   // When the next MD/MS frame is due (infinity when not streaming).
   double next_due_s() const;
-  // Power cycle: laser off, no stream, timer zero at `now_s`.
+  // Power cycle: laser off, no stream, timer zero at `now_s`, SCIP 1.1 if so configured.
   void power_on(double now_s);
+  // Boot speaking SCIP 1.1 (as an unconfigured URG-04LX can), until the host sends SCIP2.0.
+  void set_boot_in_scip1(bool on) { boot_scip1_ = on; }
+  bool speaks_scip2() const { return !scip1_; }
 
   bool laser_on() const { return laser_on_; }
   bool streaming() const { return streaming_; }
@@ -66,6 +69,8 @@ class UrgProtocol {
   double timer_zero_s_ = 0.0;
   bool laser_on_ = false;
   bool time_adjust_ = false;
+  bool boot_scip1_ = false;
+  bool scip1_ = false;
   bool streaming_ = false;
   lrf::scip::ScanRequest stream_;
   std::string stream_echo_;

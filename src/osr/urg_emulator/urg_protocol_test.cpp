@@ -141,5 +141,16 @@ TEST_F(UrgProtocolTest, TimeSyncAndReset) {
   EXPECT_EQ(d.scan.device_time_ms, 250u);  // the timer restarted at RS
 }
 
+TEST_F(UrgProtocolTest, BootsInScip11WhenAskedUntilSwitched) {
+  urg_.set_boot_in_scip1(true);
+  urg_.power_on(0);
+  EXPECT_FALSE(urg_.speaks_scip2());
+  EXPECT_EQ(urg_.handle("QT", 0), "QT\nE\n\n");
+  EXPECT_EQ(urg_.handle("SCIP2.0", 0), "SCIP2.0\n0\n\n");
+  EXPECT_TRUE(urg_.speaks_scip2());
+  EXPECT_EQ(urg_.handle("QT", 0), "QT\n00P\n\n");
+  EXPECT_EQ(urg_.handle("SCIP2.0", 0), "SCIP2.0\n0Ee\n\n");
+}
+
 }  // namespace
 }  // namespace osr::urg_emulator
