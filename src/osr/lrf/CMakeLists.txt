@@ -1,5 +1,6 @@
 osr_add_library(lrf
   SOURCES
+    scan_queue.cpp
     scip_codec.cpp
     serial_port.cpp
     tilt_assembly.cpp
@@ -9,6 +10,7 @@ osr_add_library(lrf
 
 osr_add_test(lrf_test
   SOURCES
+    scan_queue_test.cpp
     scip_codec_test.cpp
     tilt_assembly_test.cpp
     urg_parameters_test.cpp

@@ -100,6 +100,7 @@ class UrgDriver {
   // scans were delivered (0 = no limit), on_scan returns false or request_stop() is called;
   // then sends QT. Faults are reported and ridden out. Returns the scans delivered.
   std::size_t stream(scip::ScanRequest request, std::size_t count, const ScanHandler& on_scan);
+  // (To hand scans to another thread, push them into a ScanQueue from on_scan.)
   // From any thread: makes stream() return soon (within about reply_timeout_s).
   void request_stop() { stop_requested_ = true; }
 

@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "osr/lrf/scan_queue.hpp"
 #include "osr/lrf/urg_driver.hpp"
 #include "osr/urg_emulator/synthetic_room.hpp"
 
@@ -139,6 +140,31 @@ TEST(PtyEmulatorTest, DriverSwitchesASensorBootedInScip11) {
   EXPECT_TRUE(got.events.empty());
 }
 
+TEST(PtyEmulatorTest, StreamsIntoAQueueOnItsOwnThreadUntilStopped) {
+  Rig rig;
+  lrf::UrgDriver driver(rig.driver_options());
+  driver.connect();
+  lrf::ScanQueue queue(8);
+  std::thread streamer([&] {
+    driver.stream({}, 0, [&](const lrf::Scan& s) {
+      queue.push(s);
+      return true;
+    });
+    queue.close();
+  });
+  std::vector<lrf::Scan> got;
+  while (got.size() < 20) {
+    std::optional<lrf::Scan> s = queue.pop(std::chrono::seconds(2));
+    ASSERT_TRUE(s);
+    got.push_back(std::move(*s));
+  }
+  driver.request_stop();
+  streamer.join();
+  for (std::size_t k = 1; k < got.size(); ++k)
+    EXPECT_GT(got[k].device_time_ms, got[k - 1].device_time_ms);
+  expect_all_intact({got, {}}, rig.emulator->log());
+}
+
 TEST(PtyEmulatorTest, ChecksumErrorsAreReportedAndTheirScansDropped) {
   FaultOptions f;
   f.checksum_error_rate = 0.2;
@@ -229,6 +255,75 @@ TEST(PtyEmulatorTest, DeviceGoneForGoodEndsTheStreamWithAnError) {
                lrf::DriverError);
   EXPECT_EQ(seen, 5u);
   EXPECT_FALSE(driver.connected());
+}
+
+// Reads from `port` until `quiet` passes without a byte (or 2 s in all).
+std::string read_until_quiet(lrf::SerialTransport& port, std::chrono::milliseconds quiet) {
+  std::string got;
+  char buffer[4096];
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (std::chrono::steady_clock::now() < until) {
+    std::size_t n = 0;
+    if (port.read(buffer, sizeof buffer, quiet, &n) != lrf::IoStatus::kOk) break;
+    got.append(buffer, n);
+  }
+  return got;
+}
+
+TEST(PtyEmulatorTest, ServesTheTrafficOfHokuyosCLibrary) {
+  // The byte sequence urg_open() + get_distance send (SCIP2.md §10), checked the way that
+  // library checks replies: echo equal to the command, a 3-character status, every sum.
+  Rig rig;
+  std::string error;
+  std::unique_ptr<lrf::SerialPort> port = lrf::SerialPort::open(rig.path, {}, &error);
+  ASSERT_TRUE(port) << error;
+  const auto quiet = std::chrono::milliseconds(140);
+  ASSERT_EQ(port->write("\n", quiet), lrf::IoStatus::kOk);
+  EXPECT_EQ(read_until_quiet(*port, quiet), "");  // an empty line gets no answer
+  port->write("QT\n", quiet);
+  EXPECT_EQ(read_until_quiet(*port, quiet), "QT\n00P\n\n");
+  port->write("PP\n", quiet);
+  lrf::scip::FrameParser parser;
+  parser.feed(read_until_quiet(*port, quiet));
+  std::optional<lrf::scip::FrameParser::Event> pp = parser.next();
+  ASSERT_TRUE(pp && pp->is_frame);
+  EXPECT_EQ(pp->frame.echo, "PP");
+  EXPECT_EQ(pp->frame.status_line, "00P");
+  const lrf::scip::KeyValueResult kv = lrf::scip::decode_key_values(pp->frame);
+  ASSERT_TRUE(kv.ok()) << kv.detail;
+  lrf::UrgParameters params;
+  EXPECT_EQ(lrf::scip::parameters_from_pp(kv.values, params), lrf::scip::DecodeError::kNone);
+  // get_distance: MD without BM, 10 frames, then QT (terminated CR+LF here: also accepted).
+  port->write("MD0044072501000\r\n", quiet);
+  std::size_t frames = 0;
+  bool first = true;
+  char buffer[4096];
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (frames < 10 && std::chrono::steady_clock::now() < until) {
+    std::size_t n = 0;
+    if (port->read(buffer, sizeof buffer, quiet, &n) == lrf::IoStatus::kOk)
+      parser.feed(std::string_view(buffer, n));
+    while (auto e = parser.next()) {
+      ASSERT_TRUE(e->is_frame);
+      ASSERT_EQ(e->frame.echo, "MD0044072501000");
+      if (first) {
+        EXPECT_EQ(e->frame.status_line, "00P");
+        EXPECT_TRUE(e->frame.lines.empty());
+        first = false;
+        continue;
+      }
+      const lrf::scip::ScanDecodeResult d =
+          lrf::scip::decode_scan_frame(e->frame, {}, true, params);
+      ASSERT_TRUE(d.ok()) << d.detail;
+      EXPECT_EQ(d.scan.size(), 682u);
+      ++frames;
+    }
+  }
+  EXPECT_EQ(frames, 10u);
+  port->write("QT\n", quiet);
+  const std::string tail = read_until_quiet(*port, quiet);
+  ASSERT_GE(tail.size(), 8u);
+  EXPECT_EQ(tail.substr(tail.size() - 8), "QT\n00P\n\n");
 }
 
 TEST(PtyEmulatorTest, MissingDeviceIsAnError) {
