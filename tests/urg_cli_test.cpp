@@ -1,6 +1,7 @@
 // osr urg against osr urg-emulator, as two processes talking over a pseudo-terminal.
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace osr {
 namespace {
@@ -33,18 +35,51 @@ Result run(const std::string& args) {
   return r;
 }
 
+// `osr urg-emulator` as a child process, stopped with SIGTERM when the test is done.
+class EmulatorProcess {
+ public:
+  explicit EmulatorProcess(const std::vector<std::string>& args) {
+    int fds[2];
+    if (::pipe(fds) != 0) return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::dup2(fds[1], STDOUT_FILENO);
+      ::close(fds[0]);
+      ::close(fds[1]);
+      std::vector<char*> argv{const_cast<char*>(OSR_PROGRAM), const_cast<char*>("urg-emulator")};
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(OSR_PROGRAM, argv.data());
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    out_ = ::fdopen(fds[0], "r");
+  }
+  ~EmulatorProcess() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGTERM);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+    }
+    if (out_) std::fclose(out_);
+  }
+  // The first line the emulator prints: its pty.
+  std::string first_line() {
+    char line[256] = {};
+    if (!out_ || !std::fgets(line, sizeof line, out_)) return {};
+    std::string s(line);
+    while (!s.empty() && s.back() == '\n') s.pop_back();
+    return s;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  FILE* out_ = nullptr;
+};
+
 TEST(UrgCliTest, UrgReadsScansFromTheEmulatorAsJson) {
-  // The emulator stops by itself after 3 s; its first line is the pty path.
-  FILE* emulator = popen(
-      (std::string(OSR_PROGRAM) + " urg-emulator --period-ms 10 --duration 3 --faults checksum=0.2 "
-                                  "2>/dev/null")
-          .c_str(),
-      "r");
-  ASSERT_NE(emulator, nullptr);
-  char line[256] = {};
-  ASSERT_NE(std::fgets(line, sizeof line, emulator), nullptr);
-  std::string path(line);
-  while (!path.empty() && path.back() == '\n') path.pop_back();
+  EmulatorProcess emulator({"--period-ms", "10", "--duration", "60", "--faults", "checksum=0.2"});
+  const std::string path = emulator.first_line();
   ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << path;
 
   const Result r = run("urg --device " + path + " --scans 20 --json");
@@ -62,7 +97,6 @@ TEST(UrgCliTest, UrgReadsScansFromTheEmulatorAsJson) {
   ASSERT_EQ(csv.exit_code, 0);
   EXPECT_EQ(csv.out.rfind("timestamp_ms,step44,step45,", 0), 0u);
   EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 3);
-  pclose(emulator);
 }
 
 TEST(UrgCliTest, BadArgumentsAndMissingDevices) {
