@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   osr::tools::add_bench_sim_command(*bench);
   (void)eval;
   (void)bench;
+  osr::tools::add_urg_command(app);
+  osr::tools::add_urg_emulator_command(app);
+  osr::tools::add_bench_lrf_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
