@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "osr/lrf/tilt_assembly.hpp"
 #include "osr/sim/detail/appearance.hpp"
 #include "osr/sim/ray_cast.hpp"
 
@@ -237,25 +238,14 @@ cloud::PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
                                   const std::vector<std::vector<StepTruth>>& truth,
                                   const geometry::HeadKinematics& kinematics,
                                   const lrf::UrgParameters& urg) {
-  const int width = raw.steps();
-  const int height = static_cast<int>(raw.lines.size());
-  cloud::PointGrid grid(width, height);
+  // The points exactly as the pipeline assembles them from scan_raw.txt; the labels from the
+  // ray caster's truth.
+  cloud::PointGrid grid = lrf::assemble_tilt_scan(raw, kinematics, urg);
   grid.labels.assign(grid.points.size(), cloud::kLabelNone);
-  for (int j = 0; j < height; ++j) {
-    const lrf::RawScanLine& line = raw.lines[static_cast<std::size_t>(j)];
-    for (int i = 0; i < width; ++i) {
-      const int step = raw.first_step + i;
-      const std::uint16_t mm = line.ranges_mm[static_cast<std::size_t>(i)];
-      if (mm < urg.min_range_mm) continue;
-      const geometry::MotorAngles a{line.pan, raw.tilt_at(line, step), line.roll};
-      const Eigen::Vector3d p =
-          kinematics.robot_from_lrf(a) * urg.point(step, static_cast<double>(mm) / 1000.0);
-      grid.at(i, j) = p.cast<float>();
-      if (j < static_cast<int>(truth.size()) &&
-          i < static_cast<int>(truth[static_cast<std::size_t>(j)].size()))
-        grid.labels[grid.index(i, j)] =
-            truth[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)].label;
-    }
+  for (int j = 0; j < grid.height && j < static_cast<int>(truth.size()); ++j) {
+    const auto& line = truth[static_cast<std::size_t>(j)];
+    for (int i = 0; i < grid.width && i < static_cast<int>(line.size()); ++i)
+      if (grid.valid(i, j)) grid.labels[grid.index(i, j)] = line[static_cast<std::size_t>(i)].label;
   }
   return grid;
 }

@@ -84,8 +84,9 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
                                      const lrf::UrgParameters& urg, const UrgErrorModel& model,
                                      const ScanPose& pose, std::mt19937_64& rng);
 
-// The labelled point grid (Σr) of a tilt scan: each valid range mapped with the β of its own
-// step (Eq. 4); holes NaN with label 0. `truth[j]` belongs to raw.lines[j].
+// The labelled point grid (Σr) of a tilt scan: lrf::assemble_tilt_scan (each valid range
+// mapped with the β of its own step, Eq. 4; holes NaN) with each point's truth label (0 for
+// holes). `truth[j]` belongs to raw.lines[j].
 cloud::PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
                                   const std::vector<std::vector<StepTruth>>& truth,
                                   const geometry::HeadKinematics& kinematics,
