@@ -92,8 +92,9 @@ std::string CameraOptions::validate() const {
 
 double auto_exposure(const Lighting& lighting) {
   const double direct = lighting.sun * std::max(lighting.to_sun.z(), 0.0) + lighting.sky;
-  // Sunlit ground of albedo 0.4 at ≈ 0.6 of full scale; white surfaces in sun saturate.
-  return lighting.sun > 0 ? 1.0 / (0.66 * direct) : 1.0 / (0.85 * direct);
+  // Sunlit ground of albedo 0.35 at ≈ 0.45 of full scale (DN ≈ 175); white surfaces in sun
+  // (albedo > 0.8) and highlights saturate.
+  return lighting.sun > 0 ? 1.0 / (0.8 * direct) : 1.0 / (0.85 * direct);
 }
 
 CameraRenderer::CameraRenderer(const geometry::CameraIntrinsics& intrinsics,

@@ -48,7 +48,11 @@ Eigen::Vector3f ground_albedo(const Scene& s, double x, double y) {
       const float edge =
           static_cast<float>(std::min({gx - grout, gy - grout, ts - gx, half_w - gy}));
       const float bevel = edge < 0.004f ? 0.85f + 0.15f * edge / 0.004f : 1.0f;
-      c = s.ground_colour * (0.86f + 0.28f * tile + 0.10f * fine + 0.06f * mid) * bevel;
+      // Grain of the concrete: mm-sized light and dark grains (texture for stereo, too).
+      const float grain = hash01(static_cast<std::uint64_t>(std::floor(x / 0.003) + 1e7),
+                                 static_cast<std::uint64_t>(std::floor(y / 0.003) + 1e7), s.seed);
+      c = s.ground_colour * (0.80f + 0.28f * tile + 0.10f * fine + 0.06f * mid + 0.14f * grain) *
+          bevel;
     }
   } else {
     // Aggregate: light and dark stones a few mm across.
