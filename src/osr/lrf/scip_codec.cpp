@@ -228,6 +228,7 @@ DecodeError decode_data_block(const std::vector<std::string>& lines, std::size_t
   const std::size_t chars = static_cast<std::size_t>(encoding);
   values.clear();
   std::string joined;
+  joined.reserve((lines.size() - std::min(first_line, lines.size())) * kDataLineChars);
   for (std::size_t i = first_line; i < lines.size(); ++i) {
     const std::string& line = lines[i];
     if (line.size() < 2) {
@@ -251,15 +252,22 @@ DecodeError decode_data_block(const std::vector<std::string>& lines, std::size_t
                            std::to_string(chars));
     return DecodeError::kBadLength;
   }
-  values.reserve(joined.size() / chars);
-  for (std::size_t k = 0; k < joined.size(); k += chars) {
-    const std::optional<std::uint32_t> v = decode(std::string_view(joined).substr(k, chars));
-    if (!v || *v > 0xFFFF) {
-      set_detail(detail, "value " + std::to_string(k / chars) + " is not a range");
+  values.resize(joined.size() / chars);
+  const char* p = joined.data();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::uint32_t v = 0;
+    unsigned bad = 0;
+    for (std::size_t c = 0; c < chars; ++c, ++p) {
+      const unsigned d = static_cast<unsigned char>(*p) - 0x30u;  // wraps when below '0'
+      bad |= d & ~0x3Fu;
+      v = (v << 6) | (d & 0x3Fu);
+    }
+    if (bad || v > 0xFFFF) {
+      set_detail(detail, "value " + std::to_string(k) + " is not a range");
       values.clear();
       return DecodeError::kBadCharacter;
     }
-    values.push_back(static_cast<std::uint16_t>(*v));
+    values[k] = static_cast<std::uint16_t>(v);
   }
   return DecodeError::kNone;
 }
@@ -423,7 +431,12 @@ void FrameParser::end_line() {
 }
 
 void FrameParser::feed(std::string_view bytes) {
-  for (const char c : bytes) {
+  auto printable = [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) <= 0x7E;
+  };
+  std::size_t i = 0;
+  while (i < bytes.size()) {
+    const char c = bytes[i];
     if (skipping_) {
       if (c == '\n') {
         if (last_was_lf_) skipping_ = false;
@@ -431,20 +444,27 @@ void FrameParser::feed(std::string_view bytes) {
       } else if (c != '\r') {
         last_was_lf_ = false;
       }
+      ++i;
       continue;
     }
+    if (printable(c)) {
+      // A run of line characters at once, bounded by what the line may still hold.
+      std::size_t end = i;
+      const std::size_t limit = std::min(bytes.size(), i + (kMaxLineLength + 1 - line_.size()));
+      while (end < limit && printable(bytes[end])) ++end;
+      line_.append(bytes.data() + i, end - i);
+      i = end;
+      if (line_.size() > kMaxLineLength)
+        fail(StreamError::kLineTooLong, "more than " + std::to_string(kMaxLineLength) + " bytes");
+      continue;
+    }
+    ++i;
     if (c == '\n') {
       end_line();
-    } else if (c == '\r') {
-      continue;
-    } else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7E) {
+    } else if (c != '\r') {
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(c));
       fail(StreamError::kBadByte, std::string("byte ") + hex);
-    } else {
-      line_ += c;
-      if (line_.size() > kMaxLineLength)
-        fail(StreamError::kLineTooLong, "more than " + std::to_string(kMaxLineLength) + " bytes");
     }
   }
 }

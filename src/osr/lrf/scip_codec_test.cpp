@@ -197,6 +197,19 @@ TEST(ScipCodecTest, EveryCorruptionOfAScanFrameIsRejected) {
   flipped[200] = flipped[200] == '0' ? '1' : '0';
   EXPECT_EQ(decode_scan_frame(single_frame(flipped), ScanRequest{}, false, {}).error,
             DecodeError::kBadChecksum);
+  // A character outside the alphabet with a right sum, and a 3-character value > 65535.
+  std::vector<std::string> lines{with_checksum("0/0"), with_checksum("o00")};
+  std::vector<std::uint16_t> out;
+  EXPECT_EQ(decode_data_block(lines, 0, Encoding::kThreeChar, out), DecodeError::kBadLength);
+  EXPECT_EQ(decode_data_block({with_checksum("0/0")}, 0, Encoding::kThreeChar, out),
+            DecodeError::kBadCharacter);
+  EXPECT_EQ(decode_data_block({with_checksum("0p0")}, 0, Encoding::kThreeChar, out),
+            DecodeError::kBadCharacter);
+  EXPECT_EQ(decode_data_block({with_checksum("o00")}, 0, Encoding::kThreeChar, out),
+            DecodeError::kBadCharacter);
+  EXPECT_EQ(decode_data_block({with_checksum("?oo")}, 0, Encoding::kThreeChar, out),
+            DecodeError::kNone);
+  EXPECT_EQ(out, std::vector<std::uint16_t>{65535});
   // A wrong status, a wrong echo.
   EXPECT_EQ(
       decode_scan_frame(single_frame("GD0044072501\n10Q\n\n"), ScanRequest{}, false, {}).error,
