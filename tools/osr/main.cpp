@@ -1,9 +1,8 @@
 // osr: the one command-line program. See `osr --help` and README.md.
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-
-#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "osr/io/config_error.hpp"
@@ -19,6 +18,8 @@ int main(int argc, char** argv) {
   eval->require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
+  osr::tools::add_sim_command(app);
+  osr::tools::add_bench_sim_command(*bench);
   (void)eval;
   (void)bench;
   osr::tools::add_urg_command(app);
