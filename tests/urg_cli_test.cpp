@@ -78,7 +78,9 @@ class EmulatorProcess {
 };
 
 TEST(UrgCliTest, UrgReadsScansFromTheEmulatorAsJson) {
-  EmulatorProcess emulator({"--period-ms", "10", "--duration", "60", "--faults", "checksum=0.2"});
+  // The simulator's street, the head tilted 10° nose down.
+  EmulatorProcess emulator({"--scene", "street:3", "--angles", "0,10,0", "--period-ms", "10",
+                            "--duration", "60", "--faults", "checksum=0.2"});
   const std::string path = emulator.first_line();
   ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << path;
 
@@ -105,6 +107,7 @@ TEST(UrgCliTest, BadArgumentsAndMissingDevices) {
   EXPECT_EQ(run("urg --device /dev/null --scans 1").exit_code, 1);  // not a tty
   EXPECT_EQ(run("urg-emulator --faults checksum=3").exit_code, 2);
   EXPECT_EQ(run("urg-emulator --scene nope").exit_code, 2);
+  EXPECT_EQ(run("urg-emulator --scene street:0").exit_code, 2);
   EXPECT_EQ(run("urg-emulator --period-ms 0").exit_code, 2);
   EXPECT_EQ(run("urg-emulator --link /dev/null").exit_code, 1);  // never overwrites a file
 }

@@ -1,6 +1,7 @@
 // osr urg-emulator: a URG-04LX on a pseudo-terminal, answering SCIP 2.0 with ranges of a
-// synthetic room, with optional faults.
+// synthetic room or of a simulator scene, with optional faults.
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -9,8 +10,11 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "head_options.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/sim/scene.hpp"
 #include "osr/urg_emulator/pty_emulator.hpp"
+#include "osr/urg_emulator/simulated_scene_source.hpp"
 #include "osr/urg_emulator/synthetic_room.hpp"
 
 namespace osr::tools {
@@ -28,20 +32,48 @@ struct EmulatorCliOptions {
   double duration_s = 0.0;
   std::uint64_t fault_seed = 1;
   bool scip1 = false;
+  HeadOptions head;  // --config, --angles/--pulses: the head for a simulator scene
 };
 
-void run(const EmulatorCliOptions& o) {
-  urg_emulator::SyntheticRoomOptions room_options;
-  if (o.scene != "default") {
+// The range source of --scene: "default" or a seed → the synthetic room; a simulator scene
+// name, optionally ":SEED" → that scene seen by the head at --angles.
+std::unique_ptr<urg_emulator::RangeSource> make_source(const EmulatorCliOptions& o) {
+  auto bad_scene = [&] {
+    std::string names;
+    for (const std::string& n : sim::scene_names()) names += (names.empty() ? "" : ", ") + n;
+    return CLI::ValidationError("--scene",
+                                "expected 'default', a seed > 0 or NAME[:SEED] of a "
+                                "simulator scene (" +
+                                    names + "), got '" + o.scene + "'");
+  };
+  auto parse_seed = [&](const std::string& text) {
     try {
       std::size_t used = 0;
-      room_options.seed = std::stoull(o.scene, &used);
-      if (used != o.scene.size() || room_options.seed == 0) throw std::invalid_argument("");
+      const std::uint64_t seed = std::stoull(text, &used);
+      if (used == text.size() && seed > 0 && text[0] != '-') return seed;
     } catch (const std::exception&) {
-      throw CLI::ValidationError("--scene",
-                                 "expected 'default' or a seed > 0, got '" + o.scene + "'");
     }
+    throw bad_scene();
+  };
+  if (o.scene == "default") return std::make_unique<urg_emulator::SyntheticRoom>();
+  if (!o.scene.empty() && o.scene[0] >= '0' && o.scene[0] <= '9') {
+    urg_emulator::SyntheticRoomOptions room;
+    room.seed = parse_seed(o.scene);
+    return std::make_unique<urg_emulator::SyntheticRoom>(room);
   }
+  const std::size_t colon = o.scene.find(':');
+  const std::string name = o.scene.substr(0, colon);
+  const std::uint64_t seed = colon == std::string::npos ? 1 : parse_seed(o.scene.substr(colon + 1));
+  const auto& names = sim::scene_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) throw bad_scene();
+  const geometry::HeadGeometry head = o.head.load_head();
+  return std::make_unique<urg_emulator::SimulatedSceneSource>(sim::make_named_scene(name, seed),
+                                                              head.kinematics, o.head.angles(head),
+                                                              sim::UrgErrorModel{}, seed);
+}
+
+void run(const EmulatorCliOptions& o) {
+  const std::unique_ptr<urg_emulator::RangeSource> source = make_source(o);
   std::string error;
   urg_emulator::PtyEmulatorOptions options;
   options.faults = urg_emulator::parse_faults(o.faults, &error);
@@ -53,8 +85,7 @@ void run(const EmulatorCliOptions& o) {
   options.fault_seed = o.fault_seed;
   options.boot_scip1 = o.scip1;
   options.max_log = 0;
-  urg_emulator::SyntheticRoom room(room_options);
-  urg_emulator::PtyEmulator emulator(options, room);
+  urg_emulator::PtyEmulator emulator(options, *source);
   const std::string path = emulator.open();
   std::printf("%s\n", path.c_str());
   std::fflush(stdout);
@@ -88,7 +119,9 @@ void add_urg_emulator_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "urg-emulator",
       "Emulate a URG-04LX on a pseudo-terminal (prints its path on the first line), until ^C");
-  cmd->add_option("--scene", o->scene, "'default' room, or a seed (> 0) for a random room")
+  cmd->add_option("--scene", o->scene,
+                  "'default' room, a seed (> 0) for a random room, or a simulator scene "
+                  "NAME[:SEED] (street, street-sunny, …) seen by the head at --angles")
       ->capture_default_str();
   cmd->add_option("--faults", o->faults,
                   "none, or NAME=VALUE,...: checksum=RATE, drop=RATE (a byte lost per frame), "
@@ -106,6 +139,7 @@ void add_urg_emulator_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--fault-seed", o->fault_seed, "seed of the fault injection")
       ->capture_default_str();
+  o->head.add_to(*cmd);
   cmd->add_flag("--scip1", o->scip1, "power on speaking SCIP 1.1 (the host must send SCIP2.0)");
   cmd->callback([o] { run(*o); });
 }
