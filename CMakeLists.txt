@@ -41,7 +41,7 @@ endif()
 add_library(osr INTERFACE)
 add_library(osr::osr ALIAS osr)
 target_link_libraries(osr INTERFACE osr_geometry osr_cloud osr_lrf osr_io osr_app)
-target_link_libraries(osr INTERFACE osr_head osr_sim)
 target_link_libraries(osr INTERFACE osr_urg_emulator)
+target_link_libraries(osr INTERFACE osr_head osr_sim)
 
 include(OsrInstall)

@@ -5,6 +5,12 @@ osr_add_test(cli_test
 target_compile_definitions(cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(cli_test osr_cli)
 
+osr_add_test(urg_cli_test
+  SOURCES urg_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(urg_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(urg_cli_test osr_cli)
+
 # find_package(osr) after cmake --install; sanitizer builds skip it (the consumer would need
 # the same sanitizer flags).
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
@@ -19,8 +25,3 @@ osr_add_test(sim_cli_test
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(sim_cli_test osr_cli)
-osr_add_test(urg_cli_test
-  SOURCES urg_cli_test.cpp
-  DEPS nlohmann_json::nlohmann_json)
-target_compile_definitions(urg_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
-add_dependencies(urg_cli_test osr_cli)
