@@ -4,8 +4,8 @@
 JOBS ?= $(shell nproc)
 # `osr bench <what>` cases run by `make bench`; each method adds its name.
 BENCHES :=
-BENCHES += sim
 BENCHES += lrf
+BENCHES += sim
 
 all: build
 
