@@ -1,0 +1,23 @@
+find_package(Threads REQUIRED)
+find_path(OSR_FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(OSR_FFTW3F_LIBRARY fftw3f REQUIRED)
+find_library(OSR_FFTW3F_THREADS_LIBRARY fftw3f_threads REQUIRED)
+
+osr_add_library(vision
+  SOURCES
+    detection_metrics.cpp
+    eigen_model.cpp
+    subspace_detector.cpp
+    synthetic_bottles.cpp
+    template_cutting.cpp
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc
+  PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
+target_include_directories(osr_vision PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
+
+osr_add_test(vision_test
+  SOURCES
+    detection_metrics_test.cpp
+    eigen_model_test.cpp
+    subspace_detector_test.cpp
+    template_cutting_test.cpp
+  DEPS osr_vision)

@@ -1,0 +1,249 @@
+#include "osr/vision/eigen_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
+
+namespace osr::vision {
+
+namespace {
+
+// Singular values below this share of d_1 count as zero (rank of Q).
+constexpr double kRankTolerance = 1e-9;
+// A template whose zero-mean norm is below this (per pixel, in gray levels) is flat.
+constexpr double kFlatTemplateStd = 1e-6;
+
+Eigen::Map<const Eigen::VectorXf> eigen_row(const EigenModel& m, int i) {
+  return Eigen::Map<const Eigen::VectorXf>(m.eigen_image(i), m.pixels());
+}
+
+}  // namespace
+
+std::string EigenModel::validate() const {
+  if (width < 1 || height < 1) return "template size must be positive";
+  if (templates < 1) return "the model has no templates";
+  if (k < 0 || k > rank()) return "K must be in 0 … rank";
+  const size_t n = static_cast<size_t>(pixels());
+  if (basis.size() != static_cast<size_t>(k + 1) * n) return "basis size does not match K and N";
+  if (cumulative_d.size() != singular_values.size() ||
+      cumulative_energy.size() != singular_values.size())
+    return "cumulative proportions do not match the rank";
+  if (template_coefficients.size() != static_cast<size_t>(templates) * (k + 1))
+    return "template coefficients do not match L and K";
+  for (float v : basis)
+    if (!std::isfinite(v)) return "basis holds a non-finite value";
+  return {};
+}
+
+std::string TrainingOptions::validate() const {
+  if (width < 2 || height < 2 || width > 4096 || height > 4096)
+    return "template size must be 2 … 4096 pixels a side";
+  if (k < 0) return "K must be ≥ 0";
+  if (cumulative < 0 || cumulative > 1) return "cumulative proportion must be in [0, 1]";
+  return {};
+}
+
+cv::Mat normalise_template(const cv::Mat& gray, int width, int height) {
+  cv::Mat resized;
+  if (gray.cols == width && gray.rows == height)
+    resized = gray;
+  else
+    cv::resize(gray, resized, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  cv::Mat t;
+  resized.convertTo(t, CV_64F);
+  t -= cv::mean(t)[0];
+  const double norm = cv::norm(t);
+  if (norm <= kFlatTemplateStd * std::sqrt(static_cast<double>(width) * height)) return {};
+  return t / norm;
+}
+
+TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
+                                 const TrainingOptions& options) {
+  TrainingResult result;
+  if (const std::string bad = options.validate(); !bad.empty()) {
+    result.error = bad;
+    return result;
+  }
+  if (templates.empty()) {
+    result.error = "no templates";
+    return result;
+  }
+  const int n = options.width * options.height;
+  const int l_count = static_cast<int>(templates.size());
+  Eigen::MatrixXd t(n, l_count);  // normalised templates t_l as columns
+  for (int l = 0; l < l_count; ++l) {
+    if (templates[l].empty() || templates[l].type() != CV_8UC1) {
+      result.error = "template " + std::to_string(l) + " is not an 8-bit grayscale image";
+      return result;
+    }
+    cv::Mat norm = normalise_template(templates[l], options.width, options.height);
+    if (norm.empty()) {
+      result.error = "template " + std::to_string(l) + " is flat (one intensity)";
+      return result;
+    }
+    t.col(l) = Eigen::Map<const Eigen::VectorXd>(norm.ptr<double>(), n);
+  }
+  const Eigen::VectorXd mean = t.rowwise().mean();
+  const Eigen::MatrixXd q = t.colwise() - mean;  // Eq. 11: Q = (q_1 − q̄, …, q_L − q̄)
+
+  // Snapshot method: QᵀQ = V D² Vᵀ, u_i = Q v_i / d_i.
+  const Eigen::MatrixXd gram = q.transpose() * q;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
+  const Eigen::VectorXd lambda = solver.eigenvalues().reverse();
+  const Eigen::MatrixXd v = solver.eigenvectors().rowwise().reverse();
+  std::vector<double> d;
+  for (int i = 0; i < l_count; ++i) {
+    const double di = std::sqrt(std::max(lambda(i), 0.0));
+    if (i > 0 && di <= kRankTolerance * d.front()) break;
+    if (i == 0 && di <= kRankTolerance) break;
+    d.push_back(di);
+  }
+  const int rank = static_cast<int>(d.size());
+
+  int k = options.k;
+  if (options.cumulative > 0) {
+    const double total = std::accumulate(d.begin(), d.end(), 0.0);
+    double sum = 0;
+    k = rank;
+    for (int i = 0; i < rank; ++i) {
+      sum += d[i];
+      if (sum >= options.cumulative * total - 1e-12) {
+        k = i + 1;
+        break;
+      }
+    }
+  }
+  if (k > rank) {
+    k = rank;
+    result.k_clamped = true;
+  }
+
+  Eigen::MatrixXd u(n, k + 1);
+  for (int i = 0; i < k; ++i) u.col(i + 1) = (q * v.col(i) / d[i]).normalized();
+  // Eq. 12–13: u_0 = (q̄ − U'a_c)/‖q̄ − U'a_c‖ with a_c = U'ᵀq̄.
+  Eigen::VectorXd u0 = mean;
+  if (k > 0) u0 -= u.rightCols(k) * (u.rightCols(k).transpose() * mean);
+  if (u0.norm() < 1e-12) {
+    // The mean lies in span(U'): any unit vector orthogonal to U' serves; take the part of the
+    // first template outside it (Eq. 12 leaves this degenerate case open).
+    u0 = t.col(0);
+    if (k > 0) u0 -= u.rightCols(k) * (u.rightCols(k).transpose() * u0);
+  }
+  u.col(0) = u0.normalized();
+
+  EigenModel m;
+  m.width = options.width;
+  m.height = options.height;
+  m.k = k;
+  m.templates = l_count;
+  m.singular_values = d;
+  const double sum_d = std::accumulate(d.begin(), d.end(), 0.0);
+  double sum_d2 = 0;
+  for (double x : d) sum_d2 += x * x;
+  double run_d = 0, run_d2 = 0;
+  for (double x : d) {
+    run_d += x;
+    run_d2 += x * x;
+    m.cumulative_d.push_back(run_d / sum_d);
+    m.cumulative_energy.push_back(run_d2 / sum_d2);
+  }
+  m.basis.resize(static_cast<size_t>(k + 1) * n);
+  for (int i = 0; i <= k; ++i)
+    for (int p = 0; p < n; ++p) m.basis[static_cast<size_t>(i) * n + p] = static_cast<float>(u(p, i));
+  const Eigen::MatrixXd coeff = u.transpose() * t;  // (K+1)×L
+  m.template_coefficients.resize(static_cast<size_t>(l_count) * (k + 1));
+  for (int l = 0; l < l_count; ++l)
+    for (int i = 0; i <= k; ++i)
+      m.template_coefficients[static_cast<size_t>(l) * (k + 1) + i] = static_cast<float>(coeff(i, l));
+  result.model = std::move(m);
+  return result;
+}
+
+std::vector<double> template_self_scores(const EigenModel& model, bool with_u0) {
+  std::vector<double> scores(model.templates, 0.0);
+  const int kk = model.k + 1;
+  for (int l = 0; l < model.templates; ++l) {
+    double s = 0;
+    for (int i = with_u0 ? 0 : 1; i < kk; ++i) {
+      const double c = model.template_coefficients[static_cast<size_t>(l) * kk + i];
+      s += c * c;
+    }
+    scores[l] = s;
+  }
+  return scores;
+}
+
+ScoreSummary summarise_scores(std::vector<double> scores, double threshold) {
+  ScoreSummary s;
+  if (scores.empty()) return s;
+  std::sort(scores.begin(), scores.end());
+  auto quantile = [&](double q) {
+    const double pos = q * (scores.size() - 1);
+    const size_t lo = static_cast<size_t>(std::floor(pos));
+    const size_t hi = std::min(lo + 1, scores.size() - 1);
+    return scores[lo] + (pos - lo) * (scores[hi] - scores[lo]);
+  };
+  s.min = scores.front();
+  s.max = scores.back();
+  s.p10 = quantile(0.1);
+  s.median = quantile(0.5);
+  s.p90 = quantile(0.9);
+  s.mean = std::accumulate(scores.begin(), scores.end(), 0.0) / scores.size();
+  s.fraction_at_or_above =
+      static_cast<double>(scores.end() - std::lower_bound(scores.begin(), scores.end(), threshold)) /
+      scores.size();
+  return s;
+}
+
+cv::Mat reconstruct(const EigenModel& model, const cv::Mat& normalised_template) {
+  CV_Assert(normalised_template.type() == CV_64F && normalised_template.isContinuous() &&
+            normalised_template.total() == static_cast<size_t>(model.pixels()));
+  const Eigen::Map<const Eigen::VectorXd> t(normalised_template.ptr<double>(), model.pixels());
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(model.pixels());
+  for (int i = 0; i <= model.k; ++i) {
+    const Eigen::VectorXd ui = eigen_row(model, i).cast<double>();
+    r += ui.dot(t) * ui;
+  }
+  cv::Mat out(model.height, model.width, CV_64F);
+  std::copy(r.data(), r.data() + model.pixels(), out.ptr<double>());
+  return out;
+}
+
+namespace {
+cv::Mat stretch_to_u8(const cv::Mat& m) {
+  double lo, hi;
+  cv::minMaxLoc(m, &lo, &hi);
+  cv::Mat out;
+  m.convertTo(out, CV_8U, hi > lo ? 255.0 / (hi - lo) : 0.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
+  return out;
+}
+}  // namespace
+
+cv::Mat eigen_montage(const EigenModel& model, const std::vector<cv::Mat>& templates,
+                      int columns) {
+  const int w = model.width, h = model.height, gap = 4;
+  const int shown = std::min<int>(columns, static_cast<int>(templates.size()));
+  const int rows = 1 + (shown > 0 ? 2 : 0);
+  cv::Mat out(rows * (h + gap) + gap, columns * (w + gap) + gap, CV_8UC1, cv::Scalar(128));
+  auto place = [&](const cv::Mat& tile, int row, int col) {
+    tile.copyTo(out(cv::Rect(gap + col * (w + gap), gap + row * (h + gap), w, h)));
+  };
+  for (int i = 0; i <= model.k && i < columns; ++i) {
+    cv::Mat ui(h, w, CV_32F, const_cast<float*>(model.eigen_image(i)));
+    place(stretch_to_u8(ui), 0, i);
+  }
+  for (int j = 0; j < shown; ++j) {
+    // Spread the shown templates over the whole set.
+    const size_t idx = static_cast<size_t>(j) * templates.size() / shown;
+    const cv::Mat t = normalise_template(templates[idx], w, h);
+    if (t.empty()) continue;
+    place(stretch_to_u8(t), 1, j);
+    place(stretch_to_u8(reconstruct(model, t)), 2, j);
+  }
+  return out;
+}
+
+}  // namespace osr::vision
