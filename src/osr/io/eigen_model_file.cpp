@@ -1,0 +1,175 @@
+#include "osr/io/eigen_model_file.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "osr/io/config_error.hpp"
+
+namespace osr::io {
+
+static_assert(std::endian::native == std::endian::little, "the model file is little-endian");
+
+namespace {
+
+constexpr char kMagic[8] = {'O', 'S', 'R', 'E', 'I', 'G', 'E', 'N'};
+constexpr std::uint32_t kMaxSide = 4096;
+constexpr std::uint32_t kMaxTemplates = 1u << 20;
+
+std::uint64_t fnv1a(const char* data, size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+template <typename T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <typename T>
+void put_all(std::string& out, const std::vector<T>& v) {
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, const std::string& file) : bytes_(bytes), file_(file) {}
+  template <typename T>
+  T get(const char* key) {
+    T v;
+    need(sizeof v, key);
+    std::memcpy(&v, bytes_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return v;
+  }
+  template <typename T>
+  std::vector<T> get_all(size_t count, const char* key) {
+    need(count * sizeof(T), key);
+    std::vector<T> v(count);
+    std::memcpy(v.data(), bytes_.data() + pos_, count * sizeof(T));
+    pos_ += count * sizeof(T);
+    return v;
+  }
+  size_t pos() const { return pos_; }
+
+ private:
+  void need(size_t n, const char* key) {
+    if (bytes_.size() - pos_ < n)
+      throw InputError(file_, key, "file ends early (truncated model file)");
+  }
+  const std::string& bytes_;
+  const std::string& file_;
+  size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::string encode_eigen_model(const vision::EigenModel& m) {
+  std::string out;
+  out.append(kMagic, sizeof kMagic);
+  put(out, static_cast<std::uint32_t>(kEigenModelVersion));
+  for (int v : {m.width, m.height, m.k, m.templates, m.rank(), static_cast<int>(m.normalisation)})
+    put(out, static_cast<std::uint32_t>(v));
+  put_all(out, m.singular_values);
+  put_all(out, m.cumulative_d);
+  put_all(out, m.cumulative_energy);
+  put_all(out, m.basis);
+  put_all(out, m.template_coefficients);
+  put(out, fnv1a(out.data(), out.size()));
+  return out;
+}
+
+vision::EigenModel decode_eigen_model(const std::string& bytes, const std::string& file) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw InputError(file, "", "not an osr eigenspace model (no OSREIGEN header)");
+  Reader r(bytes, file);
+  r.get_all<char>(sizeof kMagic, "magic");
+  const auto version = r.get<std::uint32_t>("version");
+  if (version != kEigenModelVersion)
+    throw InputError(file, "version",
+                     "model format version " + std::to_string(version) + ", this osr reads " +
+                         std::to_string(kEigenModelVersion));
+  const auto width = r.get<std::uint32_t>("width");
+  const auto height = r.get<std::uint32_t>("height");
+  const auto k = r.get<std::uint32_t>("K");
+  const auto templates = r.get<std::uint32_t>("templates");
+  const auto rank = r.get<std::uint32_t>("rank");
+  const auto norm = r.get<std::uint32_t>("normalisation");
+  if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)
+    throw InputError(file, "width/height", "template size out of range 1 … 4096");
+  if (templates < 1 || templates > kMaxTemplates)
+    throw InputError(file, "templates", "template count out of range");
+  if (rank > templates || k > rank)
+    throw InputError(file, "K", "K ≤ rank ≤ templates does not hold");
+  if (norm != static_cast<std::uint32_t>(vision::Normalisation::kZeroMeanUnitNorm))
+    throw InputError(file, "normalisation", "unknown normalisation " + std::to_string(norm));
+  const size_t n = static_cast<size_t>(width) * height;
+  const size_t expected = 36 + 3 * 8 * static_cast<size_t>(rank) + 4 * (k + 1) * n +
+                          4 * static_cast<size_t>(templates) * (k + 1) + 8;
+  if (bytes.size() != expected)
+    throw InputError(file, "",
+                     bytes.size() < expected ? "file ends early (truncated model file)"
+                                             : "file is longer than its header says");
+  vision::EigenModel m;
+  m.width = static_cast<int>(width);
+  m.height = static_cast<int>(height);
+  m.k = static_cast<int>(k);
+  m.templates = static_cast<int>(templates);
+  m.normalisation = vision::Normalisation::kZeroMeanUnitNorm;
+  m.singular_values = r.get_all<double>(rank, "singular_values");
+  m.cumulative_d = r.get_all<double>(rank, "cumulative_d");
+  m.cumulative_energy = r.get_all<double>(rank, "cumulative_energy");
+  m.basis = r.get_all<float>((k + 1) * n, "basis");
+  m.template_coefficients = r.get_all<float>(static_cast<size_t>(templates) * (k + 1), "coefficients");
+  const size_t body = r.pos();
+  const auto hash = r.get<std::uint64_t>("checksum");
+  if (hash != fnv1a(bytes.data(), body))
+    throw InputError(file, "checksum", "model file is corrupt (checksum mismatch)");
+  if (const std::string bad = m.validate(); !bad.empty()) throw InputError(file, "", bad);
+  return m;
+}
+
+void write_eigen_model(const vision::EigenModel& model, const std::string& path) {
+  if (const std::string bad = model.validate(); !bad.empty()) throw InputError(path, "", bad);
+  const std::string bytes = encode_eigen_model(model);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw InputError(path, "", "cannot open for writing");
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw InputError(path, "", "write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(path, "", "cannot replace the file: " + ec.message());
+  }
+}
+
+vision::EigenModel read_eigen_model(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "", "no such model file");
+  // The largest model the header allows is far below this; refuse before reading a huge file.
+  if (std::filesystem::file_size(path, ec) > (std::uintmax_t{1} << 31))
+    throw InputError(path, "", "not an osr eigenspace model (file too large)");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, "", "cannot open");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return decode_eigen_model(ss.str(), path);
+}
+
+}  // namespace osr::io

@@ -1,0 +1,87 @@
+#include "osr/io/eigen_model_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "osr/io/config_error.hpp"
+#include "osr/vision/synthetic_bottles.hpp"
+
+namespace osr::io {
+namespace {
+
+vision::EigenModel small_model() {
+  vision::TrainingOptions o;
+  o.width = 30;
+  o.height = 22;
+  o.k = 5;
+  auto r = vision::train_eigen_model(vision::synthetic_template_set(1, 8), o);
+  EXPECT_TRUE(r.model) << r.error;
+  return *r.model;
+}
+
+std::string expect_input_error(const std::string& bytes) {
+  try {
+    decode_eigen_model(bytes, "m.osr");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError for " << bytes.size() << " bytes";
+  return {};
+}
+
+TEST(EigenModelFileTest, RoundTripsExactly) {
+  const vision::EigenModel m = small_model();
+  const vision::EigenModel back = decode_eigen_model(encode_eigen_model(m), "m.osr");
+  EXPECT_EQ(back.width, m.width);
+  EXPECT_EQ(back.height, m.height);
+  EXPECT_EQ(back.k, m.k);
+  EXPECT_EQ(back.templates, m.templates);
+  EXPECT_EQ(back.basis, m.basis);
+  EXPECT_EQ(back.singular_values, m.singular_values);
+  EXPECT_EQ(back.cumulative_d, m.cumulative_d);
+  EXPECT_EQ(back.cumulative_energy, m.cumulative_energy);
+  EXPECT_EQ(back.template_coefficients, m.template_coefficients);
+}
+
+TEST(EigenModelFileTest, EveryTruncationIsAClearError) {
+  const std::string bytes = encode_eigen_model(small_model());
+  for (size_t n = 0; n < bytes.size(); n += (n < 64 ? 1 : 97)) {
+    const std::string what = expect_input_error(bytes.substr(0, n));
+    EXPECT_TRUE(what.find("truncated") != std::string::npos ||
+                what.find("not an osr eigenspace model") != std::string::npos)
+        << n << ": " << what;
+  }
+  EXPECT_NE(expect_input_error(bytes + "x").find("longer"), std::string::npos);
+}
+
+TEST(EigenModelFileTest, CorruptForeignAndNewerFilesAreRefused) {
+  const std::string bytes = encode_eigen_model(small_model());
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  EXPECT_NE(expect_input_error(flipped).find("checksum"), std::string::npos);
+  EXPECT_NE(expect_input_error("\x89PNG\r\n\x1a\n and more").find("not an osr"), std::string::npos);
+  std::string newer = bytes;
+  newer[8] = 2;
+  EXPECT_NE(expect_input_error(newer).find("version 2"), std::string::npos);
+  std::string huge_k = bytes;
+  huge_k[20] = static_cast<char>(0xff);  // K far above the rank
+  EXPECT_NE(expect_input_error(huge_k).find("K"), std::string::npos);
+}
+
+TEST(EigenModelFileTest, WritesAtomicallyAndReadsBack) {
+  const std::string dir = ::testing::TempDir() + "osr_eigen_model_file";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/model.osr";
+  const vision::EigenModel m = small_model();
+  write_eigen_model(m, path);
+  EXPECT_EQ(read_eigen_model(path).basis, m.basis);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_THROW(read_eigen_model(dir + "/missing.osr"), InputError);
+  EXPECT_THROW(write_eigen_model(m, dir + "/no/such/dir/model.osr"), InputError);
+  EXPECT_EQ(read_eigen_model(path).k, m.k);  // the failed write left the good file alone
+}
+
+}  // namespace
+}  // namespace osr::io

@@ -1,0 +1,60 @@
+#include "osr/io/image_files.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "osr/io/config_error.hpp"
+
+namespace osr::io {
+
+namespace fs = std::filesystem;
+
+bool has_image_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* e : {".png", ".jpg", ".jpeg", ".bmp", ".pgm", ".ppm", ".pnm", ".tif", ".tiff"})
+    if (ext == e) return true;
+  return false;
+}
+
+std::vector<std::string> list_image_files(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir, "", "no such folder");
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_regular_file(ec) && has_image_extension(entry.path().string()))
+      files.push_back(entry.path().string());
+  if (ec) throw InputError(dir, "", "cannot list the folder: " + ec.message());
+  if (files.empty()) throw InputError(dir, "", "no image files (PNG/JPEG/…) in the folder");
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+cv::Mat read_gray_image(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such image file");
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  if (image.empty()) throw InputError(path, "", "not an image OpenCV can read");
+  return image;
+}
+
+void write_image(const cv::Mat& image, const std::string& path) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError(path, "", "cannot write the image");
+}
+
+}  // namespace osr::io
