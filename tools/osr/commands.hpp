@@ -9,8 +9,12 @@ namespace osr::tools {
 
 void add_demo_command(CLI::App& app);
 void add_project_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_detect_command(CLI::App& app);
 
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
 // (created in main.cpp). Benchmarks report with app::BenchReport.
+void add_eval_detect_command(CLI::App& eval);
+void add_bench_detect_command(CLI::App& bench);
 
 }  // namespace osr::tools

@@ -15,12 +15,16 @@ int main(int argc, char** argv) {
   app.fallthrough();
   osr::tools::add_demo_command(app);
   osr::tools::add_project_command(app);
+  osr::tools::add_train_command(app);
+  osr::tools::add_detect_command(app);
   CLI::App* eval = app.add_subcommand("eval", "Measure a method against ground truth");
   eval->require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
   (void)eval;
   (void)bench;
+  osr::tools::add_eval_detect_command(*eval);
+  osr::tools::add_bench_detect_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -237,7 +237,7 @@ cv::Mat eigen_montage(const EigenModel& model, const std::vector<cv::Mat>& templ
   }
   for (int j = 0; j < shown; ++j) {
     // Spread the shown templates over the whole set.
-    const size_t idx = static_cast<size_t>(j) * templates.size() / shown;
+    const size_t idx = (static_cast<size_t>(j) * templates.size() / shown + 5 * j) % templates.size();
     const cv::Mat t = normalise_template(templates[idx], w, h);
     if (t.empty()) continue;
     place(stretch_to_u8(t), 1, j);

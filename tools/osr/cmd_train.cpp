@@ -1,0 +1,158 @@
+// osr train: an eigenspace model (ALGORITHMS.md §3.2) from a folder of templates, from
+// annotated photos (Pascal-VOC), or from the built-in synthetic bottles.
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "osr/io/config_error.hpp"
+#include "osr/io/eigen_model_file.hpp"
+#include "osr/io/image_files.hpp"
+#include "osr/io/voc_annotation.hpp"
+#include "osr/vision/synthetic_bottles.hpp"
+#include "template_sources.hpp"
+
+namespace osr::tools {
+namespace {
+
+struct TrainOptions {
+  std::string templates_dir;
+  std::string voc_dir;
+  bool synthetic = false;
+  std::string out;
+  std::string montage;
+  int k = 20;
+  double cumulative = 0;
+  std::vector<int> size = {150, 110};
+  double threshold = 0.7;
+  bool json = false;
+};
+
+nlohmann::json summary_json(const vision::ScoreSummary& s) {
+  return {{"min", s.min},   {"p10", s.p10}, {"median", s.median},
+          {"mean", s.mean}, {"p90", s.p90}, {"max", s.max},
+          {"fraction_at_or_above_threshold", s.fraction_at_or_above}};
+}
+
+void print_summary(const char* name, const vision::ScoreSummary& s, double th) {
+  std::printf("  %-12s min %.3f  p10 %.3f  median %.3f  mean %.3f  p90 %.3f  max %.3f  ≥ %.2f: %.1f %%\n",
+              name, s.min, s.p10, s.median, s.mean, s.p90, s.max, th, 100 * s.fraction_at_or_above);
+}
+
+void run(const TrainOptions& o) {
+  std::vector<cv::Mat> templates;
+  std::string source;
+  if (!o.templates_dir.empty()) {
+    templates = templates_from_folder(o.templates_dir);
+    source = o.templates_dir;
+  } else if (!o.voc_dir.empty()) {
+    templates = templates_from_voc(io::read_voc_folder(o.voc_dir));
+    source = o.voc_dir + " (VOC boxes, aligned + augmented)";
+    if (templates.empty()) throw io::InputError(o.voc_dir, "", "no usable boxes in the annotations");
+  } else {
+    templates = vision::synthetic_template_set(12, 36, cv::Size(o.size[0], o.size[1]));
+    source = "built-in synthetic bottles (12 kinds × 36 rotations)";
+  }
+  vision::TrainingOptions t;
+  t.width = o.size[0];
+  t.height = o.size[1];
+  t.k = o.k;
+  t.cumulative = o.cumulative;
+  const vision::TrainingResult r = vision::train_eigen_model(templates, t);
+  if (!r.model) throw io::InputError(source, "", r.error);
+  const vision::EigenModel& m = *r.model;
+  io::write_eigen_model(m, o.out);
+  if (!o.montage.empty()) io::write_image(vision::eigen_montage(m, templates, 8), o.montage);
+
+  const auto with_u0 = vision::summarise_scores(vision::template_self_scores(m, true), o.threshold);
+  const auto without_u0 =
+      vision::summarise_scores(vision::template_self_scores(m, false), o.threshold);
+  const double mu_d = m.k > 0 ? m.cumulative_d[m.k - 1] : 0.0;
+  const double mu_e = m.k > 0 ? m.cumulative_energy[m.k - 1] : 0.0;
+  if (o.json) {
+    nlohmann::json j = {
+        {"model", o.out},
+        {"source", source},
+        {"templates", m.templates},
+        {"width", m.width},
+        {"height", m.height},
+        {"k", m.k},
+        {"k_clamped_to_rank", r.k_clamped},
+        {"rank", m.rank()},
+        {"normalisation", "zero_mean_unit_norm"},
+        {"mu_d", mu_d},
+        {"mu_energy", mu_e},
+        {"cumulative_d", m.cumulative_d},
+        {"cumulative_energy", m.cumulative_energy},
+        {"self_score",
+         {{"threshold", o.threshold},
+          {"with_u0", summary_json(with_u0)},
+          {"without_u0", summary_json(without_u0)}}},
+    };
+    if (!o.montage.empty()) j["montage"] = o.montage;
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("trained %s: %d templates %d×%d from %s\n", o.out.c_str(), m.templates, m.width,
+              m.height, source.c_str());
+  std::printf("normalisation: zero mean, unit norm (templates and patches alike)\n");
+  std::printf("K = %d%s (rank of the centred Q: %d); basis u_0 … u_K\n", m.k,
+              r.k_clamped ? ", lowered to the rank" : "", m.rank());
+  std::printf("cumulative proportion: μ(K) of Eq. 15 sums d; the energy form sums d²\n");
+  std::printf("  %4s %8s %8s\n", "K", "μ (d)", "energy");
+  for (int i = 0; i < m.rank(); ++i) {
+    const int kk = i + 1;
+    if (kk > 30 && kk != m.k && kk != m.rank() && kk % 50 != 0) continue;
+    std::printf("  %4d %8.4f %8.4f%s\n", kk, m.cumulative_d[i], m.cumulative_energy[i],
+                kk == m.k ? "   ← chosen" : "");
+  }
+  std::printf("each template's own R (ALGORITHMS.md §3.2 check) vs R_th = %.2f:\n", o.threshold);
+  print_summary("with u_0", with_u0, o.threshold);
+  print_summary("without u_0", without_u0, o.threshold);
+  if (!o.montage.empty()) std::printf("montage: %s\n", o.montage.c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Train the eigenspace bottle model (KL expansion, Eq. 11–16) from templates");
+  auto* tdir = cmd->add_option("--templates", o->templates_dir,
+                               "folder of template images (PNG/JPEG/…), resized to --size");
+  auto* vdir = cmd->add_option("--from-voc", o->voc_dir,
+                               "folder of photos with Pascal-VOC .xml boxes to cut templates from");
+  auto* syn = cmd->add_flag("--synthetic", o->synthetic,
+                            "the built-in synthetic bottles (12 kinds × 36 rotations)");
+  tdir->excludes(vdir)->excludes(syn);
+  vdir->excludes(syn);
+  cmd->add_option("--out", o->out, "model file to write")->required();
+  auto* k = cmd->add_option("--k", o->k, "K: eigen-images beside u_0")
+                ->check(CLI::Range(0, 10000))
+                ->capture_default_str();
+  auto* mu = cmd->add_option("--cumulative", o->cumulative,
+                             "choose the smallest K with μ(K) ≥ this (Eq. 15)")
+                 ->check(CLI::Range(0.0, 1.0));
+  k->excludes(mu);
+  cmd->add_option("--size", o->size, "template size W,H in pixels")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(CLI::Range(2, 4096))
+      ->capture_default_str();
+  cmd->add_option("--threshold", o->threshold, "R_th for the self-score check")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--montage", o->montage, "PNG of eigen-images and reconstructions to write");
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o, cmd] {
+    if (o->templates_dir.empty() && o->voc_dir.empty() && !o->synthetic)
+      throw CLI::RequiredError("one of --templates, --from-voc, --synthetic");
+    (void)cmd;
+    run(*o);
+  });
+}
+
+}  // namespace osr::tools

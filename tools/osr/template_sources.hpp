@@ -1,0 +1,29 @@
+#pragma once
+// Where `osr train`, `osr eval detect` and `osr bench detect` get their templates: a folder of
+// images, templates cut from Pascal-VOC annotated photos, or the built-in synthetic set.
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "osr/io/voc_annotation.hpp"
+#include "osr/vision/template_cutting.hpp"
+
+namespace osr::tools {
+
+// Every image of the folder, grayscale. Throws io::InputError (missing/empty folder, a file
+// that is not an image).
+std::vector<cv::Mat> templates_from_folder(const std::string& dir);
+
+// Templates cut, aligned and augmented from the boxes of the given annotated photos.
+std::vector<cv::Mat> templates_from_voc(const std::vector<io::VocAnnotation>& photos,
+                                        const vision::CutOptions& cut = {});
+
+// Which half of a VOC folder: all photos, the even-numbered (by sorted name) or the odd ones.
+std::vector<io::VocAnnotation> voc_half(const std::vector<io::VocAnnotation>& all, int parity);
+
+// Peak resident memory of this process so far (VmHWM), MiB; 0 when unknown.
+double peak_memory_mib();
+
+}  // namespace osr::tools
