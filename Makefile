@@ -4,6 +4,7 @@
 JOBS ?= $(shell nproc)
 # `osr bench <what>` cases run by `make bench`; each method adds its name.
 BENCHES :=
+BENCHES += detect
 
 all: build
 

@@ -7,13 +7,12 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numeric>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 #include <thread>
-
-#include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
 #include "osr/app/bench_harness.hpp"
@@ -71,7 +70,8 @@ class FftwLowerBound {
     in_ = static_cast<float*>(fftwf_malloc(sizeof(float) * real_n));
     spec_ = static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * spec_n_));
     for (int t = 0; t < threads; ++t) {
-      scratch_.push_back(static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * spec_n_)));
+      scratch_.push_back(
+          static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * spec_n_)));
       out_.push_back(static_cast<float*>(fftwf_malloc(sizeof(float) * real_n)));
     }
     forward_ = fftwf_plan_dft_r2c_2d(size.height, size.width, in_, spec_, FFTW_ESTIMATE);

@@ -4,10 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "commands.hpp"
 #include "osr/io/config_error.hpp"
@@ -102,7 +101,8 @@ void add_detect_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "detect", "Find bottles in an image: eigenspace NCC by FFT (Eq. 18), pyramid, target choice");
   cmd->add_option("--model", o->model, "model file from osr train")->required();
-  cmd->add_option("--image", o->image, "image to search (PNG/JPEG/…, read as luminance)")->required();
+  cmd->add_option("--image", o->image, "image to search (PNG/JPEG/…, read as luminance)")
+      ->required();
   cmd->add_option("--threshold", o->detector.threshold, "R_th")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

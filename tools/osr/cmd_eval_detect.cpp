@@ -5,12 +5,11 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
+#include <string>
 
 #include "commands.hpp"
 #include "osr/io/config_error.hpp"
@@ -67,7 +66,8 @@ ModelResult evaluate(const std::string& name, const std::string& trained_on,
     if (!det) det = std::make_unique<vision::SubspaceDetector>(model, gray.size(), d);
     const auto t0 = std::chrono::steady_clock::now();
     const auto found = det->detect(gray);
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double sx = static_cast<double>(gray.cols) / a.width;
     const double sy = static_cast<double>(gray.rows) / a.height;
     std::vector<cv::Rect2d> truth;
@@ -120,8 +120,8 @@ void run(const EvalOptions& o) {
     auto real = vision::train_eigen_model(templates_from_voc(train), t);
     if (!real.model) throw io::InputError(o.voc_dir, "", real.error);
     results.push_back(evaluate("real_crops",
-                               "crops of the even-numbered photos (" + std::to_string(train.size()) +
-                                   "), aligned and augmented",
+                               "crops of the even-numbered photos (" +
+                                   std::to_string(train.size()) + "), aligned and augmented",
                                *real.model, test, o));
   }
   const ModelResult& main = results.back();
@@ -155,9 +155,10 @@ void run(const EvalOptions& o) {
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("osr eval detect on %s: %zu test photos (odd-numbered), %zu boxes, IoU ≥ 0.5, "
-              "photos ×%.1f, both axes searched\n",
-              o.voc_dir.c_str(), test.size(), test_boxes, o.upscale);
+  std::printf(
+      "osr eval detect on %s: %zu test photos (odd-numbered), %zu boxes, IoU ≥ 0.5, "
+      "photos ×%.1f, both axes searched\n",
+      o.voc_dir.c_str(), test.size(), test_boxes, o.upscale);
   for (const auto& r : results) {
     std::printf("\n%s (%d templates: %s), %.0f ms per photo\n", r.name.c_str(), r.templates,
                 r.trained_on.c_str(), r.mean_ms);

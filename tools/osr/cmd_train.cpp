@@ -3,9 +3,8 @@
 
 #include <cstdio>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "commands.hpp"
 #include "osr/io/config_error.hpp"
@@ -32,14 +31,19 @@ struct TrainOptions {
 };
 
 nlohmann::json summary_json(const vision::ScoreSummary& s) {
-  return {{"min", s.min},   {"p10", s.p10}, {"median", s.median},
-          {"mean", s.mean}, {"p90", s.p90}, {"max", s.max},
+  return {{"min", s.min},
+          {"p10", s.p10},
+          {"median", s.median},
+          {"mean", s.mean},
+          {"p90", s.p90},
+          {"max", s.max},
           {"fraction_at_or_above_threshold", s.fraction_at_or_above}};
 }
 
 void print_summary(const char* name, const vision::ScoreSummary& s, double th) {
-  std::printf("  %-12s min %.3f  p10 %.3f  median %.3f  mean %.3f  p90 %.3f  max %.3f  ≥ %.2f: %.1f %%\n",
-              name, s.min, s.p10, s.median, s.mean, s.p90, s.max, th, 100 * s.fraction_at_or_above);
+  std::printf(
+      "  %-12s min %.3f  p10 %.3f  median %.3f  mean %.3f  p90 %.3f  max %.3f  ≥ %.2f: %.1f %%\n",
+      name, s.min, s.p10, s.median, s.mean, s.p90, s.max, th, 100 * s.fraction_at_or_above);
 }
 
 void run(const TrainOptions& o) {
@@ -51,7 +55,8 @@ void run(const TrainOptions& o) {
   } else if (!o.voc_dir.empty()) {
     templates = templates_from_voc(io::read_voc_folder(o.voc_dir));
     source = o.voc_dir + " (VOC boxes, aligned + augmented)";
-    if (templates.empty()) throw io::InputError(o.voc_dir, "", "no usable boxes in the annotations");
+    if (templates.empty())
+      throw io::InputError(o.voc_dir, "", "no usable boxes in the annotations");
   } else {
     templates = vision::synthetic_template_set(12, 36, cv::Size(o.size[0], o.size[1]));
     source = "built-in synthetic bottles (12 kinds × 36 rotations)";

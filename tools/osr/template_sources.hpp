@@ -2,10 +2,9 @@
 // Where `osr train`, `osr eval detect` and `osr bench detect` get their templates: a folder of
 // images, templates cut from Pascal-VOC annotated photos, or the built-in synthetic set.
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "osr/io/voc_annotation.hpp"
 #include "osr/vision/template_cutting.hpp"

@@ -127,7 +127,8 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
   m.cumulative_d = r.get_all<double>(rank, "cumulative_d");
   m.cumulative_energy = r.get_all<double>(rank, "cumulative_energy");
   m.basis = r.get_all<float>((k + 1) * n, "basis");
-  m.template_coefficients = r.get_all<float>(static_cast<size_t>(templates) * (k + 1), "coefficients");
+  m.template_coefficients =
+      r.get_all<float>(static_cast<size_t>(templates) * (k + 1), "coefficients");
   const size_t body = r.pos();
   const auto hash = r.get<std::uint64_t>("checksum");
   if (hash != fnv1a(bytes.data(), body))
@@ -160,8 +161,7 @@ void write_eigen_model(const vision::EigenModel& model, const std::string& path)
 
 vision::EigenModel read_eigen_model(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, "", "no such model file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "no such model file");
   // The largest model the header allows is far below this; refuse before reading a huge file.
   if (std::filesystem::file_size(path, ec) > (std::uintmax_t{1} << 31))
     throw InputError(path, "", "not an osr eigenspace model (file too large)");

@@ -1,10 +1,9 @@
 #pragma once
 // Reading images and folders of images for `osr train`, `osr detect` and `osr eval detect`.
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace osr::io {
 

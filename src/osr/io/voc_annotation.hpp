@@ -2,10 +2,9 @@
 // Pascal-VOC annotations (one .xml per photo, as in ../shared/data/bottles/images): the image
 // size and the objects' boxes. A small, strict reader for that one layout — no XML library.
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace osr::io {
 
@@ -15,8 +14,8 @@ struct VocObject {
 };
 
 struct VocAnnotation {
-  std::string xml_path;    // the annotation file
-  std::string image_path;  // the photo it describes (its <filename>, beside the xml)
+  std::string xml_path;       // the annotation file
+  std::string image_path;     // the photo it describes (its <filename>, beside the xml)
   int width = 0, height = 0;  // <size>, pixels
   std::vector<VocObject> objects;
 };

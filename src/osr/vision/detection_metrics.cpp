@@ -26,9 +26,8 @@ MatchCounts match_detections(const std::vector<Detection>& detections,
                              const std::vector<cv::Rect2d>& truth, double min_iou) {
   std::vector<size_t> order(detections.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return detections[a].score > detections[b].score;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return detections[a].score > detections[b].score; });
   std::vector<bool> taken(truth.size(), false);
   MatchCounts c;
   for (size_t i : order) {

@@ -2,9 +2,8 @@
 // Precision and recall of detections against true boxes (IoU ≥ a threshold, one detection per
 // true box, strongest detections matched first), for `osr eval detect`.
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "osr/vision/subspace_detector.hpp"
 

@@ -1,10 +1,9 @@
 #include "osr/vision/eigen_model.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
 
 namespace osr::vision {
@@ -152,12 +151,14 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
   }
   m.basis.resize(static_cast<size_t>(k + 1) * n);
   for (int i = 0; i <= k; ++i)
-    for (int p = 0; p < n; ++p) m.basis[static_cast<size_t>(i) * n + p] = static_cast<float>(u(p, i));
+    for (int p = 0; p < n; ++p)
+      m.basis[static_cast<size_t>(i) * n + p] = static_cast<float>(u(p, i));
   const Eigen::MatrixXd coeff = u.transpose() * t;  // (K+1)×L
   m.template_coefficients.resize(static_cast<size_t>(l_count) * (k + 1));
   for (int l = 0; l < l_count; ++l)
     for (int i = 0; i <= k; ++i)
-      m.template_coefficients[static_cast<size_t>(l) * (k + 1) + i] = static_cast<float>(coeff(i, l));
+      m.template_coefficients[static_cast<size_t>(l) * (k + 1) + i] =
+          static_cast<float>(coeff(i, l));
   result.model = std::move(m);
   return result;
 }
@@ -193,7 +194,8 @@ ScoreSummary summarise_scores(std::vector<double> scores, double threshold) {
   s.p90 = quantile(0.9);
   s.mean = std::accumulate(scores.begin(), scores.end(), 0.0) / scores.size();
   s.fraction_at_or_above =
-      static_cast<double>(scores.end() - std::lower_bound(scores.begin(), scores.end(), threshold)) /
+      static_cast<double>(scores.end() -
+                          std::lower_bound(scores.begin(), scores.end(), threshold)) /
       scores.size();
   return s;
 }
@@ -217,13 +219,13 @@ cv::Mat stretch_to_u8(const cv::Mat& m) {
   double lo, hi;
   cv::minMaxLoc(m, &lo, &hi);
   cv::Mat out;
-  m.convertTo(out, CV_8U, hi > lo ? 255.0 / (hi - lo) : 0.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
+  m.convertTo(out, CV_8U, hi > lo ? 255.0 / (hi - lo) : 0.0,
+              hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
   return out;
 }
 }  // namespace
 
-cv::Mat eigen_montage(const EigenModel& model, const std::vector<cv::Mat>& templates,
-                      int columns) {
+cv::Mat eigen_montage(const EigenModel& model, const std::vector<cv::Mat>& templates, int columns) {
   const int w = model.width, h = model.height, gap = 4;
   const int shown = std::min<int>(columns, static_cast<int>(templates.size()));
   const int rows = 1 + (shown > 0 ? 2 : 0);
@@ -237,7 +239,8 @@ cv::Mat eigen_montage(const EigenModel& model, const std::vector<cv::Mat>& templ
   }
   for (int j = 0; j < shown; ++j) {
     // Spread the shown templates over the whole set.
-    const size_t idx = (static_cast<size_t>(j) * templates.size() / shown + 5 * j) % templates.size();
+    const size_t idx =
+        (static_cast<size_t>(j) * templates.size() / shown + 5 * j) % templates.size();
     const cv::Mat t = normalise_template(templates[idx], w, h);
     if (t.empty()) continue;
     place(stretch_to_u8(t), 1, j);

@@ -8,11 +8,10 @@
 // width×height, made zero-mean and scaled to unit norm. With the templates zero-mean, every
 // u_i is zero-mean too, so u_iᵀp does not change with the brightness offset of a patch.
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace osr::vision {
 
@@ -22,9 +21,9 @@ enum class Normalisation : int {
 };
 
 struct EigenModel {
-  int width = 150;   // s: template width, pixels (the long axis of a lying bottle)
-  int height = 110;  // r: template height, pixels
-  int k = 0;         // K: eigen-images u_1 … u_K kept beside u_0
+  int width = 150;    // s: template width, pixels (the long axis of a lying bottle)
+  int height = 110;   // r: template height, pixels
+  int k = 0;          // K: eigen-images u_1 … u_K kept beside u_0
   int templates = 0;  // L: templates the model was trained on
   Normalisation normalisation = Normalisation::kZeroMeanUnitNorm;
   // (K+1) rows of width·height floats, scan-line order: row 0 is u_0 (the mean direction
@@ -47,10 +46,10 @@ struct EigenModel {
 };
 
 struct TrainingOptions {
-  int width = 150;           // s: template width after resizing, pixels
-  int height = 110;          // r: template height after resizing, pixels
-  int k = 20;                // K: eigen-images beside u_0 (the chapter's 20)
-  double cumulative = 0.0;   // if > 0: choose the smallest K with μ(K) ≥ this (Eq. 15, d)
+  int width = 150;          // s: template width after resizing, pixels
+  int height = 110;         // r: template height after resizing, pixels
+  int k = 20;               // K: eigen-images beside u_0 (the chapter's 20)
+  double cumulative = 0.0;  // if > 0: choose the smallest K with μ(K) ≥ this (Eq. 15, d)
   std::string validate() const;
 };
 

@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <random>
-
-#include <Eigen/Dense>
 
 #include "osr/vision/subspace_detector.hpp"
 #include "osr/vision/vision_test_util.hpp"

@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <thread>
-
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 namespace osr::vision {
 
@@ -102,16 +101,16 @@ struct SubspaceDetector::Impl {
   struct Level {
     double scale_x = 1, scale_y = 1;  // level size / (transposed) frame size
     bool transposed = false;
-    int width = 0, height = 0;        // level image
-    int fft_w = 0, fft_h = 0;         // FFT size ≥ level image
-    int out_w = 0, out_h = 0;         // valid positions
-    cv::Mat image;                    // CV_8UC1 height×width
-    cv::Mat sum, sqsum;               // integral images, CV_64F
-    FloatBuffer real_in;              // fft_h × fft_w
-    ComplexBuffer spectrum;           // fft_h × (fft_w/2+1)
-    ComplexBuffer eigen_spectra;      // (K+1) × fft_h × (fft_w/2+1): conj(F u_i) / (fft_w·fft_h)
+    int width = 0, height = 0;    // level image
+    int fft_w = 0, fft_h = 0;     // FFT size ≥ level image
+    int out_w = 0, out_h = 0;     // valid positions
+    cv::Mat image;                // CV_8UC1 height×width
+    cv::Mat sum, sqsum;           // integral images, CV_64F
+    FloatBuffer real_in;          // fft_h × fft_w
+    ComplexBuffer spectrum;       // fft_h × (fft_w/2+1)
+    ComplexBuffer eigen_spectra;  // (K+1) × fft_h × (fft_w/2+1): conj(F u_i) / (fft_w·fft_h)
     Plan forward, inverse;
-    cv::Mat score, dilated;           // CV_32F out_h × out_w
+    cv::Mat score, dilated;  // CV_32F out_h × out_w
     size_t spectrum_size() const { return static_cast<size_t>(fft_h) * (fft_w / 2 + 1); }
   };
   struct Worker {
@@ -194,8 +193,8 @@ struct SubspaceDetector::Impl {
     lv.real_in = alloc_real(real_n);
     lv.spectrum = alloc_complex(spec_n);
     lv.eigen_spectra = alloc_complex(spec_n * (model.k + 1));
-    lv.forward.reset(fftwf_plan_dft_r2c_2d(lv.fft_h, lv.fft_w, lv.real_in.get(), lv.spectrum.get(),
-                                           flags));
+    lv.forward.reset(
+        fftwf_plan_dft_r2c_2d(lv.fft_h, lv.fft_w, lv.real_in.get(), lv.spectrum.get(), flags));
     lv.inverse.reset(fftwf_plan_dft_c2r_2d(lv.fft_h, lv.fft_w, workers[0].product.get(),
                                            workers[0].out.get(), flags));
     CV_Assert(lv.forward && lv.inverse);
@@ -258,7 +257,8 @@ struct SubspaceDetector::Impl {
     fftwf_execute(lv.forward.get());
     std::vector<std::thread> threads;
     threads.reserve(workers_used - 1);
-    for (int t = 1; t < workers_used; ++t) threads.emplace_back([this, &lv, t] { correlate(lv, t); });
+    for (int t = 1; t < workers_used; ++t)
+      threads.emplace_back([this, &lv, t] { correlate(lv, t); });
     correlate(lv, 0);
     for (auto& th : threads) th.join();
 
@@ -335,7 +335,9 @@ double SubspaceDetector::level_scale(int level) const {
 bool SubspaceDetector::level_transposed(int level) const {
   return impl_->levels.at(level).transposed;
 }
-const cv::Mat& SubspaceDetector::score_map(int level) const { return impl_->levels.at(level).score; }
+const cv::Mat& SubspaceDetector::score_map(int level) const {
+  return impl_->levels.at(level).score;
+}
 const cv::Mat& SubspaceDetector::level_image(int level) const {
   return impl_->levels.at(level).image;
 }
@@ -374,8 +376,7 @@ std::optional<size_t> select_target(const std::vector<Detection>& detections, cv
     const cv::Rect2d& b = detections[i].box;
     const double dx = b.x + b.width / 2 - bx, dy = b.y + b.height / 2 - by;
     const double d2 = dx * dx + dy * dy;
-    if (!best || d2 < best_d2 ||
-        (d2 == best_d2 && detections[i].score > detections[*best].score)) {
+    if (!best || d2 < best_d2 || (d2 == best_d2 && detections[i].score > detections[*best].score)) {
       best = i;
       best_d2 = d2;
     }

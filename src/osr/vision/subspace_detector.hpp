@@ -8,11 +8,10 @@
 // maxima, an image pyramid for scale (§12.6) and non-maximum suppression across levels.
 
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "osr/vision/eigen_model.hpp"
 
@@ -27,16 +26,16 @@ struct DetectorOptions {
   bool transposed_too = false;  // also search the transposed frame (bottles along the other axis)
   double nms_iou = 0.3;         // a detection overlapping a stronger one by IoU > this is dropped
   double min_patch_variance = 0.25;  // gray levels²: flatter patches score R = 0 (§3.4 guard)
-  int max_detections = 50;      // keep at most this many, strongest first
-  int threads = 2;              // worker threads for the K+1 correlations (≥ 1)
-  bool measure_plans = false;   // FFTW_MEASURE (slower start, maybe faster frames) vs ESTIMATE
+  int max_detections = 50;           // keep at most this many, strongest first
+  int threads = 2;                   // worker threads for the K+1 correlations (≥ 1)
+  bool measure_plans = false;        // FFTW_MEASURE (slower start, maybe faster frames) vs ESTIMATE
   std::string validate() const;
 };
 
 struct Detection {
-  cv::Rect2d box;     // the template window in frame pixels (x, y, w, h), at the found scale
-  double score = 0;   // R of Eq. 18, in [0, 1]
-  double scale = 1;   // pyramid scale at which it was found (box = window / scale)
+  cv::Rect2d box;           // the template window in frame pixels (x, y, w, h), at the found scale
+  double score = 0;         // R of Eq. 18, in [0, 1]
+  double scale = 1;         // pyramid scale at which it was found (box = window / scale)
   bool transposed = false;  // found in the transposed frame
 };
 
@@ -67,7 +66,7 @@ class SubspaceDetector {
   // Number of pyramid levels actually searched (levels smaller than the template are skipped;
   // with transposed_too each scale counts twice: plain levels first).
   int levels() const;
-  double level_scale(int level) const;   // actual scale (level width / frame width)
+  double level_scale(int level) const;  // actual scale (level width / frame width)
   bool level_transposed(int level) const;
   // R over the valid positions of the last frame at a level: CV_32F, (H_l − r + 1) × (W_l − s + 1),
   // element (y, x) is the window with top-left pixel (x, y) of that level's image.

@@ -74,7 +74,8 @@ TEST(SubspaceDetectorTest, FftScoreEqualsEq18AtPaddedPyramidLevelsAndWithOneThre
   SubspaceDetector det(set.model, frame.size(), o);
   det.detect(frame);
   ASSERT_EQ(det.levels(), 2);
-  for (int level = 0; level < 2; ++level) expect_map_matches_direct(det, level, set.model, 4 + level);
+  for (int level = 0; level < 2; ++level)
+    expect_map_matches_direct(det, level, set.model, 4 + level);
 }
 
 TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {

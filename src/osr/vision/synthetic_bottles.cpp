@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace osr::vision {
@@ -68,7 +67,8 @@ cv::Mat render_bottle_template(const BottleKind& kind, double rotation, double d
       double albedo = kind.body_albedo;
       if (along > 0.30 * len && along < 0.58 * len) albedo = kind.label_albedo;
       if (along >= cap_start) albedo = kind.cap_albedo;
-      const double v = 255.0 * std::clamp(albedo * (0.25 + 0.75 * diffuse) + 0.35 * specular, 0.0, 1.0);
+      const double v =
+          255.0 * std::clamp(albedo * (0.25 + 0.75 * diffuse) + 0.35 * specular, 0.0, 1.0);
       row[c] = static_cast<float>(std::max(v, 8.0));  // the bottle never reads as background 0
     }
   }
@@ -85,8 +85,8 @@ std::vector<cv::Mat> synthetic_template_set(int kinds, int rotations, cv::Size s
   for (int k = 0; k < kinds; ++k) {
     const double depression = (10.0 + 10.0 * (k % 4)) * kPi / 180.0;
     for (int j = 0; j < rotations; ++j)
-      out.push_back(render_bottle_template(all[k % all.size()], 2 * kPi * j / rotations,
-                                           depression, size));
+      out.push_back(
+          render_bottle_template(all[k % all.size()], 2 * kPi * j / rotations, depression, size));
   }
   return out;
 }
@@ -101,7 +101,8 @@ cv::Mat synthetic_ground(cv::Size size, std::mt19937_64& rng) {
   };
   cv::Mat fine = noise_image(size);
   cv::GaussianBlur(fine, fine, cv::Size(0, 0), 1.2);
-  cv::Mat coarse_small = noise_image(cv::Size(std::max(2, size.width / 24), std::max(2, size.height / 24)));
+  cv::Mat coarse_small =
+      noise_image(cv::Size(std::max(2, size.width / 24), std::max(2, size.height / 24)));
   cv::Mat coarse;
   cv::resize(coarse_small, coarse, size, 0, 0, cv::INTER_CUBIC);
   cv::Mat ground(size, CV_32F);

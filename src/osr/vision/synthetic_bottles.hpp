@@ -5,20 +5,19 @@
 // depression angle and turned by a rotation about the vertical, on background 0 as the
 // chapter's templates are (§3.1.1). Deterministic: the same arguments give the same pixels.
 
+#include <opencv2/core.hpp>
 #include <random>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace osr::vision {
 
 struct BottleKind {
-  double length = 0.85;      // body + neck + cap, as a share of the template width
-  double diameter = 0.30;    // body diameter, share of the length
-  double neck = 0.22;        // shoulder + neck + cap, share of the length
-  double body_albedo = 0.75;  // 0 … 1: brightness of the body
+  double length = 0.85;        // body + neck + cap, as a share of the template width
+  double diameter = 0.30;      // body diameter, share of the length
+  double neck = 0.22;          // shoulder + neck + cap, share of the length
+  double body_albedo = 0.75;   // 0 … 1: brightness of the body
   double label_albedo = 0.45;  // 0 … 1: brightness of the label band
-  double cap_albedo = 0.95;   // 0 … 1
+  double cap_albedo = 0.95;    // 0 … 1
 };
 
 // The twelve kinds of the default set: lengths, thicknesses and shades of common bottles.

@@ -1,9 +1,8 @@
 #include "osr/vision/template_cutting.hpp"
 
 #include <cmath>
-#include <string>
-
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 namespace osr::vision {
 

@@ -4,10 +4,9 @@
 // than wide are turned by 90°), resized to the template size, and augmented as the chapter's
 // set turns the bottle: the half-turn, the mirror image and small in-plane rotations.
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace osr::vision {
 
@@ -15,9 +14,9 @@ struct CutOptions {
   int width = 150;   // template width, pixels (the bottle's long axis)
   int height = 110;  // template height, pixels
   std::vector<double> rotations_deg = {-10.0, 10.0};  // extra in-plane turns about the box centre
-  bool half_turn = true;    // add the box turned by 180°
-  bool mirror = true;       // add the mirror image (and its half-turn)
-  int min_box_side = 12;    // pixels: smaller boxes are skipped (too little detail)
+  bool half_turn = true;                              // add the box turned by 180°
+  bool mirror = true;                                 // add the mirror image (and its half-turn)
+  int min_box_side = 12;  // pixels: smaller boxes are skipped (too little detail)
   std::string validate() const;
 };
 

@@ -1,10 +1,10 @@
 #pragma once
 // Shared pieces of the vision tests: small synthetic template sets and models.
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "osr/vision/eigen_model.hpp"
 #include "osr/vision/synthetic_bottles.hpp"

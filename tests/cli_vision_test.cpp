@@ -1,0 +1,135 @@
+// The command-line contract of osr train / detect / eval detect (issue 5): exit codes, one-line
+// errors, JSON keys, and a bottle found where it was put.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "cli_test_util.hpp"
+#include "osr/vision/synthetic_bottles.hpp"
+
+namespace osr {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_osr;
+
+class CliVisionTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = ::testing::TempDir() + "osr_cli_vision";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ + "/templates");
+    const auto set = vision::synthetic_template_set(2, 12);
+    for (size_t i = 0; i < set.size(); ++i)
+      cv::imwrite(dir_ + "/templates/t" + std::to_string(100 + i) + ".png", set[i]);
+    std::mt19937_64 rng(3);
+    cv::Mat frame = vision::synthetic_ground({640, 480}, rng);
+    vision::paste_template(frame, set[5], {300, 330}, 1.0, true);  // near the bottom centre
+    vision::paste_template(frame, set[14], {20, 20}, 1.0, true);
+    cv::imwrite(dir_ + "/frame.png", frame);
+    const auto r = run_osr("train --templates " + dir_ + "/templates --out " + dir_ +
+                           "/model.osr --k 12 --montage " + dir_ + "/montage.png --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    train_json_ = r.out;
+  }
+  static std::string dir_;
+  static std::string train_json_;
+};
+std::string CliVisionTest::dir_;
+std::string CliVisionTest::train_json_;
+
+TEST_F(CliVisionTest, TrainReportsProportionsAndTheSelfScoreCheck) {
+  const auto j = nlohmann::json::parse(train_json_);
+  EXPECT_EQ(j["templates"], 24);
+  EXPECT_EQ(j["k"], 12);
+  EXPECT_EQ(j["normalisation"], "zero_mean_unit_norm");
+  EXPECT_EQ(j["cumulative_d"].size(), j["rank"].get<size_t>());
+  EXPECT_GE(j["self_score"]["with_u0"]["min"].get<double>(),
+            j["self_score"]["without_u0"]["min"].get<double>());
+  EXPECT_TRUE(fs::exists(dir_ + "/montage.png"));
+}
+
+TEST_F(CliVisionTest, DetectFindsBothBottlesAndTargetsTheLowerOne) {
+  const auto r = run_osr("detect --model " + dir_ + "/model.osr --image " + dir_ +
+                         "/frame.png --json --out " + dir_ + "/annotated.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_GE(j["detections"].size(), 2u);
+  ASSERT_FALSE(j["target"].is_null());
+  const auto& t = j["detections"][j["target"].get<size_t>()];
+  EXPECT_NEAR(t["box"][0].get<double>(), 300, 2);
+  EXPECT_NEAR(t["box"][1].get<double>(), 330, 2);
+  EXPECT_GE(t["score"].get<double>(), 0.9);
+  EXPECT_TRUE(j.contains("ms"));
+  EXPECT_TRUE(j.contains("peak_memory_mib"));
+  EXPECT_TRUE(fs::exists(dir_ + "/annotated.png"));
+}
+
+TEST_F(CliVisionTest, BadInputsGiveOneLineAndExitOne) {
+  // Truncated model.
+  {
+    std::ifstream in(dir_ + "/model.osr", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(dir_ + "/short.osr", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+  }
+  for (const std::string& args :
+       {"detect --model " + dir_ + "/short.osr --image " + dir_ + "/frame.png",
+        "detect --model " + dir_ + "/frame.png --image " + dir_ + "/frame.png",
+        "detect --model " + dir_ + "/model.osr --image " + dir_ + "/model.osr",
+        "detect --model " + dir_ + "/missing.osr --image " + dir_ + "/frame.png",
+        "train --templates " + dir_ + "/empty --out " + dir_ + "/x.osr",
+        std::string("eval detect --scenes 3")}) {
+    if (args.find("/empty") != std::string::npos) fs::create_directories(dir_ + "/empty");
+    const auto r = run_osr(args);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ + "/x.osr"));
+  // A non-image file among the templates is named.
+  fs::create_directories(dir_ + "/bad_templates");
+  std::ofstream(dir_ + "/bad_templates/a.png") << "not a png";
+  const auto r = run_osr("train --templates " + dir_ + "/bad_templates --out " + dir_ + "/y.osr");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("a.png"), std::string::npos) << r.err;
+}
+
+TEST_F(CliVisionTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_osr("train --out x.osr").exit_code, 2);  // no template source
+  EXPECT_EQ(run_osr("train --synthetic --templates d --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("detect --model m").exit_code, 2);
+  EXPECT_EQ(run_osr("detect --model m --image i --threshold 2").exit_code, 2);
+  EXPECT_EQ(run_osr("train --synthetic --out x.osr --k 5 --cumulative 0.5").exit_code, 2);
+}
+
+TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
+  // Two annotated photos; the odd one (b) is the test half.
+  const std::string voc = dir_ + "/voc";
+  fs::create_directories(voc);
+  std::mt19937_64 rng(8);
+  const auto set = vision::synthetic_template_set(2, 12);
+  for (const char* name : {"a", "b"}) {
+    cv::Mat photo = vision::synthetic_ground({320, 240}, rng);
+    vision::paste_template(photo, set[3], {60, 40}, 0.5, true);  // 75×55 at (60, 40)
+    cv::imwrite(voc + "/" + std::string(name) + ".png", photo);
+    std::ofstream(voc + "/" + std::string(name) + ".xml")
+        << "<annotation><filename>" << name << ".png</filename><size><width>320</width>"
+        << "<height>240</height></size><object><name>bottle</name><bndbox><xmin>60</xmin>"
+        << "<xmax>135</xmax><ymin>40</ymin><ymax>95</ymax></bndbox></object></annotation>";
+  }
+  const auto r = run_osr("eval detect --voc " + voc + " --model " + dir_ + "/model.osr --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["test_photos"], 1);
+  EXPECT_EQ(j["test_boxes"], 1);
+  EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 1.0);
+  EXPECT_GT(j["precision"].get<double>(), 0.0);
+  EXPECT_TRUE(j["models"].contains("given_model"));
+}
+
+}  // namespace
+}  // namespace osr
