@@ -15,8 +15,9 @@ const std::string kShipped = std::string(OSR_SOURCE_DIR) + "/config/sensor_head.
 
 // The error message parse_head_config gives for the default text with one edit applied.
 std::string error_after(const std::string& pattern, const std::string& replacement) {
-  const std::string text = std::regex_replace(default_head_config_yaml(), std::regex(pattern),
-                                              replacement, std::regex_constants::format_first_only);
+  const std::string text =
+      std::regex_replace(default_head_config_yaml(), std::regex(pattern), replacement,
+                         std::regex_constants::format_first_only);
   EXPECT_NE(text, default_head_config_yaml()) << "pattern not found: " << pattern;
   try {
     parse_head_config(text, "head.yaml");
