@@ -28,6 +28,7 @@ namespace {
 struct BenchDetectOptions {
   std::string templates_dir;
   std::string photos_dir;
+  std::string save_frames;
   int frames = 3;
   int k = 20;
   int threads = 2;
@@ -186,6 +187,9 @@ void run(const BenchDetectOptions& o) {
   }
   const std::vector<cv::Mat> frames = bench_frames(o, templates);
   if (frames.empty()) throw io::InputError(o.photos_dir, "", "no frames");
+  if (!o.save_frames.empty())
+    for (size_t i = 0; i < frames.size(); ++i)
+      io::write_image(frames[i], o.save_frames + "/frame" + std::to_string(i) + ".png");
 
   using Clock = std::chrono::steady_clock;
   vision::DetectorOptions single;
@@ -238,13 +242,19 @@ void run(const BenchDetectOptions& o) {
   const cv::Mat& r = det_single.score_map(0);
   std::vector<float> rv(r.begin<float>(), r.end<float>());
   std::vector<float> nv(best.begin<float>(), best.end<float>());
-  // R is a squared correlation; compare it with max NCC² where NCC > 0 (sign is lost in R).
-  std::vector<float> nv2(nv.size());
-  for (size_t i = 0; i < nv.size(); ++i) nv2[i] = nv[i] > 0 ? nv[i] * nv[i] : 0.0f;
+  // Near the bottles (max NCC ≥ 0.5) as well as over every position (mostly ground texture).
+  std::vector<float> rv_near, nv_near;
+  for (size_t i = 0; i < nv.size(); ++i)
+    if (nv[i] >= 0.5f) {
+      rv_near.push_back(rv[i]);
+      nv_near.push_back(nv[i]);
+    }
   for (const auto& c : report.cases())
     report.add_figure(c.name + "_frames_per_s", 1000.0 / c.median_ms());
   report.add_figure("rank_correlation_R_vs_max_ncc", rank_correlation(rv, nv));
-  report.add_figure("rank_correlation_R_vs_max_ncc_squared_positive", rank_correlation(rv, nv2));
+  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5", rank_correlation(rv_near, nv_near));
+  report.add_figure("positions_where_ncc_ge_0.5", static_cast<double>(rv_near.size()));
+  report.add_figure("positions", static_cast<double>(rv.size()));
   report.add_figure("templates_L", model.templates);
   report.add_figure("k", model.k);
   report.add_figure("frame_width", kFrame.width);
@@ -271,6 +281,7 @@ void add_bench_detect_command(CLI::App& bench) {
   cmd->add_option("--templates", o->templates_dir,
                   "template folder (default: the built-in 12 × 36 synthetic set)");
   cmd->add_option("--photos", o->photos_dir, "use these photos, resized to 640×480, as frames");
+  cmd->add_option("--save-frames", o->save_frames, "write the frames as PNGs into this folder");
   cmd->add_option("--frames", o->frames, "frames to cycle through")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();

@@ -99,6 +99,20 @@ TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {
   }
 }
 
+TEST(SubspaceDetectorTest, FindsBottleBetweenPyramidScales) {
+  // 1.12× lies midway (in log scale) between the default levels 1 and 0.794: the worst case of
+  // the 2^(1/3) step. The bottle must still pass R_th with a box that overlaps the truth.
+  const auto set = testing::trained_set(3, 12, 20);
+  std::mt19937_64 rng(13);
+  cv::Mat frame = synthetic_ground({640, 480}, rng);
+  const cv::Rect truth = paste_template(frame, set.templates[8], {211, 143}, 1.12, true);
+  SubspaceDetector det(set.model, frame.size());
+  const auto found = det.detect(frame);
+  ASSERT_FALSE(found.empty());
+  EXPECT_GE(found.front().score, 0.7);
+  EXPECT_GT(intersection_over_union(found.front().box, truth), 0.6);
+}
+
 TEST(SubspaceDetectorTest, ModelRecallsItsOwnTemplates) {
   const auto set = testing::trained_set(4, 12, 20);
   SubspaceDetector det(set.model, {320, 240}, single_scale());
