@@ -2,6 +2,7 @@
 // errors, JSON keys, and a bottle found where it was put.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,12 +17,31 @@ namespace osr {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_osr;
+
+// ctest runs each test in its own process, in parallel: every process gets its own folder and
+// its own stderr file (run_osr's shared one would be overwritten by a neighbour).
+std::string process_dir() {
+  return ::testing::TempDir() + "osr_cli_vision_" + std::to_string(getpid());
+}
+
+testing::RunResult run_osr(const std::string& args) {
+  const std::string err_file = process_dir() + "/stderr.txt";
+  testing::RunResult r;
+  FILE* pipe = popen((std::string(OSR_PROGRAM) + " " + args + " 2>" + err_file).c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  while (size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream f(err_file);
+  r.err.assign((std::istreambuf_iterator<char>(f)), {});
+  return r;
+}
 
 class CliVisionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = ::testing::TempDir() + "osr_cli_vision";
+    dir_ = process_dir();
     fs::remove_all(dir_);
     fs::create_directories(dir_ + "/templates");
     const auto set = vision::synthetic_template_set(2, 12);
@@ -37,6 +57,7 @@ class CliVisionTest : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     train_json_ = r.out;
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string dir_;
   static std::string train_json_;
 };

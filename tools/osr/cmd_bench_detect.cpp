@@ -252,7 +252,8 @@ void run(const BenchDetectOptions& o) {
   for (const auto& c : report.cases())
     report.add_figure(c.name + "_frames_per_s", 1000.0 / c.median_ms());
   report.add_figure("rank_correlation_R_vs_max_ncc", rank_correlation(rv, nv));
-  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5", rank_correlation(rv_near, nv_near));
+  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5",
+                    rank_correlation(rv_near, nv_near));
   report.add_figure("positions_where_ncc_ge_0.5", static_cast<double>(rv_near.size()));
   report.add_figure("positions", static_cast<double>(rv.size()));
   report.add_figure("templates_L", model.templates);

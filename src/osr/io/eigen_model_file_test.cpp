@@ -1,6 +1,7 @@
 #include "osr/io/eigen_model_file.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -71,7 +72,7 @@ TEST(EigenModelFileTest, CorruptForeignAndNewerFilesAreRefused) {
 }
 
 TEST(EigenModelFileTest, WritesAtomicallyAndReadsBack) {
-  const std::string dir = ::testing::TempDir() + "osr_eigen_model_file";
+  const std::string dir = ::testing::TempDir() + "osr_eigen_model_file_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/model.osr";
   const vision::EigenModel m = small_model();

@@ -1,6 +1,7 @@
 #include "osr/io/voc_annotation.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -76,7 +77,7 @@ TEST(VocAnnotationTest, ReadsTheSharedBottlePhotos) {
 }
 
 TEST(ImageFilesTest, EmptyFolderMissingFileAndNonImageAreClearErrors) {
-  const std::string dir = ::testing::TempDir() + "osr_image_files";
+  const std::string dir = ::testing::TempDir() + "osr_image_files_" + std::to_string(getpid());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   EXPECT_THROW(list_image_files(dir), InputError);
