@@ -54,6 +54,13 @@ void run(DetectOptions o) {
     throw io::InputError(o.image, "",
                          "image is smaller than the model's " + std::to_string(model.width) + "×" +
                              std::to_string(model.height) + " template");
+  // A detector keeps K+2 spectra per pyramid level: refuse frames that would need more than this.
+  constexpr double kMaxDetectorGiB = 4.0;
+  const double gib = vision::detector_memory_bytes(model, gray.size(), o.detector) / 1073741824.0;
+  if (gib > kMaxDetectorGiB)
+    throw io::InputError(o.image, "",
+                         "image too large: the detector would need " + std::to_string(gib) +
+                             " GiB (limit 4); resize it or search fewer/smaller --scales");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   vision::SubspaceDetector detector(model, gray.size(), o.detector);

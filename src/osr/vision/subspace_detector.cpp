@@ -344,6 +344,28 @@ const cv::Mat& SubspaceDetector::level_image(int level) const {
 cv::Size SubspaceDetector::frame_size() const { return impl_->frame; }
 const DetectorOptions& SubspaceDetector::options() const { return impl_->options; }
 
+size_t detector_memory_bytes(const EigenModel& model, cv::Size frame, const DetectorOptions& o) {
+  size_t total = 0, largest_spectrum = 0, largest_real = 0;
+  for (int pass = 0; pass < (o.transposed_too ? 2 : 1); ++pass) {
+    const cv::Size base = pass == 1 ? cv::Size(frame.height, frame.width) : frame;
+    for (double s : o.scales) {
+      const int w = static_cast<int>(std::lround(base.width * s));
+      const int h = static_cast<int>(std::lround(base.height * s));
+      if (w < model.width || h < model.height) continue;
+      const size_t fw = next_fft_size(w), fh = next_fft_size(h);
+      const size_t spec = fh * (fw / 2 + 1) * sizeof(fftwf_complex);
+      const size_t real = fw * fh * sizeof(float);
+      // Spectra of u_0 … u_K and of the frame, the FFT input, level image, two integral images,
+      // score and dilated maps.
+      total += spec * (model.k + 2) + real + static_cast<size_t>(w) * h * (1 + 2 * 8 + 2 * 4);
+      largest_spectrum = std::max(largest_spectrum, spec);
+      largest_real = std::max(largest_real, real);
+    }
+  }
+  const size_t workers = static_cast<size_t>(std::min(o.threads, model.k + 1));
+  return total + workers * (largest_spectrum + 2 * largest_real);
+}
+
 double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b) {
   const double inter = (a & b).area();
   const double uni = a.area() + b.area() - inter;

@@ -81,6 +81,11 @@ class SubspaceDetector {
   std::unique_ptr<Impl> impl_;
 };
 
+// Bytes a detector for this model, frame size and options holds (spectra, buffers, plans
+// excluded), so that callers can refuse frames that would not fit.
+size_t detector_memory_bytes(const EigenModel& model, cv::Size frame_size,
+                             const DetectorOptions& options);
+
 // Greedy non-maximum suppression: strongest first, drop any detection whose IoU with a kept
 // one exceeds `iou`; at most max_keep kept.
 std::vector<Detection> non_maximum_suppression(std::vector<Detection> detections, double iou,

@@ -171,6 +171,18 @@ TEST(SubspaceDetectorTest, SkipsLevelsSmallerThanTheTemplate) {
   EXPECT_NEAR(det.level_scale(3), 0.5, 1e-9);
 }
 
+TEST(SubspaceDetectorTest, MemoryEstimateCountsTheSpectra) {
+  const auto set = testing::trained_set(1, 12, 5);
+  DetectorOptions o = single_scale();
+  // One level of 640×480: K+2 = 7 spectra of 480 × 321 complex floats dominate.
+  const size_t bytes = detector_memory_bytes(set.model, {640, 480}, o);
+  EXPECT_GT(bytes, 7u * 480 * 321 * 8);
+  EXPECT_LT(bytes, 2 * 7u * 480 * 321 * 8 + 20'000'000u);
+  o.scales = {1.0, 0.5};
+  EXPECT_GT(detector_memory_bytes(set.model, {640, 480}, o), bytes);
+  EXPECT_EQ(detector_memory_bytes(set.model, {100, 100}, o), 0u);  // no level fits
+}
+
 TEST(NonMaximumSuppressionTest, KeepsStrongestOfOverlappingBoxes) {
   std::vector<Detection> d(4);
   d[0].box = {0, 0, 100, 100};
