@@ -206,6 +206,9 @@ void run(const BenchDetectOptions& o) {
   measured.measure_plans = true;
   vision::SubspaceDetector det_measure(model, kFrame, measured);
   auto t3 = Clock::now();
+  vision::DetectorOptions one_thread = single;
+  one_thread.threads = 1;
+  vision::SubspaceDetector det_one(model, kFrame, one_thread);
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
 
   app::BenchOptions bo;
@@ -215,6 +218,7 @@ void run(const BenchDetectOptions& o) {
   auto next_frame = [&]() -> const cv::Mat& { return frames[frame_i++ % frames.size()]; };
   report.time_case("subspace_single_scale", [&] { det_single.detect(next_frame()); });
   report.time_case("subspace_single_scale_fftw_measure", [&] { det_measure.detect(next_frame()); });
+  report.time_case("subspace_single_scale_1_thread", [&] { det_one.detect(next_frame()); });
   report.time_case("subspace_pyramid", [&] { det_pyramid.detect(next_frame()); });
   FftwLowerBound fftw(kFrame, model.k + 2, o.threads);  // one forward + K+1 inverse (K+2 total)
   report.time_case("fft_lower_bound", [&] { fftw.run(); });
@@ -235,6 +239,7 @@ void run(const BenchDetectOptions& o) {
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale");
   report.add_ratio("subspace_single_scale", "fft_lower_bound");
   report.add_ratio("subspace_pyramid", "subspace_single_scale");
+  report.add_ratio("brute_force_matchtemplate", "subspace_single_scale_1_thread");
   report.add_ratio("opencv_dft_lower_bound", "fft_lower_bound");
 
   // How well R agrees with the brute force's max NCC over every valid position of one frame.
