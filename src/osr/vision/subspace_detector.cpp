@@ -174,9 +174,13 @@ struct SubspaceDetector::Impl {
       w.product = alloc_complex(max_spectrum);
       w.out = alloc_real(max_real);
       w.accumulator.create(max_out_h, max_out_w, CV_32F);
+      // Touch every page now: a first touch costs microseconds per page, in the first frame.
       w.accumulator.setTo(0);
       std::fill(w.out.get(), w.out.get() + max_real, 0.0f);
+      std::fill(&w.product[0][0], &w.product[0][0] + 2 * max_spectrum, 0.0f);
     }
+    if (options.transposed_too)
+      transposed_frame = cv::Mat::zeros(frame.width, frame.height, CV_8UC1);
     const unsigned flags = options.measure_plans ? FFTW_MEASURE : FFTW_ESTIMATE;
     for (Level& lv : levels) build_level(lv, flags);
   }
@@ -184,12 +188,11 @@ struct SubspaceDetector::Impl {
   void build_level(Level& lv, unsigned flags) {
     const size_t real_n = static_cast<size_t>(lv.fft_w) * lv.fft_h;
     const size_t spec_n = lv.spectrum_size();
-    lv.image.create(lv.height, lv.width, CV_8UC1);
-    lv.sum.create(lv.height + 1, lv.width + 1, CV_64F);
-    lv.sqsum.create(lv.height + 1, lv.width + 1, CV_64F);
-    lv.score.create(lv.out_h, lv.out_w, CV_32F);
-    lv.score.setTo(0);
-    lv.dilated.create(lv.out_h, lv.out_w, CV_32F);
+    lv.image = cv::Mat::zeros(lv.height, lv.width, CV_8UC1);
+    lv.sum = cv::Mat::zeros(lv.height + 1, lv.width + 1, CV_64F);
+    lv.sqsum = cv::Mat::zeros(lv.height + 1, lv.width + 1, CV_64F);
+    lv.score = cv::Mat::zeros(lv.out_h, lv.out_w, CV_32F);
+    lv.dilated = cv::Mat::zeros(lv.out_h, lv.out_w, CV_32F);
     lv.real_in = alloc_real(real_n);
     lv.spectrum = alloc_complex(spec_n);
     lv.eigen_spectra = alloc_complex(spec_n * (model.k + 1));
