@@ -225,7 +225,6 @@ void run(const BenchDetectOptions& o) {
   OpenCvLowerBound ocv(kFrame, model.k + 1, o.threads);
   report.time_case("opencv_dft_lower_bound", [&] { ocv.run(); });
   cv::Mat ncc, best;
-  const cv::Mat* brute_frame = nullptr;
   auto brute = [&](const cv::Mat& frame) {
     best.create(frame.rows - model.height + 1, frame.cols - model.width + 1, CV_32F);
     best.setTo(-1);
@@ -233,7 +232,6 @@ void run(const BenchDetectOptions& o) {
       cv::matchTemplate(frame, m, ncc, cv::TM_CCOEFF_NORMED);
       cv::max(best, ncc, best);
     }
-    brute_frame = &frame;
   };
   report.time_case("brute_force_matchtemplate", [&] { brute(next_frame()); });
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale");
@@ -242,25 +240,33 @@ void run(const BenchDetectOptions& o) {
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale_1_thread");
   report.add_ratio("opencv_dft_lower_bound", "fft_lower_bound");
 
-  // How well R agrees with the brute force's max NCC over every valid position of one frame.
-  det_single.detect(*brute_frame);
-  const cv::Mat& r = det_single.score_map(0);
-  std::vector<float> rv(r.begin<float>(), r.end<float>());
-  std::vector<float> nv(best.begin<float>(), best.end<float>());
-  // Near the bottles (max NCC ≥ 0.5) as well as over every position (mostly ground texture).
-  std::vector<float> rv_near, nv_near;
-  for (size_t i = 0; i < nv.size(); ++i)
-    if (nv[i] >= 0.5f) {
-      rv_near.push_back(rv[i]);
-      nv_near.push_back(nv[i]);
-    }
+  // How well R agrees with the brute force's max NCC, at every valid position of every frame
+  // (mostly ground texture) and near the bottles (max NCC ≥ 0.5); means over the frames.
+  double rank_all = 0, rank_near = 0;
+  size_t near_positions = 0, positions = 0;
+  for (const cv::Mat& frame : frames) {
+    brute(frame);
+    det_single.detect(frame);
+    const cv::Mat& r = det_single.score_map(0);
+    std::vector<float> rv(r.begin<float>(), r.end<float>());
+    std::vector<float> nv(best.begin<float>(), best.end<float>());
+    std::vector<float> rv_near, nv_near;
+    for (size_t i = 0; i < nv.size(); ++i)
+      if (nv[i] >= 0.5f) {
+        rv_near.push_back(rv[i]);
+        nv_near.push_back(nv[i]);
+      }
+    rank_all += rank_correlation(rv, nv) / frames.size();
+    rank_near += rank_correlation(rv_near, nv_near) / frames.size();
+    near_positions += rv_near.size();
+    positions += rv.size();
+  }
   for (const auto& c : report.cases())
     report.add_figure(c.name + "_frames_per_s", 1000.0 / c.median_ms());
-  report.add_figure("rank_correlation_R_vs_max_ncc", rank_correlation(rv, nv));
-  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5",
-                    rank_correlation(rv_near, nv_near));
-  report.add_figure("positions_where_ncc_ge_0.5", static_cast<double>(rv_near.size()));
-  report.add_figure("positions", static_cast<double>(rv.size()));
+  report.add_figure("rank_correlation_R_vs_max_ncc", rank_all);
+  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5", rank_near);
+  report.add_figure("positions_where_ncc_ge_0.5", static_cast<double>(near_positions));
+  report.add_figure("positions", static_cast<double>(positions));
   report.add_figure("templates_L", model.templates);
   report.add_figure("k", model.k);
   report.add_figure("frame_width", kFrame.width);
