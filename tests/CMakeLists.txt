@@ -14,6 +14,17 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   set_tests_properties(install_test PROPERTIES TIMEOUT 300)
 endif()
 
+osr_add_test(sim_cli_test
+  SOURCES sim_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(sim_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(sim_cli_test osr_cli)
+osr_add_test(urg_cli_test
+  SOURCES urg_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(urg_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(urg_cli_test osr_cli)
+
 # osr train / detect / eval detect (issue 5).
 osr_add_test(cli_vision_test
   SOURCES cli_vision_test.cpp

@@ -20,8 +20,13 @@ int main(int argc, char** argv) {
   eval->require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
+  osr::tools::add_sim_command(app);
+  osr::tools::add_bench_sim_command(*bench);
   (void)eval;
   (void)bench;
+  osr::tools::add_urg_command(app);
+  osr::tools::add_urg_emulator_command(app);
+  osr::tools::add_bench_lrf_command(*bench);
   osr::tools::add_eval_detect_command(*eval);
   osr::tools::add_bench_detect_command(*bench);
   try {
