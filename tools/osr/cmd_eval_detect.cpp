@@ -1,6 +1,6 @@
 // osr eval detect: precision and recall (IoU ≥ 0.5) of the eigenspace detector on real
-// annotated photos (Pascal-VOC), for a model trained on synthetic templates and for one trained
-// on real crops of the other half of the photos.
+// annotated photos (Pascal-VOC), for a model trained on the simulator's templates and for one
+// trained on real crops of the other half of the photos.
 
 #include <chrono>
 #include <cstdio>
@@ -16,9 +16,9 @@
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/voc_annotation.hpp"
+#include "osr/sim/templates.hpp"
 #include "osr/vision/detection_metrics.hpp"
 #include "osr/vision/subspace_detector.hpp"
-#include "osr/vision/synthetic_bottles.hpp"
 #include "template_sources.hpp"
 
 namespace osr::tools {
@@ -97,8 +97,8 @@ nlohmann::json counts_json(const vision::MatchCounts& c) {
 void run(const EvalOptions& o) {
   if (o.scenes > 0)
     throw io::InputError("--scenes", "",
-                         "simulated street scenes need the simulator (osr sim, issue 3), which is "
-                         "not in this build; use --voc DIR");
+                         "evaluation on simulated street scenes is not implemented yet (issue 5 "
+                         "delivers --voc DIR); render scenes with osr sim scene");
   if (o.voc_dir.empty()) throw CLI::RequiredError("--voc (or --scenes)");
   const auto all = io::read_voc_folder(o.voc_dir);
   const auto train = voc_half(all, 0);
@@ -111,12 +111,22 @@ void run(const EvalOptions& o) {
   if (!o.model.empty()) {
     results.push_back(evaluate("given_model", o.model, io::read_eigen_model(o.model), test, o));
   } else {
-    auto syn = vision::train_eigen_model(vision::synthetic_template_set(12, 36), t);
-    if (!syn.model) throw io::InputError("synthetic templates", "", syn.error);
-    results.push_back(evaluate("synthetic_templates",
-                               "built-in synthetic bottles, 12 kinds × 36 rotations (the "
-                               "simulator's templates are not in this build)",
-                               *syn.model, test, o));
+    // The simulator's templates as the chapter shot them: the 432 subset (osr sim templates
+    // --chapter-432), converted to luminance.
+    sim::TemplateOptions so;
+    so.chapter_subset = true;
+    std::vector<cv::Mat> sim_templates;
+    for (const auto& ti : sim::render_templates(so)) {
+      cv::Mat gray;
+      cv::cvtColor(ti.image, gray, cv::COLOR_BGR2GRAY);
+      sim_templates.push_back(gray);
+    }
+    auto sim_model = vision::train_eigen_model(sim_templates, t);
+    if (!sim_model.model) throw io::InputError("simulator templates", "", sim_model.error);
+    results.push_back(evaluate("simulator_templates",
+                               "osr sim templates --chapter-432 (12 kinds, 3 per depression "
+                               "angle, 36 rotations)",
+                               *sim_model.model, test, o));
     auto real = vision::train_eigen_model(templates_from_voc(train), t);
     if (!real.model) throw io::InputError(o.voc_dir, "", real.error);
     results.push_back(evaluate("real_crops",
@@ -180,9 +190,9 @@ void add_eval_detect_command(CLI::App& eval) {
       "detect", "Precision/recall of bottle detection on annotated photos (Pascal-VOC)");
   cmd->add_option("--voc", o->voc_dir, "folder of photos with Pascal-VOC .xml boxes");
   cmd->add_option("--model", o->model,
-                  "model to test (default: one trained on synthetic templates and one on the "
-                  "other half's crops)");
-  cmd->add_option("--scenes", o->scenes, "simulated street scenes (needs the simulator)")
+                  "model to test (default: one trained on the simulator's templates and one on "
+                  "the other half's crops)");
+  cmd->add_option("--scenes", o->scenes, "simulated street scenes (not implemented yet)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--threshold", o->threshold, "R_th")
       ->check(CLI::Range(0.0, 1.0))
