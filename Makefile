@@ -6,6 +6,7 @@ JOBS ?= $(shell nproc)
 BENCHES :=
 BENCHES += lrf
 BENCHES += sim
+BENCHES += detect
 
 all: build
 

@@ -12,9 +12,13 @@ void add_project_command(CLI::App& app);
 void add_urg_command(CLI::App& app);
 void add_urg_emulator_command(CLI::App& app);
 void add_bench_lrf_command(CLI::App& bench);
+void add_train_command(CLI::App& app);
+void add_detect_command(CLI::App& app);
 
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
 // (created in main.cpp). Benchmarks report with app::BenchReport.
+void add_eval_detect_command(CLI::App& eval);
+void add_bench_detect_command(CLI::App& bench);
 
 // osr sim scene|templates|sequence (cmd_sim.cpp); osr bench sim (cmd_bench_sim.cpp).
 void add_sim_command(CLI::App& app);
