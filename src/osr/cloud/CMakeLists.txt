@@ -1,9 +1,23 @@
 osr_add_library(cloud
   SOURCES
     point_grid.cpp
+    normals.cpp
+    plane.cpp
+    psf.cpp
+    rht.cpp
+    segmentation.cpp
+    bottle_posture.cpp
+    scan_measurement.cpp
+    synthetic_scene.cpp
   DEPS osr_geometry)
 
 osr_add_test(cloud_test
   SOURCES
     point_grid_test.cpp
+    normals_test.cpp
+    psf_test.cpp
+    rht_test.cpp
+    bottle_posture_test.cpp
+    scan_measurement_test.cpp
+    synthetic_scene_test.cpp
   DEPS osr_cloud)

@@ -5,12 +5,13 @@
 namespace osr::cloud {
 
 PointGrid::PointGrid(int width_, int height_)
-    : width(width_), height(height_),
+    : width(width_),
+      height(height_),
       points(static_cast<std::size_t>(std::max(0, width_)) * std::max(0, height_), hole()) {}
 
 std::size_t PointGrid::count_valid() const {
-  return static_cast<std::size_t>(
-      std::count_if(points.begin(), points.end(), [](const Eigen::Vector3f& p) { return p.allFinite(); }));
+  return static_cast<std::size_t>(std::count_if(
+      points.begin(), points.end(), [](const Eigen::Vector3f& p) { return p.allFinite(); }));
 }
 
 bool PointGrid::consistent() const {

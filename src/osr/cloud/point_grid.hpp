@@ -3,28 +3,27 @@
 // steps) × J rows (tilt scans), points in Σr, holes kept in place as NaN so that grid
 // neighbours (Eq. 19–23) stay neighbours.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace osr::cloud {
 
 // Point labels of simulated ground truth (the `label` field of scan.pcd).
 enum Label : std::uint32_t {
-  kLabelNone = 0,        // no return, or unknown
-  kLabelFloor = 1,       // ground: asphalt, tiles
-  kLabelWall = 2,        // shop walls and other vertical planes
-  kLabelKerb = 3,        // kerb faces and tops
-  kLabelClutter = 4,     // leaves, paper
-  kLabelPedestrian = 5,  // moving occluders
+  kLabelNone = 0,          // no return, or unknown
+  kLabelFloor = 1,         // ground: asphalt, tiles
+  kLabelWall = 2,          // shop walls and other vertical planes
+  kLabelKerb = 3,          // kerb faces and tops
+  kLabelClutter = 4,       // leaves, paper
+  kLabelPedestrian = 5,    // moving occluders
   kLabelObjectBase = 100,  // litter object k of truth.json "objects" has label 100 + k
 };
 
 struct PointGrid {
-  int width = 0;   // I: points per row (LRF steps)
-  int height = 0;  // J: rows (tilt scans)
+  int width = 0;                        // I: points per row (LRF steps)
+  int height = 0;                       // J: rows (tilt scans)
   std::vector<Eigen::Vector3f> points;  // row-major, index j·width + i; Σr metres; NaN = hole
   std::vector<std::uint32_t> labels;    // empty, or one Label per point (truth)
 
@@ -42,7 +41,9 @@ struct PointGrid {
   // True when sizes agree: points.size() == width·height, labels empty or the same size.
   bool consistent() const;
 
-  static Eigen::Vector3f hole() { return Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()); }
+  static Eigen::Vector3f hole() {
+    return Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  }
 };
 
 }  // namespace osr::cloud

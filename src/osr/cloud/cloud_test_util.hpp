@@ -1,0 +1,55 @@
+#pragma once
+// Scenes and truth comparisons shared by the cloud tests.
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "osr/cloud/plane.hpp"
+#include "osr/cloud/synthetic_scene.hpp"
+
+namespace osr::cloud::testing {
+
+inline constexpr double kDeg = M_PI / 180.0;
+
+// A floor through the robot origin, its normal tilted from z by `tilt` about `about`.
+inline SyntheticPlane tilted_floor(double tilt,
+                                   const Eigen::Vector3d& about = Eigen::Vector3d::UnitY()) {
+  SyntheticPlane floor;
+  floor.normal = Eigen::AngleAxisd(tilt, about.normalized()) * Eigen::Vector3d::UnitZ();
+  floor.offset = 0.0;
+  return floor;
+}
+
+// Angle between two unoriented directions, deg.
+inline double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) / kDeg;
+}
+
+// Offset difference of a found plane against the truth, with the normals aligned.
+inline double offset_error(const Plane& found, const SyntheticPlane& truth) {
+  const double s = found.normal.dot(truth.normal) >= 0 ? 1.0 : -1.0;
+  return std::abs(s * found.offset - truth.offset);
+}
+
+inline PointGrid render(const SyntheticScene& scene, std::uint64_t seed,
+                        const SyntheticScanOptions& options = {}) {
+  std::mt19937_64 rng(seed);
+  return render_synthetic_scan(scene, options, rng);
+}
+
+// Precision and recall of a plane's inliers against the points labelled `label`.
+struct PrecisionRecall {
+  double precision = 0, recall = 0;
+};
+inline PrecisionRecall precision_recall(const PointGrid& grid, const Plane& plane,
+                                        std::uint32_t label) {
+  std::size_t tp = 0, truth = 0;
+  for (std::size_t k : plane.inliers) tp += grid.labels[k] == label;
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    truth += grid.points[k].allFinite() && grid.labels[k] == label;
+  return {plane.inliers.empty() ? 0.0 : static_cast<double>(tp) / plane.inliers.size(),
+          truth == 0 ? 0.0 : static_cast<double>(tp) / truth};
+}
+
+}  // namespace osr::cloud::testing

@@ -1,0 +1,77 @@
+#include "osr/cloud/normals.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace osr::cloud {
+
+std::string NormalOptions::validate() const {
+  if (stride < 1) return "stride must be >= 1";
+  if (max_stride < stride) return "max_stride must be >= stride";
+  if (!(min_span >= 0.0) || !(max_span > min_span)) return "need 0 <= min_span < max_span";
+  if (!(min_sin_angle > 0.0 && min_sin_angle < 1.0)) return "min_sin_angle must lie in (0, 1)";
+  return {};
+}
+
+namespace {
+
+// The neighbour difference in one grid direction with the stride grown to min_span; false
+// when it runs off the grid, meets a hole or spans more than max_span.
+bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, const NormalOptions& o,
+                    Eigen::Vector3f& out) {
+  const Eigen::Vector3f& x = grid.at(i, j);
+  for (int s = o.stride; s <= o.max_stride; ++s) {
+    const int ni = i + di * s, nj = j + dj * s;
+    if (ni >= grid.width || nj >= grid.height) return false;
+    const Eigen::Vector3f& y = grid.at(ni, nj);
+    if (!y.allFinite()) return false;
+    out = y - x;
+    const double len = out.norm();
+    if (len > o.max_span) return false;
+    if (len >= o.min_span) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const NormalOptions& o) {
+  std::vector<Eigen::Vector3f> normals(grid.size(), PointGrid::hole());
+  for (int j = 0; j < grid.height; ++j) {
+    for (int i = 0; i < grid.width; ++i) {
+      if (!grid.valid(i, j)) continue;
+      Eigen::Vector3f l, m;
+      if (!neighbour_span(grid, i, j, 1, 0, o, l) || !neighbour_span(grid, i, j, 0, 1, o, m)) {
+        continue;
+      }
+      Eigen::Vector3f n = l.cross(m);  // Eq. 21
+      const float norm = n.norm();
+      if (!(norm > o.min_sin_angle * l.norm() * m.norm())) continue;
+      n /= norm;
+      if (n.x() < 0) n = -n;
+      normals[grid.index(i, j)] = n;
+    }
+  }
+  return normals;
+}
+
+NormalAngles normal_angles(const Eigen::Vector3d& n_in) {
+  const Eigen::Vector3d n = n_in.x() < 0 ? Eigen::Vector3d(-n_in) : n_in;
+  const double h = std::hypot(n.x(), n.y());
+  NormalAngles a;
+  // −atan(n^y / n^x), written with atan2 on the canonical half-space so that n^x = 0 gives ±π/2.
+  a.theta = h > 0 ? -std::atan2(n.y(), n.x()) : 0.0;
+  a.phi = -std::atan2(n.z(), h);
+  return a;
+}
+
+Eigen::Vector3d normal_from_angles(double theta, double phi) {
+  return {std::cos(phi) * std::cos(theta), -std::cos(phi) * std::sin(theta), -std::sin(phi)};
+}
+
+double plane_offset(const Eigen::Vector3d& x, double theta, double phi) {
+  return (x.x() * std::cos(theta) - x.y() * std::sin(theta)) * std::cos(phi) -
+         x.z() * std::sin(phi);
+}
+
+}  // namespace osr::cloud

@@ -1,0 +1,49 @@
+#pragma once
+// Plane Segment Finder (Okada et al., ICRA 2001; chapter §3.2, ALGORITHMS.md §6): local
+// normals vote into a (θ, φ) histogram (Eq. 20); its peak is a plane orientation; the
+// offsets ρ' (Eq. 27, sign made consistent) of the points that support it vote into a 1-D
+// histogram whose peak is the plane's offset; points within a tolerance are its inliers.
+// The plane is refined by least squares, removed, and the search repeats (walls, kerbs)
+// until no peak has enough support.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "osr/cloud/normals.hpp"
+#include "osr/cloud/plane.hpp"
+#include "osr/cloud/point_grid.hpp"
+
+namespace osr::cloud {
+
+// Defaults from the URG-04LX's error model: ±10 mm (read as 2σ, σ = 5 mm) within 1 m,
+// ±1 % beyond, so σ ≈ 5–10 mm at 0.5–2 m.
+struct PsfOptions {
+  NormalOptions normals;        // how the local normals are taken (Eq. 19–23)
+  PlaneSupportOptions support;  // what an accepted plane must have
+  double angle_bin_deg = 2.0;   // deg: θ and φ bin width (§6.3: 1–2°)
+  double rho_bin = 0.005;       // m: ρ' bin width (§6.3: 5 mm)
+  double tolerance = 0.02;      // m: inlier distance, 2σ at 2 m (§6.3: 15–20 mm)
+  // deg: normals within this of the histogram peak refine its direction (mean shift) and
+  // vote for ρ'; local normals at a 40 mm span scatter by ≈ 10° under the URG's noise.
+  double peak_window_deg = 15.0;
+  int min_votes = 40;      // smoothed (3×3) peak height below which the search stops
+  int max_planes = 8;      // planes at most
+  int max_rejections = 4;  // peaks in a row that fail the support test before it stops
+  // deg: each normal votes in two working frames whose poles are orthogonal, skipping the
+  // frame in which it lies within (90° − this) of the pole (§6.3 "Singular directions").
+  double polar_cap_deg = 55.0;
+  // Σr: the expected floor normal; working frame A puts it at θ = φ = 0, far from the
+  // pole and the seam n^x = 0.
+  Eigen::Vector3d expected_floor_normal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d viewpoint{0.0, 0.0, 0.4};  // Σr, m: where the sensor is; normals face it
+  std::string validate() const;
+};
+
+// All planes PSF finds, in order of their histogram peaks.
+PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& options);
+// The same with normals already computed (compute_normals with options.normals).
+PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                         const PsfOptions& options);
+
+}  // namespace osr::cloud

@@ -1,0 +1,171 @@
+#include "osr/cloud/rht.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace osr::cloud {
+
+std::string RhtOptions::validate() const {
+  if (auto e = normals.validate(); !e.empty()) return "normals: " + e;
+  if (auto e = support.validate(); !e.empty()) return "support: " + e;
+  if (!(min_distance > 0 && max_distance > min_distance)) {
+    return "need 0 < min_distance < max_distance";
+  }
+  if (sample_window < 1) return "sample_window must be >= 1";
+  if (!(tolerance > 0)) return "tolerance must be > 0";
+  if (!(angle_bin_deg >= 0.1 && angle_bin_deg <= 30)) return "angle_bin_deg must lie in [0.1, 30]";
+  if (!(rho_bin > 0 && rho_max > rho_bin)) return "need 0 < rho_bin < rho_max";
+  if (threshold < 1) return "threshold must be >= 1";
+  if (max_planes < 0 || trash_max < 0 || max_draws < 0) {
+    return "max_planes, trash_max and max_draws must be >= 0";
+  }
+  if (!(min_remaining_fraction >= 0 && min_remaining_fraction < 1)) {
+    return "min_remaining_fraction must lie in [0, 1)";
+  }
+  if (!(expected_floor_normal.norm() > 0)) return "expected_floor_normal must be non-zero";
+  if (!viewpoint.allFinite()) return "viewpoint must be finite";
+  return {};
+}
+
+namespace detail {
+
+BallAccumulatorLayout::BallAccumulatorLayout(double angle_bin_rad, double rho_bin_m)
+    : angle_bin(angle_bin_rad), rho_bin(rho_bin_m) {
+  rings = std::max(1, static_cast<int>(std::lround(M_PI / angle_bin)));
+  const double ring_width = M_PI / rings;
+  for (int r = 0; r < rings; ++r) {
+    const double phi = (r + 0.5) * ring_width;
+    cells_in_ring.push_back(
+        std::max(1, static_cast<int>(std::lround(2 * M_PI * std::sin(phi) / ring_width))));
+  }
+}
+
+long long BallAccumulatorLayout::key(const Eigen::Vector3d& n, double rho) const {
+  const double phi = std::acos(std::clamp(n.z(), -1.0, 1.0));
+  const int ring = std::min(rings - 1, static_cast<int>(phi / M_PI * rings));
+  double theta = std::atan2(n.y(), n.x());
+  if (theta < 0) theta += 2 * M_PI;
+  const int cells = cells_in_ring[ring];
+  const int cell = std::min(cells - 1, static_cast<int>(theta / (2 * M_PI) * cells));
+  const long long r = static_cast<long long>(rho / rho_bin);
+  return (r * rings + ring) * 4096 + cell;
+}
+
+int BallAccumulatorLayout::total_angular_cells() const {
+  return std::accumulate(cells_in_ring.begin(), cells_in_ring.end(), 0);
+}
+
+}  // namespace detail
+
+namespace {
+
+struct Cell {
+  int votes = 0;
+  Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();
+  double rho_sum = 0.0;
+};
+
+}  // namespace
+
+PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& o, std::mt19937_64& rng) {
+  return find_planes_rht(grid, compute_normals(grid, o.normals), o, rng);
+}
+
+PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                         const RhtOptions& o, std::mt19937_64& rng) {
+  PlaneSet out;
+  out.plane_of_point.assign(grid.size(), -1);
+  if (grid.size() == 0 || normals.size() != grid.size()) return out;
+  const detail::BallAccumulatorLayout layout(o.angle_bin_deg * M_PI / 180.0, o.rho_bin);
+  const double min_d2 = o.min_distance * o.min_distance, max_d2 = o.max_distance * o.max_distance;
+  const double cos_floor = std::cos(o.floor_angle_deg * M_PI / 180.0);
+  const Eigen::Vector3d floor_dir = o.expected_floor_normal.normalized();
+
+  std::vector<char> available(grid.size(), 0);
+  std::vector<std::size_t> remaining;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    if (grid.points[k].allFinite()) available[k] = 1, remaining.push_back(k);
+  }
+  const double start = static_cast<double>(remaining.size());
+  std::unordered_map<long long, Cell> accumulator;
+  int trash = 0;
+  const int w = o.sample_window;
+  std::uniform_int_distribution<int> offset(-w, w);
+
+  // A point near p1 in the grid, still available; false after a few misses.
+  auto draw_near = [&](std::size_t p1, std::size_t& out_k) {
+    const int i = static_cast<int>(p1 % grid.width), j = static_cast<int>(p1 / grid.width);
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const int ni = i + offset(rng), nj = j + offset(rng);
+      if (ni < 0 || nj < 0 || ni >= grid.width || nj >= grid.height) continue;
+      const std::size_t k = grid.index(ni, nj);
+      if (k != p1 && available[k]) {
+        out_k = k;
+        return true;
+      }
+    }
+    return false;
+  };
+
+  while (out.draws < o.max_draws && static_cast<int>(out.planes.size()) < o.max_planes &&
+         trash <= o.trash_max && remaining.size() >= 3 &&
+         static_cast<double>(remaining.size()) >= o.min_remaining_fraction * start) {
+    ++out.draws;
+    // Steps 1–2: a triple, p2 and p3 near p1, with every side in [d_min, d_max].
+    const std::size_t p1 =
+        remaining[std::uniform_int_distribution<std::size_t>(0, remaining.size() - 1)(rng)];
+    std::size_t p2 = 0, p3 = 0;
+    if (!draw_near(p1, p2) || !draw_near(p1, p3) || p2 == p3) continue;
+    const Eigen::Vector3d a = grid.points[p1].cast<double>() - o.viewpoint;
+    const Eigen::Vector3d b = grid.points[p2].cast<double>() - o.viewpoint;
+    const Eigen::Vector3d c = grid.points[p3].cast<double>() - o.viewpoint;
+    const double d12 = (a - b).squaredNorm(), d13 = (a - c).squaredNorm(),
+                 d23 = (b - c).squaredNorm();
+    if (d12 < min_d2 || d13 < min_d2 || d23 < min_d2 || d12 > max_d2 || d13 > max_d2 ||
+        d23 > max_d2) {
+      continue;
+    }
+    // Step 3: the plane through them, ρ ≥ 0 (Hesse form about the viewpoint).
+    Eigen::Vector3d n = (c - b).cross(a - b);
+    const double len = n.norm();
+    if (!(len > 0.2 * std::sqrt(d12 * d23))) continue;  // nearly collinear
+    n /= len;
+    double rho = n.dot(a);
+    if (rho < 0) n = -n, rho = -rho;
+    if (rho >= o.rho_max) continue;
+    // Step 4: vote; a full cell is a candidate.
+    Cell& cell = accumulator[layout.key(n, rho)];
+    ++cell.votes;
+    cell.normal_sum += n;
+    cell.rho_sum += rho;
+    if (cell.votes < o.threshold) continue;
+
+    const Eigen::Vector3d n_mean = cell.normal_sum.normalized();
+    const double offset_grid = cell.rho_sum / cell.votes + n_mean.dot(o.viewpoint);
+    accumulator.clear();
+    std::optional<Plane> plane = detail::refine_plane(
+        grid, available, n_mean, offset_grid, o.tolerance, o.support.refit_iterations, o.viewpoint);
+    if (!plane || !detail::plane_supported(grid, *plane, normals, o.support)) {
+      ++trash;
+      continue;
+    }
+    trash = 0;
+    const int id = static_cast<int>(out.planes.size());
+    for (std::size_t k : plane->inliers) {
+      available[k] = 0;
+      out.plane_of_point[k] = id;
+    }
+    remaining.erase(std::remove_if(remaining.begin(), remaining.end(),
+                                   [&](std::size_t k) { return !available[k]; }),
+                    remaining.end());
+    const bool is_floor = std::abs(plane->normal.dot(floor_dir)) >= cos_floor;
+    out.planes.push_back(std::move(*plane));
+    if (o.floor_only && is_floor) break;
+  }
+  return out;
+}
+
+}  // namespace osr::cloud

@@ -1,0 +1,65 @@
+#include "osr/cloud/scan_measurement.hpp"
+
+#include <cmath>
+#include <random>
+
+namespace osr::cloud {
+
+std::string ScanMeasurementOptions::validate() const {
+  if (auto e = psf.validate(); !e.empty()) return "psf: " + e;
+  if (auto e = rht.validate(); !e.empty()) return "rht: " + e;
+  if (auto e = segment.validate(); !e.empty()) return "segment: " + e;
+  if (auto e = posture.validate(); !e.empty()) return "posture: " + e;
+  if (!(floor_angle_deg > 0 && floor_angle_deg < 90)) return "floor_angle_deg must lie in (0, 90)";
+  if (!(max_object_height > 0)) return "max_object_height must be > 0";
+  return {};
+}
+
+ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions& o) {
+  ScanMeasurement out;
+  out.labels.assign(grid.size(), kMeasuredNone);
+  const bool psf = o.method == PlaneMethod::kPsf;
+  const NormalOptions& normal_options = psf ? o.psf.normals : o.rht.normals;
+  const std::vector<Eigen::Vector3f> normals = compute_normals(grid, normal_options);
+  if (psf) {
+    out.planes = find_planes_psf(grid, normals, o.psf);
+  } else {
+    std::mt19937_64 rng(o.seed);
+    out.planes = find_planes_rht(grid, normals, o.rht, rng);
+  }
+  const Eigen::Vector3d expected =
+      (psf ? o.psf.expected_floor_normal : o.rht.expected_floor_normal).normalized();
+  const Eigen::Vector3d viewpoint = psf ? o.psf.viewpoint : o.rht.viewpoint;
+  const double cos_floor = std::cos(o.floor_angle_deg * M_PI / 180);
+  for (std::size_t p = 0; p < out.planes.planes.size(); ++p) {
+    if (std::abs(out.planes.planes[p].normal.dot(expected)) >= cos_floor) {
+      out.floor = static_cast<int>(p);
+      break;
+    }
+  }
+  const Plane* floor = out.floor >= 0 ? &out.planes.planes[out.floor] : nullptr;
+  std::vector<char> use(grid.size(), 0);
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const int plane = out.planes.plane_of_point.empty() ? -1 : out.planes.plane_of_point[k];
+    if (plane >= 0) {
+      out.labels[k] = plane == out.floor ? kMeasuredFloor : kMeasuredPlane;
+      continue;
+    }
+    if (!grid.points[k].allFinite()) continue;
+    if (floor) {
+      const double h = floor->distance(grid.points[k].cast<double>());
+      if (h < 0 || h > o.max_object_height) continue;
+    }
+    use[k] = 1;
+  }
+  for (auto& indices : segment_objects(grid, use, o.segment)) {
+    auto posture = estimate_bottle_posture(grid, indices, floor, viewpoint, o.posture);
+    if (!posture) continue;
+    const auto id = static_cast<std::uint32_t>(out.objects.size());
+    for (std::size_t k : indices) out.labels[k] = kMeasuredObjectBase + id;
+    out.objects.push_back({*posture, std::move(indices)});
+  }
+  return out;
+}
+
+}  // namespace osr::cloud

@@ -1,0 +1,56 @@
+#pragma once
+// The LRF measuring path of chapter §3.2 on one organised grid: planes out (PSF or RHT),
+// the floor among them, the rest segmented into objects, and each object's bottle posture.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "osr/cloud/bottle_posture.hpp"
+#include "osr/cloud/plane.hpp"
+#include "osr/cloud/point_grid.hpp"
+#include "osr/cloud/psf.hpp"
+#include "osr/cloud/rht.hpp"
+#include "osr/cloud/segmentation.hpp"
+
+namespace osr::cloud {
+
+enum class PlaneMethod { kPsf, kRht };
+
+struct ScanMeasurementOptions {
+  PlaneMethod method = PlaneMethod::kPsf;  // how planes are found
+  PsfOptions psf;
+  RhtOptions rht;
+  SegmentOptions segment;
+  BottlePostureOptions posture;
+  // deg: the floor is the first plane whose normal is this close to psf/rht's expected
+  // floor normal (§7.3: about 15°; 20° so that a 15° error in the predicted attitude holds).
+  double floor_angle_deg = 20.0;
+  double max_object_height = 0.5;  // m: points higher above the floor are not objects
+  std::uint64_t seed = 1;          // RHT's random draws
+  std::string validate() const;
+};
+
+struct ScanObject {
+  BottlePosture posture;
+  std::vector<std::size_t> indices;  // grid indices of its points
+};
+
+// Point labels of a measurement (as PointGrid labels; the PLY colours).
+enum MeasuredLabel : std::uint32_t {
+  kMeasuredNone = 0,         // unassigned or hole
+  kMeasuredFloor = 1,        // the floor plane
+  kMeasuredPlane = 2,        // another plane (wall, kerb)
+  kMeasuredObjectBase = 100  // object k: 100 + k
+};
+
+struct ScanMeasurement {
+  PlaneSet planes;
+  int floor = -1;  // index into planes.planes, −1 when no plane is floor-like
+  std::vector<ScanObject> objects;
+  std::vector<std::uint32_t> labels;  // per grid point, MeasuredLabel
+};
+
+ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions& options);
+
+}  // namespace osr::cloud
