@@ -105,6 +105,32 @@ Eigen::Vector3d fit_circle(const std::vector<Eigen::Vector2d>& q, const Eigen::V
   return p.head<3>();
 }
 
+// Half the sampling interval along `d`: the median projection on d of the steps to the grid
+// neighbours (i+1, j) and (i, j+1) inside the object, the coarser of the two. The extreme
+// samples lie on average that far inside the true ends.
+double half_spacing_along(const PointGrid& grid, const std::vector<std::size_t>& indices,
+                          const Eigen::Vector3d& d) {
+  std::vector<char> in(grid.size(), 0);
+  for (std::size_t k : indices) in[k] = 1;
+  std::vector<double> along_i, along_j;
+  for (std::size_t k : indices) {
+    const int i = static_cast<int>(k % grid.width), j = static_cast<int>(k / grid.width);
+    if (i + 1 < grid.width && in[k + 1]) {
+      along_i.push_back(std::abs((grid.points[k + 1] - grid.points[k]).cast<double>().dot(d)));
+    }
+    if (j + 1 < grid.height && in[k + grid.width]) {
+      along_j.push_back(
+          std::abs((grid.points[k + grid.width] - grid.points[k]).cast<double>().dot(d)));
+    }
+  }
+  auto median = [](std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  return 0.5 * std::max(median(along_i), median(along_j));
+}
+
 }  // namespace
 
 double yaw_in_floor(const Eigen::Vector3d& direction, const Eigen::Vector3d& floor_normal) {
@@ -211,32 +237,57 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
   const double toward_viewer = viewer.dot(w0) > 0 ? 1.0 : -1.0;
   Eigen::VectorXd x0(3);
   x0 << psi0, -toward_viewer * 0.5 * r0, r0;
+  std::vector<Eigen::Vector3d> fit_points = q;
   auto residual = [&](const Eigen::VectorXd& x) {
     const Eigen::Vector2d w(-std::sin(x(0)), std::cos(x(0)));
-    Eigen::VectorXd r(q.size());
-    for (std::size_t k = 0; k < q.size(); ++k) {
-      const double lateral = Eigen::Vector2d(q[k].x(), q[k].y()).dot(w) - x(1);
-      r(k) = std::hypot(lateral, q[k].z() - x(2)) - x(2);
+    Eigen::VectorXd r(fit_points.size());
+    for (std::size_t k = 0; k < fit_points.size(); ++k) {
+      const Eigen::Vector3d& p = fit_points[k];
+      const double lateral = Eigen::Vector2d(p.x(), p.y()).dot(w) - x(1);
+      r(k) = std::hypot(lateral, p.z() - x(2)) - x(2);
     }
     return r;
   };
   Eigen::VectorXd x = least_squares(residual, x0, o.iterations);
+  // The end cap's face lies inside the cylinder: drop points off the surface by more than
+  // 3 robust σ (MAD) and refit on the rest.
+  for (int round = 0; round < 2; ++round) {
+    const Eigen::VectorXd r = residual(x);
+    std::vector<double> abs_r(r.size());
+    for (int k = 0; k < r.size(); ++k) abs_r[k] = std::abs(r(k));
+    std::nth_element(abs_r.begin(), abs_r.begin() + abs_r.size() / 2, abs_r.end());
+    const double cut = std::max(0.006, 3 * 1.4826 * abs_r[abs_r.size() / 2]);
+    std::vector<Eigen::Vector3d> kept;
+    for (int k = 0; k < r.size(); ++k) {
+      if (std::abs(r(k)) < cut) kept.push_back(fit_points[k]);
+    }
+    if (kept.size() < 6 || kept.size() == fit_points.size()) break;
+    fit_points = std::move(kept);
+    x = least_squares(residual, x, o.iterations);
+  }
   x(2) = std::clamp(x(2), r_min, r_max);
   const Eigen::Vector2d d(std::cos(x(0)), std::sin(x(0)));
   const Eigen::Vector2d w(-std::sin(x(0)), std::cos(x(0)));
-  double lo = 1e300, hi = -1e300;
-  for (const auto& p : q) {
-    const double t = Eigen::Vector2d(p.x(), p.y()).dot(d);
-    lo = std::min(lo, t);
-    hi = std::max(hi, t);
-  }
-  const Eigen::Vector2d mid = 0.5 * (lo + hi) * d + x(1) * w;
+  // The ends. The end nearer the sensor shows its cap face, whose points mark the end, but
+  // range noise there runs along the axis (grazing view): take a trimmed extreme. The far end
+  // shows only the rim, which the last samples fall short of by about half the sampling
+  // interval: take the extreme, widened by that.
+  std::vector<double> along;
+  for (const auto& p : q) along.push_back(Eigen::Vector2d(p.x(), p.y()).dot(d));
+  std::sort(along.begin(), along.end());
+  const std::size_t trim = along.size() / 50;
   out.axis = (d.x() * e1 + d.y() * e2).normalized();
+  const double margin = half_spacing_along(grid, indices, out.axis);
+  const double mid_along = 0.5 * (along.front() + along.back());
+  const bool viewer_at_hi = viewer.dot(d) > mid_along;
+  double lo = viewer_at_hi ? along.front() - margin : along[trim];
+  double hi = viewer_at_hi ? along[along.size() - 1 - trim] : along.back() + margin;
+  const Eigen::Vector2d mid = 0.5 * (lo + hi) * d + x(1) * w;
   out.radius = x(2);
   out.length = hi - lo;
   out.center = foot + mid.x() * e1 + mid.y() * e2 + x(2) * n;
   out.yaw = wrap_half_turn(x(0));
-  out.rms = std::sqrt(residual(x).squaredNorm() / q.size());
+  out.rms = std::sqrt(residual(x).squaredNorm() / fit_points.size());
   return out;
 }
 

@@ -48,3 +48,109 @@ INSTANTIATE_TEST_SUITE_P(Attitudes, PsfAttitudeTest,
 
 }  // namespace
 }  // namespace osr::cloud
+
+namespace osr::cloud {
+namespace {
+
+// A floor and a wall 2.2 m ahead facing the robot at `heading` (deg) about z.
+SyntheticScene floor_and_wall(double heading_deg) {
+  SyntheticScene scene;
+  scene.planes.push_back(testing::tilted_floor(0.0));
+  SyntheticPlane wall;
+  const double h = heading_deg * kDeg;
+  wall.normal = -Eigen::Vector3d(std::cos(h), std::sin(h), 0);
+  wall.offset = -2.2;
+  wall.label = kLabelWall;
+  scene.planes.push_back(wall);
+  scene.cylinders.push_back(lying_bottle(scene.planes[0], {1.0, -0.2, 0}, 1.0, 0.04, 0.25));
+  return scene;
+}
+
+// The found plane nearest in angle to `truth`.
+const Plane* match(const PlaneSet& found, const SyntheticPlane& truth) {
+  const Plane* best = nullptr;
+  for (const Plane& p : found.planes) {
+    if (!best || angle_deg(p.normal, truth.normal) < angle_deg(best->normal, truth.normal)) {
+      best = &p;
+    }
+  }
+  return best;
+}
+
+// Walls at several headings put their normals on working frame A's seam (n^x = 0) and, for
+// heading 90°, near its pole; PSF must find floor and wall in every case (§6.3).
+TEST(PsfTest, FindsFloorAndWallAtEveryHeading) {
+  for (double heading : {0.0, 30.0, 60.0}) {
+    const SyntheticScene scene = floor_and_wall(heading);
+    SyntheticScanOptions scan;
+    scan.pan = heading * kDeg;  // look at the wall
+    const PointGrid grid = testing::render(scene, 5, scan);
+    const PlaneSet found = find_planes_psf(grid, PsfOptions{});
+    ASSERT_GE(found.planes.size(), 2u) << heading;
+    for (const SyntheticPlane& truth : scene.planes) {
+      const Plane* p = match(found, truth);
+      ASSERT_NE(p, nullptr);
+      EXPECT_LT(angle_deg(p->normal, truth.normal), kPlaneAngleTolDeg) << heading;
+      EXPECT_LT(testing::offset_error(*p, truth), kPlaneOffsetTol) << heading;
+      EXPECT_GT(testing::precision_recall(grid, *p, truth.label).precision, 0.98) << heading;
+    }
+  }
+}
+
+// Normals exactly on the poles and seams of the working frames: the floor with the expected
+// normal set along x puts it on frame A's pole, so frame B must find it.
+TEST(PsfTest, FindsAPlaneWhoseNormalIsOnAWorkingFramePole) {
+  SyntheticScene scene;
+  scene.planes.push_back(testing::tilted_floor(0.0));
+  const PointGrid grid = testing::render(scene, 9);
+  for (const Eigen::Vector3d& expected :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)}) {
+    PsfOptions o;
+    o.expected_floor_normal = expected;
+    const PlaneSet found = find_planes_psf(grid, o);
+    ASSERT_GE(found.planes.size(), 1u) << expected.transpose();
+    EXPECT_LT(angle_deg(found.planes[0].normal, scene.planes[0].normal), kPlaneAngleTolDeg);
+    EXPECT_GT(found.planes[0].normal.z(), 0);  // faces the sensor above it
+  }
+}
+
+// Bottles and balls in the air, no plane anywhere: PSF reports none.
+TEST(PsfTest, SceneWithoutPlanesReportsNone) {
+  SyntheticScene scene;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 6; ++k) {
+    scene.spheres.push_back({{1.2 + 0.4 * u(rng), 0.6 * u(rng), 0.1 + 0.1 * u(rng)}, 0.12});
+    scene.cylinders.push_back({{0.9 + 0.3 * u(rng), 0.5 * u(rng), 0.15 * u(rng)},
+                               Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(),
+                               0.04,
+                               0.25});
+  }
+  const PointGrid grid = testing::render(scene, 2);
+  ASSERT_GT(grid.count_valid(), 2000u);
+  EXPECT_TRUE(find_planes_psf(grid, PsfOptions{}).planes.empty());
+}
+
+TEST(PsfTest, AllHoleAndTinyGridsGiveNoPlanes) {
+  EXPECT_TRUE(find_planes_psf(PointGrid{}, PsfOptions{}).planes.empty());
+  EXPECT_TRUE(find_planes_psf(PointGrid(80, 60), PsfOptions{}).planes.empty());
+  PointGrid tiny(4, 3);
+  for (std::size_t k = 0; k < tiny.size(); ++k)
+    tiny.points[k] = Eigen::Vector3f(k % 4 * 0.1f, k / 4 * 0.1f, 0);
+  const PlaneSet found = find_planes_psf(tiny, PsfOptions{});
+  EXPECT_TRUE(found.planes.empty());
+  EXPECT_EQ(found.plane_of_point.size(), tiny.size());
+}
+
+TEST(PsfTest, OptionsValidate) {
+  EXPECT_EQ(PsfOptions{}.validate(), "");
+  PsfOptions o;
+  o.tolerance = 0;
+  EXPECT_NE(o.validate(), "");
+  o = {};
+  o.normals.stride = 0;
+  EXPECT_NE(o.validate().find("normals"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace osr::cloud

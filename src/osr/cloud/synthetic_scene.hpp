@@ -49,7 +49,7 @@ struct SyntheticScanOptions {
   int angular_resolution = 1024;        // ARES
   int half_width_steps = 242;           // beams AFRT ± this (the chapter's 170°)
   double pan = 0.0;                     // α, rad
-  double tilt_min = 8.0 * M_PI / 180;   // β of the first row, rad (positive = nose down)
+  double tilt_min = 0.0;                // β of the first row, rad (positive = nose down)
   double tilt_max = 45.0 * M_PI / 180;  // β of the last row, rad
   double tilt_step = 0.5 * M_PI / 180;  // Δβ, rad (§5.4: 0.5°–1°)
   double min_range = 0.02;              // m: DMIN
