@@ -9,11 +9,12 @@ osr_add_library(io
     detail/yaml_reader.cpp
     head_config.cpp
     pcd.cpp
+    ply.cpp
     detail/lzf.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp"
   DEPS osr_geometry osr_cloud
   PRIVATE_DEPS yaml-cpp)
 
 osr_add_test(io_test
-  SOURCES head_config_test.cpp pcd_test.cpp
+  SOURCES head_config_test.cpp pcd_test.cpp ply_test.cpp
   DEPS osr_io)

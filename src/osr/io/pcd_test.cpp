@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <random>
 
+#include "osr/cloud/psf.hpp"
+#include "osr/cloud/rht.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/detail/lzf.hpp"
 
@@ -110,6 +112,34 @@ TEST(PcdTest, ReadsPclsOrganisedCompressedCloud) {
       EXPECT_LT(grid.points[p].z(), 5.0f);
     }
   }
+}
+
+// The real cloud has no truth; its table is the dominant plane: PSF's first plane holds the
+// largest share of the points, RHT finds the same plane, and the mug stands on it.
+TEST(PcdTest, RealCloudsTableIsTheDominantPlane) {
+  const std::string path =
+      std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data missing: " << path;
+  const cloud::PointGrid grid = read_pcd(path);
+  cloud::PsfOptions psf;
+  psf.viewpoint = Eigen::Vector3d::Zero();  // the stereo camera's origin
+  const cloud::PlaneSet planes = cloud::find_planes_psf(grid, psf);
+  ASSERT_GE(planes.planes.size(), 1u);
+  const cloud::Plane& table = planes.planes[0];
+  for (const auto& p : planes.planes) EXPECT_LE(p.inliers.size(), table.inliers.size());
+  EXPECT_GT(table.inliers.size(), grid.count_valid() / 3);
+  EXPECT_LT(table.rms, 0.008);
+  EXPECT_GT(table.offset, 0.3);  // in front of the camera
+  cloud::RhtOptions rht;
+  rht.viewpoint = Eigen::Vector3d::Zero();
+  std::mt19937_64 rng(1);
+  const cloud::PlaneSet by_rht = cloud::find_planes_rht(grid, rht, rng);
+  ASSERT_GE(by_rht.planes.size(), 1u);
+  EXPECT_GT(std::abs(by_rht.planes[0].normal.dot(table.normal)), std::cos(2.0 * M_PI / 180));
+  EXPECT_NEAR(by_rht.planes[0].offset, table.offset, 0.01);
+  std::printf("table: normal %.4f %.4f %.4f offset %.4f inliers %zu of %zu rms %.4f; planes %zu\n",
+              table.normal.x(), table.normal.y(), table.normal.z(), table.offset,
+              table.inliers.size(), grid.count_valid(), table.rms, planes.planes.size());
 }
 
 TEST(PcdTest, UnorganisedCloudLoadsAsOneRowAndSkipsOtherFields) {

@@ -1,0 +1,62 @@
+#include "osr/io/ply.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "osr/io/config_error.hpp"
+
+namespace osr::io {
+
+std::array<std::uint8_t, 3> label_colour(std::uint32_t label) {
+  static constexpr std::array<std::array<std::uint8_t, 3>, 6> kObjects = {
+      {{230, 40, 40}, {255, 140, 0}, {220, 0, 200}, {0, 200, 230}, {255, 230, 0}, {140, 90, 255}}};
+  if (label == 0) return {110, 110, 110};
+  if (label == 1) return {90, 120, 170};
+  if (label == 2) return {60, 170, 80};
+  if (label < 100) return {200, 200, 60};
+  return kObjects[(label - 100) % kObjects.size()];
+}
+
+std::string format_ply(const cloud::PointGrid& grid, const std::vector<std::uint32_t>& labels) {
+  if (!grid.consistent() || (!labels.empty() && labels.size() != grid.size())) {
+    throw InputError("<point grid>", "", "labels and points disagree in size");
+  }
+  const std::size_t n = grid.count_valid();
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\ncomment osr scan, coloured by label\n"
+      "element vertex " +
+      std::to_string(n) +
+      "\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  out.reserve(out.size() + n * 15);
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    if (!grid.points[k].allFinite()) continue;
+    char rec[15];
+    std::memcpy(rec, grid.points[k].data(), 12);
+    const auto c = label_colour(labels.empty() ? 0 : labels[k]);
+    std::memcpy(rec + 12, c.data(), 3);
+    out.append(rec, sizeof rec);
+  }
+  return out;
+}
+
+void write_ply(const std::string& path, const cloud::PointGrid& grid,
+               const std::vector<std::uint32_t>& labels) {
+  const std::string bytes = format_ply(grid, labels);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, "", "cannot write");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw InputError(path, "", "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(path, "", "cannot write");
+  }
+}
+
+}  // namespace osr::io
