@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
   osr::tools::add_demo_command(app);
   osr::tools::add_project_command(app);
+  osr::tools::add_scan_command(app);
   CLI::App* eval = app.add_subcommand("eval", "Measure a method against ground truth");
   eval->require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");

@@ -15,8 +15,8 @@ std::string NormalOptions::validate() const {
 
 namespace {
 
-// The neighbour difference in one grid direction with the stride grown to min_span; false
-// when it runs off the grid, meets a hole or spans more than max_span.
+// The difference to the nearest valid neighbour at a stride in [stride, max_stride] whose span
+// reaches min_span; false when there is none, or a span exceeds max_span (a depth jump).
 bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, const NormalOptions& o,
                     Eigen::Vector3f& out) {
   const Eigen::Vector3f& x = grid.at(i, j);
@@ -24,7 +24,7 @@ bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, const N
     const int ni = i + di * s, nj = j + dj * s;
     if (ni >= grid.width || nj >= grid.height) return false;
     const Eigen::Vector3f& y = grid.at(ni, nj);
-    if (!y.allFinite()) return false;
+    if (!y.allFinite()) continue;  // a hole: try the next stride
     out = y - x;
     const double len = out.norm();
     if (len > o.max_span) return false;

@@ -13,10 +13,11 @@ namespace osr::cloud {
 
 struct NormalOptions {
   int stride = 3;  // s, grid steps: the smallest neighbour interval used (Eq. 19–21)
-  // m: s grows, per point and per direction, until |l| (|m|) reaches this span, so that the
-  // span is 5–10× the URG's noise (±10 mm) wherever the beams are dense (6 mm apart at 1 m).
+  // m: s grows, per point and per direction, over holes and until |l| (|m|) reaches this
+  // span, so that the span is 5–10× the URG's noise (±10 mm) wherever the beams are dense
+  // (6 mm apart at 1 m). 0 with max_stride = stride: the chapter's fixed stride.
   double min_span = 0.04;
-  int max_stride = 24;     // grid steps: s grows no further than this
+  int max_stride = 64;     // grid steps: s grows no further than this (dense clouds need many)
   double max_span = 0.25;  // m: a longer |l| or |m| straddles a depth jump: no normal
   // sin of the smallest angle between l and m; below it the triangle is degenerate.
   double min_sin_angle = 0.2;
@@ -24,8 +25,9 @@ struct NormalOptions {
 };
 
 // Unit normal per point, canonical with n^x ≥ 0 (ALGORITHMS.md §6.3 "Unoriented normals");
-// NaN where the point, or a neighbour at the chosen stride, is a hole, the spans fall outside
-// [min_span·0 … max_span], or l and m are nearly parallel. Never a normal from missing data.
+// NaN where the point is a hole, no valid neighbour at a stride in [stride, max_stride]
+// reaches min_span in either direction, a span exceeds max_span, or l and m are nearly
+// parallel. Never a normal from missing data.
 std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const NormalOptions& options);
 
 // The chapter's normal angles (Eq. 20), rad, of a normal (flipped first to n^x ≥ 0): θ, φ in

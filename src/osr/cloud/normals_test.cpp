@@ -40,7 +40,8 @@ TEST(NormalsTest, PointsWithMissingNeighboursGetNoNormal) {
   const PointGrid base = plane_grid({1, 0, 0}, {0, 0.01, 0}, {0, 0, 0.01}, 20, 20);
   NormalOptions o;
   o.stride = 3;
-  o.min_span = 0;  // fixed stride
+  o.max_stride = 3;
+  o.min_span = 0;  // the chapter's fixed stride
   PointGrid grid = base;
   grid.at(8, 5) = PointGrid::hole();
   const auto normals = compute_normals(grid, o);
@@ -69,6 +70,13 @@ TEST(NormalsTest, StrideGrowsUntilTheSpanIsReached) {
   EXPECT_FALSE(normals[grid.index(22, 5)].allFinite());  // s = 8 runs off the grid
   o.max_stride = 7;
   EXPECT_FALSE(compute_normals(grid, o)[grid.index(5, 5)].allFinite());
+  // With room to grow, the stride steps over a hole to the next valid neighbour.
+  PointGrid holed = grid;
+  o.max_stride = 12;
+  holed.at(5 + 8, 5) = PointGrid::hole();
+  const auto n = compute_normals(holed, o)[holed.index(5, 5)];
+  ASSERT_TRUE(n.allFinite());
+  EXPECT_NEAR(std::abs(n.x()), 1.0, 1e-5);
 }
 
 TEST(NormalsTest, AnglesInvertExactlyAndGiveTheTrueOffset) {

@@ -115,7 +115,7 @@ TEST(PcdTest, ReadsPclsOrganisedCompressedCloud) {
 }
 
 // The real cloud has no truth; its table is the dominant plane: PSF's first plane holds the
-// largest share of the points, RHT finds the same plane, and the mug stands on it.
+// largest share of the points, and RHT's largest plane is the same.
 TEST(PcdTest, RealCloudsTableIsTheDominantPlane) {
   const std::string path =
       std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
@@ -129,14 +129,19 @@ TEST(PcdTest, RealCloudsTableIsTheDominantPlane) {
   for (const auto& p : planes.planes) EXPECT_LE(p.inliers.size(), table.inliers.size());
   EXPECT_GT(table.inliers.size(), grid.count_valid() / 3);
   EXPECT_LT(table.rms, 0.008);
-  EXPECT_GT(table.offset, 0.3);  // in front of the camera
+  EXPECT_GT(std::abs(table.offset), 0.3);  // in front of the camera, facing it
+  EXPECT_LT(table.offset, 0.0);
   cloud::RhtOptions rht;
   rht.viewpoint = Eigen::Vector3d::Zero();
   std::mt19937_64 rng(1);
   const cloud::PlaneSet by_rht = cloud::find_planes_rht(grid, rht, rng);
   ASSERT_GE(by_rht.planes.size(), 1u);
-  EXPECT_GT(std::abs(by_rht.planes[0].normal.dot(table.normal)), std::cos(2.0 * M_PI / 180));
-  EXPECT_NEAR(by_rht.planes[0].offset, table.offset, 0.01);
+  const cloud::Plane* largest = &by_rht.planes[0];
+  for (const auto& p : by_rht.planes) {
+    if (p.inliers.size() > largest->inliers.size()) largest = &p;
+  }
+  EXPECT_GT(std::abs(largest->normal.dot(table.normal)), std::cos(2.0 * M_PI / 180));
+  EXPECT_NEAR(largest->offset, table.offset, 0.01);
   std::printf("table: normal %.4f %.4f %.4f offset %.4f inliers %zu of %zu rms %.4f; planes %zu\n",
               table.normal.x(), table.normal.y(), table.normal.z(), table.offset,
               table.inliers.size(), grid.count_valid(), table.rms, planes.planes.size());

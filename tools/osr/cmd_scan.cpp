@@ -1,0 +1,112 @@
+// osr scan: planes, objects and bottle postures of one organised point cloud (chapter §3.2).
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "osr/cloud/scan_measurement.hpp"
+#include "osr/io/config_error.hpp"
+#include "osr/io/pcd.hpp"
+#include "osr/io/ply.hpp"
+#include "scan_json.hpp"
+#include "scan_render.hpp"
+
+namespace osr::tools {
+namespace {
+
+struct ScanCommandOptions {
+  std::string input;
+  std::string method = "psf";
+  std::string ply;
+  std::string png;
+  std::vector<double> viewpoint{0.0, 0.0, 0.4};
+  std::vector<double> floor_normal{0.0, 0.0, 1.0};
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+cloud::PointGrid load_grid(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw io::InputError(path, "", "no such file");
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".pcd") return io::read_pcd(path);
+  throw io::InputError(path, "",
+                       "expected a .pcd file (scan_raw.txt input needs the tilt assembly, "
+                       "lrf::assemble_tilt_scan, which this build lacks)");
+}
+
+void run(const ScanCommandOptions& o) {
+  const cloud::PointGrid grid = load_grid(o.input);
+  cloud::ScanMeasurementOptions options;
+  options.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
+  const Eigen::Vector3d viewpoint(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2]);
+  const Eigen::Vector3d floor(o.floor_normal[0], o.floor_normal[1], o.floor_normal[2]);
+  if (!(floor.norm() > 0)) throw CLI::ValidationError("--floor-normal", "must be non-zero");
+  options.psf.viewpoint = options.rht.viewpoint = viewpoint;
+  options.psf.expected_floor_normal = options.rht.expected_floor_normal = floor;
+  options.seed = o.seed;
+  const auto t0 = std::chrono::steady_clock::now();
+  const cloud::ScanMeasurement m = cloud::measure_scan(grid, options);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.ply.empty()) io::write_ply(o.ply, grid, m.labels);
+  if (!o.png.empty()) write_scan_png(o.png, grid, m);
+  if (o.json) {
+    std::printf("%s\n", scan_json(m, ms).dump(2).c_str());
+    return;
+  }
+  std::printf("%s: %d×%d grid, %zu valid points, method %s, %.1f ms\n", o.input.c_str(), grid.width,
+              grid.height, grid.count_valid(), o.method.c_str(), ms);
+  for (std::size_t p = 0; p < m.planes.planes.size(); ++p) {
+    const auto& pl = m.planes.planes[p];
+    std::printf("plane %zu%s: normal (%.4f, %.4f, %.4f) offset %.4f m, %zu inliers, rms %.1f mm\n",
+                p, static_cast<int>(p) == m.floor ? " (floor)" : "", pl.normal.x(), pl.normal.y(),
+                pl.normal.z(), pl.offset, pl.inliers.size(), pl.rms * 1000);
+  }
+  for (std::size_t k = 0; k < m.objects.size(); ++k) {
+    const auto& b = m.objects[k].posture;
+    char yaw[32] = "-";
+    if (!b.standing) std::snprintf(yaw, sizeof yaw, "%.1f°", b.yaw * 180 / M_PI);
+    std::printf(
+        "object %zu: %s, centre (%.3f, %.3f, %.3f) m, axis (%.3f, %.3f, %.3f), length %.0f "
+        "mm, radius %.0f mm, yaw %s, %zu points\n",
+        k, b.standing ? "standing" : "lying", b.center.x(), b.center.y(), b.center.z(), b.axis.x(),
+        b.axis.y(), b.axis.z(), b.length * 1000, b.radius * 1000, yaw, b.points);
+  }
+  if (m.planes.planes.empty()) std::printf("no plane found\n");
+  if (m.objects.empty()) std::printf("no object found\n");
+}
+
+}  // namespace
+
+void add_scan_command(CLI::App& app) {
+  auto o = std::make_shared<ScanCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "scan", "Planes (PSF or RHT), objects and bottle postures of an organised point cloud");
+  cmd->add_option("--input", o->input,
+                  "organised cloud: FILE.pcd (ascii, binary, binary_compressed)")
+      ->required();
+  cmd->add_option("--method", o->method, "plane finder")
+      ->check(CLI::IsMember({"psf", "rht"}))
+      ->capture_default_str();
+  cmd->add_option("--ply", o->ply, "write the points coloured by label to this PLY file");
+  cmd->add_option("--png", o->png, "write a top and side view coloured by label to this PNG");
+  cmd->add_option("--viewpoint", o->viewpoint, "sensor position X,Y,Z in the cloud's frame, m")
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
+  cmd->add_option("--floor-normal", o->floor_normal,
+                  "expected floor normal X,Y,Z in the cloud's frame")
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "RHT's random seed")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace osr::tools
