@@ -21,7 +21,7 @@ struct RhtOptions {
   PlaneSupportOptions support;  // what an accepted plane must have
   double min_distance = 0.05;   // m: d_min, shortest side of a triple (§7.3: 30 mm)
   double max_distance = 0.5;    // m: d_max, longest side of a triple
-  int sample_window = 30;       // grid steps: p2, p3 are drawn within this of p1 (local sampling)
+  int sample_window = 60;       // grid steps: p2, p3 are drawn within this of p1 (local sampling)
   double tolerance = 0.02;      // m: ε, inlier distance (2σ of the URG at 2 m)
   double angle_bin_deg = 2.0;   // deg: φ ring width and θ cell width on the equator
   double rho_bin = 0.01;        // m: ρ cell width
