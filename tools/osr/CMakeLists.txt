@@ -4,6 +4,7 @@ add_executable(osr_cli
   cmd_project.cpp
   head_options.cpp
   cmd_scan.cpp
+  cmd_eval_scan.cpp
   scan_render.cpp)
 set_target_properties(osr_cli PROPERTIES OUTPUT_NAME osr)
 target_link_libraries(osr_cli PRIVATE osr_app osr_io osr_geometry osr_lrf CLI11::CLI11

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
   (void)eval;
+  osr::tools::add_eval_scan_command(*eval);
   (void)bench;
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@ osr_add_library(cloud
     bottle_posture.cpp
     scan_measurement.cpp
     synthetic_scene.cpp
+    scan_evaluation.cpp
   DEPS osr_geometry)
 
 osr_add_test(cloud_test
@@ -20,4 +21,5 @@ osr_add_test(cloud_test
     bottle_posture_test.cpp
     scan_measurement_test.cpp
     synthetic_scene_test.cpp
+    scan_evaluation_test.cpp
   DEPS osr_cloud)

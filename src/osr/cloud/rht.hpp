@@ -28,7 +28,9 @@ struct RhtOptions {
   double rho_max = 6.0;         // m: offsets beyond are not voted
   int threshold = 40;           // t: votes that make a cell a plane candidate
   int max_planes = 8;           // MaxPlanes
-  double min_remaining_fraction = 0.2;  // MinSizeAllPoints: stop below this share of the start
+  // MinSizeAllPoints: stop below this share of the start (3DTK: 20 %; a floor alone often
+  // holds more than 80 % of a tilt scan, and the walls behind it must still be found).
+  double min_remaining_fraction = 0.02;
   int trash_max = 10;                   // TrashMax: candidates in a row that fail the support test
   long long max_draws = 200000;         // triples drawn at most (the search always ends)
   // When set, stop after the first plane within floor_angle_deg of expected_floor_normal.
