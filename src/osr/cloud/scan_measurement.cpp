@@ -12,6 +12,10 @@ std::string ScanMeasurementOptions::validate() const {
   if (auto e = posture.validate(); !e.empty()) return "posture: " + e;
   if (!(floor_angle_deg > 0 && floor_angle_deg < 90)) return "floor_angle_deg must lie in (0, 90)";
   if (!(max_object_height > 0)) return "max_object_height must be > 0";
+  if (!(remnant_distance > 0 && remnant_fraction > 0 && remnant_fraction <= 1)) {
+    return "need remnant_distance > 0 and remnant_fraction in (0, 1]";
+  }
+  if (!(max_centre_offset > 0)) return "max_centre_offset must be > 0";
   return {};
 }
 
@@ -52,9 +56,26 @@ ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions
     }
     use[k] = 1;
   }
-  for (auto& indices : segment_objects(grid, use, o.segment)) {
+  for (auto& indices : segment_objects(grid, use, viewpoint, o.segment)) {
+    bool remnant = false;
+    for (std::size_t p = 0; p < out.planes.planes.size() && !remnant; ++p) {
+      if (static_cast<int>(p) == out.floor) continue;
+      std::size_t near = 0;
+      for (std::size_t k : indices) {
+        near += std::abs(out.planes.planes[p].distance(grid.points[k].cast<double>())) <
+                o.remnant_distance;
+      }
+      remnant = near >= o.remnant_fraction * static_cast<double>(indices.size());
+    }
+    if (remnant) continue;
     auto posture = estimate_bottle_posture(grid, indices, floor, viewpoint, o.posture);
     if (!posture) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::size_t k : indices) centroid += grid.points[k].cast<double>();
+    centroid /= static_cast<double>(indices.size());
+    if (!posture->center.allFinite() || (posture->center - centroid).norm() > o.max_centre_offset) {
+      continue;
+    }
     const auto id = static_cast<std::uint32_t>(out.objects.size());
     for (std::size_t k : indices) out.labels[k] = kMeasuredObjectBase + id;
     out.objects.push_back({*posture, std::move(indices)});

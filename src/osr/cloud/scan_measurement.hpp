@@ -27,7 +27,13 @@ struct ScanMeasurementOptions {
   // floor normal (§7.3: about 15°; 20° so that a 15° error in the predicted attitude holds).
   double floor_angle_deg = 20.0;
   double max_object_height = 0.5;  // m: points higher above the floor are not objects
-  std::uint64_t seed = 1;          // RHT's random draws
+  // m: an object whose points lie mostly (remnant_fraction) this close to a plane other than
+  // the floor is that plane's noise tail (the URG's σ reaches 15 mm at 3 m), not an object.
+  double remnant_distance = 0.05;
+  double remnant_fraction = 0.8;
+  // m: a fitted centre farther than this from the centroid of its points is a failed fit.
+  double max_centre_offset = 0.25;
+  std::uint64_t seed = 1;  // RHT's random draws
   std::string validate() const;
 };
 

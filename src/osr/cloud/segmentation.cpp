@@ -6,7 +6,7 @@ namespace osr::cloud {
 
 std::string SegmentOptions::validate() const {
   if (window < 1) return "window must be >= 1";
-  if (!(max_gap > 0)) return "max_gap must be > 0";
+  if (!(max_gap > 0) || !(gap_per_metre >= 0)) return "need max_gap > 0, gap_per_metre >= 0";
   if (min_points < 1) return "min_points must be >= 1";
   if (!(min_extent >= 0 && max_extent > min_extent)) return "need 0 <= min_extent < max_extent";
   return {};
@@ -14,11 +14,12 @@ std::string SegmentOptions::validate() const {
 
 std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const std::vector<char>& use,
+                                                      const Eigen::Vector3d& viewpoint,
                                                       const SegmentOptions& o) {
   std::vector<std::vector<std::size_t>> objects;
   if (use.size() != grid.size()) return objects;
   std::vector<char> seen(grid.size(), 0);
-  const float gap2 = static_cast<float>(o.max_gap * o.max_gap);
+  const Eigen::Vector3f view = viewpoint.cast<float>();
   std::vector<std::size_t> stack;
   for (std::size_t seed = 0; seed < grid.size(); ++seed) {
     if (seen[seed] || !use[seed] || !grid.points[seed].allFinite()) continue;
@@ -36,7 +37,9 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
           if (ni < 0 || nj < 0 || ni >= grid.width || nj >= grid.height) continue;
           const std::size_t q = grid.index(ni, nj);
           if (seen[q] || !use[q] || !grid.points[q].allFinite()) continue;
-          if ((grid.points[q] - grid.points[k]).squaredNorm() > gap2) continue;
+          const float gap =
+              static_cast<float>(o.max_gap + o.gap_per_metre * (grid.points[k] - view).norm());
+          if ((grid.points[q] - grid.points[k]).squaredNorm() > gap * gap) continue;
           seen[q] = 1;
           stack.push_back(q);
         }

@@ -3,6 +3,7 @@
 // grid neighbours within a small index window join when their 3-D gap is below a threshold;
 // the connected components pass size filters.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -12,17 +13,22 @@
 namespace osr::cloud {
 
 struct SegmentOptions {
-  int window = 2;            // grid steps: neighbours up to this far in i and j are tested
-  double max_gap = 0.03;     // m: 3-D gap that still joins (≈ 2 tilt steps of 0.5° at 1.5 m)
-  int min_points = 25;       // points an object needs
+  int window = 2;         // grid steps: neighbours up to this far in i and j are tested
+  double max_gap = 0.02;  // m: 3-D gap that still joins, near the sensor (§7.6.2: 15–20 mm)
+  // m per m of range from the viewpoint added to max_gap: the grid's spacing grows with range
+  // (0.5° tilt steps are 17 mm apart at 2 m) and so does the URG's noise (1 %).
+  double gap_per_metre = 0.012;
+  int min_points = 15;       // points an object needs
   double min_extent = 0.04;  // m: its largest extent must reach this (not a speck)
   double max_extent = 0.6;   // m: and not exceed this (not a wall remnant)
   std::string validate() const;
 };
 
 // Components of the points with use[k] != 0, each a list of grid indices, largest first.
+// `viewpoint` (the sensor, grid frame) sets the range for gap_per_metre.
 std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const std::vector<char>& use,
+                                                      const Eigen::Vector3d& viewpoint,
                                                       const SegmentOptions& options);
 
 }  // namespace osr::cloud
