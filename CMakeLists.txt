@@ -4,6 +4,7 @@ project(osr VERSION 0.1.0 DESCRIPTION "Sensor head software for an outdoor litte
 
 option(OSR_BUILD_TESTS "Build the unit and integration tests" ON)
 option(OSR_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OSR_BUILD_PCL_BENCH "Build PCL's RANSAC as the baseline of osr bench scan (needs libpcl-dev)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OsrTarget)

@@ -5,6 +5,7 @@ add_executable(osr_cli
   head_options.cpp
   cmd_scan.cpp
   cmd_eval_scan.cpp
+  cmd_bench_scan.cpp
   scan_render.cpp)
 set_target_properties(osr_cli PROPERTIES OUTPUT_NAME osr)
 target_link_libraries(osr_cli PRIVATE osr_app osr_io osr_geometry osr_lrf CLI11::CLI11
@@ -12,3 +13,17 @@ target_link_libraries(osr_cli PRIVATE osr_app osr_io osr_geometry osr_lrf CLI11:
 target_link_libraries(osr_cli PRIVATE osr_cloud opencv_imgproc)
 target_compile_definitions(osr_cli PRIVATE OSR_VERSION="${PROJECT_VERSION}")
 osr_set_target_options(osr_cli)
+
+# `osr bench scan`'s baseline, PCL's RANSAC plane segmentation: benchmark-only (make bench).
+# Debian 12's PCL config fails on its VTK dependency unless VTK lookup is disabled.
+if(OSR_BUILD_PCL_BENCH)
+  set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+  find_package(PCL REQUIRED COMPONENTS common segmentation)
+  add_library(osr_pcl_baseline STATIC pcl_ransac.cpp)
+  target_include_directories(osr_pcl_baseline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(osr_pcl_baseline PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(osr_pcl_baseline PUBLIC osr_cloud PRIVATE ${PCL_LIBRARIES})
+  osr_set_target_options(osr_pcl_baseline)
+  target_link_libraries(osr_cli PRIVATE osr_pcl_baseline)
+  target_compile_definitions(osr_cli PRIVATE OSR_HAVE_PCL=1)
+endif()

@@ -11,6 +11,7 @@ void add_demo_command(CLI::App& app);
 void add_project_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_eval_scan_command(CLI::App& eval);
+void add_bench_scan_command(CLI::App& bench);
 
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
 // (created in main.cpp). Benchmarks report with app::BenchReport.

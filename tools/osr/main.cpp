@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   (void)eval;
   osr::tools::add_eval_scan_command(*eval);
   (void)bench;
+  osr::tools::add_bench_scan_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -17,8 +17,8 @@ namespace {
 
 // The difference to the nearest valid neighbour at a stride in [stride, max_stride] whose span
 // reaches min_span; false when there is none, or a span exceeds max_span (a depth jump).
-bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, const NormalOptions& o,
-                    Eigen::Vector3f& out) {
+bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, float min_span2,
+                    float max_span2, const NormalOptions& o, Eigen::Vector3f& out) {
   const Eigen::Vector3f& x = grid.at(i, j);
   for (int s = o.stride; s <= o.max_stride; ++s) {
     const int ni = i + di * s, nj = j + dj * s;
@@ -26,9 +26,9 @@ bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, const N
     const Eigen::Vector3f& y = grid.at(ni, nj);
     if (!y.allFinite()) continue;  // a hole: try the next stride
     out = y - x;
-    const double len = out.norm();
-    if (len > o.max_span) return false;
-    if (len >= o.min_span) return true;
+    const float len2 = out.squaredNorm();
+    if (len2 > max_span2) return false;
+    if (len2 >= min_span2) return true;
   }
   return false;
 }
@@ -37,11 +37,14 @@ bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, const N
 
 std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const NormalOptions& o) {
   std::vector<Eigen::Vector3f> normals(grid.size(), PointGrid::hole());
+  const float min_span2 = static_cast<float>(o.min_span * o.min_span);
+  const float max_span2 = static_cast<float>(o.max_span * o.max_span);
   for (int j = 0; j < grid.height; ++j) {
     for (int i = 0; i < grid.width; ++i) {
       if (!grid.valid(i, j)) continue;
       Eigen::Vector3f l, m;
-      if (!neighbour_span(grid, i, j, 1, 0, o, l) || !neighbour_span(grid, i, j, 0, 1, o, m)) {
+      if (!neighbour_span(grid, i, j, 1, 0, min_span2, max_span2, o, l) ||
+          !neighbour_span(grid, i, j, 0, 1, min_span2, max_span2, o, m)) {
         continue;
       }
       Eigen::Vector3f n = l.cross(m);  // Eq. 21

@@ -56,7 +56,6 @@ std::optional<Plane> fit_plane(const PointGrid& grid, const std::vector<std::siz
     p.offset = -p.offset;
   }
   p.rms = std::sqrt(std::max(0.0, ev(0)));
-  p.inliers = indices;
   return p;
 }
 
@@ -76,8 +75,17 @@ std::optional<Plane> refine_plane(const PointGrid& grid, const std::vector<char>
                                   Eigen::Vector3d normal, double offset, double tolerance,
                                   int iterations, const Eigen::Vector3d& viewpoint) {
   std::optional<Plane> plane;
+  // The refits move the plane by far less than the tolerance: search a band three times as
+  // wide once, then refit within it.
+  const auto band = collect_inliers(grid, available, normal, offset, 3 * tolerance);
   for (int it = 0; it < iterations; ++it) {
-    const auto inliers = collect_inliers(grid, available, normal, offset, tolerance);
+    std::vector<std::size_t> inliers;
+    const Eigen::Vector3f n = normal.cast<float>();
+    for (std::size_t k : band) {
+      if (std::abs(n.dot(grid.points[k]) - static_cast<float>(offset)) < tolerance) {
+        inliers.push_back(k);
+      }
+    }
     plane = fit_plane(grid, inliers, viewpoint);
     if (!plane) return std::nullopt;
     normal = plane->normal;

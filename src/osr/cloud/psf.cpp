@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace osr::cloud {
 
@@ -91,17 +92,27 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     voting[k] = available[k] && normals[k].allFinite();
   }
 
-  int rejections = 0;
-  while (static_cast<int>(out.planes.size()) < o.max_planes && rejections <= o.max_rejections) {
-    // Step 3: the (θ, φ) histograms (Eq. 20 in each working frame).
-    std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
+  // Each normal's (θ, φ) bin in both working frames (Eq. 20), once: −1 inside a polar cap.
+  std::array<std::vector<std::int32_t>, 2> bin_of;
+  for (int f = 0; f < 2; ++f) {
+    bin_of[f].assign(grid.size(), -1);
+    AngleHistogram layout(bins);
     for (std::size_t k = 0; k < grid.size(); ++k) {
       if (!voting[k]) continue;
-      const Eigen::Vector3d n = normals[k].cast<double>();
-      for (int f = 0; f < 2; ++f) {
-        const NormalAngles a = normal_angles(work_from_grid[f] * n);
-        if (std::abs(a.phi) > max_phi) continue;
-        ++hist[f].at(hist[f].bin_of(a.theta), hist[f].bin_of(a.phi));
+      const NormalAngles a = normal_angles(work_from_grid[f] * normals[k].cast<double>());
+      if (std::abs(a.phi) > max_phi) continue;
+      bin_of[f][k] = layout.bin_of(a.theta) * bins + layout.bin_of(a.phi);
+    }
+  }
+
+  int rejections = 0;
+  while (static_cast<int>(out.planes.size()) < o.max_planes && rejections <= o.max_rejections) {
+    // Step 3: the (θ, φ) histograms of the normals still voting.
+    std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
+    for (int f = 0; f < 2; ++f) {
+      for (std::size_t k = 0; k < grid.size(); ++k) {
+        if (voting[k] && bin_of[f][k] >= 0)
+          ++hist[f].counts[static_cast<std::size_t>(bin_of[f][k])];
       }
     }
     int best = 0, best_f = 0, best_t = 0, best_p = 0;
@@ -120,12 +131,19 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     Eigen::Vector3d n0 =
         work_from_grid[best_f].transpose() *
         normal_from_angles(hist[best_f].centre(best_t), hist[best_f].centre(best_p));
+    // Candidates once (a wider cone), then mean-shift iterations over them only.
+    const double cos_wide = std::cos(std::min(89.0, 1.5 * o.peak_window_deg) * kDeg);
+    std::vector<std::size_t> candidates;
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      if (voting[k] && std::abs(normals[k].cast<double>().dot(n0)) >= cos_wide) {
+        candidates.push_back(k);
+      }
+    }
     std::vector<std::size_t> support;
     for (int it = 0; it < 4; ++it) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       support.clear();
-      for (std::size_t k = 0; k < grid.size(); ++k) {
-        if (!voting[k]) continue;
+      for (std::size_t k : candidates) {
         const Eigen::Vector3d n = normals[k].cast<double>();
         const double c = n.dot(n0);
         if (std::abs(c) < cos_window) continue;
@@ -169,9 +187,13 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     }
     const double rho0 = rho_n > 0 ? rho_sum / rho_n : rho_peak;
 
-    // Step 6 + least-squares refinement, then the support test.
-    std::optional<Plane> plane = detail::refine_plane(grid, available, n_peak, rho0, o.tolerance,
-                                                      o.support.refit_iterations, o.viewpoint);
+    // Step 6 + least-squares refinement, then the support test. A peak whose supporting
+    // normals in the ρ' band cannot make min_points is rejected without refining.
+    std::optional<Plane> plane;
+    if (rho_n >= o.support.min_points * o.support.min_agreeing) {
+      plane = detail::refine_plane(grid, available, n_peak, rho0, o.tolerance,
+                                   o.support.refit_iterations, o.viewpoint);
+    }
     if (plane && detail::plane_supported(grid, *plane, normals, o.support)) {
       const int id = static_cast<int>(out.planes.size());
       for (std::size_t k : plane->inliers) {

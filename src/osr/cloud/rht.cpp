@@ -19,8 +19,8 @@ std::string RhtOptions::validate() const {
   if (!(angle_bin_deg >= 0.1 && angle_bin_deg <= 30)) return "angle_bin_deg must lie in [0.1, 30]";
   if (!(rho_bin > 0 && rho_max > rho_bin)) return "need 0 < rho_bin < rho_max";
   if (threshold < 1) return "threshold must be >= 1";
-  if (max_planes < 0 || trash_max < 0 || max_draws < 0) {
-    return "max_planes, trash_max and max_draws must be >= 0";
+  if (max_planes < 0 || trash_max < 0 || max_draws < 0 || max_draws_without_plane < 1) {
+    return "max_planes, trash_max, max_draws must be >= 0 and max_draws_without_plane >= 1";
   }
   if (!(min_remaining_fraction >= 0 && min_remaining_fraction < 1)) {
     return "min_remaining_fraction must lie in [0, 1)";
@@ -92,6 +92,7 @@ PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3
   const double start = static_cast<double>(remaining.size());
   std::unordered_map<long long, Cell> accumulator;
   int trash = 0;
+  long long last_accept = 0;
   const int w = o.sample_window;
   std::uniform_int_distribution<int> offset(-w, w);
 
@@ -112,6 +113,7 @@ PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3
 
   while (out.draws < o.max_draws && static_cast<int>(out.planes.size()) < o.max_planes &&
          trash <= o.trash_max && remaining.size() >= 3 &&
+         out.draws - last_accept < o.max_draws_without_plane &&
          static_cast<double>(remaining.size()) >= o.min_remaining_fraction * start) {
     ++out.draws;
     // Steps 1–2: a triple, p2 and p3 near p1, with every side in [d_min, d_max].
@@ -153,6 +155,7 @@ PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3
       continue;
     }
     trash = 0;
+    last_accept = out.draws;
     const int id = static_cast<int>(out.planes.size());
     for (std::size_t k : plane->inliers) {
       available[k] = 0;

@@ -31,8 +31,10 @@ struct RhtOptions {
   // MinSizeAllPoints: stop below this share of the start (3DTK: 20 %; a floor alone often
   // holds more than 80 % of a tilt scan, and the walls behind it must still be found).
   double min_remaining_fraction = 0.02;
-  int trash_max = 10;                   // TrashMax: candidates in a row that fail the support test
-  long long max_draws = 200000;         // triples drawn at most (the search always ends)
+  int trash_max = 10;            // TrashMax: candidates in a row that fail the support test
+  long long max_draws = 200000;  // triples drawn at most (the search always ends)
+  // Stop after this many draws without an accepted plane: what is left has none.
+  long long max_draws_without_plane = 50000;
   // When set, stop after the first plane within floor_angle_deg of expected_floor_normal.
   bool floor_only = false;
   Eigen::Vector3d expected_floor_normal = Eigen::Vector3d::UnitZ();  // Σr

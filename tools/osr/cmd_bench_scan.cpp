@@ -1,0 +1,122 @@
+// osr bench scan: PSF and RHT floor extraction at 20k, 100k and 400k points, beside PCL's
+// RANSAC plane segmentation (when built with -DOSR_BUILD_PCL_BENCH=ON), with floor-inlier F1
+// against the synthetic scene's truth labels.
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "osr/app/bench_harness.hpp"
+#include "osr/cloud/psf.hpp"
+#include "osr/cloud/rht.hpp"
+#include "osr/cloud/synthetic_scene.hpp"
+#ifdef OSR_HAVE_PCL
+#include "pcl_ransac.hpp"
+#endif
+
+namespace osr::tools {
+namespace {
+
+struct BenchScanOptions {
+  bool json = false;
+  int runs = 7;
+};
+
+// A street scene: floor, a wall 2.5 m ahead, three bottles; `points` grid points (485 beams ×
+// rows, the tilt step shrunk to fit).
+cloud::PointGrid bench_cloud(int points) {
+  cloud::SyntheticScene scene;
+  scene.planes.push_back({});
+  cloud::SyntheticPlane wall;
+  wall.normal = {-1, 0, 0};
+  wall.offset = -2.5;
+  wall.label = cloud::kLabelWall;
+  scene.planes.push_back(wall);
+  scene.cylinders.push_back(cloud::lying_bottle(scene.planes[0], {0.8, 0.1, 0}, 0.5, 0.035, 0.22));
+  scene.cylinders.push_back(cloud::lying_bottle(scene.planes[0], {1.3, -0.4, 0}, -1.0, 0.04, 0.28));
+  scene.cylinders.push_back(cloud::standing_bottle(scene.planes[0], {1.6, 0.5, 0}, 0.033, 0.2));
+  cloud::SyntheticScanOptions scan;
+  const int rows = std::max(2, points / (2 * scan.half_width_steps + 1));
+  scan.tilt_step = (scan.tilt_max - scan.tilt_min) / (rows - 1);
+  std::mt19937_64 rng(42);
+  return cloud::render_synthetic_scan(scene, scan, rng);
+}
+
+// F1 of `inliers` against the points labelled floor.
+double floor_f1(const cloud::PointGrid& grid, const std::vector<std::size_t>& inliers) {
+  std::size_t tp = 0, truth = 0;
+  for (std::size_t k : inliers) tp += grid.labels[k] == cloud::kLabelFloor;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    truth += grid.points[k].allFinite() && grid.labels[k] == cloud::kLabelFloor;
+  }
+  if (inliers.empty() || truth == 0) return 0.0;
+  const double p = static_cast<double>(tp) / inliers.size(), r = static_cast<double>(tp) / truth;
+  return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
+}
+
+// The inliers of the first plane within 20° of z (the floor), or none.
+std::vector<std::size_t> floor_inliers(const cloud::PlaneSet& planes) {
+  for (const auto& p : planes.planes) {
+    if (std::abs(p.normal.z()) > std::cos(20 * M_PI / 180)) return p.inliers;
+  }
+  return {};
+}
+
+void run(const BenchScanOptions& o) {
+  app::BenchOptions bench_options;
+  bench_options.runs = o.runs;
+  app::BenchReport report("scan", bench_options);
+  for (const auto& [label, n] : {std::pair{"20k", 20000}, {"100k", 100000}, {"400k", 400000}}) {
+    const cloud::PointGrid grid = bench_cloud(n);
+    const std::string tag(label);
+    report.add_figure("valid_points_" + tag, static_cast<double>(grid.count_valid()));
+    cloud::PsfOptions psf;
+    psf.viewpoint = cloud::SyntheticScanOptions{}.kinematics.pivot_in_robot;
+    cloud::PlaneSet psf_planes;
+    report.time_case("psf_" + tag, [&] { psf_planes = cloud::find_planes_psf(grid, psf); });
+    report.add_figure("psf_" + tag + "_floor_f1", floor_f1(grid, floor_inliers(psf_planes)));
+    cloud::RhtOptions rht;
+    rht.viewpoint = psf.viewpoint;
+    cloud::PlaneSet rht_planes;
+    report.time_case("rht_" + tag, [&] {
+      std::mt19937_64 rng(1);
+      rht_planes = cloud::find_planes_rht(grid, rht, rng);
+    });
+    report.add_figure("rht_" + tag + "_floor_f1", floor_f1(grid, floor_inliers(rht_planes)));
+    report.add_figure("rht_" + tag + "_draws", static_cast<double>(rht_planes.draws));
+#ifdef OSR_HAVE_PCL
+    const PclRansacBaseline ransac(grid);
+    std::vector<std::size_t> ransac_inliers;
+    report.time_case("ransac_pcl_" + tag, [&] { ransac_inliers = ransac.segment(0.010); });
+    report.add_figure("ransac_pcl_" + tag + "_floor_f1", floor_f1(grid, ransac_inliers));
+#endif
+  }
+#ifdef OSR_HAVE_PCL
+  report.add_ratio("ransac_pcl_100k", "psf_100k");
+  report.add_ratio("ransac_pcl_100k", "rht_100k");
+#else
+  report.add_figure("ransac_pcl_built", 0.0);  // configure with -DOSR_BUILD_PCL_BENCH=ON
+#endif
+  report.add_ratio("psf_400k", "psf_20k");
+  report.add_ratio("rht_400k", "rht_20k");
+  std::printf("%s\n", o.json ? report.to_json().dump(2).c_str() : report.to_text().c_str());
+}
+
+}  // namespace
+
+void add_bench_scan_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchScanOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "scan", "PSF and RHT floor extraction at 20k/100k/400k points beside PCL's RANSAC");
+  cmd->add_option("--runs", o->runs, "timed runs per case")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace osr::tools

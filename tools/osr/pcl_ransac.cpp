@@ -1,0 +1,42 @@
+#include "pcl_ransac.hpp"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+namespace osr::tools {
+
+struct PclRansacBaseline::Impl {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud{new pcl::PointCloud<pcl::PointXYZ>};
+  std::vector<std::size_t> grid_index;
+};
+
+PclRansacBaseline::PclRansacBaseline(const cloud::PointGrid& grid) : impl_(new Impl) {
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const auto& p = grid.points[k];
+    if (!p.allFinite()) continue;
+    impl_->cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    impl_->grid_index.push_back(k);
+  }
+}
+
+PclRansacBaseline::~PclRansacBaseline() { delete impl_; }
+
+std::vector<std::size_t> PclRansacBaseline::segment(double distance) const {
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(distance);
+  seg.setInputCloud(impl_->cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  std::vector<std::size_t> out;
+  out.reserve(inliers.indices.size());
+  for (int i : inliers.indices) out.push_back(impl_->grid_index[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+}  // namespace osr::tools
