@@ -74,12 +74,16 @@ void run(const BenchScanOptions& o) {
     const cloud::PointGrid grid = bench_cloud(n);
     const std::string tag(label);
     report.add_figure("valid_points_" + tag, static_cast<double>(grid.count_valid()));
+    // Floor removal, as RANSAC's one plane: PSF stops after its first plane, RHT after the
+    // first floor-like plane.
     cloud::PsfOptions psf;
+    psf.max_planes = 1;
     psf.viewpoint = cloud::SyntheticScanOptions{}.kinematics.pivot_in_robot;
     cloud::PlaneSet psf_planes;
     report.time_case("psf_" + tag, [&] { psf_planes = cloud::find_planes_psf(grid, psf); });
     report.add_figure("psf_" + tag + "_floor_f1", floor_f1(grid, floor_inliers(psf_planes)));
     cloud::RhtOptions rht;
+    rht.floor_only = true;
     rht.viewpoint = psf.viewpoint;
     cloud::PlaneSet rht_planes;
     report.time_case("rht_" + tag, [&] {

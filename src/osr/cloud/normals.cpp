@@ -1,6 +1,7 @@
 #include "osr/cloud/normals.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace osr::cloud {
@@ -17,20 +18,38 @@ namespace {
 
 // The difference to the nearest valid neighbour at a stride in [stride, max_stride] whose span
 // reaches min_span; false when there is none, or a span exceeds max_span (a depth jump).
-bool neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, float min_span2,
-                    float max_span2, const NormalOptions& o, Eigen::Vector3f& out) {
+// `hint` is the stride found for the previous point of the row: the search starts there and
+// steps down while the span still reaches min_span, so the cost stays O(1) per point however
+// dense the grid (spans grow monotonically with s on a surface). Returns the stride, or 0.
+int neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, float min_span2,
+                   float max_span2, int hint, const NormalOptions& o, Eigen::Vector3f& out) {
   const Eigen::Vector3f& x = grid.at(i, j);
-  for (int s = o.stride; s <= o.max_stride; ++s) {
+  auto span2 = [&](int s, Eigen::Vector3f& d) {
     const int ni = i + di * s, nj = j + dj * s;
-    if (ni >= grid.width || nj >= grid.height) return false;
+    if (ni >= grid.width || nj >= grid.height) return -1.0f;  // off the grid
     const Eigen::Vector3f& y = grid.at(ni, nj);
-    if (!y.allFinite()) continue;  // a hole: try the next stride
-    out = y - x;
-    const float len2 = out.squaredNorm();
-    if (len2 > max_span2) return false;
-    if (len2 >= min_span2) return true;
+    if (!y.allFinite()) return -2.0f;  // a hole
+    d = y - x;
+    return d.squaredNorm();
+  };
+  int start = std::clamp(hint, o.stride, o.max_stride);
+  Eigen::Vector3f d;
+  while (start > o.stride) {
+    const float len2 = span2(start - 1, d);
+    if (len2 < min_span2) break;  // too short, a hole, or off the grid
+    --start;
   }
-  return false;
+  for (int s = start; s <= o.max_stride; ++s) {
+    const float len2 = span2(s, d);
+    if (len2 == -1.0f) return 0;
+    if (len2 == -2.0f) continue;  // a hole: try the next stride
+    if (len2 > max_span2) return 0;
+    if (len2 >= min_span2) {
+      out = d;
+      return s;
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -40,13 +59,16 @@ std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const Normal
   const float min_span2 = static_cast<float>(o.min_span * o.min_span);
   const float max_span2 = static_cast<float>(o.max_span * o.max_span);
   for (int j = 0; j < grid.height; ++j) {
+    int hint_i = o.stride, hint_j = o.stride;
     for (int i = 0; i < grid.width; ++i) {
       if (!grid.valid(i, j)) continue;
       Eigen::Vector3f l, m;
-      if (!neighbour_span(grid, i, j, 1, 0, min_span2, max_span2, o, l) ||
-          !neighbour_span(grid, i, j, 0, 1, min_span2, max_span2, o, m)) {
-        continue;
-      }
+      const int si = neighbour_span(grid, i, j, 1, 0, min_span2, max_span2, hint_i, o, l);
+      if (si == 0) continue;
+      hint_i = si;
+      const int sj = neighbour_span(grid, i, j, 0, 1, min_span2, max_span2, hint_j, o, m);
+      if (sj == 0) continue;
+      hint_j = sj;
       Eigen::Vector3f n = l.cross(m);  // Eq. 21
       const float norm = n.norm();
       if (!(norm > o.min_sin_angle * l.norm() * m.norm())) continue;

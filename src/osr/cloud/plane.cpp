@@ -63,6 +63,7 @@ std::vector<std::size_t> collect_inliers(const PointGrid& grid, const std::vecto
                                          const Eigen::Vector3d& normal, double offset,
                                          double tolerance) {
   std::vector<std::size_t> out;
+  out.reserve(grid.size());
   const Eigen::Vector3f n = normal.cast<float>();
   const float d = static_cast<float>(offset), tol = static_cast<float>(tolerance);
   for (std::size_t k = 0; k < grid.size(); ++k) {
@@ -78,8 +79,10 @@ std::optional<Plane> refine_plane(const PointGrid& grid, const std::vector<char>
   // The refits move the plane by far less than the tolerance: search a band three times as
   // wide once, then refit within it.
   const auto band = collect_inliers(grid, available, normal, offset, 3 * tolerance);
+  std::vector<std::size_t> inliers;
+  inliers.reserve(band.size());
   for (int it = 0; it < iterations; ++it) {
-    std::vector<std::size_t> inliers;
+    inliers.clear();
     const Eigen::Vector3f n = normal.cast<float>();
     for (std::size_t k : band) {
       if (std::abs(n.dot(grid.points[k]) - static_cast<float>(offset)) < tolerance) {

@@ -134,12 +134,14 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     // Candidates once (a wider cone), then mean-shift iterations over them only.
     const double cos_wide = std::cos(std::min(89.0, 1.5 * o.peak_window_deg) * kDeg);
     std::vector<std::size_t> candidates;
+    candidates.reserve(grid.size());
     for (std::size_t k = 0; k < grid.size(); ++k) {
       if (voting[k] && std::abs(normals[k].cast<double>().dot(n0)) >= cos_wide) {
         candidates.push_back(k);
       }
     }
     std::vector<std::size_t> support;
+    support.reserve(candidates.size());
     for (int it = 0; it < 4; ++it) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       support.clear();
@@ -161,11 +163,15 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     const NormalAngles peak = normal_angles(n_work);
     const Eigen::Vector3d n_peak =
         work_from_grid[best_f].transpose() * normal_from_angles(peak.theta, peak.phi);  // = ±n0
+    // Eq. 27 with the consistent sign: (x cos θ − y sin θ) cos φ − z sin φ, trig hoisted.
+    const double ct = std::cos(peak.theta), st = std::sin(peak.theta);
+    const double cp = std::cos(peak.phi), sp = std::sin(peak.phi);
+    const Eigen::Matrix3f work = work_from_grid[best_f].cast<float>();
     std::vector<double> rho(support.size());
     double lo = 1e300, hi = -1e300;
     for (std::size_t s = 0; s < support.size(); ++s) {
-      rho[s] = plane_offset(work_from_grid[best_f] * grid.points[support[s]].cast<double>(),
-                            peak.theta, peak.phi);
+      const Eigen::Vector3d x = (work * grid.points[support[s]]).cast<double>();
+      rho[s] = (x.x() * ct - x.y() * st) * cp - x.z() * sp;
       lo = std::min(lo, rho[s]);
       hi = std::max(hi, rho[s]);
     }
