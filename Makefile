@@ -41,3 +41,12 @@ format:
 
 clean:
 	rm -rf build
+
+# osr bench scan: PCL's RANSAC is its baseline, a benchmark-only dependency.
+BENCHES += scan
+.PHONY: bench-pcl
+bench: bench-pcl
+bench-pcl: build
+	@scripts/install-pcl
+	@cmake --preset release -DOSR_BUILD_PCL_BENCH=ON >/dev/null
+	@cmake --build --preset release -j $(JOBS)

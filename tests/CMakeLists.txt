@@ -13,3 +13,9 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
                    ${OSR_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
   set_tests_properties(install_test PROPERTIES TIMEOUT 300)
 endif()
+
+osr_add_test(scan_cli_test
+  SOURCES scan_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(scan_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(scan_cli_test osr_cli)

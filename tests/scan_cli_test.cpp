@@ -1,0 +1,76 @@
+// `osr scan`, `osr eval scan`, `osr bench scan --help`: exit codes and JSON shapes.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.hpp"
+
+namespace osr {
+namespace {
+
+using testing::run_osr;
+
+const std::string kTable =
+    std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
+
+TEST(ScanCliTest, RealCloudGivesPlanesAndObjectsAsJsonAndAPly) {
+  if (!std::filesystem::exists(kTable)) GTEST_SKIP() << "shared data missing: " << kTable;
+  const std::string ply = std::string(::testing::TempDir()) + "osr_scan_test.ply";
+  const auto r = run_osr("scan --input " + kTable +
+                         " --viewpoint 0,0,0 --floor-normal 0,-1,-0.6 --json --ply " + ply);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_GE(j["planes"].size(), 1u);
+  EXPECT_EQ(j["planes"][0]["normal"].size(), 3u);
+  EXPECT_TRUE(j["planes"][0]["offset"].is_number());
+  EXPECT_GT(j["planes"][0]["inliers"].get<int>(), 50000);
+  EXPECT_TRUE(j["planes"][0]["floor"].get<bool>());
+  ASSERT_GE(j["objects"].size(), 1u);  // the mug on the table
+  for (const char* key : {"center", "axis", "length", "radius", "pose", "yaw", "points"}) {
+    EXPECT_TRUE(j["objects"][0].contains(key)) << key;
+  }
+  EXPECT_TRUE(j["ms"].is_number());
+  std::ifstream in(ply, std::ios::binary);
+  std::string head(3, '\0');
+  in.read(head.data(), 3);
+  EXPECT_EQ(head, "ply");
+  std::filesystem::remove(ply);
+}
+
+TEST(ScanCliTest, BadInputIsAUserErrorAndBadOptionsAUsageError) {
+  const auto missing = run_osr("scan --input /nonexistent/x.pcd");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("/nonexistent/x.pcd"), std::string::npos);
+  const std::string bad = std::string(::testing::TempDir()) + "osr_bad.pcd";
+  {
+    std::ofstream out(bad);
+    out << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n1 2 3\n";
+  }
+  const auto truncated = run_osr("scan --input " + bad);
+  EXPECT_EQ(truncated.exit_code, 1);
+  EXPECT_NE(truncated.err.find("truncated"), std::string::npos);
+  std::filesystem::remove(bad);
+  EXPECT_EQ(run_osr("scan --input x.pcd --method ransac").exit_code, 2);
+  EXPECT_EQ(run_osr("scan").exit_code, 2);
+  EXPECT_EQ(run_osr("eval scan --scenes 0").exit_code, 2);
+}
+
+TEST(ScanCliTest, EvalScanReportsTheIssuesFigures) {
+  const auto r = run_osr("eval scan --scenes 3 --method rht --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"floor_precision", "floor_recall", "plane_angle_error_deg", "center_error_mm_median",
+        "axis_error_deg_median", "yaw_error_deg_median", "detection_rate"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_GT(j["floor_precision"].get<double>(), 0.95);
+  EXPECT_GT(j["detection_rate"].get<double>(), 0.5);
+  EXPECT_EQ(run_osr("bench scan --help").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace osr
