@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.hpp"
@@ -15,6 +17,20 @@ using testing::run_osr;
 
 const std::string kTable =
     std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
+
+// Runs osr with stderr in a file of this test's own (ctest runs tests in parallel and
+// run_osr's stderr file is shared); returns the exit code and stderr.
+testing::RunResult run_osr_own_stderr(const std::string& args, const std::string& tag) {
+  const std::string err_file = std::string(::testing::TempDir()) + "osr_scan_cli_" + tag + ".txt";
+  testing::RunResult r;
+  const int status =
+      std::system((std::string(OSR_PROGRAM) + " " + args + " >/dev/null 2>" + err_file).c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
 
 TEST(ScanCliTest, RealCloudGivesPlanesAndObjectsAsJsonAndAPly) {
   if (!std::filesystem::exists(kTable)) GTEST_SKIP() << "shared data missing: " << kTable;
@@ -41,7 +57,7 @@ TEST(ScanCliTest, RealCloudGivesPlanesAndObjectsAsJsonAndAPly) {
 }
 
 TEST(ScanCliTest, BadInputIsAUserErrorAndBadOptionsAUsageError) {
-  const auto missing = run_osr("scan --input /nonexistent/x.pcd");
+  const auto missing = run_osr_own_stderr("scan --input /nonexistent/x.pcd", "missing");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("/nonexistent/x.pcd"), std::string::npos);
   const std::string bad = std::string(::testing::TempDir()) + "osr_bad.pcd";
@@ -49,7 +65,7 @@ TEST(ScanCliTest, BadInputIsAUserErrorAndBadOptionsAUsageError) {
     std::ofstream out(bad);
     out << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n1 2 3\n";
   }
-  const auto truncated = run_osr("scan --input " + bad);
+  const auto truncated = run_osr_own_stderr("scan --input " + bad, "truncated");
   EXPECT_EQ(truncated.exit_code, 1);
   EXPECT_NE(truncated.err.find("truncated"), std::string::npos);
   std::filesystem::remove(bad);
