@@ -14,6 +14,16 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   set_tests_properties(install_test PROPERTIES TIMEOUT 300)
 endif()
 
+osr_add_test(sim_cli_test
+  SOURCES sim_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(sim_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(sim_cli_test osr_cli)
+osr_add_test(urg_cli_test
+  SOURCES urg_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(urg_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(urg_cli_test osr_cli)
 osr_add_test(scan_cli_test
   SOURCES scan_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)

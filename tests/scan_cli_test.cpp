@@ -65,6 +65,10 @@ TEST(ScanCliTest, BadInputIsAUserErrorAndBadOptionsAUsageError) {
     std::ofstream out(bad);
     out << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n1 2 3\n";
   }
+  const auto wrong =
+      run_osr_own_stderr("scan --input " + std::string(OSR_SOURCE_DIR) + "/README.md", "ext");
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("expected a .pcd file"), std::string::npos);
   const auto truncated = run_osr_own_stderr("scan --input " + bad, "truncated");
   EXPECT_EQ(truncated.exit_code, 1);
   EXPECT_NE(truncated.err.find("truncated"), std::string::npos);

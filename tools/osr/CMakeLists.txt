@@ -3,6 +3,9 @@ add_executable(osr_cli
   cmd_demo.cpp
   cmd_project.cpp
   head_options.cpp
+  cmd_urg.cpp
+  cmd_urg_emulator.cpp
+  cmd_bench_lrf.cpp
   cmd_scan.cpp
   cmd_eval_scan.cpp
   cmd_bench_scan.cpp
@@ -13,6 +16,9 @@ target_link_libraries(osr_cli PRIVATE osr_app osr_io osr_geometry osr_lrf CLI11:
 target_link_libraries(osr_cli PRIVATE osr_cloud opencv_imgproc)
 target_compile_definitions(osr_cli PRIVATE OSR_VERSION="${PROJECT_VERSION}")
 osr_set_target_options(osr_cli)
+target_sources(osr_cli PRIVATE cmd_sim.cpp cmd_bench_sim.cpp)
+target_link_libraries(osr_cli PRIVATE osr_sim)
+target_link_libraries(osr_cli PRIVATE osr_urg_emulator)
 
 # `osr bench scan`'s baseline, PCL's RANSAC plane segmentation: benchmark-only (make bench).
 # Debian 12's PCL config fails on its VTK dependency unless VTK lookup is disabled.

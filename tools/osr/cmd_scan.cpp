@@ -11,8 +11,11 @@
 #include "commands.hpp"
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/head_config.hpp"
 #include "osr/io/pcd.hpp"
 #include "osr/io/ply.hpp"
+#include "osr/io/scan_raw.hpp"
+#include "osr/lrf/tilt_assembly.hpp"
 #include "scan_json.hpp"
 #include "scan_render.hpp"
 
@@ -24,23 +27,29 @@ struct ScanCommandOptions {
   std::string method = "psf";
   std::string ply;
   std::string png;
+  std::string config;
   std::vector<double> viewpoint{0.0, 0.0, 0.4};
   std::vector<double> floor_normal{0.0, 0.0, 1.0};
   std::uint64_t seed = 1;
   bool json = false;
 };
 
-cloud::PointGrid load_grid(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw io::InputError(path, "", "no such file");
+// A PCD file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled into Σr
+// with the head's kinematics (--config, else the embedded default head).
+cloud::PointGrid load_grid(const std::string& path, const std::string& config) {
+  if (!std::filesystem::is_regular_file(path)) throw io::InputError(path, "", "no such file");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd") return io::read_pcd(path);
-  throw io::InputError(path, "",
-                       "expected a .pcd file (scan_raw.txt input needs the tilt assembly, "
-                       "lrf::assemble_tilt_scan, which this build lacks)");
+  if (ext == ".txt") {
+    const geometry::HeadGeometry head =
+        config.empty() ? io::default_head_geometry() : io::load_head_config(config);
+    return lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, lrf::UrgParameters{});
+  }
+  throw io::InputError(path, "", "expected a .pcd file or a scan_raw .txt file");
 }
 
 void run(const ScanCommandOptions& o) {
-  const cloud::PointGrid grid = load_grid(o.input);
+  const cloud::PointGrid grid = load_grid(o.input, o.config);
   cloud::ScanMeasurementOptions options;
   options.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
   const Eigen::Vector3d viewpoint(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2]);

@@ -19,9 +19,14 @@ int main(int argc, char** argv) {
   eval->require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
+  osr::tools::add_sim_command(app);
+  osr::tools::add_bench_sim_command(*bench);
   (void)eval;
   osr::tools::add_eval_scan_command(*eval);
   (void)bench;
+  osr::tools::add_urg_command(app);
+  osr::tools::add_urg_emulator_command(app);
+  osr::tools::add_bench_lrf_command(*bench);
   osr::tools::add_bench_scan_command(*bench);
   try {
     app.parse(argc, argv);
