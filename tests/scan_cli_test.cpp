@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,34 @@ TEST(ScanCliTest, BadInputIsAUserErrorAndBadOptionsAUsageError) {
   EXPECT_EQ(run_osr("scan --input x.pcd --method ransac").exit_code, 2);
   EXPECT_EQ(run_osr("scan").exit_code, 2);
   EXPECT_EQ(run_osr("eval scan --scenes 0").exit_code, 2);
+}
+
+// The simulator's capture (issue 3): the same grid from scan.pcd and from scan_raw.txt via
+// the tilt assembly, its floor, and the can at its true place.
+TEST(ScanCliTest, SimulatedCaptureFromPcdAndFromRawScanAgree) {
+  const std::string dir = std::string(::testing::TempDir()) + "osr_scan_sim";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run_osr("sim scene --scene plane-cylinder --seed 3 --out " + dir).exit_code, 0);
+  const auto truth = nlohmann::json::parse(std::ifstream(dir + "/truth.json"));
+  ASSERT_EQ(truth["objects"].size(), 1u);
+  const auto& can = truth["objects"][0];
+  for (const char* input : {"/scan.pcd", "/scan_raw.txt"}) {
+    const auto r = run_osr("scan --json --input " + dir + input);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_GE(j["planes"].size(), 1u) << input;
+    EXPECT_TRUE(j["planes"][0]["floor"].get<bool>()) << input;
+    EXPECT_GT(j["planes"][0]["normal"][2].get<double>(), std::cos(0.5 * M_PI / 180)) << input;
+    ASSERT_EQ(j["objects"].size(), 1u) << input;
+    const auto& o = j["objects"][0];
+    double e2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      e2 += std::pow(o["center"][k].get<double>() - can["center"][k].get<double>(), 2);
+    }
+    EXPECT_LT(std::sqrt(e2), 0.015) << input;  // a can 1.7 m away, ~50 points
+    EXPECT_EQ(o["pose"], can["pose"]) << input;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScanCliTest, EvalScanReportsTheIssuesFigures) {
