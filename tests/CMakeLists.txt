@@ -32,3 +32,8 @@ osr_add_test(cli_vision_test
   DEPS osr_vision nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_compile_definitions(cli_vision_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(cli_vision_test osr_cli)
+osr_add_test(scan_cli_test
+  SOURCES scan_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(scan_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+add_dependencies(scan_cli_test osr_cli)

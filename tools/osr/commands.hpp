@@ -14,6 +14,9 @@ void add_urg_emulator_command(CLI::App& app);
 void add_bench_lrf_command(CLI::App& bench);
 void add_train_command(CLI::App& app);
 void add_detect_command(CLI::App& app);
+void add_scan_command(CLI::App& app);
+void add_eval_scan_command(CLI::App& eval);
+void add_bench_scan_command(CLI::App& bench);
 
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
 // (created in main.cpp). Benchmarks report with app::BenchReport.

@@ -10,13 +10,14 @@ osr_add_library(io
     head_config.cpp
     detail/lzf.cpp
     pcd.cpp
+    ply.cpp
     scan_raw.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp"
   DEPS osr_geometry osr_cloud osr_lrf
   PRIVATE_DEPS yaml-cpp)
 
 osr_add_test(io_test
-  SOURCES head_config_test.cpp pcd_test.cpp scan_raw_test.cpp
+  SOURCES head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
   DEPS osr_io)
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).
