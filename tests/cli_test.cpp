@@ -77,6 +77,12 @@ TEST(CliTest, BadConfigGivesOneLineNamingFileAndKey) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST(CliTest, MissingConfigIsAUserError) {
+  const auto r = run_osr("project --config /nonexistent/head.yaml --point 1,0,0");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osr: /nonexistent/head.yaml: cannot open file\n");
+}
+
 TEST(CliTest, DemoWritesItsPicture) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "osr_demo_test";
   const auto r = run_osr("demo --out " + dir.string());

@@ -18,8 +18,8 @@ struct RunResult {
 
 inline RunResult run_osr(const std::string& args) {
   // One stderr file per test process: ctest runs the test programs in parallel.
-  const std::string err_file = std::string(::testing::TempDir()) + "osr_cli_stderr_" +
-                               std::to_string(getpid()) + ".txt";
+  const std::string err_file =
+      std::string(::testing::TempDir()) + "osr_cli_stderr_" + std::to_string(getpid()) + ".txt";
   const std::string command = std::string(OSR_PROGRAM) + " " + args + " 2>" + err_file;
   RunResult r;
   FILE* pipe = popen(command.c_str(), "r");

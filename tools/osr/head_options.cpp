@@ -8,8 +8,7 @@
 namespace osr::tools {
 
 void HeadOptions::add_to(CLI::App& command) {
-  command.add_option("--config", config, "sensor head YAML (default: the embedded default head)")
-      ->check(CLI::ExistingFile);
+  command.add_option("--config", config, "sensor head YAML (default: the embedded default head)");
   auto* angles = command
                      .add_option("--angles", angles_deg,
                                  "motor angles pan,tilt,roll in degrees (default 0,0,0)")
