@@ -8,6 +8,7 @@ osr_add_library(io
     config_error.cpp
     detail/yaml_reader.cpp
     head_config.cpp
+    detail/atomic_file.cpp
     detail/lzf.cpp
     pcd.cpp
     ply.cpp
@@ -17,7 +18,7 @@ osr_add_library(io
   PRIVATE_DEPS yaml-cpp)
 
 osr_add_test(io_test
-  SOURCES head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
+  SOURCES detail/atomic_file_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
   DEPS osr_io)
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).

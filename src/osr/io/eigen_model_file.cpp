@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/detail/atomic_file.hpp"
 
 namespace osr::io {
 
@@ -140,23 +141,7 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
 void write_eigen_model(const vision::EigenModel& model, const std::string& path) {
   if (const std::string bad = model.validate(); !bad.empty()) throw InputError(path, "", bad);
   const std::string bytes = encode_eigen_model(model);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError(path, "", "cannot open for writing");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(path, "", "write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path, "", "cannot replace the file: " + ec.message());
-  }
+  detail::write_file_atomically(path, bytes);
 }
 
 vision::EigenModel read_eigen_model(const std::string& path) {

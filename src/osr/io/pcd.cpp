@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/detail/atomic_file.hpp"
 #include "osr/io/detail/lzf.hpp"
 
 namespace osr::io {
@@ -382,19 +383,7 @@ std::string format_pcd(const cloud::PointGrid& grid, PcdEncoding encoding) {
 
 void write_pcd(const std::string& path, const cloud::PointGrid& grid, PcdEncoding encoding) {
   const std::string bytes = format_pcd(grid, encoding);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "", "cannot write");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw InputError(path, "", "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path, "", "cannot write");
-  }
+  detail::write_file_atomically(path, bytes);
 }
 
 }  // namespace osr::io

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/detail/atomic_file.hpp"
 
 namespace osr::io {
 
@@ -44,19 +45,7 @@ std::string format_ply(const cloud::PointGrid& grid, const std::vector<std::uint
 void write_ply(const std::string& path, const cloud::PointGrid& grid,
                const std::vector<std::uint32_t>& labels) {
   const std::string bytes = format_ply(grid, labels);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "", "cannot write");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw InputError(path, "", "write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path, "", "cannot write");
-  }
+  detail::write_file_atomically(path, bytes);
 }
 
 }  // namespace osr::io
