@@ -12,7 +12,7 @@ using testing::kDeg;
 
 // ALGORITHMS.md §7.6.4 targets.
 constexpr double kYawTolDeg = 3.0;
-constexpr double kCentreTol = 0.010;  // m
+using testing::kCentreTol;
 constexpr double kFloorStrip = 0.02;  // m: points this close to the floor go with it
 
 double yaw_difference_deg(double a, double b) {

@@ -12,6 +12,27 @@ namespace osr::cloud::testing {
 
 inline constexpr double kDeg = M_PI / 180.0;
 
+// Issue 6 tolerances: plane to 0.5° and 5 mm, cylinder centre to 10 mm and axis to 3°.
+inline constexpr double kPlaneAngleTolDeg = 0.5;
+inline constexpr double kPlaneOffsetTol = 0.005;  // m
+inline constexpr double kCentreTol = 0.010;       // m
+inline constexpr double kAxisTolDeg = 3.0;
+
+// Bottles and balls in the air, no plane anywhere.
+inline SyntheticScene planeless_scene(std::uint64_t seed) {
+  SyntheticScene scene;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 6; ++k) {
+    scene.spheres.push_back({{1.2 + 0.4 * u(rng), 0.6 * u(rng), 0.1 + 0.1 * u(rng)}, 0.12});
+    scene.cylinders.push_back({{0.9 + 0.3 * u(rng), 0.5 * u(rng), 0.15 * u(rng)},
+                               Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(),
+                               0.04,
+                               0.25});
+  }
+  return scene;
+}
+
 // A floor through the robot origin, its normal tilted from z by `tilt` about `about`.
 inline SyntheticPlane tilted_floor(double tilt,
                                    const Eigen::Vector3d& about = Eigen::Vector3d::UnitY()) {

@@ -11,8 +11,8 @@ using testing::angle_deg;
 using testing::kDeg;
 
 // Issue 6 tolerances: the plane to 0.5° and 5 mm.
-constexpr double kPlaneAngleTolDeg = 0.5;
-constexpr double kPlaneOffsetTol = 0.005;
+using testing::kPlaneAngleTolDeg;
+using testing::kPlaneOffsetTol;
 
 struct Attitude {
   const char* name;
@@ -116,16 +116,7 @@ TEST(PsfTest, FindsAPlaneWhoseNormalIsOnAWorkingFramePole) {
 
 // Bottles and balls in the air, no plane anywhere: PSF reports none.
 TEST(PsfTest, SceneWithoutPlanesReportsNone) {
-  SyntheticScene scene;
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int k = 0; k < 6; ++k) {
-    scene.spheres.push_back({{1.2 + 0.4 * u(rng), 0.6 * u(rng), 0.1 + 0.1 * u(rng)}, 0.12});
-    scene.cylinders.push_back({{0.9 + 0.3 * u(rng), 0.5 * u(rng), 0.15 * u(rng)},
-                               Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(),
-                               0.04,
-                               0.25});
-  }
+  const SyntheticScene scene = testing::planeless_scene(4);
   const PointGrid grid = testing::render(scene, 2);
   ASSERT_GT(grid.count_valid(), 2000u);
   EXPECT_TRUE(find_planes_psf(grid, PsfOptions{}).planes.empty());

@@ -11,8 +11,8 @@ namespace {
 using testing::angle_deg;
 using testing::kDeg;
 
-constexpr double kPlaneAngleTolDeg = 0.5;
-constexpr double kPlaneOffsetTol = 0.005;  // m
+using testing::kPlaneAngleTolDeg;
+using testing::kPlaneOffsetTol;
 
 PlaneSet run_rht(const PointGrid& grid, const RhtOptions& o = {}, std::uint64_t seed = 1) {
   std::mt19937_64 rng(seed);
@@ -88,16 +88,7 @@ TEST(RhtTest, SameSeedSameResultAndFloorOnlyStopsAtTheFloor) {
 }
 
 TEST(RhtTest, SceneWithoutPlanesReportsNoneAndEmptyGridsNothing) {
-  SyntheticScene scene;
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int k = 0; k < 6; ++k) {
-    scene.spheres.push_back({{1.2 + 0.4 * u(rng), 0.6 * u(rng), 0.1 + 0.1 * u(rng)}, 0.12});
-    scene.cylinders.push_back({{0.9 + 0.3 * u(rng), 0.5 * u(rng), 0.15 * u(rng)},
-                               Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(),
-                               0.04,
-                               0.25});
-  }
+  const SyntheticScene scene = testing::planeless_scene(4);
   const PointGrid grid = testing::render(scene, 2);
   const PlaneSet found = run_rht(grid);
   EXPECT_TRUE(found.planes.empty());

@@ -10,11 +10,10 @@ namespace {
 using testing::angle_deg;
 using testing::kDeg;
 
-// Issue 6 tolerances.
-constexpr double kPlaneAngleTolDeg = 0.5;
-constexpr double kPlaneOffsetTol = 0.005;  // m
-constexpr double kCentreTol = 0.010;       // m
-constexpr double kAxisTolDeg = 3.0;
+using testing::kAxisTolDeg;
+using testing::kCentreTol;
+using testing::kPlaneAngleTolDeg;
+using testing::kPlaneOffsetTol;
 
 struct Case {
   const char* name;

@@ -12,7 +12,8 @@ std::string TiltSweep::validate() const {
   return {};
 }
 
-lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep) {
+lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep,
+                           const std::function<void(int line)>& after_line) {
   if (auto why = sweep.validate(); !why.empty()) throw std::invalid_argument(why);
   const geometry::MotorAngles start = head.angles();
   lrf::RawTiltScan raw;
@@ -26,6 +27,7 @@ lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep) {
       throw std::invalid_argument("tilt sweep leaves the tilt motor's limits at line " +
                                   std::to_string(j));
     raw.lines.push_back(head.scan());
+    if (after_line) after_line(j);
   }
   return raw;
 }

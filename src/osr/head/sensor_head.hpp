@@ -5,6 +5,7 @@
 // motors and read their angles, and read or let pass the head's clock.
 
 #include <chrono>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -67,7 +68,9 @@ struct TiltSweep {
 
 // Runs `sweep` on `head` at its current pan and roll and returns the raw scans in time order,
 // with the β of each line. Throws std::invalid_argument when the sweep is invalid or leaves the
-// tilt motor's limits.
-lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep);
+// tilt motor's limits. `after_line(j)`, when given, runs right after line j is scanned (a
+// simulator keeps that line's truth there).
+lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep,
+                           const std::function<void(int line)>& after_line = {});
 
 }  // namespace osr::head

@@ -108,21 +108,8 @@ lrf::RawScanLine SimulatedHead::scan() {
 }
 
 SimulatedTiltScan simulate_tilt_scan(SimulatedHead& head, const head::TiltSweep& sweep) {
-  if (auto why = sweep.validate(); !why.empty()) throw std::invalid_argument(why);
   SimulatedTiltScan out;
-  const geometry::MotorAngles start = head.angles();
-  out.raw.first_step = head.urg().first_step;
-  out.raw.last_step = head.urg().last_step;
-  // The same stepping as head::tilt_scan, keeping each line's truth.
-  for (int j = 0; j < sweep.lines; ++j) {
-    geometry::MotorAngles target = start;
-    target.beta = sweep.beta_start + (sweep.beta_end - sweep.beta_start) * j / (sweep.lines - 1);
-    if (!head.move_to(target))
-      throw std::invalid_argument("tilt sweep leaves the tilt motor's limits at line " +
-                                  std::to_string(j));
-    out.raw.lines.push_back(head.scan());
-    out.truth.push_back(head.last_scan_truth());
-  }
+  out.raw = head::tilt_scan(head, sweep, [&](int) { out.truth.push_back(head.last_scan_truth()); });
   out.grid = truth_point_grid(out.raw, out.truth, head.geometry().kinematics, head.urg());
   return out;
 }
