@@ -11,6 +11,7 @@
 #include <random>
 
 #include "cli_test_util.hpp"
+#include "osr/vision/eigen_model.hpp"
 #include "osr/vision/synthetic_bottles.hpp"
 
 namespace osr {
@@ -83,8 +84,12 @@ TEST_F(CliVisionTest, DetectFindsBothBottlesAndTargetsTheLowerOne) {
   ASSERT_GE(j["detections"].size(), 2u);
   ASSERT_FALSE(j["target"].is_null());
   const auto& t = j["detections"][j["target"].get<size_t>()];
-  EXPECT_NEAR(t["box"][0].get<double>(), 300, 2);
-  EXPECT_NEAR(t["box"][1].get<double>(), 330, 2);
+  EXPECT_NEAR(t["window"][0].get<double>(), 300, 2);
+  EXPECT_NEAR(t["window"][1].get<double>(), 330, 2);
+  // The box is the bottle inside the window (the nearest template's object box).
+  EXPECT_GE(t["box"][0].get<double>(), 300 - 2);
+  EXPECT_LT(t["box"][2].get<double>(), t["window"][2].get<double>());
+  EXPECT_GE(t["template"].get<int>(), 0);
   EXPECT_GE(t["score"].get<double>(), 0.9);
   EXPECT_TRUE(j.contains("ms"));
   EXPECT_TRUE(j.contains("peak_memory_mib"));
@@ -104,7 +109,7 @@ TEST_F(CliVisionTest, BadInputsGiveOneLineAndExitOne) {
         "detect --model " + dir_ + "/model.osr --image " + dir_ + "/model.osr",
         "detect --model " + dir_ + "/missing.osr --image " + dir_ + "/frame.png",
         "train --templates " + dir_ + "/empty --out " + dir_ + "/x.osr",
-        std::string("eval detect --scenes 3")}) {
+        "eval detect --scenes 2 --model " + dir_ + "/short.osr"}) {
     if (args.find("/empty") != std::string::npos) fs::create_directories(dir_ + "/empty");
     const auto r = run_osr(args);
     EXPECT_EQ(r.exit_code, 1) << args;
@@ -133,14 +138,19 @@ TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
   fs::create_directories(voc);
   std::mt19937_64 rng(8);
   const auto set = vision::synthetic_template_set(2, 12);
+  // The annotation is the bottle itself: the template's object box, halved, at (60, 40).
+  const cv::Rect2f object = vision::template_object_box(set[3], set[3].cols, set[3].rows);
+  const int x0 = 60 + cvRound(object.x / 2), y0 = 40 + cvRound(object.y / 2);
+  const int x1 = x0 + cvRound(object.width / 2), y1 = y0 + cvRound(object.height / 2);
   for (const char* name : {"a", "b"}) {
     cv::Mat photo = vision::synthetic_ground({320, 240}, rng);
     vision::paste_template(photo, set[3], {60, 40}, 0.5, true);  // 75×55 at (60, 40)
     cv::imwrite(voc + "/" + std::string(name) + ".png", photo);
     std::ofstream(voc + "/" + std::string(name) + ".xml")
         << "<annotation><filename>" << name << ".png</filename><size><width>320</width>"
-        << "<height>240</height></size><object><name>bottle</name><bndbox><xmin>60</xmin>"
-        << "<xmax>135</xmax><ymin>40</ymin><ymax>95</ymax></bndbox></object></annotation>";
+        << "<height>240</height></size><object><name>bottle</name><bndbox><xmin>" << x0
+        << "</xmin><xmax>" << x1 << "</xmax><ymin>" << y0 << "</ymin><ymax>" << y1
+        << "</ymax></bndbox></object></annotation>";
   }
   const auto r = run_osr("eval detect --voc " + voc + " --model " + dir_ + "/model.osr --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -150,6 +160,28 @@ TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
   EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 1.0);
   EXPECT_GT(j["precision"].get<double>(), 0.0);
   EXPECT_TRUE(j["models"].contains("given_model"));
+}
+
+TEST_F(CliVisionTest, EvalOnSimulatedScenesSplitsByLighting) {
+  // Seed 1 is sunny, seed 2 overcast; every bottle to find is found or missed, once.
+  const auto r = run_osr("eval detect --scenes 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["by_lighting"].contains("sunny"));
+  ASSERT_TRUE(j["by_lighting"].contains("overcast"));
+  int to_find = 0;
+  for (const char* light : {"sunny", "overcast"}) {
+    const auto& e = j["by_lighting"][light];
+    EXPECT_EQ(e["scenes"], 1);
+    EXPECT_EQ(e["true_positives"].get<int>() + e["false_negatives"].get<int>(),
+              e["bottles_to_find"].get<int>());
+    to_find += e["bottles_to_find"].get<int>();
+  }
+  EXPECT_GT(to_find, 0);
+  EXPECT_EQ(j["bottles_to_find"], to_find);
+  EXPECT_EQ(j["by_lighting"]["all"]["sweep"].size(), 7u);
+  // --scenes and --voc are one or the other.
+  EXPECT_EQ(run_osr("eval detect --scenes 2 --voc " + dir_).exit_code, 2);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ target_link_libraries(osr_cli PRIVATE osr_sim)
 
 # Eigenspace bottle detection (issue 5).
 target_sources(osr_cli PRIVATE cmd_train.cpp cmd_detect.cpp cmd_eval_detect.cpp
-               cmd_bench_detect.cpp template_sources.cpp)
+               cmd_bench_detect.cpp template_sources.cpp eval_detect_scenes.cpp)
 target_link_libraries(osr_cli PRIVATE osr_vision ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_cli PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
 

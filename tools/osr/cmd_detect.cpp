@@ -75,6 +75,8 @@ void run(DetectOptions o) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& d : dets)
       list.push_back({{"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
+                      {"window", {d.window.x, d.window.y, d.window.width, d.window.height}},
+                      {"template", d.template_index},
                       {"score", d.score},
                       {"scale", d.scale},
                       {"transposed", d.transposed}});

@@ -83,6 +83,7 @@ std::string encode_eigen_model(const vision::EigenModel& m) {
   put_all(out, m.cumulative_energy);
   put_all(out, m.basis);
   put_all(out, m.template_coefficients);
+  put_all(out, m.template_boxes);
   put(out, fnv1a(out.data(), out.size()));
   return out;
 }
@@ -93,9 +94,10 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
   Reader r(bytes, file);
   r.get_all<char>(sizeof kMagic, "magic");
   const auto version = r.get<std::uint32_t>("version");
-  if (version != kEigenModelVersion)
+  // Version 1 had no template boxes: read as whole-window boxes.
+  if (version != kEigenModelVersion && version != 1)
     throw InputError(file, "version",
-                     "model format version " + std::to_string(version) + ", this osr reads " +
+                     "model format version " + std::to_string(version) + ", this osr reads 1 … " +
                          std::to_string(kEigenModelVersion));
   const auto width = r.get<std::uint32_t>("width");
   const auto height = r.get<std::uint32_t>("height");
@@ -113,7 +115,8 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
     throw InputError(file, "normalisation", "unknown normalisation " + std::to_string(norm));
   const size_t n = static_cast<size_t>(width) * height;
   const size_t expected = 36 + 3 * 8 * static_cast<size_t>(rank) + 4 * (k + 1) * n +
-                          4 * static_cast<size_t>(templates) * (k + 1) + 8;
+                          4 * static_cast<size_t>(templates) * (k + 1) +
+                          (version >= 2 ? 16 * static_cast<size_t>(templates) : 0) + 8;
   if (bytes.size() != expected)
     throw InputError(file, "",
                      bytes.size() < expected ? "file ends early (truncated model file)"
@@ -130,6 +133,13 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
   m.basis = r.get_all<float>((k + 1) * n, "basis");
   m.template_coefficients =
       r.get_all<float>(static_cast<size_t>(templates) * (k + 1), "coefficients");
+  if (version >= 2) {
+    m.template_boxes = r.get_all<float>(static_cast<size_t>(templates) * 4, "template_boxes");
+  } else {
+    for (std::uint32_t l = 0; l < templates; ++l)
+      m.template_boxes.insert(m.template_boxes.end(),
+                              {0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)});
+  }
   const size_t body = r.pos();
   const auto hash = r.get<std::uint64_t>("checksum");
   if (hash != fnv1a(bytes.data(), body))

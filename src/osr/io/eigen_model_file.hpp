@@ -4,7 +4,7 @@
 //
 //   offset  size   field
 //   0       8      magic "OSREIGEN"
-//   8       4      u32 format version (1)
+//   8       4      u32 format version (2; version 1 files, without the boxes, are read too)
 //   12      4      u32 template width s        16  u32 template height r
 //   20      4      u32 K                        24  u32 L (templates)
 //   28      4      u32 rank of Q                32  u32 normalisation (1 = zero-mean, unit norm)
@@ -13,6 +13,7 @@
 //           8·rank f64 the same with d² (energy)
 //           4·(K+1)·r·s  f32 eigen-images u_0 … u_K, scan-line order
 //           4·L·(K+1)    f32 training templates' coefficients
+//           4·L·4        f32 each template's object box x, y, w, h (version ≥ 2)
 //   end−8   8      u64 FNV-1a hash of every byte before it
 //
 // A truncated, foreign or corrupt file gives io::InputError, never a crash.
@@ -23,7 +24,7 @@
 
 namespace osr::io {
 
-inline constexpr unsigned kEigenModelVersion = 1;
+inline constexpr unsigned kEigenModelVersion = 2;  // 2: template boxes (1 is still read)
 
 // Writes atomically (a temporary beside the file, then rename): a failed write leaves any
 // existing file as it was. Throws InputError when the file cannot be written.

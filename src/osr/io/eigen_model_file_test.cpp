@@ -44,6 +44,26 @@ TEST(EigenModelFileTest, RoundTripsExactly) {
   EXPECT_EQ(back.cumulative_d, m.cumulative_d);
   EXPECT_EQ(back.cumulative_energy, m.cumulative_energy);
   EXPECT_EQ(back.template_coefficients, m.template_coefficients);
+  EXPECT_EQ(back.template_boxes, m.template_boxes);
+}
+
+TEST(EigenModelFileTest, ReadsVersionOneAsWholeWindowBoxes) {
+  // A version-1 file is the version-2 layout without the boxes (4·L·4 bytes), its own hash.
+  const vision::EigenModel m = small_model();
+  std::string bytes = encode_eigen_model(m);
+  bytes.resize(bytes.size() - 8 - 16 * static_cast<size_t>(m.templates));
+  bytes[8] = 1;
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  bytes.append(reinterpret_cast<const char*>(&h), sizeof h);
+  const vision::EigenModel back = decode_eigen_model(bytes, "v1.osr");
+  ASSERT_EQ(back.template_boxes.size(), 4u * m.templates);
+  EXPECT_EQ(back.template_boxes[2], 30.0f);
+  EXPECT_EQ(back.template_boxes[3], 22.0f);
+  EXPECT_EQ(back.basis, m.basis);
 }
 
 TEST(EigenModelFileTest, EveryTruncationIsAClearError) {
@@ -64,8 +84,8 @@ TEST(EigenModelFileTest, CorruptForeignAndNewerFilesAreRefused) {
   EXPECT_NE(expect_input_error(flipped).find("checksum"), std::string::npos);
   EXPECT_NE(expect_input_error("\x89PNG\r\n\x1a\n and more").find("not an osr"), std::string::npos);
   std::string newer = bytes;
-  newer[8] = 2;
-  EXPECT_NE(expect_input_error(newer).find("version 2"), std::string::npos);
+  newer[8] = 3;
+  EXPECT_NE(expect_input_error(newer).find("version 3"), std::string::npos);
   std::string huge_k = bytes;
   huge_k[20] = static_cast<char>(0xff);  // K far above the rank
   EXPECT_NE(expect_input_error(huge_k).find("K"), std::string::npos);

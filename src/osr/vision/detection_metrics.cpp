@@ -9,6 +9,7 @@ MatchCounts& MatchCounts::operator+=(const MatchCounts& o) {
   true_positives += o.true_positives;
   false_positives += o.false_positives;
   false_negatives += o.false_negatives;
+  ignored += o.ignored;
   return *this;
 }
 
@@ -23,7 +24,8 @@ double MatchCounts::recall() const {
 }
 
 MatchCounts match_detections(const std::vector<Detection>& detections,
-                             const std::vector<cv::Rect2d>& truth, double min_iou) {
+                             const std::vector<cv::Rect2d>& truth, double min_iou,
+                             const std::vector<cv::Rect2d>& ignore) {
   std::vector<size_t> order(detections.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -44,6 +46,10 @@ MatchCounts match_detections(const std::vector<Detection>& detections,
     if (best_j >= 0) {
       taken[best_j] = true;
       ++c.true_positives;
+    } else if (std::any_of(ignore.begin(), ignore.end(), [&](const cv::Rect2d& g) {
+                 return intersection_over_union(detections[i].box, g) >= min_iou;
+               })) {
+      ++c.ignored;
     } else {
       ++c.false_positives;
     }

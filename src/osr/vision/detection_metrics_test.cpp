@@ -28,5 +28,21 @@ TEST(DetectionMetricsTest, CountsMatchesAtIou) {
   EXPECT_DOUBLE_EQ(none.recall(), 1.0);
 }
 
+TEST(DetectionMetricsTest, DetectionsOnDontCareBoxesAreNeitherTrueNorFalse) {
+  const std::vector<cv::Rect2d> truth = {{0, 0, 100, 100}};
+  const std::vector<cv::Rect2d> ignore = {{300, 0, 100, 100}};
+  // One on the truth, one on the don't-care box, one on neither.
+  const auto c =
+      match_detections({det(2, 2, 0.9), det(305, 0, 0.8), det(600, 0, 0.7)}, truth, 0.5, ignore);
+  EXPECT_EQ(c.true_positives, 1);
+  EXPECT_EQ(c.ignored, 1);
+  EXPECT_EQ(c.false_positives, 1);
+  EXPECT_EQ(c.false_negatives, 0);
+  // A true box is matched before a don't-care box is considered.
+  const auto d = match_detections({det(0, 0, 0.9)}, truth, 0.5, {{0, 0, 100, 100}});
+  EXPECT_EQ(d.true_positives, 1);
+  EXPECT_EQ(d.ignored, 0);
+}
+
 }  // namespace
 }  // namespace osr::vision

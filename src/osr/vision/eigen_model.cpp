@@ -32,6 +32,14 @@ std::string EigenModel::validate() const {
     return "cumulative proportions do not match the rank";
   if (template_coefficients.size() != static_cast<size_t>(templates) * (k + 1))
     return "template coefficients do not match L and K";
+  if (template_boxes.size() != static_cast<size_t>(templates) * 4)
+    return "template boxes do not match L";
+  for (size_t l = 0; l < template_boxes.size(); l += 4) {
+    const float x = template_boxes[l], y = template_boxes[l + 1], w = template_boxes[l + 2],
+                h = template_boxes[l + 3];
+    if (!(x >= 0 && y >= 0 && w > 0 && h > 0 && x + w <= width + 1e-3f && y + h <= height + 1e-3f))
+      return "template box " + std::to_string(l / 4) + " lies outside the template";
+  }
   for (float v : basis)
     if (!std::isfinite(v)) return "basis holds a non-finite value";
   return {};
@@ -59,6 +67,18 @@ cv::Mat normalise_template(const cv::Mat& gray, int width, int height) {
   return t / norm;
 }
 
+cv::Rect2f template_object_box(const cv::Mat& gray, int width, int height, int background_level) {
+  cv::Mat resized;
+  if (gray.cols == width && gray.rows == height)
+    resized = gray;
+  else
+    cv::resize(gray, resized, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  const cv::Rect bright = cv::boundingRect(resized > background_level);
+  if (bright.area() == 0)
+    return {0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)};
+  return cv::Rect2f(bright);
+}
+
 TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
                                  const TrainingOptions& options) {
   TrainingResult result;
@@ -73,6 +93,7 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
   const int n = options.width * options.height;
   const int l_count = static_cast<int>(templates.size());
   Eigen::MatrixXd t(n, l_count);  // normalised templates t_l as columns
+  std::vector<float> boxes;
   for (int l = 0; l < l_count; ++l) {
     if (templates[l].empty() || templates[l].type() != CV_8UC1) {
       result.error = "template " + std::to_string(l) + " is not an 8-bit grayscale image";
@@ -84,6 +105,8 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
       return result;
     }
     t.col(l) = Eigen::Map<const Eigen::VectorXd>(norm.ptr<double>(), n);
+    const cv::Rect2f box = template_object_box(templates[l], options.width, options.height);
+    boxes.insert(boxes.end(), {box.x, box.y, box.width, box.height});
   }
   const Eigen::VectorXd mean = t.rowwise().mean();
   const Eigen::MatrixXd q = t.colwise() - mean;  // Eq. 11: Q = (q_1 − q̄, …, q_L − q̄)
@@ -159,6 +182,7 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
     for (int i = 0; i <= k; ++i)
       m.template_coefficients[static_cast<size_t>(l) * (k + 1) + i] =
           static_cast<float>(coeff(i, l));
+  m.template_boxes = std::move(boxes);
   result.model = std::move(m);
   return result;
 }

@@ -37,6 +37,10 @@ struct EigenModel {
   std::vector<double> cumulative_energy;
   // L rows of K+1 floats: u_iᵀ t_l of each normalised training template (row-major).
   std::vector<float> template_coefficients;
+  // L rows of (x, y, w, h) in template pixels: where the object lies in each template (its
+  // pixels brighter than the black background of the simulator's and the chapter's templates;
+  // the whole window for photo crops). Detection reports the box of the nearest template.
+  std::vector<float> template_boxes;
 
   int pixels() const { return width * height; }  // N = r·s
   int rank() const { return static_cast<int>(singular_values.size()); }
@@ -69,6 +73,11 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
 // A template as detection sees it: resized to the model's size, zero-mean, unit norm; CV_64F
 // width×height. Empty Mat when the template is flat.
 cv::Mat normalise_template(const cv::Mat& gray, int width, int height);
+
+// The object's extent in a template resized to width×height: the bounding box of the pixels
+// brighter than `background_level` (the whole window when there are none, or no background).
+cv::Rect2f template_object_box(const cv::Mat& gray, int width, int height,
+                               int background_level = 8);
 
 // The §3.2 check: each training template's own score R = Σ c_i² (its coefficients; templates
 // are unit norm), with u_0 (i = 0 … K) or without it (i = 1 … K).

@@ -97,6 +97,44 @@ double direct_score(const EigenModel& model, const cv::Mat& gray, int x, int y,
   return std::clamp(num / pp, 0.0, 1.0);
 }
 
+int nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y) {
+  CV_Assert(gray.type() == CV_8UC1);
+  CV_Assert(x >= 0 && y >= 0 && x + model.width <= gray.cols && y + model.height <= gray.rows);
+  const int n = model.pixels(), kk = model.k + 1;
+  std::vector<float> p(n);
+  double mean = 0;
+  for (int r = 0; r < model.height; ++r) {
+    const unsigned char* row = gray.ptr<unsigned char>(y + r) + x;
+    for (int c = 0; c < model.width; ++c) mean += p[r * model.width + c] = row[c];
+  }
+  mean /= n;
+  double pp = 0;
+  for (float& v : p) {
+    v = static_cast<float>(v - mean);
+    pp += static_cast<double>(v) * v;
+  }
+  if (pp <= 0) return -1;
+  std::vector<double> a(kk);
+  for (int i = 0; i < kk; ++i) {
+    const float* u = model.eigen_image(i);
+    double c = 0;
+    for (int j = 0; j < n; ++j) c += static_cast<double>(u[j]) * p[j];
+    a[i] = c / std::sqrt(pp);
+  }
+  int best = -1;
+  double best_d2 = 0;
+  for (int l = 0; l < model.templates; ++l) {
+    const float* c = model.template_coefficients.data() + static_cast<size_t>(l) * kk;
+    double d2 = 0;
+    for (int i = 0; i < kk; ++i) d2 += (a[i] - c[i]) * (a[i] - c[i]);
+    if (best < 0 || d2 < best_d2) {
+      best = l;
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
 struct SubspaceDetector::Impl {
   struct Level {
     double scale_x = 1, scale_y = 1;  // level size / (transposed) frame size
@@ -297,9 +335,21 @@ struct SubspaceDetector::Impl {
         det.score = r[x];
         det.transposed = lv.transposed;
         det.scale = 0.5 * (lv.scale_x + lv.scale_y);
-        const cv::Rect2d box(x / lv.scale_x, y / lv.scale_y, model.width / lv.scale_x,
-                             model.height / lv.scale_y);
-        det.box = lv.transposed ? cv::Rect2d(box.y, box.x, box.height, box.width) : box;
+        det.template_index = nearest_template(model, lv.image, x, y);
+        cv::Rect2d object(0, 0, model.width, model.height);
+        if (det.template_index >= 0) {
+          const float* b =
+              model.template_boxes.data() + 4 * static_cast<size_t>(det.template_index);
+          object = cv::Rect2d(b[0], b[1], b[2], b[3]);
+        }
+        // Level pixels → frame pixels (and back across the transpose).
+        auto to_frame = [&](const cv::Rect2d& in_level) {
+          const cv::Rect2d f(in_level.x / lv.scale_x, in_level.y / lv.scale_y,
+                             in_level.width / lv.scale_x, in_level.height / lv.scale_y);
+          return lv.transposed ? cv::Rect2d(f.y, f.x, f.height, f.width) : f;
+        };
+        det.window = to_frame(cv::Rect2d(x, y, model.width, model.height));
+        det.box = to_frame(cv::Rect2d(x + object.x, y + object.y, object.width, object.height));
         out.push_back(det);
       }
     }

@@ -33,7 +33,11 @@ struct DetectorOptions {
 };
 
 struct Detection {
-  cv::Rect2d box;           // the template window in frame pixels (x, y, w, h), at the found scale
+  // The object's box in frame pixels (x, y, w, h): the object box of the training template
+  // nearest the patch in the eigenspace (EigenModel::template_boxes), mapped through the window.
+  cv::Rect2d box;
+  cv::Rect2d window;        // the template window in frame pixels, at the found scale
+  int template_index = -1;  // the nearest training template (Euclidean, K+1 coefficients)
   double score = 0;         // R of Eq. 18, in [0, 1]
   double scale = 1;         // pyramid scale at which it was found (box = window / scale)
   bool transposed = false;  // found in the transposed frame
@@ -60,7 +64,7 @@ class SubspaceDetector {
   SubspaceDetector& operator=(const SubspaceDetector&) = delete;
 
   // Detections in a CV_8UC1 frame of the constructed size (asserted), strongest first, after
-  // NMS across levels.
+  // NMS (on the object boxes) across levels.
   std::vector<Detection> detect(const cv::Mat& gray);
 
   // Number of pyramid levels actually searched (levels smaller than the template are skipped;
@@ -85,6 +89,11 @@ class SubspaceDetector {
 // excluded), so that callers can refuse frames that would not fit.
 size_t detector_memory_bytes(const EigenModel& model, cv::Size frame_size,
                              const DetectorOptions& options);
+
+// The training template nearest the patch whose top-left pixel is (x, y) in a CV_8UC1 image:
+// the patch normalised as the templates were, projected on u_0 … u_K, compared with the stored
+// coefficients. −1 for a flat patch.
+int nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y);
 
 // Greedy non-maximum suppression: strongest first, drop any detection whose IoU with a kept
 // one exceeds `iou`; at most max_keep kept.

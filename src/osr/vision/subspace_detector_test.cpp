@@ -90,11 +90,17 @@ TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {
     ASSERT_FALSE(found.empty()) << "scale " << scale;
     const Detection& best = found.front();
     EXPECT_GE(best.score, 0.9) << "scale " << scale;
-    EXPECT_GT(intersection_over_union(best.box, truth), 0.8) << "scale " << scale;
+    EXPECT_GT(intersection_over_union(best.window, truth), 0.8) << "scale " << scale;
     if (scale == 1.0) {
-      EXPECT_NEAR(best.box.x, at.x, 2.0);
-      EXPECT_NEAR(best.box.y, at.y, 2.0);
+      EXPECT_NEAR(best.window.x, at.x, 2.0);
+      EXPECT_NEAR(best.window.y, at.y, 2.0);
       EXPECT_DOUBLE_EQ(best.scale, 1.0);
+      // The nearest template in the eigenspace is the pasted one; the box is its object.
+      EXPECT_EQ(best.template_index, 17);
+      const float* b = set.model.template_boxes.data() + 4 * 17;
+      const cv::Rect2d object(at.x + b[0], at.y + b[1], b[2], b[3]);
+      EXPECT_GT(intersection_over_union(best.box, object), 0.9);
+      EXPECT_LT(object.area(), 0.6 * truth.area());  // the bottle, not the whole window
     }
   }
 }
@@ -110,7 +116,7 @@ TEST(SubspaceDetectorTest, FindsBottleBetweenPyramidScales) {
   const auto found = det.detect(frame);
   ASSERT_FALSE(found.empty());
   EXPECT_GE(found.front().score, 0.7);
-  EXPECT_GT(intersection_over_union(found.front().box, truth), 0.6);
+  EXPECT_GT(intersection_over_union(found.front().window, truth), 0.6);
 }
 
 TEST(SubspaceDetectorTest, ModelRecallsItsOwnTemplates) {
@@ -124,7 +130,7 @@ TEST(SubspaceDetectorTest, ModelRecallsItsOwnTemplates) {
     const cv::Rect truth = paste_template(frame, set.templates[l], at, 1.0, true);
     const auto dets = det.detect(frame);
     for (const Detection& d : dets)
-      if (intersection_over_union(d.box, truth) >= 0.5) {
+      if (intersection_over_union(d.window, truth) >= 0.5) {
         ++found;
         break;
       }
@@ -147,7 +153,7 @@ TEST(SubspaceDetectorTest, TransposedSearchFindsBottleAlongTheOtherAxis) {
   const auto found = det.detect(frame);
   ASSERT_FALSE(found.empty());
   EXPECT_TRUE(found.front().transposed);
-  EXPECT_GT(intersection_over_union(found.front().box, truth), 0.9);
+  EXPECT_GT(intersection_over_union(found.front().window, truth), 0.9);
   EXPECT_GE(found.front().score, 0.9);
 }
 
@@ -160,7 +166,7 @@ TEST(SubspaceDetectorTest, MovedDetectorStillWorks) {
   SubspaceDetector b = std::move(a);
   const auto found = b.detect(frame);
   ASSERT_FALSE(found.empty());
-  EXPECT_NEAR(found.front().box.x, 100, 1.0);
+  EXPECT_NEAR(found.front().window.x, 100, 1.0);
 }
 
 TEST(SubspaceDetectorTest, SkipsLevelsSmallerThanTheTemplate) {
