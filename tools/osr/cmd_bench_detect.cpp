@@ -220,7 +220,7 @@ void run(const BenchDetectOptions& o) {
   report.time_case("subspace_single_scale_fftw_measure", [&] { det_measure.detect(next_frame()); });
   report.time_case("subspace_single_scale_1_thread", [&] { det_one.detect(next_frame()); });
   report.time_case("subspace_pyramid", [&] { det_pyramid.detect(next_frame()); });
-  FftwLowerBound fftw(kFrame, model.k + 2, o.threads);  // one forward + K+1 inverse (K+2 total)
+  FftwLowerBound fftw(kFrame, model.k + 1, o.threads);  // one forward + K+1 inverse
   report.time_case("fft_lower_bound", [&] { fftw.run(); });
   OpenCvLowerBound ocv(kFrame, model.k + 1, o.threads);
   report.time_case("opencv_dft_lower_bound", [&] { ocv.run(); });

@@ -3,6 +3,7 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <barrier>
 #include <cmath>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
@@ -36,13 +37,6 @@ using Plan = std::unique_ptr<fftwf_plan_s, PlanDeleter>;
 void make_planner_thread_safe() {
   static std::once_flag once;
   std::call_once(once, [] { fftwf_make_planner_thread_safe(); });
-}
-
-// Σ over the window [x, x+w) × [y, y+h) of an integral image (CV_64F, (H+1)×(W+1)).
-inline double window_sum(const cv::Mat& integral, int x, int y, int w, int h) {
-  const double* top = integral.ptr<double>(y);
-  const double* bottom = integral.ptr<double>(y + h);
-  return bottom[x + w] - bottom[x] - top[x + w] + top[x];
 }
 
 }  // namespace
@@ -147,7 +141,10 @@ struct SubspaceDetector::Impl {
     FloatBuffer real_in;          // fft_h × fft_w
     ComplexBuffer spectrum;       // fft_h × (fft_w/2+1)
     ComplexBuffer eigen_spectra;  // (K+1) × fft_h × (fft_w/2+1): conj(F u_i) / (fft_w·fft_h)
-    Plan forward, inverse;
+    Plan forward;
+    // The inverse in two passes so that only the rows holding valid positions are transformed
+    // back: columns (c2c, all fft_w/2+1 of them, in place), then out_h rows (c2r).
+    Plan inverse_columns, inverse_rows;
     cv::Mat score, dilated;  // CV_32F out_h × out_w
     size_t spectrum_size() const { return static_cast<size_t>(fft_h) * (fft_w / 2 + 1); }
   };
@@ -236,9 +233,14 @@ struct SubspaceDetector::Impl {
     lv.eigen_spectra = alloc_complex(spec_n * (model.k + 1));
     lv.forward.reset(
         fftwf_plan_dft_r2c_2d(lv.fft_h, lv.fft_w, lv.real_in.get(), lv.spectrum.get(), flags));
-    lv.inverse.reset(fftwf_plan_dft_c2r_2d(lv.fft_h, lv.fft_w, workers[0].product.get(),
-                                           workers[0].out.get(), flags));
-    CV_Assert(lv.forward && lv.inverse);
+    const int n_rows = lv.fft_h, n_cols = lv.fft_w, half = lv.fft_w / 2 + 1;
+    fftwf_complex* product = workers[0].product.get();
+    lv.inverse_columns.reset(fftwf_plan_many_dft(1, &n_rows, half, product, nullptr, half, 1,
+                                                 product, nullptr, half, 1, FFTW_BACKWARD, flags));
+    lv.inverse_rows.reset(fftwf_plan_many_dft_c2r(1, &n_cols, lv.out_h, product, nullptr, 1, half,
+                                                  workers[0].out.get(), nullptr, 1, lv.fft_w,
+                                                  flags));
+    CV_Assert(lv.forward && lv.inverse_columns && lv.inverse_rows);
     const float norm = 1.0f / static_cast<float>(real_n);
     for (int i = 0; i <= model.k; ++i) {
       std::fill(lv.real_in.get(), lv.real_in.get() + real_n, 0.0f);
@@ -271,7 +273,8 @@ struct SubspaceDetector::Impl {
         p[j][0] = ar * br - ai * bi;
         p[j][1] = ar * bi + ai * br;
       }
-      fftwf_execute_dft_c2r(lv.inverse.get(), p, w.out.get());
+      fftwf_execute_dft(lv.inverse_columns.get(), p, p);
+      fftwf_execute_dft_c2r(lv.inverse_rows.get(), p, w.out.get());
       for (int y = 0; y < lv.out_h; ++y) {
         const float* c = w.out.get() + static_cast<size_t>(y) * lv.fft_w;
         float* s = acc.ptr<float>(y);
@@ -285,37 +288,61 @@ struct SubspaceDetector::Impl {
     if (first) acc.setTo(0);
   }
 
-  void score_level(Level& lv) {
-    cv::integral(lv.image, lv.sum, lv.sqsum, CV_64F, CV_64F);
-    const double mean = cv::mean(lv.image)[0];
-    // Subtracting the frame mean changes no correlation (each u_i is zero-mean) but keeps the
-    // float FFT's round-off relative to the texture, not to the brightness.
-    for (int y = 0; y < lv.height; ++y) {
-      const unsigned char* src = lv.image.ptr<unsigned char>(y);
-      float* dst = lv.real_in.get() + static_cast<size_t>(y) * lv.fft_w;
-      for (int x = 0; x < lv.width; ++x) dst[x] = static_cast<float>(src[x] - mean);
+  // The frame's spectrum (worker 0) beside the integral images (worker 1, or 0 alone).
+  void prepare(Level& lv, int t) {
+    if (t == 0) {
+      const double mean = cv::mean(lv.image)[0];
+      // Subtracting the frame mean changes no correlation (each u_i is zero-mean) but keeps the
+      // float FFT's round-off relative to the texture, not to the brightness.
+      for (int y = 0; y < lv.height; ++y) {
+        const unsigned char* src = lv.image.ptr<unsigned char>(y);
+        float* dst = lv.real_in.get() + static_cast<size_t>(y) * lv.fft_w;
+        for (int x = 0; x < lv.width; ++x) dst[x] = static_cast<float>(src[x] - mean);
+      }
+      fftwf_execute(lv.forward.get());
     }
-    fftwf_execute(lv.forward.get());
-    std::vector<std::thread> threads;
-    threads.reserve(workers_used - 1);
-    for (int t = 1; t < workers_used; ++t)
-      threads.emplace_back([this, &lv, t] { correlate(lv, t); });
-    correlate(lv, 0);
-    for (auto& th : threads) th.join();
+    if (t == std::min(1, workers_used - 1))
+      cv::integral(lv.image, lv.sum, lv.sqsum, CV_64F, CV_64F);
+  }
 
+  // R of Eq. 18 for rows y ≡ t (mod workers) of the valid region.
+  void normalise_rows(Level& lv, int t) {
     const int n = model.pixels();
     const double min_pp = options.min_patch_variance * n;
-    for (int y = 0; y < lv.out_h; ++y) {
+    for (int y = t; y < lv.out_h; y += workers_used) {
       float* r = lv.score.ptr<float>(y);
+      const double* top = lv.sum.ptr<double>(y);
+      const double* bottom = lv.sum.ptr<double>(y + model.height);
+      const double* top2 = lv.sqsum.ptr<double>(y);
+      const double* bottom2 = lv.sqsum.ptr<double>(y + model.height);
+      const int w = model.width;
       for (int x = 0; x < lv.out_w; ++x) {
-        double num = workers[0].accumulator.at<float>(y, x);
-        for (int t = 1; t < workers_used; ++t) num += workers[t].accumulator.at<float>(y, x);
-        const double s1 = window_sum(lv.sum, x, y, model.width, model.height);
-        const double s2 = window_sum(lv.sqsum, x, y, model.width, model.height);
+        double num = workers[0].accumulator.ptr<float>(y)[x];
+        for (int k = 1; k < workers_used; ++k) num += workers[k].accumulator.ptr<float>(y)[x];
+        const double s1 = bottom[x + w] - bottom[x] - top[x + w] + top[x];
+        const double s2 = bottom2[x + w] - bottom2[x] - top2[x + w] + top2[x];
         const double pp = s2 - s1 * s1 / n;
         r[x] = pp > min_pp && pp > 0 ? static_cast<float>(std::clamp(num / pp, 0.0, 1.0)) : 0.0f;
       }
     }
+  }
+
+  // One thread per worker for the whole level: prepare, correlate, normalise, with a barrier
+  // between the phases (one thread start per level, not per phase).
+  void score_level(Level& lv) {
+    std::barrier sync(workers_used);
+    auto work = [this, &lv, &sync](int t) {
+      prepare(lv, t);
+      sync.arrive_and_wait();
+      correlate(lv, t);
+      sync.arrive_and_wait();
+      normalise_rows(lv, t);
+    };
+    std::vector<std::thread> threads;
+    threads.reserve(workers_used - 1);
+    for (int t = 1; t < workers_used; ++t) threads.emplace_back(work, t);
+    work(0);
+    for (auto& th : threads) th.join();
   }
 
   void candidates(Level& lv, std::vector<Detection>& out) {
