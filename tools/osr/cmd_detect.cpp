@@ -77,6 +77,7 @@ void run(DetectOptions o) {
       list.push_back({{"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
                       {"window", {d.window.x, d.window.y, d.window.width, d.window.height}},
                       {"template", d.template_index},
+                      {"ncc", d.ncc},
                       {"score", d.score},
                       {"scale", d.scale},
                       {"transposed", d.transposed}});
@@ -123,6 +124,10 @@ void add_detect_command(CLI::App& app) {
                 "also search the transposed image (bottles along the other axis)");
   cmd->add_option("--threads", o->detector.threads, "worker threads")
       ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--min-ncc", o->detector.min_ncc,
+                  "second test: approximate NCC with the best template ≥ this (0: off)")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "annotated PNG to write (target in red)");
   cmd->add_flag("--json", o->json, "print JSON");

@@ -32,6 +32,7 @@ struct EvalOptions {
   std::uint64_t first_seed = 1;
   std::vector<int> size = {90, 66};  // template size of the model trained for --scenes
   double threshold = 0.7;
+  double min_ncc = 0.0;
   double upscale = 2.0;
   int k = 20;
   bool json = false;
@@ -57,6 +58,7 @@ ModelResult evaluate(const std::string& name, const std::string& trained_on,
   vision::DetectorOptions d;
   d.threshold = std::min(kSweep.front(), o.threshold);
   d.transposed_too = true;  // real bottles lie along either axis of the photo
+  d.min_ncc = o.min_ncc;
   d.max_detections = 200;
   std::map<std::pair<int, int>, std::unique_ptr<vision::SubspaceDetector>> detectors;
   double total_ms = 0;
@@ -103,6 +105,7 @@ void run(const EvalOptions& o) {
     so.scenes = o.scenes;
     so.first_seed = o.first_seed;
     so.threshold = o.threshold;
+    so.min_ncc = o.min_ncc;
     const bool given = !o.model.empty();
     const vision::EigenModel model =
         given ? io::read_eigen_model(o.model) : simulator_template_model(o.size[0], o.size[1], o.k);
@@ -213,6 +216,10 @@ void add_eval_detect_command(CLI::App& eval) {
       ->check(CLI::Range(8, 1024))
       ->capture_default_str();
   cmd->add_option("--threshold", o->threshold, "R_th")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--min-ncc", o->min_ncc,
+                  "second test: approximate NCC with the best template ≥ this (0: off)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--upscale", o->upscale, "resize photos by this before searching")

@@ -70,6 +70,7 @@ nlohmann::json evaluate_on_scenes(const vision::EigenModel& model, const std::st
   vision::DetectorOptions d;
   d.threshold = std::min(kSweep.front(), o.threshold);
   d.nms_iou = o.nms_iou;
+  d.min_ncc = o.min_ncc;
   d.max_detections = 200;
   std::optional<vision::SubspaceDetector> detector;
   std::set<double> thresholds(kSweep.begin(), kSweep.end());
@@ -142,6 +143,7 @@ nlohmann::json evaluate_on_scenes(const vision::EigenModel& model, const std::st
           {"template_size", {model.width, model.height}},
           {"k", model.k},
           {"threshold", o.threshold},
+          {"min_ncc", o.min_ncc},
           {"iou", 0.5},
           {"bottles_to_find", bottles},
           {"to_find",

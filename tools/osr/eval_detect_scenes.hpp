@@ -19,6 +19,7 @@ struct SceneEvalOptions {
   double max_distance_m = 2.0;   // range); others are "don't care"
   int min_visible_pixels = 100;  // fewer visible pixels: "don't care" (occluded, tiny)
   double nms_iou = 0.3;          // the detector's NMS
+  double min_ncc = 0.0;          // the detector's second test (DetectorOptions::min_ncc)
 };
 
 // The simulator's 432 chapter templates (grayscale) trained at width×height with K.

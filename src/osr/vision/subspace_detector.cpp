@@ -47,6 +47,7 @@ std::string DetectorOptions::validate() const {
   for (double s : scales)
     if (!(s > 0 && s <= 4)) return "scales must be in (0, 4]";
   if (!(nms_iou >= 0 && nms_iou <= 1)) return "nms_iou must be in [0, 1]";
+  if (!(min_ncc >= 0 && min_ncc <= 1)) return "min_ncc must be in [0, 1]";
   if (!(min_patch_variance >= 0)) return "min_patch_variance must be ≥ 0";
   if (max_detections < 1) return "max_detections must be ≥ 1";
   if (threads < 1 || threads > 64) return "threads must be 1 … 64";
@@ -91,7 +92,7 @@ double direct_score(const EigenModel& model, const cv::Mat& gray, int x, int y,
   return std::clamp(num / pp, 0.0, 1.0);
 }
 
-int nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y) {
+TemplateMatch nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y) {
   CV_Assert(gray.type() == CV_8UC1);
   CV_Assert(x >= 0 && y >= 0 && x + model.width <= gray.cols && y + model.height <= gray.rows);
   const int n = model.pixels(), kk = model.k + 1;
@@ -107,7 +108,7 @@ int nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y)
     v = static_cast<float>(v - mean);
     pp += static_cast<double>(v) * v;
   }
-  if (pp <= 0) return -1;
+  if (pp <= 0) return {};
   std::vector<double> a(kk);
   for (int i = 0; i < kk; ++i) {
     const float* u = model.eigen_image(i);
@@ -115,16 +116,12 @@ int nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y)
     for (int j = 0; j < n; ++j) c += static_cast<double>(u[j]) * p[j];
     a[i] = c / std::sqrt(pp);
   }
-  int best = -1;
-  double best_d2 = 0;
+  TemplateMatch best;
   for (int l = 0; l < model.templates; ++l) {
     const float* c = model.template_coefficients.data() + static_cast<size_t>(l) * kk;
-    double d2 = 0;
-    for (int i = 0; i < kk; ++i) d2 += (a[i] - c[i]) * (a[i] - c[i]);
-    if (best < 0 || d2 < best_d2) {
-      best = l;
-      best_d2 = d2;
-    }
+    double ncc = 0;
+    for (int i = 0; i < kk; ++i) ncc += a[i] * c[i];
+    if (best.index < 0 || ncc > best.ncc) best = {l, ncc};
   }
   return best;
 }
@@ -362,7 +359,10 @@ struct SubspaceDetector::Impl {
         det.score = r[x];
         det.transposed = lv.transposed;
         det.scale = 0.5 * (lv.scale_x + lv.scale_y);
-        det.template_index = nearest_template(model, lv.image, x, y);
+        const TemplateMatch match = nearest_template(model, lv.image, x, y);
+        if (match.index < 0 || match.ncc < options.min_ncc) continue;
+        det.template_index = match.index;
+        det.ncc = match.ncc;
         cv::Rect2d object(0, 0, model.width, model.height);
         if (det.template_index >= 0) {
           const float* b =

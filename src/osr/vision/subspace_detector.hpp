@@ -25,6 +25,10 @@ struct DetectorOptions {
   std::vector<double> scales = {1.0, 0.7937, 0.63, 0.5, 0.3969, 0.315, 0.25};
   bool transposed_too = false;  // also search the transposed frame (bottles along the other axis)
   double nms_iou = 0.3;         // a detection overlapping a stronger one by IoU > this is dropped
+  // Second test on each candidate: its approximate NCC with the best training template
+  // (nearest_template) must reach this. R only says the patch lies near the span of the
+  // templates; this says it is near one of them. 0: off (the chapter's R test alone).
+  double min_ncc = 0.0;
   double min_patch_variance = 0.25;  // gray levels²: flatter patches score R = 0 (§3.4 guard)
   int max_detections = 50;           // keep at most this many, strongest first
   int threads = 2;                   // worker threads for the K+1 correlations (≥ 1)
@@ -37,7 +41,8 @@ struct Detection {
   // nearest the patch in the eigenspace (EigenModel::template_boxes), mapped through the window.
   cv::Rect2d box;
   cv::Rect2d window;        // the template window in frame pixels, at the found scale
-  int template_index = -1;  // the nearest training template (Euclidean, K+1 coefficients)
+  int template_index = -1;  // the training template of highest approximate NCC with the patch
+  double ncc = 0;           // that approximate NCC (nearest_template)
   double score = 0;         // R of Eq. 18, in [0, 1]
   double scale = 1;         // pyramid scale at which it was found (box = window / scale)
   bool transposed = false;  // found in the transposed frame
@@ -90,10 +95,15 @@ class SubspaceDetector {
 size_t detector_memory_bytes(const EigenModel& model, cv::Size frame_size,
                              const DetectorOptions& options);
 
-// The training template nearest the patch whose top-left pixel is (x, y) in a CV_8UC1 image:
-// the patch normalised as the templates were, projected on u_0 … u_K, compared with the stored
-// coefficients. −1 for a flat patch.
-int nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y);
+// The training template most like the patch whose top-left pixel is (x, y) in a CV_8UC1 image,
+// by normalised correlation approximated in the subspace: the patch normalised as the templates
+// were (p̂), a = Uᵀp̂, NCC(p̂, t_l) ≈ aᵀc_l with c_l = Uᵀt_l the stored coefficients (exact when
+// t_l lies in the subspace). index −1 for a flat patch.
+struct TemplateMatch {
+  int index = -1;
+  double ncc = 0;  // aᵀc_l of the best template
+};
+TemplateMatch nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y);
 
 // Greedy non-maximum suppression: strongest first, drop any detection whose IoU with a kept
 // one exceeds `iou`; at most max_keep kept.

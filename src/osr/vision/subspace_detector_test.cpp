@@ -105,6 +105,29 @@ TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {
   }
 }
 
+TEST(SubspaceDetectorTest, SecondTestKeepsTheTemplateAndDropsWeakerMatches) {
+  const auto set = testing::trained_set(3, 12, 20);
+  std::mt19937_64 rng(17);
+  cv::Mat frame = synthetic_ground({320, 240}, rng);
+  paste_template(frame, set.templates[5], {90, 60}, 1.0, true);
+  SubspaceDetector plain(set.model, frame.size(), single_scale());
+  const auto all = plain.detect(frame);
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all.front().template_index, 5);
+  // For a training template a = c_l, so its approximate NCC is its self-score Σc_i² = R.
+  EXPECT_NEAR(all.front().ncc, all.front().score, 1e-3);
+  DetectorOptions strict = single_scale();
+  strict.min_ncc = all.front().ncc - 1e-3;
+  SubspaceDetector verified(set.model, frame.size(), strict);
+  const auto kept = verified.detect(frame);
+  ASSERT_FALSE(kept.empty());
+  EXPECT_EQ(kept.front().window, all.front().window);
+  for (const auto& d : kept) EXPECT_GE(d.ncc, strict.min_ncc);
+  strict.min_ncc = std::min(1.0, all.front().ncc + 1e-3);
+  SubspaceDetector stricter(set.model, frame.size(), strict);
+  for (const auto& d : stricter.detect(frame)) EXPECT_NE(d.window, all.front().window);
+}
+
 TEST(SubspaceDetectorTest, FindsBottleBetweenPyramidScales) {
   // 1.12× lies midway (in log scale) between the default levels 1 and 0.794: the worst case of
   // the 2^(1/3) step. The bottle must still pass R_th with a box that overlaps the truth.
