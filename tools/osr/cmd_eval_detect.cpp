@@ -33,6 +33,7 @@ struct EvalOptions {
   std::vector<int> size = {90, 66};  // template size of the model trained for --scenes
   double threshold = 0.7;
   double min_ncc = 0.0;
+  bool sunny_templates = false;
   double upscale = 2.0;
   int k = 20;
   bool json = false;
@@ -108,7 +109,8 @@ void run(const EvalOptions& o) {
     so.min_ncc = o.min_ncc;
     const bool given = !o.model.empty();
     const vision::EigenModel model =
-        given ? io::read_eigen_model(o.model) : simulator_template_model(o.size[0], o.size[1], o.k);
+        given ? io::read_eigen_model(o.model)
+              : simulator_template_model(o.size[0], o.size[1], o.k, o.sunny_templates);
     const nlohmann::json r = evaluate_on_scenes(
         model, given ? o.model : "simulator_templates (osr sim templates --chapter-432)", so);
     if (o.json)
@@ -222,6 +224,8 @@ void add_eval_detect_command(CLI::App& eval) {
                   "second test: approximate NCC with the best template ≥ this (0: off)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_flag("--sunny-templates", o->sunny_templates,
+                "train on the 432 templates lit overcast and the same 432 in sunlight (L = 864)");
   cmd->add_option("--upscale", o->upscale, "resize photos by this before searching")
       ->check(CLI::Range(0.25, 4.0))
       ->capture_default_str();

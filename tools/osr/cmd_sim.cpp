@@ -135,12 +135,14 @@ struct TemplatesCmd {
   std::string out;
   bool force = false;
   bool chapter_432 = false;
+  bool sunny = false;
   bool json = false;
 };
 
 void run_templates(const TemplatesCmd& o) {
   sim::TemplateOptions t;
   t.chapter_subset = o.chapter_432;
+  t.sunny = o.sunny;
   const std::vector<sim::TemplateImage> images = sim::render_templates(t);
   std::vector<std::string> names = {"templates.json"};
   for (const auto& im : images) names.push_back(im.file_name);
@@ -241,6 +243,7 @@ void add_sim_command(CLI::App& app) {
   templates->add_option("--out", t->out, "output folder")->required();
   templates->add_flag("--chapter-432", t->chapter_432,
                       "the chapter's 432 (3 kinds per depression angle) instead of all 1728");
+  templates->add_flag("--sunny", t->sunny, "lit by the street's sun and sky, not an overcast sky");
   templates->add_flag("--force", t->force, "overwrite files in an existing folder");
   templates->add_flag("--json", t->json, "print JSON");
   templates->callback([t] { run_templates(*t); });

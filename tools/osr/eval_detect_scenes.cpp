@@ -45,14 +45,18 @@ bool must_find(const sim::ObjectTruth& ob, cv::Size image, const SceneEvalOption
 
 }  // namespace
 
-vision::EigenModel simulator_template_model(int width, int height, int k) {
+vision::EigenModel simulator_template_model(int width, int height, int k, bool sunny_too) {
   sim::TemplateOptions so;
   so.chapter_subset = true;
   std::vector<cv::Mat> gray_templates;
-  for (const auto& ti : sim::render_templates(so)) {
-    cv::Mat gray;
-    cv::cvtColor(ti.image, gray, cv::COLOR_BGR2GRAY);
-    gray_templates.push_back(gray);
+  for (const bool sunny : {false, true}) {
+    if (sunny && !sunny_too) continue;
+    so.sunny = sunny;
+    for (const auto& ti : sim::render_templates(so)) {
+      cv::Mat gray;
+      cv::cvtColor(ti.image, gray, cv::COLOR_BGR2GRAY);
+      gray_templates.push_back(gray);
+    }
   }
   vision::TrainingOptions t;
   t.width = width;

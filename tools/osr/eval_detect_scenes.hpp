@@ -22,8 +22,9 @@ struct SceneEvalOptions {
   double min_ncc = 0.0;          // the detector's second test (DetectorOptions::min_ncc)
 };
 
-// The simulator's 432 chapter templates (grayscale) trained at width×height with K.
-vision::EigenModel simulator_template_model(int width, int height, int k);
+// The simulator's 432 chapter templates (grayscale, overcast; with sunny_too also the same 432
+// lit by the sun) trained at width×height with K.
+vision::EigenModel simulator_template_model(int width, int height, int k, bool sunny_too = false);
 
 // Renders the scenes (odd seeds sunny, even seeds overcast), detects in the left image, scores
 // against the truth boxes; the JSON holds the figures per lighting and overall, with a

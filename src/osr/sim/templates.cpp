@@ -97,9 +97,9 @@ std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
   SceneOptions so;
   so.bottles = so.cans = so.pedestrians = so.clutter = 0;
   so.ground = static_cast<int>(Ground::kAsphalt);
-  so.light = static_cast<int>(Light::kOvercast);
+  so.light = static_cast<int>(o.sunny ? Light::kSunny : Light::kOvercast);
   Scene base = make_street_scene(o.seed, so);
-  base.lighting.sky = 1.0;
+  if (!o.sunny) base.lighting.sky = 1.0;
   CameraOptions co;
   co.threads = 1;
   const int rotations = static_cast<int>(std::lround(360.0 / o.rotation_step_deg));
@@ -163,6 +163,7 @@ nlohmann::json templates_to_json(const TemplateOptions& o,
   j["camera_height_m"] = o.camera_height_m;
   j["background"] = 0;
   j["chapter_subset"] = o.chapter_subset;
+  j["lighting"] = o.sunny ? "sunny" : "overcast";
   j["templates"] = nlohmann::json::array();
   for (const auto& t : images)
     j["templates"].push_back(

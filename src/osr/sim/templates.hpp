@@ -22,6 +22,7 @@ struct TemplateOptions {
   int margin_px = 3;            // px kept free around the bottle
   bool chapter_subset = false;  // the chapter's 432: 3 kinds per depression angle (kinds
                                 // 0–2 at 10°, 3–5 at 20°, …) instead of all 12 × 4 × 36
+  bool sunny = false;           // lit by the street scene's sun and sky instead of an overcast sky
   std::uint64_t seed = 7;       // sensor noise
   std::string validate() const;
 };

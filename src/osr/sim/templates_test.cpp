@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 namespace osr::sim {
 namespace {
 
@@ -42,6 +44,32 @@ TEST(TemplatesTest, ChapterSubsetHasThreeKindsPerDepression) {
   for (const auto& t : images) EXPECT_EQ(t.kind / 3, static_cast<int>(t.depression_deg / 10) - 1);
   o.depressions_deg = {10, 95};
   EXPECT_THROW(render_templates(o), std::invalid_argument);
+}
+
+TEST(TemplatesTest, SunlitTemplatesShowTheSameBottleWithSunShading) {
+  TemplateOptions o;
+  o.rotation_step_deg = 90;
+  o.chapter_subset = true;
+  const auto overcast = render_templates(o);
+  o.sunny = true;
+  const auto sunny = render_templates(o);
+  ASSERT_EQ(sunny.size(), overcast.size());
+  double spread_overcast = 0, spread_sunny = 0;
+  for (size_t i = 0; i < sunny.size(); ++i) {
+    const cv::Mat a = overcast[i].image != 0, b = sunny[i].image != 0;
+    cv::Mat ga, gb;
+    cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
+    // The same silhouette (the light changes shading, not geometry; no cast shadow is kept).
+    EXPECT_EQ(cv::boundingRect(ga), cv::boundingRect(gb)) << sunny[i].file_name;
+    cv::Scalar mean, sd;
+    cv::meanStdDev(overcast[i].image, mean, sd, ga);
+    spread_overcast += sd[1];
+    cv::meanStdDev(sunny[i].image, mean, sd, gb);
+    spread_sunny += sd[1];
+  }
+  // Direct sun: lit and shaded sides, a wider spread of intensities over the bottle.
+  EXPECT_GT(spread_sunny, spread_overcast);
 }
 
 }  // namespace
