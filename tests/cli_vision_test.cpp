@@ -163,8 +163,9 @@ TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
 }
 
 TEST_F(CliVisionTest, EvalOnSimulatedScenesSplitsByLighting) {
-  // Seed 1 is sunny, seed 2 overcast; every bottle to find is found or missed, once.
-  const auto r = run_osr("eval detect --scenes 2 --json");
+  // Seed 1 is sunny, seed 2 overcast; every bottle to find is found or missed, once. (The
+  // suite's small model keeps this quick; the default trains on the simulator's templates.)
+  const auto r = run_osr("eval detect --scenes 2 --json --model " + dir_ + "/model.osr");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["by_lighting"].contains("sunny"));
