@@ -14,6 +14,8 @@ std::string BottlePostureOptions::validate() const {
   }
   if (!(min_radius > 0 && max_radius > min_radius)) return "need 0 < min_radius < max_radius";
   if (iterations < 1) return "iterations must be >= 1";
+  if (!(profile_bin > 0)) return "profile_bin must be > 0";
+  if (!(body_tolerance > 0 && body_tolerance < 1)) return "body_tolerance must lie in (0, 1)";
   return {};
 }
 
@@ -131,6 +133,69 @@ double half_spacing_along(const PointGrid& grid, const std::vector<std::size_t>&
   return 0.5 * std::max(median(along_i), median(along_j));
 }
 
+// Which points belong to the body of a bottle, from a profile along its axis: `along` (m) is
+// each point's position on the axis, `value` what the body makes large (lying: the height of
+// the cross-section's top, 2r on the body, r + r_neck at the neck; standing: the distance
+// from the axis). Stretches of `bin` whose value (80th percentile) falls more than
+// `drop` × the body's (the upper quartile of the stretches': the body is most of a bottle, all
+// of a can) are not body, stripped only from the ends `from_low`/`from_high` allow (shoulder,
+// neck and cap are at one end) and never half the object. Stretches of fewer than 3 points
+// cannot tell and go with their neighbours.
+std::vector<char> body_mask(const std::vector<double>& along, const std::vector<double>& value,
+                            double bin, double drop, bool from_low, bool from_high) {
+  std::vector<char> keep(along.size(), 1);
+  if (along.empty()) return keep;
+  const double lo = *std::min_element(along.begin(), along.end());
+  std::vector<std::size_t> bin_of(along.size());
+  std::size_t bins = 0;
+  for (std::size_t k = 0; k < along.size(); ++k) {
+    bin_of[k] = static_cast<std::size_t>((along[k] - lo) / bin);
+    bins = std::max(bins, bin_of[k] + 1);
+  }
+  std::vector<std::vector<double>> per_bin(bins);
+  for (std::size_t k = 0; k < along.size(); ++k) per_bin[bin_of[k]].push_back(value[k]);
+  std::vector<double> level(bins, std::nan("")), levels;
+  for (std::size_t b = 0; b < bins; ++b) {
+    auto& v = per_bin[b];
+    if (v.size() < 3) continue;
+    const std::size_t at = std::min(v.size() - 1, static_cast<std::size_t>(0.8 * v.size()));
+    std::nth_element(v.begin(), v.begin() + at, v.end());
+    level[b] = v[at];
+    levels.push_back(v[at]);
+  }
+  if (levels.empty()) return keep;
+  std::sort(levels.begin(), levels.end());
+  const double ref = levels[std::min(levels.size() - 1, (3 * levels.size()) / 4)];
+  const double low = ref * (1 - drop);
+  const auto strippable = [&](std::size_t b) { return !(level[b] >= low); };  // NaN too
+  std::size_t n_lo = 0, n_hi = 0;
+  while (from_low && n_lo < bins && strippable(n_lo)) ++n_lo;
+  while (from_high && n_hi < bins && strippable(bins - 1 - n_hi)) ++n_hi;
+  std::size_t body_lo = 0, body_hi = bins;  // body bins [body_lo, body_hi)
+  if (n_lo >= n_hi) {
+    body_lo = std::min(n_lo, bins / 2);
+  } else {
+    body_hi = bins - std::min(n_hi, bins / 2);
+  }
+  for (std::size_t k = 0; k < along.size(); ++k) {
+    keep[k] = bin_of[k] >= body_lo && bin_of[k] < body_hi;
+  }
+  return keep;
+}
+
+// Of the points `keep` marks, those within 3 robust σ (MAD, at least 6 mm) of the surface.
+std::vector<char> inliers(const Eigen::VectorXd& residuals, std::vector<char> keep) {
+  std::vector<double> abs_r;
+  for (int k = 0; k < residuals.size(); ++k) {
+    if (keep[k]) abs_r.push_back(std::abs(residuals(k)));
+  }
+  if (abs_r.empty()) return keep;
+  std::nth_element(abs_r.begin(), abs_r.begin() + abs_r.size() / 2, abs_r.end());
+  const double cut = std::max(0.006, 3 * 1.4826 * abs_r[abs_r.size() / 2]);
+  for (int k = 0; k < residuals.size(); ++k) keep[k] = keep[k] && std::abs(residuals(k)) < cut;
+  return keep;
+}
+
 }  // namespace
 
 double yaw_in_floor(const Eigen::Vector3d& direction, const Eigen::Vector3d& floor_normal) {
@@ -214,8 +279,30 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
 
   if (standing) {
     std::vector<Eigen::Vector2d> flat;
-    for (const auto& p : q) flat.emplace_back(p.x(), p.y());
-    const Eigen::Vector3d c = fit_circle(flat, viewer, r_min, r_max, o.iterations);
+    std::vector<double> heights;
+    for (const auto& p : q) {
+      flat.emplace_back(p.x(), p.y());
+      heights.push_back(p.z());
+    }
+    Eigen::Vector3d c = fit_circle(flat, viewer, r_min, r_max, o.iterations);
+    // The body alone (the neck and cap are narrower and pull the circle toward the sensor),
+    // stripped from the top only.
+    for (int round = 0; round < 2; ++round) {
+      std::vector<double> radial(flat.size());
+      Eigen::VectorXd res(flat.size());
+      for (std::size_t k = 0; k < flat.size(); ++k) {
+        radial[k] = (flat[k] - c.head<2>()).norm();
+        res(k) = radial[k] - c(2);
+      }
+      const std::vector<char> keep =
+          inliers(res, body_mask(heights, radial, o.profile_bin, o.body_tolerance, false, true));
+      std::vector<Eigen::Vector2d> body;
+      for (std::size_t k = 0; k < flat.size(); ++k) {
+        if (keep[k]) body.push_back(flat[k]);
+      }
+      if (body.size() < 6) break;
+      c = fit_circle(body, viewer, r_min, r_max, o.iterations);
+    }
     out.axis = n;
     out.radius = c(2);
     out.length = h_max;
@@ -237,33 +324,45 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
   const double toward_viewer = viewer.dot(w0) > 0 ? 1.0 : -1.0;
   Eigen::VectorXd x0(3);
   x0 << psi0, -toward_viewer * 0.5 * r0, r0;
-  std::vector<Eigen::Vector3d> fit_points = q;
-  auto residual = [&](const Eigen::VectorXd& x) {
+  // Distance of each point from the surface of the cylinder x = (ψ, u, r).
+  auto residual_of = [](const Eigen::VectorXd& x, const std::vector<Eigen::Vector3d>& pts) {
     const Eigen::Vector2d w(-std::sin(x(0)), std::cos(x(0)));
-    Eigen::VectorXd r(fit_points.size());
-    for (std::size_t k = 0; k < fit_points.size(); ++k) {
-      const Eigen::Vector3d& p = fit_points[k];
+    Eigen::VectorXd r(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const Eigen::Vector3d& p = pts[k];
       const double lateral = Eigen::Vector2d(p.x(), p.y()).dot(w) - x(1);
       r(k) = std::hypot(lateral, p.z() - x(2)) - x(2);
     }
     return r;
   };
+  std::vector<Eigen::Vector3d> fit_points = q;
+  auto residual = [&](const Eigen::VectorXd& x) { return residual_of(x, fit_points); };
   Eigen::VectorXd x = least_squares(residual, x0, o.iterations);
-  // The end cap's face lies inside the cylinder: drop points off the surface by more than
-  // 3 robust σ (MAD) and refit on the rest.
-  for (int round = 0; round < 2; ++round) {
-    const Eigen::VectorXd r = residual(x);
-    std::vector<double> abs_r(r.size());
-    for (int k = 0; k < r.size(); ++k) abs_r[k] = std::abs(r(k));
-    std::nth_element(abs_r.begin(), abs_r.begin() + abs_r.size() / 2, abs_r.end());
-    const double cut = std::max(0.006, 3 * 1.4826 * abs_r[abs_r.size() / 2]);
-    std::vector<Eigen::Vector3d> kept;
-    for (int k = 0; k < r.size(); ++k) {
-      if (std::abs(r(k)) < cut) kept.push_back(fit_points[k]);
+  // Keep the body, refit on it. A bottle narrows at its shoulder and neck (a third of a 1.5 l
+  // bottle's length): their points would tilt the fitted axis by 10° and more, and the fit
+  // hides them by turning the cylinder until they lie on its flank, so its residuals cannot
+  // tell them. Their height can: the LRF looks down on a lying bottle and sees the top of
+  // every cross-section (body_mask). Of the body's points, those far off the surface (end
+  // faces, stray returns) are dropped too.
+  for (int round = 0; round < 3; ++round) {
+    const Eigen::Vector2d dir(std::cos(x(0)), std::sin(x(0)));
+    std::vector<double> along(q.size()), heights(q.size());
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      along[k] = Eigen::Vector2d(q[k].x(), q[k].y()).dot(dir);
+      heights[k] = q[k].z();
     }
-    if (kept.size() < 6 || kept.size() == fit_points.size()) break;
+    const std::vector<char> keep =
+        inliers(residual_of(x, q),
+                body_mask(along, heights, o.profile_bin, 0.5 * o.body_tolerance, true, true));
+    std::vector<Eigen::Vector3d> kept;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      if (keep[k]) kept.push_back(q[k]);
+    }
+    if (kept.size() < 6) break;
+    const bool same = kept.size() == fit_points.size();
     fit_points = std::move(kept);
     x = least_squares(residual, x, o.iterations);
+    if (same) break;
   }
   x(2) = std::clamp(x(2), r_min, r_max);
   const Eigen::Vector2d d(std::cos(x(0)), std::sin(x(0)));

@@ -25,6 +25,11 @@ struct BottlePostureOptions {
   double min_radius = 0.01;  // m: fitted radius is kept within [min, max]
   double max_radius = 0.08;  // m
   int iterations = 30;       // Gauss–Newton iterations at most
+  // The body is fitted alone, without shoulder, neck and cap. m: stretches of this length
+  // along the axis are body unless at one end and narrower than the body by more than
+  // body_tolerance × r (lying: their top is lower, standing: they lie nearer the axis).
+  double profile_bin = 0.02;
+  double body_tolerance = 0.3;
   std::string validate() const;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace osr::cloud {
 
@@ -11,45 +12,83 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 }  // namespace
 
-SceneScore score_scan(const SyntheticScene& scene, const PointGrid& grid, const ScanMeasurement& m,
-                      double match_distance) {
-  SceneScore s;
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    s.floor_truth +=
-        grid.points[k].allFinite() && grid.has_labels() && grid.labels[k] == kLabelFloor;
+ScanTruth scan_truth(const SyntheticScene& scene) {
+  ScanTruth t;
+  t.has_floor = !scene.planes.empty();
+  if (t.has_floor) {
+    t.floor_normal = scene.planes[0].normal.normalized();
+    t.floor_offset = scene.planes[0].offset;
   }
-  if (m.floor >= 0 && !scene.planes.empty()) {
+  for (std::size_t k = 0; k < scene.cylinders.size(); ++k) {
+    const SyntheticCylinder& c = scene.cylinders[k];
+    TrueObject o;
+    o.center = c.center;
+    o.axis = c.axis.normalized();
+    o.radius = c.radius;
+    o.length = c.length;
+    o.standing = angle_deg(c.axis, t.floor_normal) < 1.0;
+    o.label = kLabelObjectBase + static_cast<std::uint32_t>(k);
+    t.objects.push_back(o);
+  }
+  return t;
+}
+
+SceneScore score_scan(const ScanTruth& truth, const PointGrid& grid, const ScanMeasurement& m,
+                      const ScoreOptions& o) {
+  SceneScore s;
+  const bool labels = grid.has_labels();
+  std::vector<std::size_t> points(truth.objects.size(), 0);
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    if (!labels || !grid.points[k].allFinite()) continue;
+    s.floor_truth += grid.labels[k] == kLabelFloor;
+    for (std::size_t t = 0; t < truth.objects.size(); ++t) {
+      points[t] += grid.labels[k] == truth.objects[t].label;
+    }
+  }
+  if (m.floor >= 0 && truth.has_floor) {
     const Plane& floor = m.planes.planes[m.floor];
     s.floor_found = true;
     s.floor_inliers = floor.inliers.size();
     for (std::size_t k : floor.inliers) {
-      s.floor_true_positive += grid.has_labels() && grid.labels[k] == kLabelFloor;
+      s.floor_true_positive += labels && grid.labels[k] == kLabelFloor;
     }
-    s.floor_angle_error_deg = angle_deg(floor.normal, scene.planes[0].normal);
+    s.floor_angle_error_deg = angle_deg(floor.normal, truth.floor_normal);
   }
-  std::vector<char> claimed(m.objects.size(), 0);
-  for (const SyntheticCylinder& c : scene.cylinders) {
-    BottleScore b;
-    const Eigen::Vector3d n =
-        scene.planes.empty() ? Eigen::Vector3d::UnitZ() : scene.planes[0].normal;
-    b.truly_standing = angle_deg(c.axis, n) < 1.0;
-    b.distance = std::hypot(c.center.x(), c.center.y());
-    int best = -1;
-    double best_d = match_distance;
-    for (std::size_t o = 0; o < m.objects.size(); ++o) {
-      const double d = (m.objects[o].posture.center - c.center).norm();
-      if (!claimed[o] && d < best_d) best = static_cast<int>(o), best_d = d;
+  // Closest pairs first, each true and each measured object used once.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t t = 0; t < truth.objects.size(); ++t) {
+    for (std::size_t k = 0; k < m.objects.size(); ++k) {
+      const double d = (m.objects[k].posture.center - truth.objects[t].center).norm();
+      if (d < o.match_distance) pairs.emplace_back(d, t, k);
     }
-    if (best >= 0) {
-      claimed[best] = 1;
-      const BottlePosture& p = m.objects[best].posture;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int> match(truth.objects.size(), -1);
+  std::vector<char> claimed(m.objects.size(), 0);
+  for (const auto& [d, t, k] : pairs) {
+    if (match[t] >= 0 || claimed[k]) continue;
+    match[t] = static_cast<int>(k);
+    claimed[k] = 1;
+  }
+  const Eigen::Vector3d n = truth.floor_normal.normalized();
+  for (std::size_t t = 0; t < truth.objects.size(); ++t) {
+    const TrueObject& c = truth.objects[t];
+    BottleScore b;
+    b.cls = c.cls;
+    b.truly_standing = c.standing;
+    b.points = points[t];
+    b.distance = std::hypot(c.center.x(), c.center.y());
+    b.scored = b.distance >= o.min_distance && b.distance <= o.max_distance &&
+               b.points >= static_cast<std::size_t>(std::max(0, o.min_points));
+    if (match[t] >= 0) {
+      const BottlePosture& p = m.objects[match[t]].posture;
       b.detected = true;
       b.pose_correct = p.standing == b.truly_standing;
-      b.center_error = best_d;
+      b.center_error = (p.center - c.center).norm();
       b.axis_error_deg = angle_deg(p.axis, c.axis);
       if (!b.truly_standing && !p.standing) {
         const double truth_yaw = yaw_in_floor(c.axis, n);
-        double d = std::fmod(std::abs(p.yaw - truth_yaw), M_PI);
+        const double d = std::fmod(std::abs(p.yaw - truth_yaw), M_PI);
         b.yaw_error_deg = std::min(d, M_PI - d) * 180 / M_PI;
       }
     }
@@ -57,6 +96,16 @@ SceneScore score_scan(const SyntheticScene& scene, const PointGrid& grid, const 
   }
   s.unmatched_objects = static_cast<std::size_t>(std::count(claimed.begin(), claimed.end(), 0));
   return s;
+}
+
+SceneScore score_scan(const SyntheticScene& scene, const PointGrid& grid, const ScanMeasurement& m,
+                      double match_distance) {
+  ScoreOptions o;
+  o.match_distance = match_distance;
+  o.min_distance = 0.0;
+  o.max_distance = 1e9;
+  o.min_points = 0;
+  return score_scan(scan_truth(scene), grid, m, o);
 }
 
 }  // namespace osr::cloud
