@@ -103,6 +103,8 @@ SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGe
   sim::SimulatedHeadOptions ho;
   ho.seed = seed;
   sim::SimulatedHead sim_head(sim::make_street_scene(seed), head, {}, ho);
+  if (!sim_head.move_to(kImageAngles)) throw std::invalid_argument("image angles beyond limits");
+  sim_head.grab_stereo();
   SimulatedScanCase c;
   c.grid = sim::simulate_tilt_scan(sim_head, sweep).grid;
   c.truth = scan_truth(sim_head.scene(), sim_head.world_from_robot());
@@ -165,17 +167,20 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
       }
       all.add(b);
       if (o.list_objects) {
-        per_object.push_back({{"seed", seed},
-                              {"object", &b - sc.bottles.data()},
-                              {"class", b.cls},
-                              {"standing", b.truly_standing},
-                              {"distance", b.distance},
-                              {"points", b.points},
-                              {"detected", b.detected},
-                              {"pose_correct", b.pose_correct},
-                              {"center_error_mm", b.center_error * 1000},
-                              {"axis_error_deg", b.axis_error_deg},
-                              {"yaw_error_deg", b.yaw_error_deg}});
+        per_object.push_back(
+            {{"seed", seed},
+             {"object", &b - sc.bottles.data()},
+             {"class", b.cls},
+             {"standing", b.truly_standing},
+             {"distance", b.distance},
+             {"points", b.points},
+             {"detected", b.detected},
+             {"pose_correct", b.pose_correct},
+             {"center_error_mm", b.center_error * 1000},
+             {"center_offset_mm",
+              {b.center_offset.x() * 1000, b.center_offset.y() * 1000, b.center_offset.z() * 1000}},
+             {"axis_error_deg", b.axis_error_deg},
+             {"yaw_error_deg", b.yaw_error_deg}});
       }
       by_class[b.cls].add(b);
       (b.distance < kBandSplit ? near : far).add(b);

@@ -44,8 +44,13 @@ struct SimulatedScanCase {
 // (label 100 + k) with its centre and axis in Σr, class, radius, length and pose.
 cloud::ScanTruth scan_truth(const sim::Scene& scene, const geometry::Transform& world_from_robot);
 
-// The street scene of `seed` (sim::make_street_scene), scanned from the robot at Σw's origin with
-// the LRF noise seeded by `seed` as well: the capture `osr sim scene --seed seed` makes.
+// The head's angles when `osr sim scene` grabs its stereo pair, before the tilt sweep.
+inline constexpr geometry::MotorAngles kImageAngles{0.0, 0.4363323129985824, 0.0};  // β 25°
+
+// The capture `osr sim scene --seed seed` makes, point for point: the street scene of `seed`
+// (sim::make_street_scene), the robot at Σw's origin, the head's noise seeded by `seed`; the
+// head grabs a stereo pair at kImageAngles (which advances the clock and the noise), then
+// runs the tilt sweep.
 SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGeometry& head,
                                       const head::TiltSweep& sweep = {});
 

@@ -287,6 +287,7 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
     Eigen::Vector3d c = fit_circle(flat, viewer, r_min, r_max, o.iterations);
     // The body alone (the neck and cap are narrower and pull the circle toward the sensor),
     // stripped from the top only.
+    std::vector<Eigen::Vector2d> body;
     for (int round = 0; round < 2; ++round) {
       std::vector<double> radial(flat.size());
       Eigen::VectorXd res(flat.size());
@@ -296,12 +297,42 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
       }
       const std::vector<char> keep =
           inliers(res, body_mask(heights, radial, o.profile_bin, o.body_tolerance, false, true));
-      std::vector<Eigen::Vector2d> body;
+      std::vector<Eigen::Vector2d> kept;
       for (std::size_t k = 0; k < flat.size(); ++k) {
-        if (keep[k]) body.push_back(flat[k]);
+        if (keep[k]) kept.push_back(flat[k]);
       }
-      if (body.size() < 6) break;
+      if (kept.size() < 6) break;
+      body = std::move(kept);
       c = fit_circle(body, viewer, r_min, r_max, o.iterations);
+    }
+    // The arc the LRF sees is short and noisy (σ 5–10 mm on a 30 mm radius), so its curvature
+    // says little: the fitted radius comes out 10–15 mm short and the centre that much toward
+    // the sensor. The silhouette says more: seen from afar, the body spans its full diameter
+    // across the line of sight, and the outermost beams fall short of the rims by half a beam
+    // interval on average. With that radius, only the centre is fitted.
+    if (body.size() >= 6) {
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (const auto& b : body) mean += b;
+      mean /= static_cast<double>(body.size());
+      const Eigen::Vector2d sight = (mean - viewer).normalized();
+      const Eigen::Vector2d across(-sight.y(), sight.x());
+      double lo_w = 1e300, hi_w = -1e300;
+      for (const auto& b : body) {
+        lo_w = std::min(lo_w, b.dot(across));
+        hi_w = std::max(hi_w, b.dot(across));
+      }
+      const double margin =
+          half_spacing_along(grid, indices, (across.x() * e1 + across.y() * e2).normalized());
+      const double r_width = std::clamp(0.5 * (hi_w - lo_w) + margin, r_min, r_max);
+      auto centre_residual = [&](const Eigen::VectorXd& p) {
+        Eigen::VectorXd r(body.size());
+        for (std::size_t k = 0; k < body.size(); ++k) r(k) = (body[k] - p).norm() - r_width;
+        return r;
+      };
+      Eigen::VectorXd start(2);
+      start << mean + sight * (r_width * 0.6);
+      const Eigen::VectorXd centre = least_squares(centre_residual, start, o.iterations);
+      if (centre.allFinite()) c << centre(0), centre(1), r_width;
     }
     out.axis = n;
     out.radius = c(2);
@@ -367,20 +398,30 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
   x(2) = std::clamp(x(2), r_min, r_max);
   const Eigen::Vector2d d(std::cos(x(0)), std::sin(x(0)));
   const Eigen::Vector2d w(-std::sin(x(0)), std::cos(x(0)));
-  // The ends. The end nearer the sensor shows its cap face, whose points mark the end, but
-  // range noise there runs along the axis (grazing view): take a trimmed extreme. The far end
+  // The ends. The end nearer the sensor shows its face (base or cap), whose points mark the
+  // end; range noise there runs along the axis, so the outermost of them lies 1–2 σ beyond it
+  // (15 mm at 2 m): take the median of the points within 2 σ of the outermost. The far end
   // shows only the rim, which the last samples fall short of by about half the sampling
   // interval: take the extreme, widened by that.
   std::vector<double> along;
   for (const auto& p : q) along.push_back(Eigen::Vector2d(p.x(), p.y()).dot(d));
   std::sort(along.begin(), along.end());
-  const std::size_t trim = along.size() / 50;
   out.axis = (d.x() * e1 + d.y() * e2).normalized();
   const double margin = half_spacing_along(grid, indices, out.axis);
   const double mid_along = 0.5 * (along.front() + along.back());
   const bool viewer_at_hi = viewer.dot(d) > mid_along;
-  double lo = viewer_at_hi ? along.front() - margin : along[trim];
-  double hi = viewer_at_hi ? along[along.size() - 1 - trim] : along.back() + margin;
+  const Eigen::Vector2d near_end = (viewer_at_hi ? along.back() : along.front()) * d + x(1) * w;
+  const double range =
+      Eigen::Vector3d(near_end.x() - viewer.x(), near_end.y() - viewer.y(), x(2) - vd.dot(n))
+          .norm();
+  const double window = 2 * std::max(o.range_sigma_near, o.range_sigma_fraction * range);
+  std::vector<double> face;
+  for (double a : along) {
+    if (viewer_at_hi ? a >= along.back() - window : a <= along.front() + window) face.push_back(a);
+  }
+  const double face_end = face[face.size() / 2];  // sorted, as `along`
+  const double lo = viewer_at_hi ? along.front() - margin : face_end;
+  const double hi = viewer_at_hi ? face_end : along.back() + margin;
   const Eigen::Vector2d mid = 0.5 * (lo + hi) * d + x(1) * w;
   out.radius = x(2);
   out.length = hi - lo;

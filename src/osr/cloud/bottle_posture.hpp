@@ -30,6 +30,11 @@ struct BottlePostureOptions {
   // body_tolerance × r (lying: their top is lower, standing: they lie nearer the axis).
   double profile_bin = 0.02;
   double body_tolerance = 0.3;
+  // The URG-04LX's range noise σ, for where a lying bottle's near end face lies: the larger of
+  // range_sigma_near (m) and range_sigma_fraction × range (±10 mm below 1 m and ±1 % beyond,
+  // read as 2σ).
+  double range_sigma_near = 0.005;
+  double range_sigma_fraction = 0.005;
   std::string validate() const;
 };
 

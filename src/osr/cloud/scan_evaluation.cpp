@@ -84,7 +84,8 @@ SceneScore score_scan(const ScanTruth& truth, const PointGrid& grid, const ScanM
       const BottlePosture& p = m.objects[match[t]].posture;
       b.detected = true;
       b.pose_correct = p.standing == b.truly_standing;
-      b.center_error = (p.center - c.center).norm();
+      b.center_offset = p.center - c.center;
+      b.center_error = b.center_offset.norm();
       b.axis_error_deg = angle_deg(p.axis, c.axis);
       if (!b.truly_standing && !p.standing) {
         const double truth_yaw = yaw_in_floor(c.axis, n);

@@ -53,12 +53,13 @@ struct BottleScore {
   bool scored = false;  // should be detected (ScoreOptions)
   bool detected = false;
   bool truly_standing = false;
-  bool pose_correct = false;    // lying/standing classified right
-  std::size_t points = 0;       // its points in the grid (labels)
-  double distance = 0.0;        // m, horizontal, from the robot origin
-  double center_error = 0.0;    // m
-  double axis_error_deg = 0.0;  // deg, unoriented
-  double yaw_error_deg = 0.0;   // deg, mod 180°; lying objects classified lying only
+  bool pose_correct = false;                                // lying/standing classified right
+  std::size_t points = 0;                                   // its points in the grid (labels)
+  double distance = 0.0;                                    // m, horizontal, from the robot origin
+  double center_error = 0.0;                                // m
+  Eigen::Vector3d center_offset = Eigen::Vector3d::Zero();  // Σr, m: measured − true centre
+  double axis_error_deg = 0.0;                              // deg, unoriented
+  double yaw_error_deg = 0.0;  // deg, mod 180°; lying objects classified lying only
 };
 
 struct SceneScore {

@@ -16,6 +16,7 @@ std::string ScanMeasurementOptions::validate() const {
     return "need remnant_distance > 0 and remnant_fraction in (0, 1]";
   }
   if (!(max_centre_offset > 0)) return "max_centre_offset must be > 0";
+  if (!(max_rms > 0 && max_length > 0)) return "need max_rms > 0 and max_length > 0";
   return {};
 }
 
@@ -74,6 +75,10 @@ ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions
     for (std::size_t k : indices) centroid += grid.points[k].cast<double>();
     centroid /= static_cast<double>(indices.size());
     if (!posture->center.allFinite() || (posture->center - centroid).norm() > o.max_centre_offset) {
+      continue;
+    }
+    if (posture->rms > o.max_rms || posture->length > o.max_length ||
+        posture->radius <= o.posture.min_radius || posture->radius >= o.posture.max_radius) {
       continue;
     }
     const auto id = static_cast<std::uint32_t>(out.objects.size());

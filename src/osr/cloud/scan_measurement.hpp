@@ -33,6 +33,11 @@ struct ScanMeasurementOptions {
   double remnant_fraction = 0.8;
   // m: a fitted centre farther than this from the centroid of its points is a failed fit.
   double max_centre_offset = 0.25;
+  // What a bottle or can cannot be: a fit whose points lie farther than max_rms (m, RMS) from
+  // its surface (pedestrians' legs, shrubs), longer than max_length (m), or with its radius
+  // at posture.min_radius or max_radius (the fit ran into the limit).
+  double max_rms = 0.02;
+  double max_length = 0.4;
   std::uint64_t seed = 1;  // RHT's random draws
   std::string validate() const;
 };

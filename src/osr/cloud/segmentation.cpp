@@ -1,6 +1,10 @@
 #include "osr/cloud/segmentation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <tuple>
 
 namespace osr::cloud {
 
@@ -8,6 +12,7 @@ std::string SegmentOptions::validate() const {
   if (window < 1) return "window must be >= 1";
   if (!(max_gap > 0) || !(gap_per_metre >= 0)) return "need max_gap > 0, gap_per_metre >= 0";
   if (min_points < 1) return "min_points must be >= 1";
+  if (!(merge_gap >= 0 && merge_max_extent >= 0)) return "need merge_gap, merge_max_extent >= 0";
   if (!(min_extent >= 0 && max_extent > min_extent)) return "need 0 <= min_extent < max_extent";
   return {};
 }
@@ -18,6 +23,7 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const SegmentOptions& o) {
   std::vector<std::vector<std::size_t>> objects;
   if (use.size() != grid.size()) return objects;
+  std::vector<std::vector<std::size_t>> pieces;
   std::vector<char> seen(grid.size(), 0);
   const Eigen::Vector3f view = viewpoint.cast<float>();
   std::vector<std::size_t> stack;
@@ -45,13 +51,61 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
         }
       }
     }
-    if (component.size() < static_cast<std::size_t>(o.min_points)) continue;
-    Eigen::Vector3f lo = grid.points[component[0]], hi = lo;
-    for (std::size_t k : component) {
-      lo = lo.cwiseMin(grid.points[k]);
-      hi = hi.cwiseMax(grid.points[k]);
+    pieces.push_back(std::move(component));
+  }
+  // Bounding boxes; pieces that could be part of an object join their near neighbours.
+  const std::size_t n = pieces.size();
+  std::vector<Eigen::Vector3f> lo(n), hi(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    lo[c] = hi[c] = grid.points[pieces[c][0]];
+    for (std::size_t k : pieces[c]) {
+      lo[c] = lo[c].cwiseMin(grid.points[k]);
+      hi[c] = hi[c].cwiseMax(grid.points[k]);
     }
-    const double extent = (hi - lo).norm();
+  }
+  const auto gap_between = [&](std::size_t a, std::size_t b) {
+    const float box = (lo[b] - hi[a]).cwiseMax(lo[a] - hi[b]).cwiseMax(0.0f).norm();
+    if (box > o.merge_gap) return box;
+    float best = std::numeric_limits<float>::max();
+    for (std::size_t p : pieces[a]) {
+      for (std::size_t q : pieces[b]) {
+        best = std::min(best, (grid.points[p] - grid.points[q]).squaredNorm());
+      }
+    }
+    return std::sqrt(best);
+  };
+  std::vector<std::tuple<float, std::size_t, std::size_t>> near;
+  for (std::size_t a = 0; a < n; ++a) {
+    if ((hi[a] - lo[a]).norm() > o.merge_max_extent) continue;
+    for (std::size_t b = a + 1; b < n; ++b) {
+      if ((hi[b] - lo[b]).norm() > o.merge_max_extent) continue;
+      const float g = gap_between(a, b);
+      if (g <= o.merge_gap) near.emplace_back(g, a, b);
+    }
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<std::size_t> root(n);
+  std::iota(root.begin(), root.end(), std::size_t{0});
+  const auto find = [&](std::size_t c) {
+    while (root[c] != c) c = root[c] = root[root[c]];
+    return c;
+  };
+  for (const auto& [g, a0, b0] : near) {
+    const std::size_t a = find(a0), b = find(b0);
+    if (a == b) continue;
+    const Eigen::Vector3f l = lo[a].cwiseMin(lo[b]), h = hi[a].cwiseMax(hi[b]);
+    if ((h - l).norm() > o.merge_max_extent) continue;
+    root[b] = a;
+    lo[a] = l;
+    hi[a] = h;
+    pieces[a].insert(pieces[a].end(), pieces[b].begin(), pieces[b].end());
+    pieces[b].clear();
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (find(c) != c) continue;
+    std::vector<std::size_t>& component = pieces[c];
+    if (component.size() < static_cast<std::size_t>(o.min_points)) continue;
+    const double extent = (hi[c] - lo[c]).norm();
     if (extent < o.min_extent || extent > o.max_extent) continue;
     std::sort(component.begin(), component.end());
     objects.push_back(std::move(component));

@@ -1,7 +1,7 @@
 #pragma once
 // Segmentation of the points left after plane removal into objects (ALGORITHMS.md §7.6.2):
 // grid neighbours within a small index window join when their 3-D gap is below a threshold;
-// the connected components pass size filters.
+// nearby pieces of one object join; the connected components pass size filters.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -18,9 +18,14 @@ struct SegmentOptions {
   // m per m of range from the viewpoint added to max_gap: the grid's spacing grows with range
   // (0.5° tilt steps are 17 mm apart at 2 m) and so does the URG's noise (1 %).
   double gap_per_metre = 0.012;
-  int min_points = 15;       // points an object needs
-  double min_extent = 0.04;  // m: its largest extent must reach this (not a speck)
-  double max_extent = 0.6;   // m: and not exceed this (not a wall remnant)
+  // m: components this close (nearest points) join when the joined extent stays within
+  // merge_max_extent: clear PET lets a band of beams through, which cuts a bottle's cap from
+  // its body by 40–50 mm (the litter of a street lies farther apart than that).
+  double merge_gap = 0.06;
+  double merge_max_extent = 0.4;  // m: the longest bottle and some
+  int min_points = 15;            // points an object needs
+  double min_extent = 0.04;       // m: its largest extent must reach this (not a speck)
+  double max_extent = 0.6;        // m: and not exceed this (not a wall remnant)
   std::string validate() const;
 };
 
