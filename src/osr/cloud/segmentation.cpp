@@ -1,5 +1,6 @@
 #include "osr/cloud/segmentation.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +13,8 @@ std::string SegmentOptions::validate() const {
   if (window < 1) return "window must be >= 1";
   if (!(max_gap > 0) || !(gap_per_metre >= 0)) return "need max_gap > 0, gap_per_metre >= 0";
   if (min_points < 1) return "min_points must be >= 1";
-  if (!(merge_gap >= 0 && merge_max_extent >= 0)) return "need merge_gap, merge_max_extent >= 0";
+  if (!(merge_gap >= 0 && merge_max_extent >= 0 && merge_off_axis >= 0))
+    return "need merge_gap, merge_max_extent, merge_off_axis >= 0";
   if (!(min_extent >= 0 && max_extent > min_extent)) return "need 0 <= min_extent < max_extent";
   return {};
 }
@@ -74,6 +76,21 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
     }
     return std::sqrt(best);
   };
+  const auto centroid = [&](const std::vector<std::size_t>& piece) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (std::size_t k : piece) c += grid.points[k].cast<double>();
+    return Eigen::Vector3d(c / static_cast<double>(piece.size()));
+  };
+  const auto principal_axis = [&](const std::vector<std::size_t>& piece) {
+    const Eigen::Vector3d c = centroid(piece);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (std::size_t k : piece) {
+      const Eigen::Vector3d d = grid.points[k].cast<double>() - c;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    return std::pair<Eigen::Vector3d, Eigen::Vector3d>(c, eig.eigenvectors().col(2));
+  };
   std::vector<std::tuple<float, std::size_t, std::size_t>> near;
   for (std::size_t a = 0; a < n; ++a) {
     if ((hi[a] - lo[a]).norm() > o.merge_max_extent) continue;
@@ -95,6 +112,13 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
     if (a == b) continue;
     const Eigen::Vector3f l = lo[a].cwiseMin(lo[b]), h = hi[a].cwiseMax(hi[b]);
     if ((h - l).norm() > o.merge_max_extent) continue;
+    // The smaller piece must lie on the larger one's axis (a cap beyond its body), not beside
+    // it (a foot beside a standing bottle).
+    const bool a_larger = pieces[a].size() >= pieces[b].size();
+    const Eigen::Vector3d small_centre = centroid(pieces[a_larger ? b : a]);
+    const auto [centre, axis] = principal_axis(pieces[a_larger ? a : b]);
+    const Eigen::Vector3d off = small_centre - centre;
+    if ((off - axis * off.dot(axis)).norm() > o.merge_off_axis) continue;
     root[b] = a;
     lo[a] = l;
     hi[a] = h;

@@ -23,9 +23,12 @@ struct SegmentOptions {
   // its body by 40–50 mm (the litter of a street lies farther apart than that).
   double merge_gap = 0.06;
   double merge_max_extent = 0.4;  // m: the longest bottle and some
-  int min_points = 15;            // points an object needs
-  double min_extent = 0.04;       // m: its largest extent must reach this (not a speck)
-  double max_extent = 0.6;        // m: and not exceed this (not a wall remnant)
+  // m: and when the smaller one's centroid lies this close to the larger one's principal axis
+  // (a cap beyond its body, not a pedestrian's foot beside a standing bottle).
+  double merge_off_axis = 0.05;
+  int min_points = 15;       // points an object needs
+  double min_extent = 0.04;  // m: its largest extent must reach this (not a speck)
+  double max_extent = 0.6;   // m: and not exceed this (not a wall remnant)
   std::string validate() const;
 };
 
