@@ -2,6 +2,7 @@
 // the simulator's street scenes with their truth (default), or on the geometric synthetic
 // scans of cloud/synthetic_scene.hpp (--source synthetic). See app/scan_eval.hpp.
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -15,7 +16,7 @@ namespace osr::tools {
 namespace {
 
 struct EvalScanOptions {
-  int scenes = 6;
+  int scenes = 20;
   std::string method = "psf";
   std::string source = "sim";
   std::uint64_t seed = 1;
@@ -24,14 +25,24 @@ struct EvalScanOptions {
   bool json = false;
 };
 
-void print_group(const char* name, const nlohmann::json& g) {
-  std::printf(
-      "  %-16s objects %s, detected %s, rate %s, pose %s, centre median %s mm (p90 %s), "
-      "axis median %s deg, yaw median %s deg\n",
-      name, g["objects"].dump().c_str(), g["detected"].dump().c_str(),
-      g["detection_rate"].dump().c_str(), g["pose_accuracy"].dump().c_str(),
-      g["center_error_mm_median"].dump().c_str(), g["center_error_mm_p90"].dump().c_str(),
-      g["axis_error_deg_median"].dump().c_str(), g["yaw_error_deg_median"].dump().c_str());
+// A figure for people: counts as they are, ratios and errors to 3–4 digits, "-" for none.
+std::string text(const nlohmann::json& v) {
+  if (v.is_null()) return "-";
+  if (v.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
+    return buf;
+  }
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+void print_group(const std::string& name, const nlohmann::json& g) {
+  std::printf("  %-10s %4s %4s %6s %6s %8s %8s %8s %8s %8s\n", name.c_str(),
+              text(g["objects"]).c_str(), text(g["detected"]).c_str(),
+              text(g["detection_rate"]).c_str(), text(g["pose_accuracy"]).c_str(),
+              text(g["center_error_mm_median"]).c_str(), text(g["center_error_mm_p90"]).c_str(),
+              text(g["axis_error_deg_median"]).c_str(), text(g["axis_error_deg_p90"]).c_str(),
+              text(g["yaw_error_deg_median"]).c_str());
 }
 
 void run(const EvalScanOptions& o) {
@@ -50,15 +61,16 @@ void run(const EvalScanOptions& o) {
   std::printf("osr eval scan: %d %s scenes from seed %llu, method %s\n", o.scenes, o.source.c_str(),
               static_cast<unsigned long long>(o.seed), o.method.c_str());
   std::printf("  scored: %s\n", out["should_detect"].get<std::string>().c_str());
-  for (const auto& [key, value] : out.items()) {
-    if (value.is_object() || value.is_array() || key == "what" || key == "method" ||
-        key == "scenes" || key == "first_seed" || key == "source" || key == "should_detect" ||
-        key == "data")
-      continue;
-    std::printf("  %-34s %s\n", key.c_str(), value.dump().c_str());
+  for (const char* key :
+       {"floor_found", "floor_precision", "floor_recall", "plane_angle_error_deg",
+        "unmatched_objects", "not_scored_out_of_range", "not_scored_too_few_points", "ms_median"}) {
+    if (out.contains(key)) std::printf("  %-26s %s\n", key, text(out[key]).c_str());
   }
-  for (const auto& [cls, g] : out["by_class"].items()) print_group(cls.c_str(), g);
-  for (const auto& [band, g] : out["by_distance"].items()) print_group(band.c_str(), g);
+  std::printf("  %-10s %4s %4s %6s %6s %8s %8s %8s %8s %8s\n", "objects", "n", "det", "rate",
+              "pose", "ctr_mm", "ctr_p90", "axis_deg", "axis_p90", "yaw_deg");
+  print_group("all", out);
+  for (const auto& [cls, g] : out["by_class"].items()) print_group(cls, g);
+  for (const auto& [band, g] : out["by_distance"].items()) print_group(band, g);
   if (o.objects) {
     for (const auto& ob : out["per_object"]) std::printf("  %s\n", ob.dump().c_str());
   }

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "osr/io/head_config.hpp"
 
 namespace osr::app {
@@ -21,6 +25,78 @@ TEST(ScanEvalTest, TruthOfASimulatedSceneFollowsTheRobotPose) {
     EXPECT_EQ(t.objects[k].label, cloud::kLabelObjectBase + k);
     EXPECT_EQ(t.objects[k].standing, scene.litter[k].standing);
   }
+}
+
+// The goal on the simulator's scans (clear and tinted PET bottles with shoulders and
+// necks, cans, lying and standing, URG noise, black spots, mixed returns): every object seen
+// well (0.5–1.5 m, ≥ 100 points) of two street scenes is found, its pose right, its centre
+// within 15 mm and its axis within 5°; their medians within 10 mm and 3°. A centroid instead of
+// a cylinder fit errs by about half a radius (15–25 mm); a fit over shoulder and neck turns a
+// 1.5 l bottle's axis by 10°.
+TEST(ScanEvalTest, WellSeenObjectsOfSimulatedStreetScenesHaveTheirTruePosture) {
+  const geometry::HeadGeometry head = io::default_head_geometry();
+  std::vector<double> centre_mm, axis_deg;
+  int standing = 0, lying = 0;
+  for (std::uint64_t seed : {3u, 4u}) {
+    const SimulatedScanCase c = simulated_scan_case(seed, head);
+    cloud::ScanMeasurementOptions options;
+    options.psf.viewpoint = c.viewpoint;
+    const cloud::ScanMeasurement m = cloud::measure_scan(c.grid, options);
+    ASSERT_GE(m.floor, 0) << seed;
+    const cloud::SceneScore s = cloud::score_scan(c.truth, c.grid, m);
+    EXPECT_LT(s.floor_angle_error_deg, 0.5) << seed;
+    for (std::size_t k = 0; k < s.bottles.size(); ++k) {
+      const cloud::BottleScore& b = s.bottles[k];
+      if (b.distance < 0.5 || b.distance > 1.5 || b.points < 100) continue;
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " object " << k);
+      ASSERT_TRUE(b.detected);
+      EXPECT_TRUE(b.pose_correct);
+      EXPECT_LT(b.center_error, 0.015);
+      EXPECT_LT(b.axis_error_deg, 5.0);
+      centre_mm.push_back(b.center_error * 1000);
+      axis_deg.push_back(b.axis_error_deg);
+      (b.truly_standing ? standing : lying)++;
+    }
+  }
+  ASSERT_GE(lying, 4);
+  ASSERT_GE(standing, 1);
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(centre_mm), 10.0);
+  EXPECT_LT(median(axis_deg), 3.0);
+}
+
+TEST(ScanEvalTest, ReportCountsOnlyObjectsThatShouldBeDetected) {
+  const geometry::HeadGeometry head = io::default_head_geometry();
+  ScanEvalOptions o;
+  o.scenes = 2;
+  const nlohmann::json r = evaluate_scans(o, head);
+  EXPECT_EQ(r["source"], "sim");
+  // Every litter object is either scored or said why not.
+  std::size_t litter = 0;
+  for (std::uint64_t seed : {1u, 2u}) litter += sim::make_street_scene(seed).litter.size();
+  EXPECT_EQ(r["objects"].get<std::size_t>() + r["not_scored_out_of_range"].get<std::size_t>() +
+                r["not_scored_too_few_points"].get<std::size_t>(),
+            litter);
+  EXPECT_EQ(r["by_distance"]["0.5-1.25m"]["objects"].get<std::size_t>() +
+                r["by_distance"]["1.25-2m"]["objects"].get<std::size_t>(),
+            r["objects"].get<std::size_t>());
+  EXPECT_TRUE(r["by_class"].contains("bottle"));
+  EXPECT_GT(r["floor_precision"].get<double>(), 0.9);
+  EXPECT_GT(r["floor_recall"].get<double>(), 0.95);
+  EXPECT_GT(r["detection_rate"].get<double>(), 0.8);
+
+  o.source = ScanSource::kSynthetic;
+  o.scenes = 3;
+  const nlohmann::json s = evaluate_scans(o, head);
+  EXPECT_EQ(s["source"], "synthetic");
+  EXPECT_FALSE(s.contains("not_scored_out_of_range"));
+  EXPECT_GT(s["detection_rate"].get<double>(), 0.9);
+
+  o.scenes = 0;
+  EXPECT_THROW(evaluate_scans(o, head), std::invalid_argument);
 }
 
 }  // namespace
