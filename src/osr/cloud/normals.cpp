@@ -16,40 +16,71 @@ std::string NormalOptions::validate() const {
 
 namespace {
 
-// The difference to the nearest valid neighbour at a stride in [stride, max_stride] whose span
-// reaches min_span; false when there is none, or a span exceeds max_span (a depth jump).
-// `hint` is the stride found for the previous point of the row: the search starts there and
-// steps down while the span still reaches min_span, so the cost stays O(1) per point however
-// dense the grid (spans grow monotonically with s on a surface). Returns the stride, or 0.
-int neighbour_span(const PointGrid& grid, int i, int j, int di, int dj, float min_span2,
-                   float max_span2, int hint, const NormalOptions& o, Eigen::Vector3f& out) {
-  const Eigen::Vector3f& x = grid.at(i, j);
+bool finite(const Eigen::Vector3f& y) {
+  return std::isfinite(y.x()) && std::isfinite(y.y()) && std::isfinite(y.z());
+}
+
+// The difference to the nearest valid neighbour x[s·pitch] at a stride s in [stride,
+// min(max_stride, room)] (room: grid steps left in that direction) whose span reaches
+// min_span; 0 when there is none, or a span exceeds max_span (a depth jump). `hint` is the
+// stride found for the previous point of the row: the search starts there and steps down
+// while the span still reaches min_span, so the cost stays O(1) per point however dense the
+// grid (spans grow monotonically with s on a surface). Returns the stride and sets `out` and
+// its squared length `out2`.
+int neighbour_span(const Eigen::Vector3f* x, std::ptrdiff_t pitch, int room, float min_span2,
+                   float max_span2, int hint, const NormalOptions& o, Eigen::Vector3f& out,
+                   float& out2) {
+  const int last = std::min(o.max_stride, room);
+  if (last < o.stride) return 0;  // off the grid
+  const Eigen::Vector3f x0 = *x;
   auto span2 = [&](int s, Eigen::Vector3f& d) {
-    const int ni = i + di * s, nj = j + dj * s;
-    if (ni >= grid.width || nj >= grid.height) return -1.0f;  // off the grid
-    const Eigen::Vector3f& y = grid.at(ni, nj);
-    if (!y.allFinite()) return -2.0f;  // a hole
-    d = y - x;
+    const Eigen::Vector3f& y = x[s * pitch];
+    if (!finite(y)) return -1.0f;  // a hole
+    d = y - x0;
     return d.squaredNorm();
   };
-  int start = std::clamp(hint, o.stride, o.max_stride);
+  int start = std::clamp(hint, o.stride, last);
   Eigen::Vector3f d;
   while (start > o.stride) {
-    const float len2 = span2(start - 1, d);
-    if (len2 < min_span2) break;  // too short, a hole, or off the grid
+    if (span2(start - 1, d) < min_span2) break;  // too short, or a hole
     --start;
   }
-  for (int s = start; s <= o.max_stride; ++s) {
+  for (int s = start; s <= last; ++s) {
     const float len2 = span2(s, d);
-    if (len2 == -1.0f) return 0;
-    if (len2 == -2.0f) continue;  // a hole: try the next stride
+    if (len2 < 0) continue;  // a hole: try the next stride
     if (len2 > max_span2) return 0;
     if (len2 >= min_span2) {
       out = d;
+      out2 = len2;
       return s;
     }
   }
   return 0;
+}
+
+// The normal at (i, j) by Eq. 19–21, or false; `hint_i`, `hint_j` carry the strides found
+// for the previous point of the row.
+bool normal_at(const PointGrid& grid, int i, int j, const NormalOptions& o, float min_span2,
+               float max_span2, int& hint_i, int& hint_j, Eigen::Vector3f& out) {
+  const Eigen::Vector3f* x = grid.points.data() + grid.index(i, j);
+  if (!finite(*x)) return false;
+  Eigen::Vector3f l, m;
+  float l2 = 0, m2 = 0;
+  const int si = neighbour_span(x, 1, grid.width - 1 - i, min_span2, max_span2, hint_i, o, l, l2);
+  if (si == 0) return false;
+  hint_i = si;
+  const int sj =
+      neighbour_span(x, grid.width, grid.height - 1 - j, min_span2, max_span2, hint_j, o, m, m2);
+  if (sj == 0) return false;
+  hint_j = sj;
+  Eigen::Vector3f n = l.cross(m);  // Eq. 21
+  const float n2 = n.squaredNorm();
+  const float min_sin = static_cast<float>(o.min_sin_angle);
+  if (!(n2 > min_sin * min_sin * l2 * m2)) return false;  // |n| = |l||m| sin ∠(l, m)
+  n /= std::sqrt(n2);
+  if (n.x() < 0) n = -n;
+  out = n;
+  return true;
 }
 
 }  // namespace
@@ -61,23 +92,57 @@ std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const Normal
   for (int j = 0; j < grid.height; ++j) {
     int hint_i = o.stride, hint_j = o.stride;
     for (int i = 0; i < grid.width; ++i) {
-      if (!grid.valid(i, j)) continue;
-      Eigen::Vector3f l, m;
-      const int si = neighbour_span(grid, i, j, 1, 0, min_span2, max_span2, hint_i, o, l);
-      if (si == 0) continue;
-      hint_i = si;
-      const int sj = neighbour_span(grid, i, j, 0, 1, min_span2, max_span2, hint_j, o, m);
-      if (sj == 0) continue;
-      hint_j = sj;
-      Eigen::Vector3f n = l.cross(m);  // Eq. 21
-      const float norm = n.norm();
-      if (!(norm > o.min_sin_angle * l.norm() * m.norm())) continue;
-      n /= norm;
-      if (n.x() < 0) n = -n;
-      normals[grid.index(i, j)] = n;
+      normal_at(grid, i, j, o, min_span2, max_span2, hint_i, hint_j, normals[grid.index(i, j)]);
     }
   }
   return normals;
+}
+
+SampledNormals compute_normals_sampled(const PointGrid& grid, const NormalOptions& o, int step) {
+  SampledNormals out;
+  out.step = std::max(1, step);
+  const int s = out.step;
+  const std::size_t expected =
+      static_cast<std::size_t>((grid.width + s - 1) / s) * ((grid.height + s - 1) / s);
+  out.index.reserve(expected);
+  out.normal.reserve(expected);
+  const float min_span2 = static_cast<float>(o.min_span * o.min_span);
+  const float max_span2 = static_cast<float>(o.max_span * o.max_span);
+  Eigen::Vector3f n;
+  for (int j = 0; j < grid.height; j += s) {
+    int hint_i = o.stride, hint_j = o.stride;
+    for (int i = 0; i < grid.width; i += s) {
+      if (normal_at(grid, i, j, o, min_span2, max_span2, hint_i, hint_j, n)) {
+        out.index.push_back(static_cast<std::uint32_t>(grid.index(i, j)));
+        out.normal.push_back(n);
+      }
+    }
+  }
+  return out;
+}
+
+SampledNormals sample_normals(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                              int step) {
+  SampledNormals out;
+  out.step = std::max(1, step);
+  if (normals.size() != grid.size()) return out;
+  for (int j = 0; j < grid.height; j += out.step) {
+    for (int i = 0; i < grid.width; i += out.step) {
+      const std::size_t k = grid.index(i, j);
+      if (!normals[k].allFinite()) continue;
+      out.index.push_back(static_cast<std::uint32_t>(k));
+      out.normal.push_back(normals[k]);
+    }
+  }
+  return out;
+}
+
+int lattice_step(const PointGrid& grid, int stride, int max_points) {
+  if (stride > 0) return stride;
+  const long long cap = std::max(1, max_points);
+  int s = 1;
+  while (static_cast<long long>((grid.width + s - 1) / s) * ((grid.height + s - 1) / s) > cap) ++s;
+  return s;
 }
 
 NormalAngles normal_angles(const Eigen::Vector3d& n_in) {

@@ -4,6 +4,9 @@
 // the normal angles θ = −atan(n^y / n^x), φ = −atan(n^z / √(n^x² + n^y²)).
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,25 @@ struct NormalOptions {
 // parallel. Never a normal from missing data.
 std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const NormalOptions& options);
 
+// Normals of the points of a sub-lattice only: every `step`-th point (i = 0, step, 2·step, …)
+// of every `step`-th row, by the same rules as compute_normals (the neighbours at stride s are
+// still the grid's own). The points without a normal are left out. A histogram peak needs a
+// few thousand votes, not one per grid point: this is how PSF and RHT keep the normals cheap.
+struct SampledNormals {
+  int step = 1;                         // the lattice's step, grid steps
+  std::vector<std::uint32_t> index;     // grid index of each normal, ascending
+  std::vector<Eigen::Vector3f> normal;  // unit, n^x ≥ 0
+  std::size_t size() const { return index.size(); }
+};
+SampledNormals compute_normals_sampled(const PointGrid& grid, const NormalOptions& options,
+                                       int step);
+// The same lattice taken from normals already computed for every point (compute_normals).
+SampledNormals sample_normals(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                              int step);
+// The smallest lattice step ≥ 1 that leaves at most `max_points` lattice points of the grid, or
+// `stride` itself when it is > 0.
+int lattice_step(const PointGrid& grid, int stride, int max_points);
+
 // The chapter's normal angles (Eq. 20), rad, of a normal (flipped first to n^x ≥ 0): θ, φ in
 // [−π/2, π/2]. θ is undefined on the pole n^x = n^y = 0 (returned as 0).
 struct NormalAngles {
@@ -45,5 +67,32 @@ Eigen::Vector3d normal_from_angles(double theta, double phi);
 
 // ρ' of Eq. 27 with the sign consistent with Eq. 20: (x cos θ − y sin θ) cos φ − z sin φ.
 double plane_offset(const Eigen::Vector3d& x, double theta, double phi);
+
+namespace detail {
+// atan2(y, x) by a minimax polynomial, |error| < 2e-5 rad (0.001°), several times cheaper
+// than std::atan2: enough for histogram bins of 1–2°, and what makes voting cheap.
+inline float fast_atan2(float y, float x) {
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const float a = hi > 0 ? lo / hi : 0.0f, s = a * a;  // atan(a), a ∈ [0, 1]: odd minimax
+  float r =
+      a * (0.99997726f +
+           s * (-0.33262347f +
+                s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f - 0.01172120f * s)))));
+  // The octant by selects, not branches: the signs of x and y are anyone's guess.
+  r = ay > ax ? 1.57079637f - r : r;
+  r = x < 0 ? 3.14159274f - r : r;
+  return std::copysign(r, y);
+}
+// normal_angles (Eq. 20) of a normal, by fast_atan2.
+inline NormalAngles normal_angles_fast(const Eigen::Vector3f& n_in) {
+  const Eigen::Vector3f n = n_in.x() < 0 ? Eigen::Vector3f(-n_in) : n_in;
+  const float h = std::sqrt(n.x() * n.x() + n.y() * n.y());
+  NormalAngles a;
+  a.theta = h > 0 ? -fast_atan2(n.y(), n.x()) : 0.0;
+  a.phi = -fast_atan2(n.z(), h);
+  return a;
+}
+}  // namespace detail
 
 }  // namespace osr::cloud

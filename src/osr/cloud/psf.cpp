@@ -20,6 +20,8 @@ std::string PsfOptions::validate() const {
   if (!(polar_cap_deg >= 45 && polar_cap_deg < 90)) return "polar_cap_deg must lie in [45, 90)";
   if (!(expected_floor_normal.norm() > 0)) return "expected_floor_normal must be non-zero";
   if (!viewpoint.allFinite()) return "viewpoint must be finite";
+  if (vote_stride < 0) return "vote_stride must be >= 0 (0: automatic)";
+  if (max_voters < 1) return "max_voters must be >= 1";
   return {};
 }
 
@@ -30,27 +32,39 @@ constexpr double kDeg = M_PI / 180.0;
 // θ × φ histogram over [−90°, 90°]²; θ wraps onto itself with φ mirrored (n^x = 0 seam).
 struct AngleHistogram {
   int bins = 0;
-  std::vector<int> counts;
-  explicit AngleHistogram(int b) : bins(b), counts(static_cast<std::size_t>(b) * b, 0) {}
+  std::vector<int> counts, row_sum, smooth;
+  explicit AngleHistogram(int b)
+      : bins(b),
+        counts(static_cast<std::size_t>(b) * b, 0),
+        row_sum(counts.size(), 0),
+        smooth(counts.size(), 0) {}
   int bin_of(double a) const {
     return std::clamp(static_cast<int>(std::floor((a + M_PI / 2) / M_PI * bins)), 0, bins - 1);
   }
   double centre(int b) const { return (b + 0.5) * M_PI / bins - M_PI / 2; }
-  int& at(int t, int p) { return counts[static_cast<std::size_t>(t) * bins + p]; }
-  int smoothed(int t, int p) const {
-    int sum = 0;
-    for (int dt = -1; dt <= 1; ++dt) {
-      for (int dp = -1; dp <= 1; ++dp) {
-        int tt = t + dt, pp = p + dp;
-        if (pp < 0 || pp >= bins) continue;
-        if (tt < 0 || tt >= bins) {  // across the seam: θ ± 180°, φ → −φ
-          tt = (tt + bins) % bins;
-          pp = bins - 1 - pp;
-        }
-        sum += counts[static_cast<std::size_t>(tt) * bins + pp];
+  // The 3×3 box sums of the counts into `smooth` (separably: along φ, then along θ, across
+  // the seam θ ± 180° with φ → −φ); returns the index of the largest.
+  std::size_t box_filter() {
+    const auto at = [this](int t, int p) { return static_cast<std::size_t>(t) * bins + p; };
+    for (int t = 0; t < bins; ++t) {
+      for (int p = 0; p < bins; ++p) {
+        int s = counts[at(t, p)];
+        if (p > 0) s += counts[at(t, p - 1)];
+        if (p + 1 < bins) s += counts[at(t, p + 1)];
+        row_sum[at(t, p)] = s;
       }
     }
-    return sum;
+    std::size_t best = 0;
+    for (int t = 0; t < bins; ++t) {
+      for (int p = 0; p < bins; ++p) {
+        int s = row_sum[at(t, p)];
+        s += t > 0 ? row_sum[at(t - 1, p)] : row_sum[at(bins - 1, bins - 1 - p)];
+        s += t + 1 < bins ? row_sum[at(t + 1, p)] : row_sum[at(0, bins - 1 - p)];
+        smooth[at(t, p)] = s;
+        if (s > smooth[best]) best = at(t, p);
+      }
+    }
+    return best;
   }
 };
 
@@ -63,17 +77,10 @@ Eigen::Matrix3d frame_with_x_along(const Eigen::Vector3d& first, const Eigen::Ve
   return r;
 }
 
-}  // namespace
-
-PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& o) {
-  return find_planes_psf(grid, compute_normals(grid, o.normals), o);
-}
-
-PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
-                         const PsfOptions& o) {
+PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptions& o) {
   PlaneSet out;
   out.plane_of_point.assign(grid.size(), -1);
-  if (grid.size() == 0 || normals.size() != grid.size()) return out;
+  if (grid.size() == 0) return out;
 
   // Two working frames with orthogonal poles (§6.3): A has e (the expected floor normal) at
   // θ = φ = 0 and pole u; B has u at θ = φ = 0 and pole v; e, v, u orthonormal.
@@ -85,75 +92,97 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
   const int bins = std::max(2, static_cast<int>(std::lround(180.0 / o.angle_bin_deg)));
   const double max_phi = o.polar_cap_deg * kDeg;  // |φ| allowed in a frame
   const double cos_window = std::cos(o.peak_window_deg * kDeg);
+  const double per_vote =
+      static_cast<double>(voters.step) * voters.step;  // points a vote stands for
 
-  std::vector<char> available(grid.size(), 0), voting(grid.size(), 0);
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    available[k] = grid.points[k].allFinite();
-    voting[k] = available[k] && normals[k].allFinite();
-  }
-
-  // Each normal's (θ, φ) bin in both working frames (Eq. 20), once: −1 inside a polar cap.
+  // Each voting normal's (θ, φ) bin in both working frames (Eq. 20), once: −1 inside a polar
+  // cap. The angles by a polynomial atan2 (error 0.001°, bins of 1–2°).
+  const std::size_t nv = voters.size();
+  std::vector<char> voting(nv, 1);
   std::array<std::vector<std::int32_t>, 2> bin_of;
+  std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
+  const float to_bin = static_cast<float>(bins / M_PI), max_phi_f = static_cast<float>(max_phi);
+  const auto bin = [&](double a) {
+    return std::min(bins - 1,
+                    std::max(0, static_cast<int>((static_cast<float>(a) + 1.57079637f) * to_bin)));
+  };
   for (int f = 0; f < 2; ++f) {
-    bin_of[f].assign(grid.size(), -1);
-    AngleHistogram layout(bins);
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      if (!voting[k]) continue;
-      const NormalAngles a = normal_angles(work_from_grid[f] * normals[k].cast<double>());
-      if (std::abs(a.phi) > max_phi) continue;
-      bin_of[f][k] = layout.bin_of(a.theta) * bins + layout.bin_of(a.phi);
+    bin_of[f].assign(nv, -1);
+    const Eigen::Matrix3f work = work_from_grid[f].cast<float>();
+    for (std::size_t s = 0; s < nv; ++s) {
+      const NormalAngles a = detail::normal_angles_fast(work * voters.normal[s]);
+      if (std::abs(static_cast<float>(a.phi)) > max_phi_f) continue;
+      bin_of[f][s] = bin(a.theta) * bins + bin(a.phi);
     }
   }
 
+  std::vector<std::size_t> candidates, support;
+  std::vector<Eigen::Vector3f> candidate_normals;
+  candidates.reserve(nv);
+  candidate_normals.reserve(nv);
+  support.reserve(nv);
+  std::vector<double> rho;
+  rho.reserve(nv);
+  std::vector<int> rho_hist;
   int rejections = 0;
   while (static_cast<int>(out.planes.size()) < o.max_planes && rejections <= o.max_rejections) {
-    // Step 3: the (θ, φ) histograms of the normals still voting.
-    std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
-    for (int f = 0; f < 2; ++f) {
-      for (std::size_t k = 0; k < grid.size(); ++k) {
-        if (voting[k] && bin_of[f][k] >= 0)
-          ++hist[f].counts[static_cast<std::size_t>(bin_of[f][k])];
-      }
-    }
+    // Step 3: the (θ, φ) histograms of the normals still voting, smoothed, and their peak.
     int best = 0, best_f = 0, best_t = 0, best_p = 0;
     for (int f = 0; f < 2; ++f) {
-      for (int t = 0; t < bins; ++t) {
-        for (int p = 0; p < bins; ++p) {
-          if (const int s = hist[f].smoothed(t, p); s > best) {
-            best = s, best_f = f, best_t = t, best_p = p;
-          }
-        }
+      std::fill(hist[f].counts.begin(), hist[f].counts.end(), 0);
+      for (std::size_t s = 0; s < nv; ++s) {
+        if (voting[s] && bin_of[f][s] >= 0)
+          ++hist[f].counts[static_cast<std::size_t>(bin_of[f][s])];
+      }
+      const std::size_t peak = hist[f].box_filter();
+      if (hist[f].smooth[peak] > best) {
+        best = hist[f].smooth[peak], best_f = f;
+        best_t = static_cast<int>(peak) / bins, best_p = static_cast<int>(peak) % bins;
       }
     }
-    if (best < o.min_votes) break;
+    if (best * per_vote < o.min_votes) break;
 
     // The peak's direction in Σr, refined by the mean of the normals near it.
     Eigen::Vector3d n0 =
         work_from_grid[best_f].transpose() *
         normal_from_angles(hist[best_f].centre(best_t), hist[best_f].centre(best_p));
     // Candidates once (a wider cone), then mean-shift iterations over them only.
-    const double cos_wide = std::cos(std::min(89.0, 1.5 * o.peak_window_deg) * kDeg);
-    std::vector<std::size_t> candidates;
-    candidates.reserve(grid.size());
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      if (voting[k] && std::abs(normals[k].cast<double>().dot(n0)) >= cos_wide) {
-        candidates.push_back(k);
+    const float cos_wide =
+        static_cast<float>(std::cos(std::min(89.0, 1.5 * o.peak_window_deg) * kDeg));
+    candidates.clear();
+    candidate_normals.clear();
+    {
+      const Eigen::Vector3f n0f = n0.cast<float>();
+      for (std::size_t s = 0; s < nv; ++s) {
+        if (voting[s] && std::abs(voters.normal[s].dot(n0f)) >= cos_wide) {
+          candidates.push_back(s);
+          candidate_normals.push_back(voters.normal[s]);
+        }
       }
     }
-    std::vector<std::size_t> support;
-    support.reserve(candidates.size());
+    // Mean shift: n0 ← the mean of the candidates within the window, each flipped onto n0's
+    // side; weights 0 or ±1 rather than branches.
+    const float cos_window_f = static_cast<float>(cos_window);
     for (int it = 0; it < 4; ++it) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      support.clear();
-      for (std::size_t k : candidates) {
-        const Eigen::Vector3d n = normals[k].cast<double>();
-        const double c = n.dot(n0);
-        if (std::abs(c) < cos_window) continue;
-        sum += c < 0 ? Eigen::Vector3d(-n) : n;
-        support.push_back(k);
+      float sx = 0, sy = 0, sz = 0;
+      const Eigen::Vector3f n0f = n0.cast<float>();
+      for (const Eigen::Vector3f& n : candidate_normals) {
+        const float c = n.dot(n0f);
+        const float w = std::abs(c) >= cos_window_f ? std::copysign(1.0f, c) : 0.0f;
+        sx += w * n.x(), sy += w * n.y(), sz += w * n.z();
       }
+      const Eigen::Vector3d sum(sx, sy, sz);
       if (sum.norm() == 0) break;
       n0 = sum.normalized();
+    }
+    support.clear();
+    {
+      const Eigen::Vector3f n0f = n0.cast<float>();
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        if (std::abs(candidate_normals[c].dot(n0f)) >= cos_window_f) {
+          support.push_back(candidates[c]);
+        }
+      }
     }
     if (support.empty()) break;
 
@@ -167,16 +196,16 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     const double ct = std::cos(peak.theta), st = std::sin(peak.theta);
     const double cp = std::cos(peak.phi), sp = std::sin(peak.phi);
     const Eigen::Matrix3f work = work_from_grid[best_f].cast<float>();
-    std::vector<double> rho(support.size());
+    rho.resize(support.size());
     double lo = 1e300, hi = -1e300;
     for (std::size_t s = 0; s < support.size(); ++s) {
-      const Eigen::Vector3d x = (work * grid.points[support[s]]).cast<double>();
+      const Eigen::Vector3d x = (work * grid.points[voters.index[support[s]]]).cast<double>();
       rho[s] = (x.x() * ct - x.y() * st) * cp - x.z() * sp;
       lo = std::min(lo, rho[s]);
       hi = std::max(hi, rho[s]);
     }
     const int rho_bins = std::clamp(static_cast<int>((hi - lo) / o.rho_bin) + 1, 1, 1 << 20);
-    std::vector<int> rho_hist(rho_bins, 0);
+    rho_hist.assign(static_cast<std::size_t>(rho_bins), 0);
     for (double r : rho) ++rho_hist[std::min(rho_bins - 1, static_cast<int>((r - lo) / o.rho_bin))];
     int best_rho = 0, best_rho_count = -1;
     for (int b = 0; b < rho_bins; ++b) {
@@ -194,20 +223,21 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     const double rho0 = rho_n > 0 ? rho_sum / rho_n : rho_peak;
 
     // Step 6 + least-squares refinement, then the support test. A peak whose supporting
-    // normals in the ρ' band cannot make min_points is rejected without refining.
-    std::optional<Plane> plane;
-    if (rho_n >= o.support.min_points * o.support.min_agreeing) {
-      plane = detail::refine_plane(grid, available, n_peak, rho0, o.tolerance,
-                                   o.support.refit_iterations, o.viewpoint);
+    // normals in the ρ' band (each standing for per_vote grid points) cannot make min_points
+    // is rejected without refining.
+    std::optional<detail::PlaneFit> fit;
+    if (rho_n * per_vote >= o.support.min_points * o.support.min_agreeing) {
+      fit = detail::refine_plane(grid, out.plane_of_point, n_peak, rho0, o.tolerance, o.support,
+                                 o.viewpoint);
     }
-    if (plane && detail::plane_supported(grid, *plane, normals, o.support)) {
+    if (fit &&
+        detail::plane_supported(grid, *fit, voters, out.plane_of_point, o.tolerance, o.support)) {
       const int id = static_cast<int>(out.planes.size());
-      for (std::size_t k : plane->inliers) {
-        available[k] = 0;
-        voting[k] = 0;
-        out.plane_of_point[k] = id;
+      for (std::size_t k : fit->plane.inliers) out.plane_of_point[k] = id;
+      for (std::size_t s = 0; s < nv; ++s) {
+        if (out.plane_of_point[voters.index[s]] >= 0) voting[s] = 0;
       }
-      out.planes.push_back(std::move(*plane));
+      out.planes.push_back(std::move(fit->plane));
       rejections = 0;
       continue;
     }
@@ -220,6 +250,24 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
     ++rejections;
   }
   return out;
+}
+
+}  // namespace
+
+PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& o) {
+  const int step = lattice_step(grid, o.vote_stride, o.max_voters);
+  return psf(grid, compute_normals_sampled(grid, o.normals, step), o);
+}
+
+PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                         const PsfOptions& o) {
+  if (normals.size() != grid.size()) {
+    PlaneSet out;
+    out.plane_of_point.assign(grid.size(), -1);
+    return out;
+  }
+  const int step = lattice_step(grid, o.vote_stride, o.max_voters);
+  return psf(grid, sample_normals(grid, normals, step), o);
 }
 
 }  // namespace osr::cloud

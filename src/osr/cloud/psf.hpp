@@ -27,7 +27,9 @@ struct PsfOptions {
   // deg: normals within this of the histogram peak refine its direction (mean shift) and
   // vote for ρ'; local normals at a 40 mm span scatter by ≈ 10° under the URG's noise.
   double peak_window_deg = 15.0;
-  int min_votes = 40;      // smoothed (3×3) peak height below which the search stops
+  // Smoothed (3×3) peak height below which the search stops, counted in grid points: with a
+  // voting lattice of step k (vote_stride) each vote stands for k² points.
+  int min_votes = 40;
   int max_planes = 8;      // planes at most
   int max_rejections = 4;  // peaks in a row that fail the support test before it stops
   // deg: each normal votes in two working frames whose poles are orthogonal, skipping the
@@ -37,12 +39,21 @@ struct PsfOptions {
   // pole and the seam n^x = 0.
   Eigen::Vector3d expected_floor_normal = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d viewpoint{0.0, 0.0, 0.4};  // Σr, m: where the sensor is; normals face it
+  // Grid steps between the points whose normals vote, along rows and along columns: 1, every
+  // point votes (the chapter's letter); k, the points of a uniform sub-lattice, one in k².
+  // The peaks need a few thousand votes, not 10⁵, and the plane itself comes from the
+  // least-squares refit and the inlier test over every point. 0: the smallest step that
+  // leaves at most max_voters lattice points.
+  int vote_stride = 0;
+  int max_voters = 8192;  // lattice points at most, with vote_stride 0
   std::string validate() const;
 };
 
-// All planes PSF finds, in order of their histogram peaks.
+// All planes PSF finds, in order of their histogram peaks. Only the voting lattice's normals
+// are computed.
 PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& options);
-// The same with normals already computed (compute_normals with options.normals).
+// The same with normals already computed (compute_normals with options.normals); those of
+// the voting lattice vote.
 PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
                          const PsfOptions& options);
 

@@ -27,6 +27,8 @@ std::string RhtOptions::validate() const {
   }
   if (!(expected_floor_normal.norm() > 0)) return "expected_floor_normal must be non-zero";
   if (!viewpoint.allFinite()) return "viewpoint must be finite";
+  if (support_normal_stride < 0) return "support_normal_stride must be >= 0 (0: automatic)";
+  if (max_support_normals < 1) return "max_support_normals must be >= 1";
   return {};
 }
 
@@ -68,42 +70,65 @@ struct Cell {
   double rho_sum = 0.0;
 };
 
-}  // namespace
-
-PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& o, std::mt19937_64& rng) {
-  return find_planes_rht(grid, compute_normals(grid, o.normals), o, rng);
-}
-
-PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
-                         const RhtOptions& o, std::mt19937_64& rng) {
+PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOptions& o,
+             std::mt19937_64& rng) {
   PlaneSet out;
   out.plane_of_point.assign(grid.size(), -1);
-  if (grid.size() == 0 || normals.size() != grid.size()) return out;
+  if (grid.size() == 0) return out;
+  std::vector<int>& plane_of = out.plane_of_point;
   const detail::BallAccumulatorLayout layout(o.angle_bin_deg * M_PI / 180.0, o.rho_bin);
   const double min_d2 = o.min_distance * o.min_distance, max_d2 = o.max_distance * o.max_distance;
   const double cos_floor = std::cos(o.floor_angle_deg * M_PI / 180.0);
   const Eigen::Vector3d floor_dir = o.expected_floor_normal.normalized();
 
-  std::vector<char> available(grid.size(), 0);
+  // A point is free while it is valid and in no plane yet.
+  const auto free = [&](std::size_t k) { return plane_of[k] < 0 && grid.points[k].allFinite(); };
+  const std::size_t start = grid.count_valid();
+  std::size_t left = start;  // free points
+  // p1 is drawn from the whole grid and redrawn while it is not free, as long as most of the
+  // grid is free; from a list of the free points once fewer than 1/8 are.
   std::vector<std::size_t> remaining;
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    if (grid.points[k].allFinite()) available[k] = 1, remaining.push_back(k);
-  }
-  const double start = static_cast<double>(remaining.size());
+  bool from_list = false;
+  const auto update_list = [&] {
+    if (!from_list && left * 8 >= grid.size()) return;
+    from_list = true;
+    remaining.clear();
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      if (free(k)) remaining.push_back(k);
+    }
+  };
+  update_list();
   std::unordered_map<long long, Cell> accumulator;
+  accumulator.reserve(4096);
   int trash = 0;
   long long last_accept = 0;
   const int w = o.sample_window;
   std::uniform_int_distribution<int> offset(-w, w);
+  std::uniform_int_distribution<std::size_t> any_point(0, grid.size() - 1);
 
-  // A point near p1 in the grid, still available; false after a few misses.
+  // A free point near p1 in the grid; false after a few misses.
   auto draw_near = [&](std::size_t p1, std::size_t& out_k) {
     const int i = static_cast<int>(p1 % grid.width), j = static_cast<int>(p1 / grid.width);
     for (int attempt = 0; attempt < 8; ++attempt) {
       const int ni = i + offset(rng), nj = j + offset(rng);
       if (ni < 0 || nj < 0 || ni >= grid.width || nj >= grid.height) continue;
       const std::size_t k = grid.index(ni, nj);
-      if (k != p1 && available[k]) {
+      if (k != p1 && free(k)) {
+        out_k = k;
+        return true;
+      }
+    }
+    return false;
+  };
+  // p1: a free point, or false after a few misses.
+  auto draw_first = [&](std::size_t& out_k) {
+    if (from_list) {
+      out_k = remaining[std::uniform_int_distribution<std::size_t>(0, remaining.size() - 1)(rng)];
+      return true;
+    }
+    for (int attempt = 0; attempt < 32; ++attempt) {
+      const std::size_t k = any_point(rng);
+      if (free(k)) {
         out_k = k;
         return true;
       }
@@ -112,15 +137,12 @@ PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3
   };
 
   while (out.draws < o.max_draws && static_cast<int>(out.planes.size()) < o.max_planes &&
-         trash <= o.trash_max && remaining.size() >= 3 &&
-         out.draws - last_accept < o.max_draws_without_plane &&
-         static_cast<double>(remaining.size()) >= o.min_remaining_fraction * start) {
+         trash <= o.trash_max && left >= 3 && out.draws - last_accept < o.max_draws_without_plane &&
+         static_cast<double>(left) >= o.min_remaining_fraction * static_cast<double>(start)) {
     ++out.draws;
     // Steps 1–2: a triple, p2 and p3 near p1, with every side in [d_min, d_max].
-    const std::size_t p1 =
-        remaining[std::uniform_int_distribution<std::size_t>(0, remaining.size() - 1)(rng)];
-    std::size_t p2 = 0, p3 = 0;
-    if (!draw_near(p1, p2) || !draw_near(p1, p3) || p2 == p3) continue;
+    std::size_t p1 = 0, p2 = 0, p3 = 0;
+    if (!draw_first(p1) || !draw_near(p1, p2) || !draw_near(p1, p3) || p2 == p3) continue;
     const Eigen::Vector3d a = grid.points[p1].cast<double>() - o.viewpoint;
     const Eigen::Vector3d b = grid.points[p2].cast<double>() - o.viewpoint;
     const Eigen::Vector3d c = grid.points[p3].cast<double>() - o.viewpoint;
@@ -148,27 +170,41 @@ PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3
     const Eigen::Vector3d n_mean = cell.normal_sum.normalized();
     const double offset_grid = cell.rho_sum / cell.votes + n_mean.dot(o.viewpoint);
     accumulator.clear();
-    std::optional<Plane> plane = detail::refine_plane(
-        grid, available, n_mean, offset_grid, o.tolerance, o.support.refit_iterations, o.viewpoint);
-    if (!plane || !detail::plane_supported(grid, *plane, normals, o.support)) {
+    std::optional<detail::PlaneFit> fit = detail::refine_plane(grid, plane_of, n_mean, offset_grid,
+                                                               o.tolerance, o.support, o.viewpoint);
+    if (!fit || !detail::plane_supported(grid, *fit, normals, plane_of, o.tolerance, o.support)) {
       ++trash;
       continue;
     }
     trash = 0;
     last_accept = out.draws;
     const int id = static_cast<int>(out.planes.size());
-    for (std::size_t k : plane->inliers) {
-      available[k] = 0;
-      out.plane_of_point[k] = id;
-    }
-    remaining.erase(std::remove_if(remaining.begin(), remaining.end(),
-                                   [&](std::size_t k) { return !available[k]; }),
-                    remaining.end());
-    const bool is_floor = std::abs(plane->normal.dot(floor_dir)) >= cos_floor;
-    out.planes.push_back(std::move(*plane));
+    for (std::size_t k : fit->plane.inliers) plane_of[k] = id;
+    left -= fit->plane.inliers.size();
+    const bool is_floor = std::abs(fit->plane.normal.dot(floor_dir)) >= cos_floor;
+    out.planes.push_back(std::move(fit->plane));
     if (o.floor_only && is_floor) break;
+    update_list();
   }
   return out;
+}
+
+}  // namespace
+
+PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& o, std::mt19937_64& rng) {
+  const int step = lattice_step(grid, o.support_normal_stride, o.max_support_normals);
+  return rht(grid, compute_normals_sampled(grid, o.normals, step), o, rng);
+}
+
+PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                         const RhtOptions& o, std::mt19937_64& rng) {
+  if (normals.size() != grid.size()) {
+    PlaneSet out;
+    out.plane_of_point.assign(grid.size(), -1);
+    return out;
+  }
+  const int step = lattice_step(grid, o.support_normal_stride, o.max_support_normals);
+  return rht(grid, sample_normals(grid, normals, step), o, rng);
 }
 
 }  // namespace osr::cloud

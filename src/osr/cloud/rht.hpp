@@ -40,12 +40,18 @@ struct RhtOptions {
   Eigen::Vector3d expected_floor_normal = Eigen::Vector3d::UnitZ();  // Σr
   double floor_angle_deg = 20.0;             // deg: how close (§7.3: about 15°)
   Eigen::Vector3d viewpoint{0.0, 0.0, 0.4};  // Σr, m: the accumulator's origin; normals face it
+  // Grid steps between the points whose normals the support test checks (a uniform
+  // sub-lattice, one point in k²; 1: every point). 0: the smallest step that leaves at most
+  // max_support_normals lattice points. The test needs a share, not every normal.
+  int support_normal_stride = 0;
+  int max_support_normals = 8192;  // lattice points at most, with support_normal_stride 0
   std::string validate() const;
 };
 
 // All planes RHT finds (or only the floor, with floor_only). Deterministic for a given rng
-// state; out.draws counts the triples drawn.
+// state; out.draws counts the triples drawn. Only the support lattice's normals are computed.
 PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& options, std::mt19937_64& rng);
+// The same with normals already computed (compute_normals); those of the support lattice count.
 PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
                          const RhtOptions& options, std::mt19937_64& rng);
 
