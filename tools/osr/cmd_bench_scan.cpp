@@ -1,10 +1,14 @@
 // osr bench scan: PSF and RHT floor extraction at 20k, 100k and 400k points, beside PCL's
 // RANSAC plane segmentation (when built with -DOSR_BUILD_PCL_BENCH=ON), with floor-inlier F1
-// against the synthetic scene's truth labels.
+// against the synthetic scene's truth labels. Every case times the whole plane extraction from
+// the grid's points: PSF's and RHT's normals included (RANSAC needs none); only PCL's copy of
+// the points into its own cloud type is made beforehand. All three take the points within
+// the same 10 mm of their plane as inliers.
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -66,36 +70,53 @@ std::vector<std::size_t> floor_inliers(const cloud::PlaneSet& planes) {
   return {};
 }
 
+constexpr double kInlierDistance = 0.010;  // m: RANSAC's distance threshold, for all three
+
+constexpr const char* kNote =
+    "times: the whole plane extraction from the grid points; PSF and RHT include their local "
+    "normals (RANSAC uses none); all methods: inliers within 10 mm of the plane";
+
 void run(const BenchScanOptions& o) {
   app::BenchOptions bench_options;
   bench_options.runs = o.runs;
   app::BenchReport report("scan", bench_options);
+  double valid_20k = 1, valid_400k = 1;
   for (const auto& [label, n] : {std::pair{"20k", 20000}, {"100k", 100000}, {"400k", 400000}}) {
     const cloud::PointGrid grid = bench_cloud(n);
     const std::string tag(label);
-    report.add_figure("valid_points_" + tag, static_cast<double>(grid.count_valid()));
+    const double valid = static_cast<double>(grid.count_valid());
+    report.add_figure("valid_points_" + tag, valid);
+    if (n == 20000) valid_20k = valid;
+    if (n == 400000) valid_400k = valid;
     // Floor removal, as RANSAC's one plane: PSF stops after its first plane, RHT after the
     // first floor-like plane.
     cloud::PsfOptions psf;
     psf.max_planes = 1;
+    psf.tolerance = kInlierDistance;
     psf.viewpoint = cloud::SyntheticScanOptions{}.kinematics.pivot_in_robot;
     cloud::PlaneSet psf_planes;
-    report.time_case("psf_" + tag, [&] { psf_planes = cloud::find_planes_psf(grid, psf); });
+    const double psf_ms =
+        report.time_case("psf_" + tag, [&] { psf_planes = cloud::find_planes_psf(grid, psf); });
+    report.add_figure("psf_" + tag + "_ns_per_point", psf_ms * 1e6 / valid);
     report.add_figure("psf_" + tag + "_floor_f1", floor_f1(grid, floor_inliers(psf_planes)));
     cloud::RhtOptions rht;
     rht.floor_only = true;
+    rht.tolerance = kInlierDistance;
     rht.viewpoint = psf.viewpoint;
     cloud::PlaneSet rht_planes;
-    report.time_case("rht_" + tag, [&] {
+    const double rht_ms = report.time_case("rht_" + tag, [&] {
       std::mt19937_64 rng(1);
       rht_planes = cloud::find_planes_rht(grid, rht, rng);
     });
+    report.add_figure("rht_" + tag + "_ns_per_point", rht_ms * 1e6 / valid);
     report.add_figure("rht_" + tag + "_floor_f1", floor_f1(grid, floor_inliers(rht_planes)));
     report.add_figure("rht_" + tag + "_draws", static_cast<double>(rht_planes.draws));
 #ifdef OSR_HAVE_PCL
     const PclRansacBaseline ransac(grid);
     std::vector<std::size_t> ransac_inliers;
-    report.time_case("ransac_pcl_" + tag, [&] { ransac_inliers = ransac.segment(0.010); });
+    const double ransac_ms = report.time_case(
+        "ransac_pcl_" + tag, [&] { ransac_inliers = ransac.segment(kInlierDistance); });
+    report.add_figure("ransac_pcl_" + tag + "_ns_per_point", ransac_ms * 1e6 / valid);
     report.add_figure("ransac_pcl_" + tag + "_floor_f1", floor_f1(grid, ransac_inliers));
 #endif
   }
@@ -105,9 +126,21 @@ void run(const BenchScanOptions& o) {
 #else
   report.add_figure("ransac_pcl_built", 0.0);  // configure with -DOSR_BUILD_PCL_BENCH=ON
 #endif
+  // How time grows with points: 400k/20k holds this many times the points.
   report.add_ratio("psf_400k", "psf_20k");
+  report.add_ratio("psf_400k", "psf_100k");
   report.add_ratio("rht_400k", "rht_20k");
-  std::printf("%s\n", o.json ? report.to_json().dump(2).c_str() : report.to_text().c_str());
+#ifdef OSR_HAVE_PCL
+  report.add_ratio("ransac_pcl_400k", "ransac_pcl_20k");
+#endif
+  report.add_figure("points_400k/points_20k", valid_400k / valid_20k);
+  if (o.json) {
+    nlohmann::json j = report.to_json();
+    j["note"] = kNote;
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s\n  note: %s\n", report.to_text().c_str(), kNote);
+  }
 }
 
 }  // namespace

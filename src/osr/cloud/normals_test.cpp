@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "osr/cloud/cloud_test_util.hpp"
@@ -113,6 +114,75 @@ TEST(NormalsTest, ConsistentOffsetHasNoSpreadOnAnObliquePlane) {
   }
   EXPECT_LT(hi - lo, 1e-9);
   EXPECT_GT(hi_t - lo_t, 0.1);
+}
+
+// The voting lattice: every step-th point of every step-th row, by the same rules; on a
+// noise-free plane every sampled normal is the plane's, and taking the lattice from the full
+// normals keeps exactly the lattice points that have one.
+TEST(NormalsTest, SampledNormalsAreTheLatticesNormals) {
+  const Eigen::Vector3d a(0.01, 0.002, 0.004), b(-0.001, 0.012, 0.006);
+  Eigen::Vector3d truth = a.cross(b).normalized();
+  if (truth.x() < 0) truth = -truth;
+  PointGrid grid = plane_grid({0.5, -0.3, 0.2}, a, b, 41, 33);
+  grid.at(9, 6) = PointGrid::hole();
+  const auto full = compute_normals(grid, NormalOptions{});
+  for (int step : {1, 3, 4}) {
+    const SampledNormals sampled = compute_normals_sampled(grid, NormalOptions{}, step);
+    const SampledNormals taken = sample_normals(grid, full, step);
+    EXPECT_EQ(sampled.step, step);
+    ASSERT_EQ(sampled.index.size(), sampled.normal.size());
+    ASSERT_GT(sampled.size(), 0u);
+    EXPECT_EQ(sampled.index, taken.index) << step;
+    for (std::size_t s = 0; s < sampled.size(); ++s) {
+      const std::uint32_t k = sampled.index[s];
+      EXPECT_EQ(static_cast<int>(k % grid.width) % step, 0);
+      EXPECT_EQ(static_cast<int>(k / grid.width) % step, 0);
+      EXPECT_NEAR((sampled.normal[s].cast<double>() - truth).norm(), 0.0, 1e-4);
+    }
+    std::size_t lattice_with_normal = 0;
+    for (int j = 0; j < grid.height; j += step) {
+      for (int i = 0; i < grid.width; i += step) {
+        lattice_with_normal += full[grid.index(i, j)].allFinite();
+      }
+    }
+    EXPECT_EQ(taken.size(), lattice_with_normal);
+  }
+  EXPECT_EQ(compute_normals_sampled(grid, NormalOptions{}, 1).size(),
+            static_cast<std::size_t>(
+                std::count_if(full.begin(), full.end(), [](auto& n) { return n.allFinite(); })));
+  EXPECT_EQ(compute_normals_sampled(PointGrid{}, NormalOptions{}, 2).size(), 0u);
+}
+
+TEST(NormalsTest, LatticeStepIsTheSmallestThatFits) {
+  const PointGrid grid(485, 206);
+  EXPECT_EQ(lattice_step(grid, 5, 100), 5);  // a stride given is kept
+  EXPECT_EQ(lattice_step(grid, 0, 485 * 206), 1);
+  EXPECT_EQ(lattice_step(grid, 0, 8192), 4);  // 122 × 52 = 6344; step 3: 162 × 69 = 11178
+  EXPECT_EQ(lattice_step(PointGrid{}, 0, 8192), 1);
+}
+
+TEST(NormalsTest, FastAtan2MatchesStdAtan2) {
+  double worst = 0;
+  for (int a = 0; a < 3600; ++a) {
+    for (double r : {1e-6, 0.3, 1.0, 250.0}) {
+      const double t = a * M_PI / 1800 - M_PI;
+      const float y = static_cast<float>(r * std::sin(t)), x = static_cast<float>(r * std::cos(t));
+      const double exact = std::atan2(static_cast<double>(y), static_cast<double>(x));
+      worst = std::max(worst, std::abs(detail::fast_atan2(y, x) - exact));
+    }
+  }
+  EXPECT_LT(worst, 2e-5);
+  for (float x : {-1.0f, 0.0f, 1.0f}) {
+    for (float y : {-1.0f, 0.0f, 1.0f}) {
+      if (x == 0 && y == 0) continue;
+      EXPECT_NEAR(detail::fast_atan2(y, x), std::atan2(y, x), 2e-6) << x << " " << y;
+    }
+  }
+  EXPECT_EQ(detail::fast_atan2(0.0f, 0.0f), 0.0f);
+  const Eigen::Vector3f n = Eigen::Vector3f(-0.3f, 0.5f, 0.81f).normalized();
+  const NormalAngles exact = normal_angles(n.cast<double>()), fast = detail::normal_angles_fast(n);
+  EXPECT_NEAR(fast.theta, exact.theta, 2e-5);
+  EXPECT_NEAR(fast.phi, exact.phi, 2e-5);
 }
 
 TEST(NormalsTest, EmptyAndTinyGridsGiveNoNormals) {

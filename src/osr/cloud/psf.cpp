@@ -102,17 +102,20 @@ PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptio
   std::array<std::vector<std::int32_t>, 2> bin_of;
   std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
   const float to_bin = static_cast<float>(bins / M_PI), max_phi_f = static_cast<float>(max_phi);
-  const auto bin = [&](double a) {
-    return std::min(bins - 1,
-                    std::max(0, static_cast<int>((static_cast<float>(a) + 1.57079637f) * to_bin)));
+  const auto bin = [&](float a) {
+    return std::min(bins - 1, std::max(0, static_cast<int>((a + 1.57079637f) * to_bin)));
   };
   for (int f = 0; f < 2; ++f) {
-    bin_of[f].assign(nv, -1);
+    bin_of[f].resize(nv);
     const Eigen::Matrix3f work = work_from_grid[f].cast<float>();
     for (std::size_t s = 0; s < nv; ++s) {
-      const NormalAngles a = detail::normal_angles_fast(work * voters.normal[s]);
-      if (std::abs(static_cast<float>(a.phi)) > max_phi_f) continue;
-      bin_of[f][s] = bin(a.theta) * bins + bin(a.phi);
+      // normal_angles (Eq. 20) in float and without branches: n flipped to n^x ≥ 0.
+      Eigen::Vector3f n = work * voters.normal[s];
+      n *= std::copysign(1.0f, n.x());
+      const float theta = -detail::fast_atan2(n.y(), n.x());
+      const float phi = -detail::fast_atan2(n.z(), std::sqrt(n.x() * n.x() + n.y() * n.y()));
+      const std::int32_t b = bin(theta) * bins + bin(phi);
+      bin_of[f][s] = std::abs(phi) > max_phi_f ? -1 : b;
     }
   }
 

@@ -133,6 +133,68 @@ TEST(PsfTest, AllHoleAndTinyGridsGiveNoPlanes) {
   EXPECT_EQ(found.plane_of_point.size(), tiny.size());
 }
 
+// The voting lattice only thins the votes: every point votes (vote_stride 1), one in 9, one in
+// 25 or the automatic step find the same floor within the tolerance, and so does PSF
+// with the normals handed in.
+TEST(PsfTest, VoteStrideFindsTheSamePlane) {
+  SyntheticScene scene;
+  scene.planes.push_back(testing::tilted_floor(5 * kDeg, {1, 1, 0}));
+  scene.cylinders.push_back(lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
+  const PointGrid grid = testing::render(scene, 17);
+  PsfOptions o;
+  o.vote_stride = 1;
+  const PlaneSet every = find_planes_psf(grid, o);
+  ASSERT_GE(every.planes.size(), 1u);
+  const Plane& ref = every.planes[0];
+  EXPECT_LT(angle_deg(ref.normal, scene.planes[0].normal), kPlaneAngleTolDeg);
+  for (int stride : {0, 3, 5}) {
+    o.vote_stride = stride;
+    const PlaneSet found = find_planes_psf(grid, o);
+    ASSERT_GE(found.planes.size(), 1u) << stride;
+    const Plane& p = found.planes[0];
+    EXPECT_LT(angle_deg(p.normal, scene.planes[0].normal), kPlaneAngleTolDeg) << stride;
+    EXPECT_LT(testing::offset_error(p, scene.planes[0]), kPlaneOffsetTol) << stride;
+    EXPECT_LT(angle_deg(p.normal, ref.normal), 0.1) << stride;
+    EXPECT_LT(std::abs(p.offset - ref.offset), 0.001) << stride;
+    const auto pr = testing::precision_recall(grid, p, kLabelFloor);
+    EXPECT_GT(pr.precision, 0.99) << stride;
+    EXPECT_GT(pr.recall, 0.95) << stride;
+  }
+  o.vote_stride = 0;
+  const PlaneSet given = find_planes_psf(grid, compute_normals(grid, o.normals), o);
+  ASSERT_GE(given.planes.size(), 1u);
+  EXPECT_LT(angle_deg(given.planes[0].normal, ref.normal), 0.1);
+  EXPECT_LT(std::abs(given.planes[0].offset - ref.offset), 0.001);
+}
+
+// The refits on a sample of the inliers (refit_max_points) give the plane of the refits on
+// all of them, and a single refit round stays within the tolerance too.
+TEST(PsfTest, SampledRefitsGiveThePlaneOfFullRefits) {
+  SyntheticScene scene;
+  scene.planes.push_back(testing::tilted_floor(15 * kDeg, Eigen::Vector3d::UnitX()));
+  const PointGrid grid = testing::render(scene, 23);
+  PsfOptions all;
+  all.support.refit_max_points = 0;
+  const PlaneSet full = find_planes_psf(grid, all);
+  ASSERT_GE(full.planes.size(), 1u);
+  for (int points : {4096, 500}) {
+    PsfOptions o;
+    o.support.refit_max_points = points;
+    const PlaneSet sampled = find_planes_psf(grid, o);
+    ASSERT_GE(sampled.planes.size(), 1u);
+    EXPECT_LT(angle_deg(sampled.planes[0].normal, full.planes[0].normal), 0.1) << points;
+    EXPECT_LT(std::abs(sampled.planes[0].offset - full.planes[0].offset), 0.001) << points;
+    EXPECT_LT(angle_deg(sampled.planes[0].normal, scene.planes[0].normal), kPlaneAngleTolDeg);
+  }
+  // Every inlier is in the final set, whatever the sample: the points within the tolerance.
+  const Plane& p = full.planes[0];
+  std::size_t within = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    within += std::abs(p.distance(grid.points[k].cast<double>())) < PsfOptions{}.tolerance - 1e-6;
+  }
+  EXPECT_GE(p.inliers.size(), within);
+}
+
 TEST(PsfTest, OptionsValidate) {
   EXPECT_EQ(PsfOptions{}.validate(), "");
   PsfOptions o;
@@ -141,6 +203,18 @@ TEST(PsfTest, OptionsValidate) {
   o = {};
   o.normals.stride = 0;
   EXPECT_NE(o.validate().find("normals"), std::string::npos);
+  o = {};
+  o.vote_stride = -1;
+  EXPECT_NE(o.validate(), "");
+  o = {};
+  o.max_voters = 0;
+  EXPECT_NE(o.validate(), "");
+  o = {};
+  o.support.refit_max_points = -1;
+  EXPECT_NE(o.validate().find("support"), std::string::npos);
+  o = {};
+  o.support.refit_converged = -1;
+  EXPECT_NE(o.validate(), "");
 }
 
 }  // namespace

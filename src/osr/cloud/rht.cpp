@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <unordered_map>
 
@@ -102,15 +103,18 @@ PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOpti
   accumulator.reserve(4096);
   int trash = 0;
   long long last_accept = 0;
-  const int w = o.sample_window;
-  std::uniform_int_distribution<int> offset(-w, w);
-  std::uniform_int_distribution<std::size_t> any_point(0, grid.size() - 1);
+  // Uniform draws from one 64-bit word each (two 32-bit halves for a grid offset), by
+  // modulo: the bias, below n / 2^32, is nil for grids and windows of these sizes.
+  const std::uint64_t span = 2 * static_cast<std::uint64_t>(o.sample_window) + 1;
+  const auto below = [&](std::uint64_t n) { return static_cast<std::size_t>(rng() % n); };
 
   // A free point near p1 in the grid; false after a few misses.
   auto draw_near = [&](std::size_t p1, std::size_t& out_k) {
     const int i = static_cast<int>(p1 % grid.width), j = static_cast<int>(p1 / grid.width);
     for (int attempt = 0; attempt < 8; ++attempt) {
-      const int ni = i + offset(rng), nj = j + offset(rng);
+      const std::uint64_t r = rng();
+      const int ni = i + static_cast<int>((r & 0xffffffffu) % span) - o.sample_window;
+      const int nj = j + static_cast<int>((r >> 32) % span) - o.sample_window;
       if (ni < 0 || nj < 0 || ni >= grid.width || nj >= grid.height) continue;
       const std::size_t k = grid.index(ni, nj);
       if (k != p1 && free(k)) {
@@ -123,11 +127,11 @@ PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOpti
   // p1: a free point, or false after a few misses.
   auto draw_first = [&](std::size_t& out_k) {
     if (from_list) {
-      out_k = remaining[std::uniform_int_distribution<std::size_t>(0, remaining.size() - 1)(rng)];
+      out_k = remaining[below(remaining.size())];
       return true;
     }
     for (int attempt = 0; attempt < 32; ++attempt) {
-      const std::size_t k = any_point(rng);
+      const std::size_t k = below(grid.size());
       if (free(k)) {
         out_k = k;
         return true;

@@ -123,10 +123,39 @@ TEST(RhtTest, BallAccumulatorCellsHaveAboutEqualArea) {
   EXPECT_NE(layout.key(Eigen::Vector3d(0.1, 0, 1).normalized(), 0.5), pole);
 }
 
+// The support test's normals from a lattice (support_normal_stride) or from every point:
+// the same floor within the tolerance.
+TEST(RhtTest, SupportNormalStrideFindsTheSameFloor) {
+  SyntheticScene scene;
+  scene.planes.push_back(testing::tilted_floor(5 * kDeg, {1, 1, 0}));
+  scene.cylinders.push_back(lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
+  const PointGrid grid = testing::render(scene, 31);
+  for (int stride : {1, 0, 4}) {
+    RhtOptions o;
+    o.support_normal_stride = stride;
+    const PlaneSet found = run_rht(grid, o);
+    ASSERT_GE(found.planes.size(), 1u) << stride;
+    EXPECT_LT(angle_deg(found.planes[0].normal, scene.planes[0].normal), kPlaneAngleTolDeg);
+    EXPECT_LT(testing::offset_error(found.planes[0], scene.planes[0]), kPlaneOffsetTol);
+  }
+  // The normals handed in count the same way.
+  std::mt19937_64 rng(1);
+  const PlaneSet given =
+      find_planes_rht(grid, compute_normals(grid, RhtOptions{}.normals), RhtOptions{}, rng);
+  ASSERT_GE(given.planes.size(), 1u);
+  EXPECT_LT(angle_deg(given.planes[0].normal, scene.planes[0].normal), kPlaneAngleTolDeg);
+}
+
 TEST(RhtTest, OptionsValidate) {
   EXPECT_EQ(RhtOptions{}.validate(), "");
   RhtOptions o;
   o.max_distance = o.min_distance;
+  EXPECT_NE(o.validate(), "");
+  o = {};
+  o.support_normal_stride = -1;
+  EXPECT_NE(o.validate(), "");
+  o = {};
+  o.max_support_normals = 0;
   EXPECT_NE(o.validate(), "");
 }
 
