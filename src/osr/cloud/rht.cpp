@@ -103,19 +103,24 @@ PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOpti
   accumulator.reserve(4096);
   int trash = 0;
   long long last_accept = 0;
-  // Uniform draws from one 64-bit word each (two 32-bit halves for a grid offset), by
-  // modulo: the bias, below n / 2^32, is nil for grids and windows of these sizes.
-  const std::uint64_t span = 2 * static_cast<std::uint64_t>(o.sample_window) + 1;
-  const auto below = [&](std::uint64_t n) { return static_cast<std::size_t>(rng() % n); };
+  // Uniform draws by multiply-shift on 32-bit halves of one 64-bit word (bias below n / 2^32,
+  // nil for grids of these sizes), no divisions.
+  const auto scaled = [](std::uint64_t half, std::uint64_t n) {
+    return static_cast<std::size_t>(((half & 0xffffffffu) * n) >> 32);
+  };
+  const auto below = [&](std::uint64_t n) { return scaled(rng() >> 32, n); };
 
-  // A free point near p1 in the grid; false after a few misses.
+  // A free point near p1 in the grid (the window clipped to the grid, uniform within it);
+  // false after a few misses.
   auto draw_near = [&](std::size_t p1, std::size_t& out_k) {
     const int i = static_cast<int>(p1 % grid.width), j = static_cast<int>(p1 / grid.width);
+    const int i0 = std::max(0, i - o.sample_window), j0 = std::max(0, j - o.sample_window);
+    const std::uint64_t ni_count = std::min(grid.width - 1, i + o.sample_window) - i0 + 1;
+    const std::uint64_t nj_count = std::min(grid.height - 1, j + o.sample_window) - j0 + 1;
     for (int attempt = 0; attempt < 8; ++attempt) {
       const std::uint64_t r = rng();
-      const int ni = i + static_cast<int>((r & 0xffffffffu) % span) - o.sample_window;
-      const int nj = j + static_cast<int>((r >> 32) % span) - o.sample_window;
-      if (ni < 0 || nj < 0 || ni >= grid.width || nj >= grid.height) continue;
+      const int ni = i0 + static_cast<int>(scaled(r, ni_count));
+      const int nj = j0 + static_cast<int>(scaled(r >> 32, nj_count));
       const std::size_t k = grid.index(ni, nj);
       if (k != p1 && free(k)) {
         out_k = k;
