@@ -74,15 +74,17 @@ namespace detail {
 inline float fast_atan2(float y, float x) {
   const float ax = std::abs(x), ay = std::abs(y);
   const float hi = std::max(ax, ay), lo = std::min(ax, ay);
-  const float a = hi > 0 ? lo / hi : 0.0f, s = a * a;  // atan(a), a ∈ [0, 1]: odd minimax
-  float r =
+  const float a = lo / std::max(hi, 1e-30f), s = a * a;  // atan(a), a ∈ [0, 1]: odd minimax
+  const float r0 =
       a * (0.99997726f +
            s * (-0.33262347f +
                 s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f - 0.01172120f * s)))));
-  // The octant by selects, not branches: the signs of x and y are anyone's guess.
-  r = ay > ax ? 1.57079637f - r : r;
-  r = x < 0 ? 3.14159274f - r : r;
-  return std::copysign(r, y);
+  // The octant by arithmetic, not branches or selects (the signs of x and y are anyone's
+  // guess), so that loops over many normals vectorise.
+  const float m1 = static_cast<float>(ay > ax), m2 = static_cast<float>(x < 0);
+  const float r1 = r0 + m1 * (1.57079637f - 2 * r0);
+  const float r2 = r1 + m2 * (3.14159274f - 2 * r1);
+  return std::copysign(r2, y);
 }
 // normal_angles (Eq. 20) of a normal, by fast_atan2.
 inline NormalAngles normal_angles_fast(const Eigen::Vector3f& n_in) {

@@ -68,6 +68,30 @@ struct AngleHistogram {
   }
 };
 
+}  // namespace
+
+namespace detail {
+
+void angle_bins(const float* __restrict xs, const float* __restrict ys, const float* __restrict zs,
+                const float* __restrict hs, std::size_t count, int bins, float max_phi,
+                std::int32_t* __restrict out) {
+  const float to_bin = static_cast<float>(bins / M_PI), top = static_cast<float>(bins) - 0.5f;
+  for (std::size_t s = 0; s < count; ++s) {
+    const float theta = -fast_atan2(ys[s], xs[s]);
+    const float phi = -fast_atan2(zs[s], hs[s]);
+    const auto bt =
+        static_cast<std::int32_t>(std::min(top, std::max(0.0f, (theta + 1.57079637f) * to_bin)));
+    const auto bp =
+        static_cast<std::int32_t>(std::min(top, std::max(0.0f, (phi + 1.57079637f) * to_bin)));
+    const auto capped = static_cast<std::int32_t>(std::abs(phi) > max_phi);
+    out[s] = (bt * bins + bp) * (1 - capped) - capped;
+  }
+}
+
+}  // namespace detail
+
+namespace {
+
 // Rows of a rotation that maps `first` onto x̂.
 Eigen::Matrix3d frame_with_x_along(const Eigen::Vector3d& first, const Eigen::Vector3d& second) {
   Eigen::Matrix3d r;
@@ -101,22 +125,23 @@ PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptio
   std::vector<char> voting(nv, 1);
   std::array<std::vector<std::int32_t>, 2> bin_of;
   std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
-  const float to_bin = static_cast<float>(bins / M_PI), max_phi_f = static_cast<float>(max_phi);
-  const auto bin = [&](float a) {
-    return std::min(bins - 1, std::max(0, static_cast<int>((a + 1.57079637f) * to_bin)));
-  };
+  // Components in a working frame, flipped to n^x ≥ 0, as arrays (the angle loop vectorises).
+  std::vector<float> xs(nv), ys(nv), zs(nv), hs(nv);
   for (int f = 0; f < 2; ++f) {
-    bin_of[f].resize(nv);
     const Eigen::Matrix3f work = work_from_grid[f].cast<float>();
     for (std::size_t s = 0; s < nv; ++s) {
-      // normal_angles (Eq. 20) in float and without branches: n flipped to n^x ≥ 0.
       Eigen::Vector3f n = work * voters.normal[s];
       n *= std::copysign(1.0f, n.x());
-      const float theta = -detail::fast_atan2(n.y(), n.x());
-      const float phi = -detail::fast_atan2(n.z(), std::sqrt(n.x() * n.x() + n.y() * n.y()));
-      const std::int32_t b = bin(theta) * bins + bin(phi);
-      bin_of[f][s] = std::abs(phi) > max_phi_f ? -1 : b;
+      xs[s] = n.x(), ys[s] = n.y(), zs[s] = n.z();
     }
+    const auto nvi = static_cast<Eigen::Index>(nv);
+    Eigen::Map<Eigen::ArrayXf>(hs.data(), nvi) =
+        (Eigen::Map<Eigen::ArrayXf>(xs.data(), nvi).square() +
+         Eigen::Map<Eigen::ArrayXf>(ys.data(), nvi).square())
+            .sqrt();
+    bin_of[f].resize(nv);
+    detail::angle_bins(xs.data(), ys.data(), zs.data(), hs.data(), nv, bins,
+                       static_cast<float>(max_phi), bin_of[f].data());
   }
 
   std::vector<std::size_t> candidates, support;

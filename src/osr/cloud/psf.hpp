@@ -7,6 +7,8 @@
 // until no peak has enough support.
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,14 @@ struct PsfOptions {
   int max_voters = 8192;  // lattice points at most, with vote_stride 0
   std::string validate() const;
 };
+
+namespace detail {
+// The (θ, φ) histogram bin (θ index × bins + φ index) of each normal (x, y, z), x ≥ 0, with
+// h = √(x² + y²), by Eq. 20 over [−90°, 90°]² in `bins` bins each way; −1 where |φ| >
+// max_phi (rad, a polar cap). Exposed for its test.
+void angle_bins(const float* xs, const float* ys, const float* zs, const float* hs,
+                std::size_t count, int bins, float max_phi, std::int32_t* out);
+}  // namespace detail
 
 // All planes PSF finds, in order of their histogram peaks. Only the voting lattice's normals
 // are computed.

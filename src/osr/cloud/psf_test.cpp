@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
 #include "osr/cloud/cloud_test_util.hpp"
 
 namespace osr::cloud {
@@ -193,6 +198,52 @@ TEST(PsfTest, SampledRefitsGiveThePlaneOfFullRefits) {
     within += std::abs(p.distance(grid.points[k].cast<double>())) < PsfOptions{}.tolerance - 1e-6;
   }
   EXPECT_GE(p.inliers.size(), within);
+}
+
+// The vectorised binning of Eq. 20 puts every normal in the bin of its exact angles (those
+// within 1e-4 rad of a bin edge may fall either side) and marks the polar caps.
+TEST(PsfTest, AngleBinsAreTheBinsOfTheExactAngles) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g;
+  const int bins = 90;
+  const double cap = 55 * kDeg, width = M_PI / bins;
+  std::vector<float> xs, ys, zs, hs;
+  std::vector<NormalAngles> exact;
+  for (int k = 0; k < 5000; ++k) {
+    Eigen::Vector3d n(g(rng), g(rng), g(rng));
+    if (k < 4) n = Eigen::Vector3d::Unit(k % 3);  // the poles and seams themselves
+    n.normalize();
+    if (n.x() < 0) n = -n;
+    xs.push_back(static_cast<float>(n.x()));
+    ys.push_back(static_cast<float>(n.y()));
+    zs.push_back(static_cast<float>(n.z()));
+    hs.push_back(static_cast<float>(std::hypot(n.x(), n.y())));
+    exact.push_back(normal_angles(n));
+  }
+  std::vector<std::int32_t> out(xs.size());
+  detail::angle_bins(xs.data(), ys.data(), zs.data(), hs.data(), xs.size(), bins,
+                     static_cast<float>(cap), out.data());
+  int checked = 0, capped = 0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const NormalAngles a = exact[k];
+    if (std::abs(std::abs(a.phi) - cap) < 1e-4) continue;
+    if (std::abs(a.phi) > cap) {
+      EXPECT_EQ(out[k], -1) << k;
+      ++capped;
+      continue;
+    }
+    const double ft = (a.theta + M_PI / 2) / width, fp = (a.phi + M_PI / 2) / width;
+    const auto near_edge = [&](double f) {
+      return std::abs(f - std::round(f)) * width < 1e-4 && f > 0.5 && f < bins - 0.5;
+    };
+    if (near_edge(ft) || near_edge(fp)) continue;
+    const int bt = std::clamp(static_cast<int>(std::floor(ft)), 0, bins - 1);
+    const int bp = std::clamp(static_cast<int>(std::floor(fp)), 0, bins - 1);
+    EXPECT_EQ(out[k], bt * bins + bp) << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 2500);
+  EXPECT_GT(capped, 500);
 }
 
 TEST(PsfTest, OptionsValidate) {
