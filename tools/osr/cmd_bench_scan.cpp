@@ -27,7 +27,7 @@ namespace {
 
 struct BenchScanOptions {
   bool json = false;
-  int runs = 7;
+  int runs = 21;  // sub-millisecond cases: more runs keep the median steady
 };
 
 // A street scene: floor, a wall 2.5 m ahead, three bottles; `points` grid points (485 beams ×
