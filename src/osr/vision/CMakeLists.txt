@@ -1,4 +1,3 @@
-find_package(Threads REQUIRED)
 find_path(OSR_FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
 find_library(OSR_FFTW3F_LIBRARY fftw3f REQUIRED)
 find_library(OSR_FFTW3F_THREADS_LIBRARY fftw3f_threads REQUIRED)
