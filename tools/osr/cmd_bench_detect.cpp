@@ -64,7 +64,7 @@ std::vector<cv::Mat> bench_frames(const BenchDetectOptions& o, const std::vector
 // inverses spread over the threads as the detector spreads them.
 class FftwLowerBound {
  public:
-  FftwLowerBound(cv::Size size, int transforms, int threads)
+  FftwLowerBound(cv::Size size, int transforms, int threads, unsigned flags)
       : size_(size), transforms_(transforms), threads_(threads) {
     const size_t real_n = static_cast<size_t>(size.width) * size.height;
     spec_n_ = static_cast<size_t>(size.height) * (size.width / 2 + 1);
@@ -75,8 +75,8 @@ class FftwLowerBound {
           static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * spec_n_)));
       out_.push_back(static_cast<float*>(fftwf_malloc(sizeof(float) * real_n)));
     }
-    forward_ = fftwf_plan_dft_r2c_2d(size.height, size.width, in_, spec_, FFTW_ESTIMATE);
-    inverse_ = fftwf_plan_dft_c2r_2d(size.height, size.width, scratch_[0], out_[0], FFTW_ESTIMATE);
+    forward_ = fftwf_plan_dft_r2c_2d(size.height, size.width, in_, spec_, flags);
+    inverse_ = fftwf_plan_dft_c2r_2d(size.height, size.width, scratch_[0], out_[0], flags);
     std::fill(in_, in_ + real_n, 1.0f);
   }
   ~FftwLowerBound() {
@@ -202,13 +202,18 @@ void run(const BenchDetectOptions& o) {
   auto t1 = Clock::now();
   vision::SubspaceDetector det_pyramid(model, kFrame, pyramid);
   auto t2 = Clock::now();
-  vision::DetectorOptions measured = single;
-  measured.measure_plans = true;
-  vision::SubspaceDetector det_measure(model, kFrame, measured);
-  auto t3 = Clock::now();
   vision::DetectorOptions one_thread = single;
   one_thread.threads = 1;
   vision::SubspaceDetector det_one(model, kFrame, one_thread);
+  // (c) with the same planner flags as the detector it bounds. Every ESTIMATE plan is made
+  // before any MEASURE plan: FFTW's planner reuses the wisdom MEASURE leaves, even for ESTIMATE.
+  FftwLowerBound fftw(kFrame, model.k + 1, o.threads, FFTW_ESTIMATE);  // 1 forward + K+1 inverse
+  auto t3 = Clock::now();
+  vision::DetectorOptions measured = single;
+  measured.measure_plans = true;
+  vision::SubspaceDetector det_measure(model, kFrame, measured);
+  auto t4 = Clock::now();
+  FftwLowerBound fftw_measure(kFrame, model.k + 1, o.threads, FFTW_MEASURE);
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
 
   app::BenchOptions bo;
@@ -220,8 +225,8 @@ void run(const BenchDetectOptions& o) {
   report.time_case("subspace_single_scale_fftw_measure", [&] { det_measure.detect(next_frame()); });
   report.time_case("subspace_single_scale_1_thread", [&] { det_one.detect(next_frame()); });
   report.time_case("subspace_pyramid", [&] { det_pyramid.detect(next_frame()); });
-  FftwLowerBound fftw(kFrame, model.k + 1, o.threads);  // one forward + K+1 inverse
   report.time_case("fft_lower_bound", [&] { fftw.run(); });
+  report.time_case("fft_lower_bound_fftw_measure", [&] { fftw_measure.run(); });
   OpenCvLowerBound ocv(kFrame, model.k + 1, o.threads);
   report.time_case("opencv_dft_lower_bound", [&] { ocv.run(); });
   cv::Mat ncc, best;
@@ -236,6 +241,7 @@ void run(const BenchDetectOptions& o) {
   report.time_case("brute_force_matchtemplate", [&] { brute(next_frame()); });
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale");
   report.add_ratio("subspace_single_scale", "fft_lower_bound");
+  report.add_ratio("subspace_single_scale_fftw_measure", "fft_lower_bound_fftw_measure");
   report.add_ratio("subspace_pyramid", "subspace_single_scale");
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale_1_thread");
   report.add_ratio("opencv_dft_lower_bound", "fft_lower_bound");
@@ -275,7 +281,7 @@ void run(const BenchDetectOptions& o) {
   report.add_figure("pyramid_levels", det_pyramid.levels());
   report.add_figure("setup_ms_single_scale_estimate", ms(t0, t1));
   report.add_figure("setup_ms_pyramid_estimate", ms(t1, t2));
-  report.add_figure("setup_ms_single_scale_measure", ms(t2, t3));
+  report.add_figure("setup_ms_single_scale_measure", ms(t3, t4));
   report.add_figure("peak_memory_mib", peak_memory_mib());
   report.add_figure("frames_synthetic", o.photos_dir.empty() ? 1 : 0);
   if (o.json)
