@@ -68,6 +68,29 @@ TEST(ScanEvalTest, WellSeenObjectsOfSimulatedStreetScenesHaveTheirTruePosture) {
   EXPECT_LT(median(axis_deg), 3.0);
 }
 
+// The shop fronts (y = 2.8 m in Σw = Σr here, 3–5 m from the LRF, where its σ reaches
+// 15–20 mm) are a plane PSF and RHT must find beside the floor: with 40 mm normal spans and
+// 0.5 m triples neither did.
+TEST(ScanEvalTest, ShopFrontOfASimulatedStreetIsFoundByPsfAndRht) {
+  const geometry::HeadGeometry head = io::default_head_geometry();
+  const SimulatedScanCase c = simulated_scan_case(3, head);
+  const double wall_y = sim::SceneOptions{}.wall_left_y;
+  for (const cloud::PlaneMethod method : {cloud::PlaneMethod::kPsf, cloud::PlaneMethod::kRht}) {
+    cloud::ScanMeasurementOptions options;
+    options.method = method;
+    options.psf.viewpoint = options.rht.viewpoint = c.viewpoint;
+    const cloud::ScanMeasurement m = cloud::measure_scan(c.grid, options);
+    int walls = 0;
+    for (const cloud::Plane& p : m.planes.planes) {
+      if (std::abs(p.normal.y()) < std::cos(2.0 * M_PI / 180)) continue;
+      ++walls;
+      EXPECT_NEAR(std::abs(p.offset), wall_y, 0.02);
+      EXPECT_GT(p.inliers.size(), 2000u);
+    }
+    EXPECT_EQ(walls, 1) << (method == cloud::PlaneMethod::kPsf ? "psf" : "rht");
+  }
+}
+
 TEST(ScanEvalTest, ReportCountsOnlyObjectsThatShouldBeDetected) {
   const geometry::HeadGeometry head = io::default_head_geometry();
   ScanEvalOptions o;

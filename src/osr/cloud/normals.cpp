@@ -10,6 +10,7 @@ std::string NormalOptions::validate() const {
   if (stride < 1) return "stride must be >= 1";
   if (max_stride < stride) return "max_stride must be >= stride";
   if (!(min_span >= 0.0) || !(max_span > min_span)) return "need 0 <= min_span < max_span";
+  if (!(span_per_metre >= 0.0 && span_per_metre <= 1.0)) return "span_per_metre must be in [0, 1]";
   if (!(min_sin_angle > 0.0 && min_sin_angle < 1.0)) return "min_sin_angle must lie in (0, 1)";
   return {};
 }
@@ -64,6 +65,12 @@ bool normal_at(const PointGrid& grid, int i, int j, const NormalOptions& o, floa
                float max_span2, int& hint_i, int& hint_j, Eigen::Vector3f& out) {
   const Eigen::Vector3f* x = grid.points.data() + grid.index(i, j);
   if (!finite(*x)) return false;
+  if (o.span_per_metre > 0) {
+    // Grows with range, but stays clear of max_span (a span beyond it is a depth jump).
+    const float s = std::min(static_cast<float>(o.span_per_metre) * x->norm(),
+                             0.8f * static_cast<float>(o.max_span));
+    min_span2 = std::max(min_span2, s * s);
+  }
   Eigen::Vector3f l, m;
   float l2 = 0, m2 = 0;
   const int si = neighbour_span(x, 1, grid.width - 1 - i, min_span2, max_span2, hint_i, o, l, l2);

@@ -20,12 +20,25 @@ struct NormalOptions {
   // span, so that the span is 5–10× the URG's noise (±10 mm) wherever the beams are dense
   // (6 mm apart at 1 m). 0 with max_stride = stride: the chapter's fixed stride.
   double min_span = 0.04;
+  // m per m of range: the span must also reach this × |x| (x in the cloud's frame, whose
+  // origin is near the sensor), as the URG's noise grows with range; 0: min_span alone.
+  double span_per_metre = 0.0;
   int max_stride = 64;     // grid steps: s grows no further than this (dense clouds need many)
   double max_span = 0.25;  // m: a longer |l| or |m| straddles a depth jump: no normal
   // sin of the smallest angle between l and m; below it the triangle is degenerate.
   double min_sin_angle = 0.2;
   std::string validate() const;
 };
+
+// The normals PSF and RHT vote and test support with: spans of at least 40 mm and 3 % of the
+// range (120 mm at 4 m). At 3–5 m the URG's σ reaches 15–20 mm, and 40 mm spans scatter a
+// wall's normals beyond the support test's 25°: the shop fronts of the simulated street
+// (16 000 points at y = 2.8 m) were never found. A plane needs no fine normals.
+inline NormalOptions plane_finding_normals() {
+  NormalOptions o;
+  o.span_per_metre = 0.03;
+  return o;
+}
 
 // Unit normal per point, canonical with n^x ≥ 0 (ALGORITHMS.md §6.3 "Unoriented normals");
 // NaN where the point is a hole, no valid neighbour at a stride in [stride, max_stride]

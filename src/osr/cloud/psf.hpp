@@ -21,11 +21,11 @@ namespace osr::cloud {
 // Defaults from the URG-04LX's error model: ±10 mm (read as 2σ, σ = 5 mm) within 1 m,
 // ±1 % beyond, so σ ≈ 5–10 mm at 0.5–2 m.
 struct PsfOptions {
-  NormalOptions normals;        // how the local normals are taken (Eq. 19–23)
-  PlaneSupportOptions support;  // what an accepted plane must have
-  double angle_bin_deg = 2.0;   // deg: θ and φ bin width (§6.3: 1–2°)
-  double rho_bin = 0.005;       // m: ρ' bin width (§6.3: 5 mm)
-  double tolerance = 0.02;      // m: inlier distance, 2σ at 2 m (§6.3: 15–20 mm)
+  NormalOptions normals = plane_finding_normals();  // how the local normals are taken (Eq. 19–23)
+  PlaneSupportOptions support;                      // what an accepted plane must have
+  double angle_bin_deg = 2.0;                       // deg: θ and φ bin width (§6.3: 1–2°)
+  double rho_bin = 0.005;                           // m: ρ' bin width (§6.3: 5 mm)
+  double tolerance = 0.02;  // m: inlier distance, 2σ at 2 m (§6.3: 15–20 mm)
   // deg: normals within this of the histogram peak refine its direction (mean shift) and
   // vote for ρ'; local normals at a 40 mm span scatter by ≈ 10° under the URG's noise.
   double peak_window_deg = 15.0;

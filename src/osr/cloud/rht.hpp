@@ -17,17 +17,19 @@
 namespace osr::cloud {
 
 struct RhtOptions {
-  NormalOptions normals;        // local normals, used only for the support test
-  PlaneSupportOptions support;  // what an accepted plane must have
-  double min_distance = 0.05;   // m: d_min, shortest side of a triple (§7.3: 30 mm)
-  double max_distance = 0.5;    // m: d_max, longest side of a triple
-  int sample_window = 60;       // grid steps: p2, p3 are drawn within this of p1 (local sampling)
-  double tolerance = 0.02;      // m: ε, inlier distance (2σ of the URG at 2 m)
-  double angle_bin_deg = 2.0;   // deg: φ ring width and θ cell width on the equator
-  double rho_bin = 0.01;        // m: ρ cell width
-  double rho_max = 6.0;         // m: offsets beyond are not voted
-  int threshold = 40;           // t: votes that make a cell a plane candidate
-  int max_planes = 8;           // MaxPlanes
+  NormalOptions normals = plane_finding_normals();  // local normals, used only for the support test
+  PlaneSupportOptions support;                      // what an accepted plane must have
+  double min_distance = 0.05;  // m: d_min, shortest side of a triple (§7.3: 30 mm)
+  // m: d_max, longest side of a triple. Wide triples tilt less under the URG's noise: with
+  // 0.5 m the shop front 3–5 m away (σ 15–20 mm) never filled a cell.
+  double max_distance = 1.0;
+  int sample_window = 60;      // grid steps: p2, p3 are drawn within this of p1 (local sampling)
+  double tolerance = 0.02;     // m: ε, inlier distance (2σ of the URG at 2 m)
+  double angle_bin_deg = 2.0;  // deg: φ ring width and θ cell width on the equator
+  double rho_bin = 0.01;       // m: ρ cell width
+  double rho_max = 6.0;        // m: offsets beyond are not voted
+  int threshold = 40;          // t: votes that make a cell a plane candidate
+  int max_planes = 8;          // MaxPlanes
   // MinSizeAllPoints: stop below this share of the start (3DTK: 20 %; a floor alone often
   // holds more than 80 % of a tilt scan, and the walls behind it must still be found).
   double min_remaining_fraction = 0.02;
