@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "cli_test_util.hpp"
@@ -183,6 +184,48 @@ TEST_F(CliVisionTest, EvalOnSimulatedScenesSplitsByLighting) {
   EXPECT_EQ(j["by_lighting"]["all"]["sweep"].size(), 7u);
   // --scenes and --voc are one or the other.
   EXPECT_EQ(run_osr("eval detect --scenes 2 --voc " + dir_).exit_code, 2);
+}
+
+TEST_F(CliVisionTest, TrainTakesObjectBoxesFromTemplatesJson) {
+  // Templates on a floor (gray 60, as `osr sim templates --ground` keeps it): brightness cannot
+  // tell the bottle, templates.json's object_box does.
+  const std::string d = dir_ + "/floor_templates";
+  fs::create_directories(d);
+  const auto set = vision::synthetic_template_set(1, 12);
+  nlohmann::json index = {{"templates", nlohmann::json::array()}};
+  std::vector<cv::Rect> boxes;
+  for (size_t i = 0; i < set.size(); ++i) {
+    const std::string name = std::to_string(100 + i) + ".png";
+    cv::imwrite(d + "/" + name, set[i] + cv::Scalar(60));
+    boxes.push_back(cv::boundingRect(set[i] > 8));
+    const cv::Rect& b = boxes.back();
+    index["templates"].push_back({{"file", name}, {"object_box", {b.x, b.y, b.width, b.height}}});
+  }
+  std::ofstream(d + "/templates.json") << index.dump();
+  cv::Mat frame(480, 640, CV_8UC1, cv::Scalar(60));
+  cv::Mat(set[3] + cv::Scalar(60)).copyTo(frame(cv::Rect(300, 330, 150, 110)));
+  cv::imwrite(dir_ + "/floor_frame.png", frame);
+  ASSERT_EQ(run_osr("train --templates " + d + " --out " + d + "/m.osr --k 8").exit_code, 0);
+  const auto r =
+      run_osr("detect --single-scale --json --model " + d + "/m.osr --image " + dir_ + "/floor_frame.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["target"].is_null());
+  const auto& t = j["detections"][j["target"].get<size_t>()];
+  const int l = t["template"].get<int>();
+  ASSERT_GE(l, 0);
+  const cv::Rect& b = boxes[static_cast<size_t>(l)];
+  EXPECT_NEAR(t["box"][0].get<double>(), t["window"][0].get<double>() + b.x, 1.0);
+  EXPECT_NEAR(t["box"][1].get<double>(), t["window"][1].get<double>() + b.y, 1.0);
+  EXPECT_NEAR(t["box"][2].get<double>(), b.width, 1.0);
+  EXPECT_NEAR(t["box"][3].get<double>(), b.height, 1.0);
+  // A malformed box is named, and nothing is written.
+  index["templates"][0]["object_box"] = {1, 2, 3};
+  std::ofstream(d + "/templates.json") << index.dump();
+  const auto bad = run_osr("train --templates " + d + " --out " + d + "/bad.osr");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("templates.json: key 'object_box'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(d + "/bad.osr"));
 }
 
 }  // namespace

@@ -34,6 +34,8 @@ struct EvalOptions {
   double threshold = 0.7;
   double min_ncc = 0.0;
   bool sunny_templates = false;
+  std::vector<double> sun_azimuths;  // with sunny_templates
+  bool ground_templates = false;
   double upscale = 2.0;
   int k = 20;
   bool json = false;
@@ -100,6 +102,10 @@ nlohmann::json counts_json(const vision::MatchCounts& c) {
           {"false_negatives", c.false_negatives}};
 }
 
+SimulatorTemplates simulator_set(const EvalOptions& o) {
+  return {o.sunny_templates, o.sun_azimuths, o.ground_templates};
+}
+
 void run(const EvalOptions& o) {
   if (o.scenes > 0) {
     SceneEvalOptions so;
@@ -110,9 +116,9 @@ void run(const EvalOptions& o) {
     const bool given = !o.model.empty();
     const vision::EigenModel model =
         given ? io::read_eigen_model(o.model)
-              : simulator_template_model(o.size[0], o.size[1], o.k, o.sunny_templates);
+              : simulator_template_model(o.size[0], o.size[1], o.k, simulator_set(o));
     const nlohmann::json r = evaluate_on_scenes(
-        model, given ? o.model : "simulator_templates (osr sim templates --chapter-432)", so);
+        model, given ? o.model : "simulator_templates (" + describe(simulator_set(o)) + ")", so);
     if (o.json)
       std::printf("%s\n", r.dump(2).c_str());
     else
@@ -133,10 +139,10 @@ void run(const EvalOptions& o) {
   } else {
     // The simulator's templates as the chapter shot them: the 432 subset (osr sim templates
     // --chapter-432), converted to luminance, at the chapter's 150×110.
-    results.push_back(evaluate("simulator_templates",
-                               "osr sim templates --chapter-432 (12 kinds, 3 per depression "
-                               "angle, 36 rotations)",
-                               simulator_template_model(t.width, t.height, t.k), test, o));
+    results.push_back(
+        evaluate("simulator_templates",
+                 describe(simulator_set(o)) + " (12 kinds, 3 per depression angle, 36 rotations)",
+                 simulator_template_model(t.width, t.height, t.k, simulator_set(o)), test, o));
     auto real = vision::train_eigen_model(templates_from_voc(train), t);
     if (!real.model) throw io::InputError(o.voc_dir, "", real.error);
     results.push_back(evaluate("real_crops",
@@ -224,8 +230,17 @@ void add_eval_detect_command(CLI::App& eval) {
                   "second test: approximate NCC with the best template ≥ this (0: off)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_flag("--sunny-templates", o->sunny_templates,
-                "train on the 432 templates lit overcast and the same 432 in sunlight (L = 864)");
+  auto* sunny = cmd->add_flag(
+      "--sunny-templates", o->sunny_templates,
+      "train on the 432 templates lit overcast and the same 432 in sunlight (L = 864)");
+  cmd->add_option("--sun-azimuths", o->sun_azimuths,
+                  "with --sunny-templates: the sunlit 432 once per sun azimuth, degrees from the "
+                  "optical axis toward the left (L = 432 × (1 + n))")
+      ->delimiter(',')
+      ->needs(sunny);
+  cmd->add_flag("--ground-templates", o->ground_templates,
+                "templates with the rendered floor and the bottle's cast shadow as background "
+                "instead of intensity 0");
   cmd->add_option("--upscale", o->upscale, "resize photos by this before searching")
       ->check(CLI::Range(0.25, 4.0))
       ->capture_default_str();

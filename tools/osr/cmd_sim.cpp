@@ -136,6 +136,8 @@ struct TemplatesCmd {
   bool force = false;
   bool chapter_432 = false;
   bool sunny = false;
+  std::vector<double> sun_azimuths;
+  bool ground = false;
   bool json = false;
 };
 
@@ -143,6 +145,10 @@ void run_templates(const TemplatesCmd& o) {
   sim::TemplateOptions t;
   t.chapter_subset = o.chapter_432;
   t.sunny = o.sunny;
+  t.sun_azimuths_deg = o.sun_azimuths;
+  t.keep_ground = o.ground;
+  if (const std::string bad = t.validate(); !bad.empty())
+    throw io::InputError("--sun-azimuths", "", bad);
   const std::vector<sim::TemplateImage> images = sim::render_templates(t);
   std::vector<std::string> names = {"templates.json"};
   for (const auto& im : images) names.push_back(im.file_name);
@@ -243,7 +249,17 @@ void add_sim_command(CLI::App& app) {
   templates->add_option("--out", t->out, "output folder")->required();
   templates->add_flag("--chapter-432", t->chapter_432,
                       "the chapter's 432 (3 kinds per depression angle) instead of all 1728");
-  templates->add_flag("--sunny", t->sunny, "lit by the street's sun and sky, not an overcast sky");
+  auto* sunny = templates->add_flag("--sunny", t->sunny,
+                                    "lit by the street's sun and sky, not an overcast sky");
+  templates
+      ->add_option("--sun-azimuths", t->sun_azimuths,
+                   "with --sunny: one set per sun azimuth, degrees from the optical axis toward "
+                   "the left (file names gain _a±NNN)")
+      ->delimiter(',')
+      ->needs(sunny);
+  templates->add_flag("--ground", t->ground,
+                      "keep the rendered floor and the cast shadow as background (not 0); "
+                      "templates.json gives each bottle's object_box");
   templates->add_flag("--force", t->force, "overwrite files in an existing folder");
   templates->add_flag("--json", t->json, "print JSON");
   templates->callback([t] { run_templates(*t); });

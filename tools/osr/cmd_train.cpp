@@ -48,9 +48,11 @@ void print_summary(const char* name, const vision::ScoreSummary& s, double th) {
 
 void run(const TrainOptions& o) {
   std::vector<cv::Mat> templates;
+  std::vector<cv::Rect2f> object_boxes;  // empty: found by brightness
   std::string source;
   if (!o.templates_dir.empty()) {
     templates = templates_from_folder(o.templates_dir);
+    object_boxes = object_boxes_from_index(o.templates_dir);
     source = o.templates_dir;
   } else if (!o.voc_dir.empty()) {
     templates = templates_from_voc(io::read_voc_folder(o.voc_dir));
@@ -66,7 +68,7 @@ void run(const TrainOptions& o) {
   t.height = o.size[1];
   t.k = o.k;
   t.cumulative = o.cumulative;
-  const vision::TrainingResult r = vision::train_eigen_model(templates, t);
+  const vision::TrainingResult r = vision::train_eigen_model(templates, t, object_boxes);
   if (!r.model) throw io::InputError(source, "", r.error);
   const vision::EigenModel& m = *r.model;
   io::write_eigen_model(m, o.out);

@@ -6,6 +6,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "osr/io/config_error.hpp"
@@ -43,26 +44,54 @@ bool must_find(const sim::ObjectTruth& ob, cv::Size image, const SceneEvalOption
   return inside && ob.visible_pixels_left >= o.min_visible_pixels;
 }
 
+// 0.5, not 0.500000.
+std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
 }  // namespace
 
-vision::EigenModel simulator_template_model(int width, int height, int k, bool sunny_too) {
+std::string describe(const SimulatorTemplates& set) {
+  std::string d = "osr sim templates --chapter-432";
+  if (set.keep_ground) d += " --ground";
+  if (set.sunny_too) {
+    d += ", and the same with --sunny";
+    if (!set.sun_azimuths_deg.empty()) {
+      d += " --sun-azimuths ";
+      for (size_t i = 0; i < set.sun_azimuths_deg.size(); ++i) {
+        if (i) d += ',';
+        d += short_number(set.sun_azimuths_deg[i]);
+      }
+    }
+  }
+  return d;
+}
+
+vision::EigenModel simulator_template_model(int width, int height, int k,
+                                            const SimulatorTemplates& set) {
   sim::TemplateOptions so;
   so.chapter_subset = true;
+  so.keep_ground = set.keep_ground;
   std::vector<cv::Mat> gray_templates;
+  std::vector<cv::Rect2f> boxes;
   for (const bool sunny : {false, true}) {
-    if (sunny && !sunny_too) continue;
+    if (sunny && !set.sunny_too) continue;
     so.sunny = sunny;
+    so.sun_azimuths_deg = sunny ? set.sun_azimuths_deg : std::vector<double>{};
     for (const auto& ti : sim::render_templates(so)) {
       cv::Mat gray;
       cv::cvtColor(ti.image, gray, cv::COLOR_BGR2GRAY);
       gray_templates.push_back(gray);
+      boxes.emplace_back(ti.object_box);
     }
   }
   vision::TrainingOptions t;
   t.width = width;
   t.height = height;
   t.k = k;
-  auto trained = vision::train_eigen_model(gray_templates, t);
+  auto trained = vision::train_eigen_model(gray_templates, t, boxes);
   if (!trained.model) throw io::InputError("simulator templates", "", trained.error);
   return std::move(*trained.model);
 }
@@ -137,28 +166,28 @@ nlohmann::json evaluate_on_scenes(const vision::EigenModel& model, const std::st
   const vision::MatchCounts& all = at["all"].at(o.threshold);
   int bottles = 0;
   for (const auto& [light, n] : bottles_per_light) bottles += n;
-  return {{"what", "detect"},
-          {"data",
-           "simulated street scenes (odd seeds sunny, even overcast), left camera, head "
-           "tilted 25°"},
-          {"scenes", o.scenes},
-          {"first_seed", o.first_seed},
-          {"model", model_name},
-          {"template_size", {model.width, model.height}},
-          {"k", model.k},
-          {"threshold", o.threshold},
-          {"min_ncc", o.min_ncc},
-          {"iou", 0.5},
-          {"bottles_to_find", bottles},
-          {"to_find",
-           "lying bottles " + std::to_string(o.min_distance_m) + "–" +
-               std::to_string(o.max_distance_m) + " m away, wholly in the image, ≥ " +
-               std::to_string(o.min_visible_pixels) +
-               " visible pixels; cans, standing or cut bottles and pedestrians are don't-care"},
-          {"precision", all.precision()},
-          {"recall", all.recall()},
-          {"mean_ms_per_frame", o.scenes ? total_ms / o.scenes : 0.0},
-          {"by_lighting", by_light}};
+  return {
+      {"what", "detect"},
+      {"data",
+       "simulated street scenes (odd seeds sunny, even overcast), left camera, head "
+       "tilted 25°"},
+      {"scenes", o.scenes},
+      {"first_seed", o.first_seed},
+      {"model", model_name},
+      {"template_size", {model.width, model.height}},
+      {"k", model.k},
+      {"threshold", o.threshold},
+      {"min_ncc", o.min_ncc},
+      {"iou", 0.5},
+      {"bottles_to_find", bottles},
+      {"to_find",
+       "lying bottles " + short_number(o.min_distance_m) + "–" + short_number(o.max_distance_m) +
+           " m away, wholly in the image, ≥ " + std::to_string(o.min_visible_pixels) +
+           " visible pixels; cans, standing or cut bottles and pedestrians are don't-care"},
+      {"precision", all.precision()},
+      {"recall", all.recall()},
+      {"mean_ms_per_frame", o.scenes ? total_ms / o.scenes : 0.0},
+      {"by_lighting", by_light}};
 }
 
 void print_scene_evaluation(const nlohmann::json& r) {

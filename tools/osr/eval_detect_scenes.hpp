@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "osr/vision/eigen_model.hpp"
 
@@ -22,9 +23,20 @@ struct SceneEvalOptions {
   double min_ncc = 0.0;          // the detector's second test (DetectorOptions::min_ncc)
 };
 
-// The simulator's 432 chapter templates (grayscale, overcast; with sunny_too also the same 432
-// lit by the sun) trained at width×height with K.
-vision::EigenModel simulator_template_model(int width, int height, int k, bool sunny_too = false);
+// Which of the simulator's templates a model is trained on.
+struct SimulatorTemplates {
+  bool sunny_too = false;                // the 432 lit overcast and also lit by the sun …
+  std::vector<double> sun_azimuths_deg;  // … once per sun azimuth (empty: the scene's own sun)
+  bool keep_ground = false;              // the floor and the cast shadow as background, not 0
+};
+
+// The osr commands that make those templates, for a person.
+std::string describe(const SimulatorTemplates& set);
+
+// The simulator's 432 chapter templates (grayscale) trained at width×height with K; the
+// templates' object boxes come from the renderer's labels.
+vision::EigenModel simulator_template_model(int width, int height, int k,
+                                            const SimulatorTemplates& set = {});
 
 // Renders the scenes (odd seeds sunny, even seeds overcast), detects in the left image, scores
 // against the truth boxes; the JSON holds the figures per lighting and overall, with a

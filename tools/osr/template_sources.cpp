@@ -1,8 +1,13 @@
 #include "template_sources.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
 
 namespace osr::tools {
@@ -11,6 +16,41 @@ std::vector<cv::Mat> templates_from_folder(const std::string& dir) {
   std::vector<cv::Mat> out;
   for (const std::string& f : io::list_image_files(dir)) out.push_back(io::read_gray_image(f));
   return out;
+}
+
+std::vector<cv::Rect2f> object_boxes_from_index(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path index_path = fs::path(dir) / "templates.json";
+  if (!fs::exists(index_path)) return {};
+  const std::string where = index_path.string();
+  nlohmann::json index;
+  try {
+    std::ifstream in(index_path);
+    index = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw io::InputError(where, "", "not valid JSON");
+  }
+  if (!index.contains("templates")) return {};
+  if (!index["templates"].is_array()) throw io::InputError(where, "templates", "expected a list");
+  std::map<std::string, cv::Rect2f> by_file;
+  for (const auto& e : index["templates"]) {
+    if (!e.is_object() || !e.contains("file") || !e.contains("object_box")) continue;
+    const auto& b = e["object_box"];
+    if (!e["file"].is_string() || !b.is_array() || b.size() != 4 ||
+        !std::all_of(b.begin(), b.end(), [](const auto& v) { return v.is_number(); }) ||
+        !(b[2].get<double>() > 0 && b[3].get<double>() > 0))
+      throw io::InputError(where, "object_box",
+                           "expected [x, y, w, h] with w, h > 0 and a file name");
+    by_file[e["file"].get<std::string>()] =
+        cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
+  }
+  std::vector<cv::Rect2f> boxes;
+  for (const std::string& f : io::list_image_files(dir)) {
+    const auto it = by_file.find(fs::path(f).filename().string());
+    if (it == by_file.end()) return {};  // not every image has one: fall back to brightness
+    boxes.push_back(it->second);
+  }
+  return boxes;
 }
 
 std::vector<cv::Mat> templates_from_voc(const std::vector<io::VocAnnotation>& photos,

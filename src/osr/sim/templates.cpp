@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "osr/cloud/point_grid.hpp"
@@ -76,34 +78,9 @@ Eigen::Vector4d normalised_extent(const Scene& s, const geometry::Transform& cam
   return e;
 }
 
-}  // namespace
-
-std::string TemplateOptions::validate() const {
-  if (width < 8 || height < 8 || width > 2000 || height > 2000) return "template size out of range";
-  if (!(camera_height_m > 0)) return "camera_height_m must be > 0";
-  if (depressions_deg.empty()) return "need at least one depression angle";
-  for (double d : depressions_deg)
-    if (!(d > 0 && d < 90)) return "depression angles must lie in (0, 90) degrees";
-  if (!(rotation_step_deg > 0 && rotation_step_deg <= 360)) return "rotation_step_deg in (0, 360]";
-  if (!(focal_px > 0)) return "focal_px must be > 0";
-  if (margin_px < 0 || 2 * margin_px >= std::min(width, height)) return "margin_px too large";
-  if (chapter_subset && depressions_deg.size() != 4)
-    return "the chapter subset needs 4 depressions";
-  return {};
-}
-
-std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
-  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
-  SceneOptions so;
-  so.bottles = so.cans = so.pedestrians = so.clutter = 0;
-  so.ground = static_cast<int>(Ground::kAsphalt);
-  so.light = static_cast<int>(o.sunny ? Light::kSunny : Light::kOvercast);
-  Scene base = make_street_scene(o.seed, so);
-  if (!o.sunny) base.lighting.sky = 1.0;
-  CameraOptions co;
-  co.threads = 1;
-  const int rotations = static_cast<int>(std::lround(360.0 / o.rotation_step_deg));
-  std::vector<TemplateImage> out;
+// Every kind, depression and rotation under one lighting, appended to `out`.
+void render_lighting(const TemplateOptions& o, const Scene& base, const CameraOptions& co,
+                     int rotations, double sun_azimuth_deg, std::vector<TemplateImage>& out) {
   for (int kind = 0; kind < kBottleKinds; ++kind) {
     for (std::size_t di = 0; di < o.depressions_deg.size(); ++di) {
       if (o.chapter_subset && static_cast<std::size_t>(kind / 3) != di) continue;
@@ -134,23 +111,77 @@ std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
         in.cy = (o.height - 1) / 2.0 - f * (e[2] + e[3]) / 2;
         const CameraRenderer renderer(in, co);
         RenderedImage img = renderer.render(s, w_from_c, o.seed * 100000 + out.size());
-        for (int v = 0; v < img.bgr.rows; ++v)
-          for (int u = 0; u < img.bgr.cols; ++u)
-            if (img.primitive.at<int>(v, u) != 0) img.bgr.at<cv::Vec3b>(v, u) = {0, 0, 0};
+        const cv::Mat bottle = img.primitive == 0;  // the scene's only primitive
+        if (!o.keep_ground) img.bgr.setTo(cv::Scalar::all(0), ~bottle);
         TemplateImage t;
+        t.object_box = cv::boundingRect(bottle);
         char name[64];
-        std::snprintf(name, sizeof name, "k%02d_d%02d_r%03d.png", kind,
-                      static_cast<int>(std::lround(o.depressions_deg[di])),
-                      static_cast<int>(std::lround(rot)));
+        if (o.sunny && !o.sun_azimuths_deg.empty())
+          std::snprintf(name, sizeof name, "k%02d_d%02d_r%03d_a%+04d.png", kind,
+                        static_cast<int>(std::lround(o.depressions_deg[di])),
+                        static_cast<int>(std::lround(rot)),
+                        static_cast<int>(std::lround(sun_azimuth_deg)));
+        else
+          std::snprintf(name, sizeof name, "k%02d_d%02d_r%03d.png", kind,
+                        static_cast<int>(std::lround(o.depressions_deg[di])),
+                        static_cast<int>(std::lround(rot)));
         t.file_name = name;
         t.kind = kind;
         t.depression_deg = o.depressions_deg[di];
         t.rotation_deg = rot;
         t.focal_px = f;
+        t.sun_azimuth_deg = sun_azimuth_deg;
         t.image = img.bgr;
         out.push_back(std::move(t));
       }
     }
+  }
+}
+
+}  // namespace
+
+std::string TemplateOptions::validate() const {
+  if (width < 8 || height < 8 || width > 2000 || height > 2000) return "template size out of range";
+  if (!(camera_height_m > 0)) return "camera_height_m must be > 0";
+  if (depressions_deg.empty()) return "need at least one depression angle";
+  for (double d : depressions_deg)
+    if (!(d > 0 && d < 90)) return "depression angles must lie in (0, 90) degrees";
+  if (!(rotation_step_deg > 0 && rotation_step_deg <= 360)) return "rotation_step_deg in (0, 360]";
+  if (!(focal_px > 0)) return "focal_px must be > 0";
+  if (margin_px < 0 || 2 * margin_px >= std::min(width, height)) return "margin_px too large";
+  if (chapter_subset && depressions_deg.size() != 4)
+    return "the chapter subset needs 4 depressions";
+  if (!sun_azimuths_deg.empty() && !sunny) return "sun azimuths need sunny templates";
+  if (!(sun_elevation_deg > 0 && sun_elevation_deg < 90))
+    return "sun_elevation_deg must lie in (0, 90) degrees";
+  return {};
+}
+
+std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
+  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
+  SceneOptions so;
+  so.bottles = so.cans = so.pedestrians = so.clutter = 0;
+  so.ground = static_cast<int>(Ground::kAsphalt);
+  so.light = static_cast<int>(o.sunny ? Light::kSunny : Light::kOvercast);
+  Scene base = make_street_scene(o.seed, so);
+  if (!o.sunny) base.lighting.sky = 1.0;
+  CameraOptions co;
+  co.threads = 1;
+  const int rotations = static_cast<int>(std::lround(360.0 / o.rotation_step_deg));
+  // One lighting per sun azimuth asked for; else the scene's own.
+  std::vector<std::optional<double>> suns = {std::nullopt};
+  if (o.sunny && !o.sun_azimuths_deg.empty()) {
+    suns.clear();
+    for (double a : o.sun_azimuths_deg) suns.emplace_back(a);
+  }
+  std::vector<TemplateImage> out;
+  for (const std::optional<double>& sun : suns) {
+    if (sun) {
+      const double az = *sun * kDeg, el = o.sun_elevation_deg * kDeg;
+      base.lighting.to_sun = {std::cos(az) * std::cos(el), std::sin(az) * std::cos(el),
+                              std::sin(el)};
+    }
+    render_lighting(o, base, co, rotations, sun.value_or(0.0), out);
   }
   return out;
 }
@@ -161,18 +192,23 @@ nlohmann::json templates_to_json(const TemplateOptions& o,
   j["width"] = o.width;
   j["height"] = o.height;
   j["camera_height_m"] = o.camera_height_m;
-  j["background"] = 0;
+  j["background"] = o.keep_ground ? "floor" : "0";
   j["chapter_subset"] = o.chapter_subset;
   j["lighting"] = o.sunny ? "sunny" : "overcast";
+  if (o.sunny && !o.sun_azimuths_deg.empty()) j["sun_elevation_deg"] = o.sun_elevation_deg;
   j["templates"] = nlohmann::json::array();
-  for (const auto& t : images)
-    j["templates"].push_back(
-        {{"file", t.file_name},
-         {"kind", t.kind},
-         {"kind_name", litter_catalog()[static_cast<std::size_t>(t.kind)].name},
-         {"depression_deg", t.depression_deg},
-         {"rotation_deg", t.rotation_deg},
-         {"focal_px", t.focal_px}});
+  for (const auto& t : images) {
+    nlohmann::json e = {
+        {"file", t.file_name},
+        {"kind", t.kind},
+        {"kind_name", litter_catalog()[static_cast<std::size_t>(t.kind)].name},
+        {"depression_deg", t.depression_deg},
+        {"rotation_deg", t.rotation_deg},
+        {"focal_px", t.focal_px},
+        {"object_box", {t.object_box.x, t.object_box.y, t.object_box.width, t.object_box.height}}};
+    if (o.sunny && !o.sun_azimuths_deg.empty()) e["sun_azimuth_deg"] = t.sun_azimuth_deg;
+    j["templates"].push_back(e);
+  }
   return j;
 }
 

@@ -72,5 +72,58 @@ TEST(TemplatesTest, SunlitTemplatesShowTheSameBottleWithSunShading) {
   EXPECT_GT(spread_sunny, spread_overcast);
 }
 
+// Gray levels of a template (CV_8UC1).
+cv::Mat gray_of(const cv::Mat& bgr) {
+  cv::Mat g;
+  cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+  return g;
+}
+
+TEST(TemplatesTest, GroundTemplatesKeepTheFloorAndTheShadowFallsAwayFromTheSun) {
+  TemplateOptions o;
+  o.rotation_step_deg = 90;
+  o.chapter_subset = true;
+  o.sunny = true;
+  // −135°: the sun behind the camera, on its right; −15°: ahead of it, slightly right.
+  o.sun_azimuths_deg = {-135, -15};
+  const auto black = render_templates(o);
+  o.keep_ground = true;
+  const auto ground = render_templates(o);
+  ASSERT_EQ(ground.size(), 2u * 12u * 4u);
+  ASSERT_EQ(black.size(), ground.size());
+  std::vector<double> shadow_row(ground.size(), -1);  // the cast shadow's mean row
+  for (size_t i = 0; i < ground.size(); ++i) {
+    const cv::Mat bottle = gray_of(black[i].image) > 0;
+    // The labels' box is the silhouette's, whatever the background.
+    EXPECT_EQ(ground[i].object_box, cv::boundingRect(bottle)) << ground[i].file_name;
+    EXPECT_EQ(ground[i].object_box, black[i].object_box);
+    const cv::Mat g = gray_of(ground[i].image);
+    const cv::Mat floor = ~bottle;
+    ASSERT_GT(cv::mean(g, floor)[0], 20) << "the floor is kept: " << ground[i].file_name;
+    // The cast shadow: floor pixels far darker than the lit floor.
+    const cv::Mat shadow = floor & (g < 0.55 * cv::mean(g, floor)[0]);
+    const cv::Moments m = cv::moments(shadow, true);
+    if (m.m00 >= 20) shadow_row[i] = m.m01 / m.m00;
+  }
+  // The same bottle under each sun (azimuth is the outer loop): with the sun ahead its shadow
+  // falls toward the camera (lower in the image) than with the sun behind, where the bottle
+  // hides most of it.
+  const size_t per_sun = ground.size() / 2;
+  int ahead_shadowed = 0, lower = 0, compared = 0;
+  for (size_t i = 0; i < per_sun; ++i) {
+    EXPECT_EQ(ground[i].sun_azimuth_deg, -135);
+    EXPECT_EQ(ground[per_sun + i].sun_azimuth_deg, -15);
+    const double behind = shadow_row[i], ahead = shadow_row[per_sun + i];
+    ahead_shadowed += ahead >= 0;
+    if (ahead < 0 || behind < 0) continue;
+    ++compared;
+    lower += ahead > behind;
+  }
+  EXPECT_GE(ahead_shadowed, 44);  // of 48 (end-on toward the sun, a bottle casts little)
+  EXPECT_GE(lower, compared - 2) << compared;
+  o.sunny = false;
+  EXPECT_THROW(render_templates(o), std::invalid_argument) << "sun azimuths need sun";
+}
+
 }  // namespace
 }  // namespace osr::sim

@@ -19,6 +19,19 @@ Eigen::Map<const Eigen::VectorXf> eigen_row(const EigenModel& m, int i) {
   return Eigen::Map<const Eigen::VectorXf>(m.eigen_image(i), m.pixels());
 }
 
+// A box in a template's own pixels, in the pixels of the template resized to width×height,
+// clipped to it.
+cv::Rect2f resized_box(const cv::Rect2f& box, cv::Size own, int width, int height) {
+  const float sx = static_cast<float>(width) / own.width;
+  const float sy = static_cast<float>(height) / own.height;
+  const cv::Rect2f scaled(box.x * sx, box.y * sy, box.width * sx, box.height * sy);
+  const cv::Rect2f clipped =
+      scaled & cv::Rect2f(0, 0, static_cast<float>(width), static_cast<float>(height));
+  if (clipped.area() <= 0)
+    return {0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)};
+  return clipped;
+}
+
 }  // namespace
 
 std::string EigenModel::validate() const {
@@ -80,7 +93,8 @@ cv::Rect2f template_object_box(const cv::Mat& gray, int width, int height, int b
 }
 
 TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
-                                 const TrainingOptions& options) {
+                                 const TrainingOptions& options,
+                                 const std::vector<cv::Rect2f>& object_boxes) {
   TrainingResult result;
   if (const std::string bad = options.validate(); !bad.empty()) {
     result.error = bad;
@@ -88,6 +102,10 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
   }
   if (templates.empty()) {
     result.error = "no templates";
+    return result;
+  }
+  if (!object_boxes.empty() && object_boxes.size() != templates.size()) {
+    result.error = "object boxes do not match the templates";
     return result;
   }
   const int n = options.width * options.height;
@@ -105,7 +123,10 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
       return result;
     }
     t.col(l) = Eigen::Map<const Eigen::VectorXd>(norm.ptr<double>(), n);
-    const cv::Rect2f box = template_object_box(templates[l], options.width, options.height);
+    const cv::Rect2f box =
+        object_boxes.empty()
+            ? template_object_box(templates[l], options.width, options.height)
+            : resized_box(object_boxes[l], templates[l].size(), options.width, options.height);
     boxes.insert(boxes.end(), {box.x, box.y, box.width, box.height});
   }
   const Eigen::VectorXd mean = t.rowwise().mean();

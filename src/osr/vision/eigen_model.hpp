@@ -67,8 +67,11 @@ struct TrainingResult {
 // centred Q (Eq. 11), take its SVD by the snapshot method (eigen-decomposition of QᵀQ, never
 // the N×N matrix), keep K, build u_0 (Eq. 12–13) and U (Eq. 16). Fails (with a reason) on no
 // templates, a template that is not CV_8UC1, or a flat template (no zero-mean content).
+// object_boxes: where the object lies in each template, in that template's own pixels (one per
+// template); empty: found by template_object_box (the black-background templates).
 TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
-                                 const TrainingOptions& options);
+                                 const TrainingOptions& options,
+                                 const std::vector<cv::Rect2f>& object_boxes = {});
 
 // A template as detection sees it: resized to the model's size, zero-mean, unit norm; CV_64F
 // width×height. Empty Mat when the template is flat.

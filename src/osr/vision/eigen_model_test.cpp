@@ -128,6 +128,35 @@ TEST(EigenModelTest, BadTemplatesAreRefusedWithAReason) {
   EXPECT_FALSE(train_eigen_model({flat}, bad).model);
 }
 
+TEST(EigenModelTest, GivenObjectBoxesAreScaledToTheModelSize) {
+  // Templates on a textured floor: brightness cannot find the bottle, the caller's box can.
+  std::vector<cv::Mat> templates = synthetic_template_set(1, 4);
+  for (cv::Mat& t : templates) t += cv::Scalar(60);
+  std::vector<cv::Rect2f> boxes;
+  for (int l = 0; l < 4; ++l) boxes.emplace_back(10.0f + l, 20.0f, 100.0f, 50.0f);
+  TrainingOptions o;
+  o.width = 75;  // half the templates' 150×110
+  o.height = 55;
+  o.k = 2;
+  const auto r = train_eigen_model(templates, o, boxes);
+  ASSERT_TRUE(r.model) << r.error;
+  for (int l = 0; l < 4; ++l) {
+    const float* b = r.model->template_boxes.data() + 4 * l;
+    EXPECT_FLOAT_EQ(b[0], (10.0f + l) / 2);
+    EXPECT_FLOAT_EQ(b[1], 10.0f);
+    EXPECT_FLOAT_EQ(b[2], 50.0f);
+    EXPECT_FLOAT_EQ(b[3], 25.0f);
+  }
+  // Without boxes every pixel is brighter than the background test: the whole window.
+  const auto whole = train_eigen_model(templates, o);
+  ASSERT_TRUE(whole.model);
+  EXPECT_FLOAT_EQ(whole.model->template_boxes[2], 75.0f);
+  boxes.pop_back();
+  const auto mismatch = train_eigen_model(templates, o, boxes);
+  EXPECT_FALSE(mismatch.model);
+  EXPECT_EQ(mismatch.error, "object boxes do not match the templates");
+}
+
 TEST(EigenModelTest, MontageShowsEigenImagesAndReconstructions) {
   const auto set = testing::trained_set(2, 12, 20);
   const cv::Mat m = eigen_montage(set.model, set.templates, 8);
