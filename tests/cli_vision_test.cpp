@@ -206,8 +206,8 @@ TEST_F(CliVisionTest, TrainTakesObjectBoxesFromTemplatesJson) {
   cv::Mat(set[3] + cv::Scalar(60)).copyTo(frame(cv::Rect(300, 330, 150, 110)));
   cv::imwrite(dir_ + "/floor_frame.png", frame);
   ASSERT_EQ(run_osr("train --templates " + d + " --out " + d + "/m.osr --k 8").exit_code, 0);
-  const auto r =
-      run_osr("detect --single-scale --json --model " + d + "/m.osr --image " + dir_ + "/floor_frame.png");
+  const auto r = run_osr("detect --single-scale --json --model " + d + "/m.osr --image " + dir_ +
+                         "/floor_frame.png");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_FALSE(j["target"].is_null());
@@ -219,6 +219,11 @@ TEST_F(CliVisionTest, TrainTakesObjectBoxesFromTemplatesJson) {
   EXPECT_NEAR(t["box"][1].get<double>(), t["window"][1].get<double>() + b.y, 1.0);
   EXPECT_NEAR(t["box"][2].get<double>(), b.width, 1.0);
   EXPECT_NEAR(t["box"][3].get<double>(), b.height, 1.0);
+  // Several folders train together (the floor set beside the suite's black-background one).
+  const auto both = run_osr("train --templates " + d + " --templates " + dir_ +
+                            "/templates --out " + d + "/both.osr --k 8 --json");
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_EQ(nlohmann::json::parse(both.out)["templates"], 12 + 24);
   // A malformed box is named, and nothing is written.
   index["templates"][0]["object_box"] = {1, 2, 3};
   std::ofstream(d + "/templates.json") << index.dump();

@@ -11,6 +11,7 @@
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/voc_annotation.hpp"
+#include "osr/vision/eigen_model.hpp"
 #include "osr/vision/synthetic_bottles.hpp"
 #include "template_sources.hpp"
 
@@ -18,7 +19,7 @@ namespace osr::tools {
 namespace {
 
 struct TrainOptions {
-  std::string templates_dir;
+  std::vector<std::string> templates_dirs;  // one or more folders, their templates together
   std::string voc_dir;
   bool synthetic = false;
   std::string out;
@@ -50,10 +51,18 @@ void run(const TrainOptions& o) {
   std::vector<cv::Mat> templates;
   std::vector<cv::Rect2f> object_boxes;  // empty: found by brightness
   std::string source;
-  if (!o.templates_dir.empty()) {
-    templates = templates_from_folder(o.templates_dir);
-    object_boxes = object_boxes_from_index(o.templates_dir);
-    source = o.templates_dir;
+  if (!o.templates_dirs.empty()) {
+    for (const std::string& dir : o.templates_dirs) {
+      const std::vector<cv::Mat> images = templates_from_folder(dir);
+      std::vector<cv::Rect2f> boxes = object_boxes_from_index(dir);
+      if (boxes.empty())  // no templates.json boxes: the bright pixels, as train would find them
+        for (const cv::Mat& t : images)
+          boxes.push_back(vision::template_object_box(t, t.cols, t.rows));
+      templates.insert(templates.end(), images.begin(), images.end());
+      object_boxes.insert(object_boxes.end(), boxes.begin(), boxes.end());
+      if (!source.empty()) source += " + ";
+      source += dir;
+    }
   } else if (!o.voc_dir.empty()) {
     templates = templates_from_voc(io::read_voc_folder(o.voc_dir));
     source = o.voc_dir + " (VOC boxes, aligned + augmented)";
@@ -128,8 +137,9 @@ void add_train_command(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* cmd = app.add_subcommand(
       "train", "Train the eigenspace bottle model (KL expansion, Eq. 11–16) from templates");
-  auto* tdir = cmd->add_option("--templates", o->templates_dir,
-                               "folder of template images (PNG/JPEG/…), resized to --size");
+  auto* tdir = cmd->add_option("--templates", o->templates_dirs,
+                               "folder of template images (PNG/JPEG/…), resized to --size; "
+                               "repeat to train on several folders together");
   auto* vdir = cmd->add_option("--from-voc", o->voc_dir,
                                "folder of photos with Pascal-VOC .xml boxes to cut templates from");
   auto* syn = cmd->add_flag("--synthetic", o->synthetic,
@@ -155,7 +165,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--montage", o->montage, "PNG of eigen-images and reconstructions to write");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o, cmd] {
-    if (o->templates_dir.empty() && o->voc_dir.empty() && !o->synthetic)
+    if (o->templates_dirs.empty() && o->voc_dir.empty() && !o->synthetic)
       throw CLI::RequiredError("one of --templates, --from-voc, --synthetic");
     (void)cmd;
     run(*o);

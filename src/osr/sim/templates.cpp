@@ -192,7 +192,7 @@ nlohmann::json templates_to_json(const TemplateOptions& o,
   j["width"] = o.width;
   j["height"] = o.height;
   j["camera_height_m"] = o.camera_height_m;
-  j["background"] = o.keep_ground ? "floor" : "0";
+  j["background"] = o.keep_ground ? "floor" : "black";
   j["chapter_subset"] = o.chapter_subset;
   j["lighting"] = o.sunny ? "sunny" : "overcast";
   if (o.sunny && !o.sun_azimuths_deg.empty()) j["sun_elevation_deg"] = o.sun_elevation_deg;
