@@ -114,11 +114,12 @@ void run(const EvalOptions& o) {
     so.threshold = o.threshold;
     so.min_ncc = o.min_ncc;
     const bool given = !o.model.empty();
-    const vision::EigenModel model =
-        given ? io::read_eigen_model(o.model)
-              : simulator_template_model(o.size[0], o.size[1], o.k, simulator_set(o));
+    const SimulatorTemplates set = simulator_set(o);
+    const vision::EigenModel model = given
+                                         ? io::read_eigen_model(o.model)
+                                         : simulator_template_model(o.size[0], o.size[1], o.k, set);
     const nlohmann::json r = evaluate_on_scenes(
-        model, given ? o.model : "simulator_templates (" + describe(simulator_set(o)) + ")", so);
+        model, given ? o.model : "simulator_templates (" + describe(set) + ")", so);
     if (o.json)
       std::printf("%s\n", r.dump(2).c_str());
     else
@@ -139,10 +140,10 @@ void run(const EvalOptions& o) {
   } else {
     // The simulator's templates as the chapter shot them: the 432 subset (osr sim templates
     // --chapter-432), converted to luminance, at the chapter's 150×110.
-    results.push_back(
-        evaluate("simulator_templates",
-                 describe(simulator_set(o)) + " (12 kinds, 3 per depression angle, 36 rotations)",
-                 simulator_template_model(t.width, t.height, t.k, simulator_set(o)), test, o));
+    const SimulatorTemplates set = simulator_set(o);
+    results.push_back(evaluate("simulator_templates",
+                               describe(set) + " (12 kinds, 3 per depression angle, 36 rotations)",
+                               simulator_template_model(t.width, t.height, t.k, set), test, o));
     auto real = vision::train_eigen_model(templates_from_voc(train), t);
     if (!real.model) throw io::InputError(o.voc_dir, "", real.error);
     results.push_back(evaluate("real_crops",

@@ -147,8 +147,6 @@ void run_templates(const TemplatesCmd& o) {
   t.sunny = o.sunny;
   t.sun_azimuths_deg = o.sun_azimuths;
   t.keep_ground = o.ground;
-  if (const std::string bad = t.validate(); !bad.empty())
-    throw io::InputError("--sun-azimuths", "", bad);
   const std::vector<sim::TemplateImage> images = sim::render_templates(t);
   std::vector<std::string> names = {"templates.json"};
   for (const auto& im : images) names.push_back(im.file_name);

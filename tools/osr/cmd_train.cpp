@@ -11,7 +11,6 @@
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/voc_annotation.hpp"
-#include "osr/vision/eigen_model.hpp"
 #include "osr/vision/synthetic_bottles.hpp"
 #include "template_sources.hpp"
 
@@ -53,13 +52,10 @@ void run(const TrainOptions& o) {
   std::string source;
   if (!o.templates_dirs.empty()) {
     for (const std::string& dir : o.templates_dirs) {
-      const std::vector<cv::Mat> images = templates_from_folder(dir);
-      std::vector<cv::Rect2f> boxes = object_boxes_from_index(dir);
-      if (boxes.empty())  // no templates.json boxes: the bright pixels, as train would find them
-        for (const cv::Mat& t : images)
-          boxes.push_back(vision::template_object_box(t, t.cols, t.rows));
-      templates.insert(templates.end(), images.begin(), images.end());
-      object_boxes.insert(object_boxes.end(), boxes.begin(), boxes.end());
+      const TemplateFolder folder = read_template_folder(dir);
+      templates.insert(templates.end(), folder.images.begin(), folder.images.end());
+      object_boxes.insert(object_boxes.end(), folder.object_boxes.begin(),
+                          folder.object_boxes.end());
       if (!source.empty()) source += " + ";
       source += dir;
     }

@@ -9,6 +9,7 @@
 
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/vision/eigen_model.hpp"
 
 namespace osr::tools {
 
@@ -18,7 +19,10 @@ std::vector<cv::Mat> templates_from_folder(const std::string& dir) {
   return out;
 }
 
-std::vector<cv::Rect2f> object_boxes_from_index(const std::string& dir) {
+namespace {
+
+// templates.json's object boxes by file name; empty without the file or its boxes.
+std::map<std::string, cv::Rect2f> index_boxes(const std::string& dir) {
   namespace fs = std::filesystem;
   const fs::path index_path = fs::path(dir) / "templates.json";
   if (!fs::exists(index_path)) return {};
@@ -44,13 +48,23 @@ std::vector<cv::Rect2f> object_boxes_from_index(const std::string& dir) {
     by_file[e["file"].get<std::string>()] =
         cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
   }
-  std::vector<cv::Rect2f> boxes;
+  return by_file;
+}
+
+}  // namespace
+
+TemplateFolder read_template_folder(const std::string& dir) {
+  const std::map<std::string, cv::Rect2f> boxes = index_boxes(dir);
+  TemplateFolder folder;
   for (const std::string& f : io::list_image_files(dir)) {
-    const auto it = by_file.find(fs::path(f).filename().string());
-    if (it == by_file.end()) return {};  // not every image has one: fall back to brightness
-    boxes.push_back(it->second);
+    cv::Mat image = io::read_gray_image(f);
+    const auto it = boxes.find(std::filesystem::path(f).filename().string());
+    folder.object_boxes.push_back(it != boxes.end()
+                                      ? it->second
+                                      : vision::template_object_box(image, image.cols, image.rows));
+    folder.images.push_back(std::move(image));
   }
-  return boxes;
+  return folder;
 }
 
 std::vector<cv::Mat> templates_from_voc(const std::vector<io::VocAnnotation>& photos,

@@ -15,11 +15,16 @@ namespace osr::tools {
 // that is not an image).
 std::vector<cv::Mat> templates_from_folder(const std::string& dir);
 
-// The object box of every image of the folder (in list_image_files order, the image's own
-// pixels) from the folder's templates.json (`osr sim templates`), where it gives one for each;
-// empty without templates.json or object boxes (the boxes are then found by brightness).
-// Throws io::InputError on a templates.json that is not JSON or has a malformed object_box.
-std::vector<cv::Rect2f> object_boxes_from_index(const std::string& dir);
+// A folder of templates with where the object lies in each (the image's own pixels): from the
+// folder's templates.json (`osr sim templates`) where it names the image, else the image's
+// bright pixels (vision::template_object_box, the black-background templates). Throws
+// io::InputError as templates_from_folder does, and on a templates.json that is not JSON or
+// has a malformed object_box.
+struct TemplateFolder {
+  std::vector<cv::Mat> images;
+  std::vector<cv::Rect2f> object_boxes;  // one per image
+};
+TemplateFolder read_template_folder(const std::string& dir);
 
 // Templates cut, aligned and augmented from the boxes of the given annotated photos.
 std::vector<cv::Mat> templates_from_voc(const std::vector<io::VocAnnotation>& photos,

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
-#include <optional>
 #include <stdexcept>
 
 #include "osr/cloud/point_grid.hpp"
@@ -116,15 +115,13 @@ void render_lighting(const TemplateOptions& o, const Scene& base, const CameraOp
         TemplateImage t;
         t.object_box = cv::boundingRect(bottle);
         char name[64];
-        if (o.sunny && !o.sun_azimuths_deg.empty())
-          std::snprintf(name, sizeof name, "k%02d_d%02d_r%03d_a%+04d.png", kind,
-                        static_cast<int>(std::lround(o.depressions_deg[di])),
-                        static_cast<int>(std::lround(rot)),
-                        static_cast<int>(std::lround(sun_azimuth_deg)));
-        else
-          std::snprintf(name, sizeof name, "k%02d_d%02d_r%03d.png", kind,
-                        static_cast<int>(std::lround(o.depressions_deg[di])),
-                        static_cast<int>(std::lround(rot)));
+        int n = std::snprintf(name, sizeof name, "k%02d_d%02d_r%03d", kind,
+                              static_cast<int>(std::lround(o.depressions_deg[di])),
+                              static_cast<int>(std::lround(rot)));
+        if (!o.sun_azimuths_deg.empty())  // one set per sun: the azimuth tells them apart
+          n += std::snprintf(name + n, sizeof name - n, "_a%+04d",
+                             static_cast<int>(std::lround(sun_azimuth_deg)));
+        std::snprintf(name + n, sizeof name - n, ".png");
         t.file_name = name;
         t.kind = kind;
         t.depression_deg = o.depressions_deg[di];
@@ -168,20 +165,15 @@ std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
   CameraOptions co;
   co.threads = 1;
   const int rotations = static_cast<int>(std::lround(360.0 / o.rotation_step_deg));
-  // One lighting per sun azimuth asked for; else the scene's own.
-  std::vector<std::optional<double>> suns = {std::nullopt};
-  if (o.sunny && !o.sun_azimuths_deg.empty()) {
-    suns.clear();
-    for (double a : o.sun_azimuths_deg) suns.emplace_back(a);
-  }
   std::vector<TemplateImage> out;
-  for (const std::optional<double>& sun : suns) {
-    if (sun) {
-      const double az = *sun * kDeg, el = o.sun_elevation_deg * kDeg;
-      base.lighting.to_sun = {std::cos(az) * std::cos(el), std::sin(az) * std::cos(el),
-                              std::sin(el)};
-    }
-    render_lighting(o, base, co, rotations, sun.value_or(0.0), out);
+  if (o.sun_azimuths_deg.empty()) {  // the scene's own light
+    render_lighting(o, base, co, rotations, 0.0, out);
+    return out;
+  }
+  for (double azimuth : o.sun_azimuths_deg) {  // validate(): these are sunny
+    const double az = azimuth * kDeg, el = o.sun_elevation_deg * kDeg;
+    base.lighting.to_sun = {std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el)};
+    render_lighting(o, base, co, rotations, azimuth, out);
   }
   return out;
 }
@@ -195,7 +187,7 @@ nlohmann::json templates_to_json(const TemplateOptions& o,
   j["background"] = o.keep_ground ? "floor" : "black";
   j["chapter_subset"] = o.chapter_subset;
   j["lighting"] = o.sunny ? "sunny" : "overcast";
-  if (o.sunny && !o.sun_azimuths_deg.empty()) j["sun_elevation_deg"] = o.sun_elevation_deg;
+  if (!o.sun_azimuths_deg.empty()) j["sun_elevation_deg"] = o.sun_elevation_deg;
   j["templates"] = nlohmann::json::array();
   for (const auto& t : images) {
     nlohmann::json e = {
@@ -206,7 +198,7 @@ nlohmann::json templates_to_json(const TemplateOptions& o,
         {"rotation_deg", t.rotation_deg},
         {"focal_px", t.focal_px},
         {"object_box", {t.object_box.x, t.object_box.y, t.object_box.width, t.object_box.height}}};
-    if (o.sunny && !o.sun_azimuths_deg.empty()) e["sun_azimuth_deg"] = t.sun_azimuth_deg;
+    if (!o.sun_azimuths_deg.empty()) e["sun_azimuth_deg"] = t.sun_azimuth_deg;
     j["templates"].push_back(e);
   }
   return j;
