@@ -20,7 +20,7 @@ struct BenchLrfOptions {
 
 void run(const BenchLrfOptions& o) {
   namespace scip = lrf::scip;
-  const lrf::UrgParameters urg;
+  const UrgParameters urg;
   urg_emulator::SyntheticRoom room;
   const scip::ScanRequest request;  // MD0044072501000: 682 values, the full field
   // A stream of distinct MD data frames of the synthetic room, as the device sends them.

@@ -32,13 +32,13 @@ struct BenchScanOptions {
 
 // A street scene: floor, a wall 2.5 m ahead, three bottles; `points` grid points (485 beams ×
 // rows, the tilt step shrunk to fit).
-cloud::PointGrid bench_cloud(int points) {
+PointGrid bench_cloud(int points) {
   cloud::SyntheticScene scene;
   scene.planes.push_back({});
   cloud::SyntheticPlane wall;
   wall.normal = {-1, 0, 0};
   wall.offset = -2.5;
-  wall.label = cloud::kLabelWall;
+  wall.label = kLabelWall;
   scene.planes.push_back(wall);
   scene.cylinders.push_back(cloud::lying_bottle(scene.planes[0], {0.8, 0.1, 0}, 0.5, 0.035, 0.22));
   scene.cylinders.push_back(cloud::lying_bottle(scene.planes[0], {1.3, -0.4, 0}, -1.0, 0.04, 0.28));
@@ -51,11 +51,11 @@ cloud::PointGrid bench_cloud(int points) {
 }
 
 // F1 of `inliers` against the points labelled floor.
-double floor_f1(const cloud::PointGrid& grid, const std::vector<std::size_t>& inliers) {
+double floor_f1(const PointGrid& grid, const std::vector<std::size_t>& inliers) {
   std::size_t tp = 0, truth = 0;
-  for (std::size_t k : inliers) tp += grid.labels[k] == cloud::kLabelFloor;
+  for (std::size_t k : inliers) tp += grid.labels[k] == kLabelFloor;
   for (std::size_t k = 0; k < grid.size(); ++k) {
-    truth += grid.points[k].allFinite() && grid.labels[k] == cloud::kLabelFloor;
+    truth += grid.points[k].allFinite() && grid.labels[k] == kLabelFloor;
   }
   if (inliers.empty() || truth == 0) return 0.0;
   const double p = static_cast<double>(tp) / inliers.size(), r = static_cast<double>(tp) / truth;
@@ -82,7 +82,7 @@ void run(const BenchScanOptions& o) {
   app::BenchReport report("scan", bench_options);
   double valid_20k = 1, valid_400k = 1;
   for (const auto& [label, n] : {std::pair{"20k", 20000}, {"100k", 100000}, {"400k", 400000}}) {
-    const cloud::PointGrid grid = bench_cloud(n);
+    const PointGrid grid = bench_cloud(n);
     const std::string tag(label);
     const double valid = static_cast<double>(grid.count_valid());
     report.add_figure("valid_points_" + tag, valid);

@@ -55,7 +55,7 @@ void run(const DemoOptions& o) {
   app::GeometryDemoOptions options;
   options.range_m = o.range_m;
   options.angles = o.head.angles(head);
-  const lrf::UrgParameters urg;
+  const UrgParameters urg;
   const app::GeometryDemoResult r = app::map_forward_scan(head, urg, options);
 
   std::printf("osr demo: geometry of the sensor head (%s)\n", o.head.config_name().c_str());

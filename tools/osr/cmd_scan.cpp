@@ -36,20 +36,20 @@ struct ScanCommandOptions {
 
 // A PCD file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled into Σr
 // with the head's kinematics (--config, else the embedded default head).
-cloud::PointGrid load_grid(const std::string& path, const std::string& config) {
+PointGrid load_grid(const std::string& path, const std::string& config) {
   if (!std::filesystem::is_regular_file(path)) throw io::InputError(path, "", "no such file");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd") return io::read_pcd(path);
   if (ext == ".txt") {
     const geometry::HeadGeometry head =
         config.empty() ? io::default_head_geometry() : io::load_head_config(config);
-    return lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, lrf::UrgParameters{});
+    return lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, UrgParameters{});
   }
   throw io::InputError(path, "", "expected a .pcd file or a scan_raw .txt file");
 }
 
 void run(const ScanCommandOptions& o) {
-  const cloud::PointGrid grid = load_grid(o.input, o.config);
+  const PointGrid grid = load_grid(o.input, o.config);
   cloud::ScanMeasurementOptions options;
   options.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
   const Eigen::Vector3d viewpoint(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2]);

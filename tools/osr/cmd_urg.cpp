@@ -53,7 +53,7 @@ void run(const UrgOptions& o) {
   }
   driver.close();
   const lrf::DeviceInfo& info = driver.info();
-  const lrf::UrgParameters& p = info.parameters;
+  const UrgParameters& p = info.parameters;
   if (o.json) {
     nlohmann::json out;
     out["info"] = {{"device", o.device},

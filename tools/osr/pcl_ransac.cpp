@@ -12,7 +12,7 @@ struct PclRansacBaseline::Impl {
   std::vector<std::size_t> grid_index;
 };
 
-PclRansacBaseline::PclRansacBaseline(const cloud::PointGrid& grid) : impl_(new Impl) {
+PclRansacBaseline::PclRansacBaseline(const PointGrid& grid) : impl_(new Impl) {
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const auto& p = grid.points[k];
     if (!p.allFinite()) continue;

@@ -5,14 +5,14 @@
 #include <cstddef>
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::tools {
 
 // A PCL cloud of the grid's valid points, kept between runs so conversion is not timed.
 class PclRansacBaseline {
  public:
-  explicit PclRansacBaseline(const cloud::PointGrid& grid);
+  explicit PclRansacBaseline(const PointGrid& grid);
   ~PclRansacBaseline();
   PclRansacBaseline(const PclRansacBaseline&) = delete;
   PclRansacBaseline& operator=(const PclRansacBaseline&) = delete;

@@ -9,7 +9,7 @@
 
 namespace osr::tools {
 
-void write_scan_png(const std::string& path, const cloud::PointGrid& grid,
+void write_scan_png(const std::string& path, const PointGrid& grid,
                     const cloud::ScanMeasurement& m) {
   constexpr int kPanel = 600, kMargin = 20;
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;

@@ -9,7 +9,7 @@
 namespace osr::tools {
 
 // Writes the PNG; throws io::InputError when it cannot.
-void write_scan_png(const std::string& path, const cloud::PointGrid& grid,
+void write_scan_png(const std::string& path, const PointGrid& grid,
                     const cloud::ScanMeasurement& m);
 
 }  // namespace osr::tools

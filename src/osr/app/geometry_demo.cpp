@@ -8,7 +8,7 @@
 namespace osr::app {
 
 GeometryDemoResult map_forward_scan(const geometry::HeadGeometry& head,
-                                    const lrf::UrgParameters& urg,
+                                    const UrgParameters& urg,
                                     const GeometryDemoOptions& options) {
   GeometryDemoResult out;
   const int half = urg.forward_half_width(options.field_deg);

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "osr/geometry/head_geometry.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 namespace osr::app {
 
@@ -30,7 +30,7 @@ struct GeometryDemoResult {
 };
 
 GeometryDemoResult map_forward_scan(const geometry::HeadGeometry& head,
-                                    const lrf::UrgParameters& urg,
+                                    const UrgParameters& urg,
                                     const GeometryDemoOptions& options);
 
 // left image | right image | top view of Σr; beams coloured by bearing, the same colour in

@@ -9,7 +9,7 @@ namespace {
 
 TEST(GeometryDemoTest, ForwardScanLandsWhereTheCamerasLook) {
   const geometry::HeadGeometry head;
-  const lrf::UrgParameters urg;
+  const UrgParameters urg;
   const GeometryDemoResult r = map_forward_scan(head, urg, {});
   ASSERT_EQ(r.beams.size(), 485u);  // 384 ± 242
   // Half the horizontal field of view is atan(320/540) = 30.65°; a camera 0.06 m off the LRF

@@ -92,7 +92,7 @@ cloud::ScanTruth scan_truth(const sim::Scene& scene, const geometry::Transform& 
     o.radius = kind.radius;
     o.length = kind.length;
     o.standing = ob.standing;
-    o.label = cloud::kLabelObjectBase + static_cast<std::uint32_t>(k);
+    o.label = kLabelObjectBase + static_cast<std::uint32_t>(k);
     o.cls = sim::to_string(kind.cls);
     t.objects.push_back(o);
   }
@@ -135,7 +135,7 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
   nlohmann::json per_object = nlohmann::json::array();
   for (int s = 0; s < o.scenes; ++s) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
-    cloud::PointGrid grid;
+    PointGrid grid;
     cloud::ScanTruth truth;
     if (sim) {
       SimulatedScanCase c = simulated_scan_case(seed, head, o.sweep);

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 #include "osr/cloud/scan_evaluation.hpp"
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/geometry/head_geometry.hpp"
@@ -35,7 +35,7 @@ struct ScanEvalOptions {
 // One simulated capture to measure: the tilt scan's labelled grid (Σr), its truth, and the
 // sensor position (the tilt pivot) for the measurement's viewpoint.
 struct SimulatedScanCase {
-  cloud::PointGrid grid;
+  PointGrid grid;
   cloud::ScanTruth truth;
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
 };

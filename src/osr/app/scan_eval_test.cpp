@@ -22,7 +22,7 @@ TEST(ScanEvalTest, TruthOfASimulatedSceneFollowsTheRobotPose) {
   for (std::size_t k = 0; k < t.objects.size(); ++k) {
     const Eigen::Vector3d c = scene.litter[k].centre_world() - Eigen::Vector3d(1.0, 0.5, 0.0);
     EXPECT_LT((t.objects[k].center - c).norm(), 1e-12);
-    EXPECT_EQ(t.objects[k].label, cloud::kLabelObjectBase + k);
+    EXPECT_EQ(t.objects[k].label, kLabelObjectBase + k);
     EXPECT_EQ(t.objects[k].standing, scene.litter[k].standing);
   }
 }

@@ -1,6 +1,5 @@
 osr_add_library(cloud
   SOURCES
-    point_grid.cpp
     normals.cpp
     plane.cpp
     psf.cpp
@@ -14,7 +13,6 @@ osr_add_library(cloud
 
 osr_add_test(cloud_test
   SOURCES
-    point_grid_test.cpp
     normals_test.cpp
     psf_test.cpp
     rht_test.cpp

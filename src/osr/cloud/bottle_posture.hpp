@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "osr/cloud/plane.hpp"
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::cloud {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::cloud {
 

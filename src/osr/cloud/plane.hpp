@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "osr/cloud/normals.hpp"
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::cloud {
 

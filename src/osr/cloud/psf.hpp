@@ -14,7 +14,7 @@
 
 #include "osr/cloud/normals.hpp"
 #include "osr/cloud/plane.hpp"
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::cloud {
 

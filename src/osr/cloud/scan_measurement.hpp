@@ -8,7 +8,7 @@
 
 #include "osr/cloud/bottle_posture.hpp"
 #include "osr/cloud/plane.hpp"
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
 #include "osr/cloud/segmentation.hpp"

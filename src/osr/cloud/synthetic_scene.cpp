@@ -9,7 +9,8 @@ namespace osr::cloud {
 
 std::string SyntheticScanOptions::validate() const {
   if (auto e = kinematics.validate(); !e.empty()) return "kinematics: " + e;
-  if (angular_resolution <= 0 || half_width_steps < 0) return "bad beam geometry";
+  if (auto e = urg.validate(); !e.empty()) return "urg: " + e;
+  if (half_width_steps < 0) return "half_width_steps must be >= 0";
   if (!(tilt_step > 0) || !(tilt_max >= tilt_min))
     return "need tilt_step > 0, tilt_max >= tilt_min";
   if (!(max_range > min_range && min_range >= 0)) return "need 0 <= min_range < max_range";
@@ -79,8 +80,8 @@ PointGrid render_synthetic_scan(const SyntheticScene& scene, const SyntheticScan
     const Eigen::Vector3d origin = robot_from_lrf.translation();
     std::vector<Eigen::Vector3d> dirs(width);
     for (int i = 0; i < width; ++i) {
-      const int step = o.front_step - o.half_width_steps + i;
-      const double a = (step - o.front_step) * 2.0 * M_PI / o.angular_resolution;
+      const int step = o.urg.front_step - o.half_width_steps + i;
+      const double a = o.urg.step_angle(step);
       dirs[i] = robot_from_lrf.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
       double best = kInf;
       std::uint32_t lab = kLabelNone;

@@ -1,7 +1,7 @@
 #pragma once
 // Test-support code, also used by `osr eval scan` and `osr bench scan`: a geometric model of a
-// URG-04LX tilt scan for evaluation, not a simulator. Rays of the URG's beam geometry (step
-// angles as lrf::UrgParameters; the copy lives here because lrf depends on cloud), tilted by
+// URG-04LX tilt scan for evaluation, not a simulator. Rays of the URG's beam geometry
+// (UrgParameters), tilted by
 // geometry::HeadKinematics, are cast against infinite planes (floor, walls), finite
 // cylinders with end caps (bottles) and spheres (clutter); ranges get the URG's noise
 // (±10 mm below 1 m, ±1 % beyond, read as 2σ), are quantised to 1 mm, and beams at depth
@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
+#include "osr/core/urg_parameters.hpp"
 #include "osr/geometry/head_kinematics.hpp"
 
 namespace osr::cloud {
@@ -45,8 +46,7 @@ struct SyntheticScene {
 
 struct SyntheticScanOptions {
   geometry::HeadKinematics kinematics;  // Σr ← Σl for each tilt
-  int front_step = 384;                 // AFRT
-  int angular_resolution = 1024;        // ARES
+  UrgParameters urg;                    // beam geometry (AFRT, ARES)
   int half_width_steps = 242;           // beams AFRT ± this (the chapter's 170°)
   double pan = 0.0;                     // α, rad
   double tilt_min = 0.0;                // β of the first row, rad (positive = nose down)

@@ -8,7 +8,7 @@ osr_add_library(geometry
     rotation.cpp
     stereo_rig.cpp
     transform.cpp
-  DEPS Eigen3::Eigen)
+  DEPS osr_core Eigen3::Eigen)
 
 osr_add_test(geometry_test
   SOURCES

@@ -12,7 +12,7 @@
 
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 namespace osr::head {
 
@@ -36,7 +36,7 @@ class SensorHead {
 
   // The head's fixed geometry (motors, LRF mount, cameras) and its LRF's parameters.
   virtual const geometry::HeadGeometry& geometry() const = 0;
-  virtual const lrf::UrgParameters& urg() const = 0;
+  virtual const UrgParameters& urg() const = 0;
 
   // The head's clock, and letting time pass on it (a simulation advances its clock; hardware
   // sleeps).

@@ -198,7 +198,7 @@ std::uint32_t to_label(double v) {
 
 }  // namespace
 
-cloud::PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
+PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
   const Header h = parse_header(bytes, file);
   const int ix = field_index(h, "x"), iy = field_index(h, "y"), iz = field_index(h, "z");
   if (ix < 0 || iy < 0 || iz < 0) throw InputError(file, "FIELDS", "needs x, y and z");
@@ -208,8 +208,8 @@ cloud::PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
     }
   }
   const int il = field_index(h, "label");
-  cloud::PointGrid grid(h.width, h.height);
-  if (il >= 0) grid.labels.assign(grid.size(), cloud::kLabelNone);
+  PointGrid grid(h.width, h.height);
+  if (il >= 0) grid.labels.assign(grid.size(), kLabelNone);
   const std::size_t n = grid.size();
 
   if (h.data == "ascii") {
@@ -312,12 +312,12 @@ cloud::PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
   }
   // Infinite coordinates are holes as well.
   for (auto& p : grid.points) {
-    if (!p.allFinite()) p = cloud::PointGrid::hole();
+    if (!p.allFinite()) p = PointGrid::hole();
   }
   return grid;
 }
 
-cloud::PointGrid read_pcd(const std::string& path) {
+PointGrid read_pcd(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open");
   std::ostringstream text;
@@ -325,7 +325,7 @@ cloud::PointGrid read_pcd(const std::string& path) {
   return parse_pcd(text.str(), path);
 }
 
-std::string format_pcd(const cloud::PointGrid& grid, PcdEncoding encoding) {
+std::string format_pcd(const PointGrid& grid, PcdEncoding encoding) {
   if (!grid.consistent()) throw InputError("<point grid>", "", "inconsistent sizes");
   const bool labels = grid.has_labels();
   const std::size_t n = grid.size();
@@ -381,7 +381,7 @@ std::string format_pcd(const cloud::PointGrid& grid, PcdEncoding encoding) {
   return header;
 }
 
-void write_pcd(const std::string& path, const cloud::PointGrid& grid, PcdEncoding encoding) {
+void write_pcd(const std::string& path, const PointGrid& grid, PcdEncoding encoding) {
   const std::string bytes = format_pcd(grid, encoding);
   detail::write_file_atomically(path, bytes);
 }

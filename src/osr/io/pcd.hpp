@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::io {
 
@@ -16,19 +16,19 @@ enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
 // file and what is wrong: a missing or unknown header key, an unknown field type, header
 // entries that disagree (POINTS ≠ WIDTH·HEIGHT, SIZE/TYPE/COUNT lengths), truncated or
 // undecodable data.
-cloud::PointGrid read_pcd(const std::string& path);
+PointGrid read_pcd(const std::string& path);
 
 // The same from the bytes of a file; `file` names it in errors.
-cloud::PointGrid parse_pcd(const std::string& bytes, const std::string& file);
+PointGrid parse_pcd(const std::string& bytes, const std::string& file);
 
 // Writes x y z (F 4) and, when the grid has labels, `label` (U 4), organised WIDTH×HEIGHT,
 // readable by PCL. Writes to a temporary file beside `path` and renames it, so a failed
 // write leaves any existing file untouched. Throws InputError when the grid is inconsistent
 // or the file cannot be written.
-void write_pcd(const std::string& path, const cloud::PointGrid& grid,
+void write_pcd(const std::string& path, const PointGrid& grid,
                PcdEncoding encoding = PcdEncoding::kBinaryCompressed);
 
 // The bytes write_pcd would write.
-std::string format_pcd(const cloud::PointGrid& grid, PcdEncoding encoding);
+std::string format_pcd(const PointGrid& grid, PcdEncoding encoding);
 
 }  // namespace osr::io

@@ -14,8 +14,8 @@
 namespace osr::io {
 namespace {
 
-cloud::PointGrid sample_grid(bool labels) {
-  cloud::PointGrid grid(7, 5);
+PointGrid sample_grid(bool labels) {
+  PointGrid grid(7, 5);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<float> u(-2.f, 2.f);
   for (std::size_t p = 0; p < grid.size(); ++p) {
@@ -29,7 +29,7 @@ cloud::PointGrid sample_grid(bool labels) {
   return grid;
 }
 
-void expect_same(const cloud::PointGrid& a, const cloud::PointGrid& b) {
+void expect_same(const PointGrid& a, const PointGrid& b) {
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   ASSERT_EQ(a.labels, b.labels);
@@ -79,7 +79,7 @@ TEST(PcdTest, RoundTripsEveryEncodingWithLabelsAndHoles) {
   for (bool labels : {false, true}) {
     for (PcdEncoding e :
          {PcdEncoding::kAscii, PcdEncoding::kBinary, PcdEncoding::kBinaryCompressed}) {
-      const cloud::PointGrid grid = sample_grid(labels);
+      const PointGrid grid = sample_grid(labels);
       expect_same(grid, parse_pcd(format_pcd(grid, e), "x.pcd"));
     }
   }
@@ -87,7 +87,7 @@ TEST(PcdTest, RoundTripsEveryEncodingWithLabelsAndHoles) {
 
 TEST(PcdTest, WritesAndReadsAFile) {
   const auto path = std::filesystem::temp_directory_path() / "osr_pcd_test.pcd";
-  const cloud::PointGrid grid = sample_grid(true);
+  const PointGrid grid = sample_grid(true);
   write_pcd(path.string(), grid, PcdEncoding::kBinaryCompressed);
   expect_same(grid, read_pcd(path.string()));
   std::filesystem::remove(path);
@@ -98,7 +98,7 @@ TEST(PcdTest, ReadsPclsOrganisedCompressedCloud) {
   const std::string path =
       std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data missing: " << path;
-  const cloud::PointGrid grid = read_pcd(path);
+  const PointGrid grid = read_pcd(path);
   EXPECT_EQ(grid.width, 640);
   EXPECT_EQ(grid.height, 480);
   EXPECT_FALSE(grid.has_labels());
@@ -120,7 +120,7 @@ TEST(PcdTest, RealCloudsTableIsTheDominantPlane) {
   const std::string path =
       std::string(OSR_SHARED_DIR) + "/data/pointclouds/table_scene_mug_stereo_textured.pcd";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data missing: " << path;
-  const cloud::PointGrid grid = read_pcd(path);
+  const PointGrid grid = read_pcd(path);
   cloud::PsfOptions psf;
   psf.viewpoint = Eigen::Vector3d::Zero();  // the stereo camera's origin
   const cloud::PlaneSet planes = cloud::find_planes_psf(grid, psf);
@@ -152,7 +152,7 @@ TEST(PcdTest, UnorganisedCloudLoadsAsOneRowAndSkipsOtherFields) {
       "VERSION .7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT "
       "1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n1 2 3 4.2e-38\nnan nan nan 0\n0.5 -1 2 "
       "0\n";
-  const cloud::PointGrid grid = parse_pcd(text, "a.pcd");
+  const PointGrid grid = parse_pcd(text, "a.pcd");
   EXPECT_EQ(grid.width, 3);
   EXPECT_EQ(grid.height, 1);
   EXPECT_EQ(grid.points[0], Eigen::Vector3f(1, 2, 3));
@@ -186,7 +186,7 @@ TEST(PcdTest, MalformedFilesGiveOneClearError) {
   EXPECT_NE(error_of("").find("DATA"), std::string::npos);
   EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA lzma\n", "")).find("lzma"), std::string::npos);
 
-  const cloud::PointGrid grid = sample_grid(true);
+  const PointGrid grid = sample_grid(true);
   const std::string binary = format_pcd(grid, PcdEncoding::kBinary);
   EXPECT_NE(error_of(binary.substr(0, binary.size() - 5)).find("truncated binary"),
             std::string::npos);

@@ -19,7 +19,7 @@ std::array<std::uint8_t, 3> label_colour(std::uint32_t label) {
   return kObjects[(label - 100) % kObjects.size()];
 }
 
-std::string format_ply(const cloud::PointGrid& grid, const std::vector<std::uint32_t>& labels) {
+std::string format_ply(const PointGrid& grid, const std::vector<std::uint32_t>& labels) {
   if (!grid.consistent() || (!labels.empty() && labels.size() != grid.size())) {
     throw InputError("<point grid>", "", "labels and points disagree in size");
   }
@@ -42,7 +42,7 @@ std::string format_ply(const cloud::PointGrid& grid, const std::vector<std::uint
   return out;
 }
 
-void write_ply(const std::string& path, const cloud::PointGrid& grid,
+void write_ply(const std::string& path, const PointGrid& grid,
                const std::vector<std::uint32_t>& labels) {
   const std::string bytes = format_ply(grid, labels);
   detail::write_file_atomically(path, bytes);

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::io {
 
@@ -17,10 +17,10 @@ std::array<std::uint8_t, 3> label_colour(std::uint32_t label);
 
 // The bytes of the PLY file of the valid points, each coloured by labels[k] (labels must be
 // empty — all grey — or one per point).
-std::string format_ply(const cloud::PointGrid& grid, const std::vector<std::uint32_t>& labels);
+std::string format_ply(const PointGrid& grid, const std::vector<std::uint32_t>& labels);
 
 // Writes format_ply to `path` via a temporary file. Throws InputError if it cannot.
-void write_ply(const std::string& path, const cloud::PointGrid& grid,
+void write_ply(const std::string& path, const PointGrid& grid,
                const std::vector<std::uint32_t>& labels);
 
 }  // namespace osr::io

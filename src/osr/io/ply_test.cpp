@@ -10,7 +10,7 @@ namespace osr::io {
 namespace {
 
 TEST(PlyTest, WritesValidPointsWithTheirLabelColours) {
-  cloud::PointGrid grid(3, 1);
+  PointGrid grid(3, 1);
   grid.points[0] = {1, 2, 3};
   grid.points[2] = {-1, 0.5f, 0};
   const std::string ply = format_ply(grid, {1, 0, 101});

@@ -122,7 +122,7 @@ TEST(ScanRawTest, AFloorSweepThroughTheFileAssemblesFlat) {
   // A tilt sweep over the floor z = 0 (pivot 0.4 m up), written, read back and assembled: the
   // points lie on the floor to the file's millimetre rounding.
   const geometry::HeadKinematics head;
-  const lrf::UrgParameters urg;
+  const UrgParameters urg;
   lrf::RawTiltScan scan;
   for (int j = 0; j < 8; ++j) {
     lrf::RawScanLine line{0.1 * j, 0.0, 0.4 + 0.02 * j, 0.42 + 0.02 * j, 0.0, {}};
@@ -136,7 +136,7 @@ TEST(ScanRawTest, AFloorSweepThroughTheFileAssemblesFlat) {
   }
   const auto path = std::filesystem::temp_directory_path() / "osr_scan_raw_floor.txt";
   write_scan_raw(path.string(), scan);
-  const cloud::PointGrid grid = lrf::assemble_tilt_scan(read_scan_raw(path.string()), head, urg);
+  const PointGrid grid = lrf::assemble_tilt_scan(read_scan_raw(path.string()), head, urg);
   std::filesystem::remove(path);
   ASSERT_EQ(grid.width, 682);
   ASSERT_EQ(grid.height, 8);

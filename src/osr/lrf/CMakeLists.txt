@@ -5,15 +5,13 @@ osr_add_library(lrf
     serial_port.cpp
     tilt_assembly.cpp
     urg_driver.cpp
-    urg_parameters.cpp
-  DEPS osr_geometry osr_cloud)
+  DEPS osr_core osr_geometry)
 
 osr_add_test(lrf_test
   SOURCES
     scan_queue_test.cpp
     scip_codec_test.cpp
     tilt_assembly_test.cpp
-    urg_parameters_test.cpp
   DEPS osr_lrf)
 
 # libFuzzer target of the frame parser (preset `fuzz`: clang, the library built with

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "osr/lrf/scan.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 namespace osr::lrf::scip {
 

@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t piece = 1 + data[0] % 97;
   const std::string_view bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   scip::FrameParser parser;
-  const osr::lrf::UrgParameters urg;
+  const osr::UrgParameters urg;
   scip::ScanRequest full;   // MD/GD 44–725, 3-character values
   scip::ScanRequest small;  // a short two-character request
   small.start_step = 100;
@@ -50,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
       const scip::KeyValueResult kv = scip::decode_key_values(f);
       if (kv.ok()) {
-        osr::lrf::UrgParameters p;
+        osr::UrgParameters p;
         if (scip::parameters_from_pp(kv.values, p) == scip::DecodeError::kNone)
           check(p.validate().empty());
       }

@@ -10,17 +10,17 @@ namespace {
 // Σr point of range r (m) on fractional step `step` at head angles a (Eq. 4).
 Eigen::Vector3f robot_point(const geometry::HeadKinematics& head, const UrgParameters& urg,
                             const geometry::MotorAngles& a, double step, double range_m) {
-  const double theta = (step - urg.front_step) * 2.0 * M_PI / urg.angular_resolution;
+  const double theta = urg.step_angle(step);
   const Eigen::Vector3d p_lrf(range_m * std::cos(theta), range_m * std::sin(theta), 0.0);
   return (head.robot_from_lrf(a) * p_lrf).cast<float>();
 }
 
 }  // namespace
 
-cloud::PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinematics& head,
+PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinematics& head,
                                     const UrgParameters& urg) {
   const int width = raw.steps();
-  cloud::PointGrid grid(width, static_cast<int>(raw.lines.size()));
+  PointGrid grid(width, static_cast<int>(raw.lines.size()));
   for (int j = 0; j < grid.height; ++j) {
     const RawScanLine& line = raw.lines[static_cast<std::size_t>(j)];
     if (static_cast<int>(line.ranges_mm.size()) != width) continue;
@@ -40,15 +40,15 @@ cloud::PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::Head
   return grid;
 }
 
-cloud::PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
+PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
                                     const std::vector<ScanPose>& poses,
                                     const geometry::HeadKinematics& head,
                                     const UrgParameters& urg) {
   if (scans.size() != poses.size())
     throw std::invalid_argument("assemble_tilt_scan: one pose per scan needed");
-  if (scans.empty()) return cloud::PointGrid(0, 0);
+  if (scans.empty()) return PointGrid(0, 0);
   const int width = static_cast<int>(scans[0].size());
-  cloud::PointGrid grid(width, static_cast<int>(scans.size()));
+  PointGrid grid(width, static_cast<int>(scans.size()));
   for (int j = 0; j < grid.height; ++j) {
     const Scan& scan = scans[static_cast<std::size_t>(j)];
     const ScanPose& pose = poses[static_cast<std::size_t>(j)];

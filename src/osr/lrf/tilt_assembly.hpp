@@ -6,11 +6,11 @@
 
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 #include "osr/geometry/head_kinematics.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
 #include "osr/lrf/scan.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 namespace osr::lrf {
 
@@ -31,14 +31,14 @@ struct ScanPose {
 // Each step's β is interpolated between the line's tilt_start and tilt_end (RawTiltScan::
 // tilt_at). `urg` gives DMIN/DMAX and the step angles. A line whose ranges do not hold
 // steps() values is left all holes.
-cloud::PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinematics& head,
+PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinematics& head,
                                     const UrgParameters& urg);
 
 // The grid of decoded scans and their poses (poses.size() must equal scans.size(); scans of
 // a different size than scans[0] are left all holes). Width = scans[0].size(). `urg` gives
 // the step angles (ARES, AFRT); each scan's own DMIN/DMAX decide the holes. A clustered value
 // sits at the centre of its cluster.
-cloud::PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
+PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
                                     const std::vector<ScanPose>& poses,
                                     const geometry::HeadKinematics& head, const UrgParameters& urg);
 
@@ -52,7 +52,7 @@ class TiltAssembler {
     poses_.push_back(std::move(pose));
   }
   std::size_t rows() const { return scans_.size(); }
-  cloud::PointGrid grid() const { return assemble_tilt_scan(scans_, poses_, head_, urg_); }
+  PointGrid grid() const { return assemble_tilt_scan(scans_, poses_, head_, urg_); }
   void clear() {
     scans_.clear();
     poses_.clear();

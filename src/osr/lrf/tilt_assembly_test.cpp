@@ -44,7 +44,7 @@ TEST(TiltAssemblyTest, FloorScannedWhileTiltingComesBackFlat) {
     raw.lines.push_back(line);
   }
   raw.lines[3].ranges_mm[100] = 7;  // an error code: a hole, not a point
-  const cloud::PointGrid grid = assemble_tilt_scan(raw, head, urg);
+  const PointGrid grid = assemble_tilt_scan(raw, head, urg);
   ASSERT_EQ(grid.width, 682);
   ASSERT_EQ(grid.height, 12);
   ASSERT_TRUE(grid.consistent());
@@ -81,7 +81,7 @@ TEST(TiltAssemblyTest, TakingOneTiltPerScanWouldMissTheFloor) {
   raw.lines.push_back(line);
   RawTiltScan still = raw;
   still.lines[0].tilt_end = still.lines[0].tilt_start;
-  const cloud::PointGrid wrong = assemble_tilt_scan(still, head, urg);
+  const PointGrid wrong = assemble_tilt_scan(still, head, urg);
   const int i = 450;  // step 494, 39° left: β there is 6.6° past tilt_start
   ASSERT_TRUE(wrong.valid(i, 0));
   EXPECT_GT(std::abs(wrong.at(i, 0).z()), 0.02);
@@ -105,10 +105,10 @@ TEST(TiltAssemblyTest, DecodedScansAndPosesGiveTheSameGrid) {
     scans.push_back(scan);
     poses.push_back(ScanPose::fixed(0, line.tilt_start, 0));
   }
-  const cloud::PointGrid a = assemble_tilt_scan(raw, head, urg);
+  const PointGrid a = assemble_tilt_scan(raw, head, urg);
   TiltAssembler assembler(head, urg);
   for (std::size_t j = 0; j < scans.size(); ++j) assembler.add(scans[j], poses[j]);
-  const cloud::PointGrid b = assembler.grid();
+  const PointGrid b = assembler.grid();
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   EXPECT_FALSE(b.valid(5, 0));

@@ -16,7 +16,7 @@
 #include "osr/lrf/scan.hpp"
 #include "osr/lrf/scip_codec.hpp"
 #include "osr/lrf/serial_port.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 namespace osr::lrf {
 

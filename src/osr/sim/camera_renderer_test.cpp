@@ -79,13 +79,13 @@ TEST(CameraRendererTest, ScanPointsOfAnObjectProjectOntoItsPixelsInTheLeftImage)
     const SimulatedTiltScan scan = simulate_tilt_scan(sim, {});
     const std::string path = std::string(::testing::TempDir()) + "sim_projection_scan.pcd";
     io::write_pcd(path, scan.grid);
-    const cloud::PointGrid grid = io::read_pcd(path);
+    const PointGrid grid = io::read_pcd(path);
     std::filesystem::remove(path);
     ASSERT_TRUE(grid.has_labels());
     int inside = 0, on_object = 0;
     for (std::size_t i = 0; i < grid.size(); ++i) {
       const std::uint32_t label = grid.labels[i];
-      if (!grid.points[i].allFinite() || label < cloud::kLabelObjectBase) continue;
+      if (!grid.points[i].allFinite() || label < kLabelObjectBase) continue;
       const geometry::HeadPoint hp =
           geometry::locate_robot_point(head, image_angles, grid.points[i].cast<double>());
       if (!hp.left.ok()) continue;

@@ -63,7 +63,7 @@ std::string UrgErrorModel::validate() const {
 }
 
 SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematics& kinematics,
-                                     const lrf::UrgParameters& urg, const UrgErrorModel& model,
+                                     const UrgParameters& urg, const UrgErrorModel& model,
                                      const ScanPose& pose, std::mt19937_64& rng) {
   const int steps = urg.last_step - urg.first_step + 1;
   SimulatedScanLine out;
@@ -190,7 +190,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
       if (std::isfinite(r_hi) && u01(rng) < model.mixed_pixel_probability) {
         const double w = u01(rng);
         range = r_lo + w * (r_hi - r_lo);
-        label = cloud::kLabelNone;
+        label = kLabelNone;
         truth.flags |= kStepMixed;
       }
     }
@@ -234,14 +234,14 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
   return out;
 }
 
-cloud::PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
+PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
                                   const std::vector<std::vector<StepTruth>>& truth,
                                   const geometry::HeadKinematics& kinematics,
-                                  const lrf::UrgParameters& urg) {
+                                  const UrgParameters& urg) {
   // The points exactly as the pipeline assembles them from scan_raw.txt; the labels from the
   // ray caster's truth.
-  cloud::PointGrid grid = lrf::assemble_tilt_scan(raw, kinematics, urg);
-  grid.labels.assign(grid.points.size(), cloud::kLabelNone);
+  PointGrid grid = lrf::assemble_tilt_scan(raw, kinematics, urg);
+  grid.labels.assign(grid.points.size(), kLabelNone);
   for (int j = 0; j < grid.height && j < static_cast<int>(truth.size()); ++j) {
     const auto& line = truth[static_cast<std::size_t>(j)];
     for (int i = 0; i < grid.width && i < static_cast<int>(line.size()); ++i)

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 #include "osr/sim/scene.hpp"
 
 namespace osr::sim {
@@ -61,7 +61,7 @@ enum StepFlag : std::uint8_t {
 // The truth of one step of a simulated scan.
 struct StepTruth {
   float true_range_m = 0.0f;  // exact range of the surface the reported value belongs to; 0 if none
-  std::uint32_t label = cloud::kLabelNone;  // what the beam hit (0 for holes and mixed returns)
+  std::uint32_t label = kLabelNone;  // what the beam hit (0 for holes and mixed returns)
   std::uint8_t flags = 0;                   // StepFlag bits
 };
 
@@ -81,15 +81,15 @@ struct ScanPose {
 // Simulates one scan of steps urg.first_step..urg.last_step. Poses the scene's pedestrians at
 // the steps' times (they stay at the last). Randomness from `rng`.
 SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematics& kinematics,
-                                     const lrf::UrgParameters& urg, const UrgErrorModel& model,
+                                     const UrgParameters& urg, const UrgErrorModel& model,
                                      const ScanPose& pose, std::mt19937_64& rng);
 
 // The labelled point grid (Σr) of a tilt scan: lrf::assemble_tilt_scan (each valid range
 // mapped with the β of its own step, Eq. 4; holes NaN) with each point's truth label (0 for
 // holes). `truth[j]` belongs to raw.lines[j].
-cloud::PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
+PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
                                   const std::vector<std::vector<StepTruth>>& truth,
                                   const geometry::HeadKinematics& kinematics,
-                                  const lrf::UrgParameters& urg);
+                                  const UrgParameters& urg);
 
 }  // namespace osr::sim

@@ -37,18 +37,18 @@ TEST(LrfSimulatorTest, NoiseFreePointsLieOnTheSurfaceTheyAreLabelledWith) {
   for (std::size_t i = 0; i < scan.grid.size(); ++i) {
     if (!scan.grid.points[i].allFinite()) continue;
     const std::uint32_t label = scan.grid.labels[i];
-    ASSERT_NE(label, cloud::kLabelNone) << "noise-free points all have a surface";
+    ASSERT_NE(label, kLabelNone) << "noise-free points all have a surface";
     const Eigen::Vector3d p = scan.grid.points[i].cast<double>();  // Σr = Σw here
     ASSERT_LT(distance_to_label(scene, label, p), kOnSurfaceTolerance)
         << "point " << i << " label " << label;
     ++per_label[label];
   }
-  EXPECT_GT(per_label[cloud::kLabelFloor], 5000);
-  EXPECT_GT(per_label[cloud::kLabelWall], 100);
-  EXPECT_GT(per_label[cloud::kLabelKerb], 20);
-  EXPECT_GT(per_label[cloud::kLabelPedestrian], 20);
+  EXPECT_GT(per_label[kLabelFloor], 5000);
+  EXPECT_GT(per_label[kLabelWall], 100);
+  EXPECT_GT(per_label[kLabelKerb], 20);
+  EXPECT_GT(per_label[kLabelPedestrian], 20);
   int objects = 0;
-  for (const auto& [label, n] : per_label) objects += label >= cloud::kLabelObjectBase ? 1 : 0;
+  for (const auto& [label, n] : per_label) objects += label >= kLabelObjectBase ? 1 : 0;
   EXPECT_GE(objects, 3);
 }
 
@@ -119,7 +119,7 @@ TEST(LrfSimulatorTest, EdgesGiveBlackSpotsAndMixedReturnsAndPetLetsTheBeamThroug
         ++codes;
       }
       if (t.flags & kStepMixed) {
-        EXPECT_EQ(t.label, cloud::kLabelNone);
+        EXPECT_EQ(t.label, kLabelNone);
       }
     }
   ASSERT_GT(edges, 200);

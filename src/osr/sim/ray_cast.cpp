@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::sim {
 namespace {
@@ -248,8 +248,8 @@ bool any_hit(const Scene& scene, const Ray& ray, double t_max, std::span<const i
 }
 
 std::uint32_t hit_label(const Scene& scene, const Hit& hit) {
-  if (hit.primitive == kGroundPrimitive) return cloud::kLabelFloor;
-  if (hit.primitive < 0) return cloud::kLabelNone;
+  if (hit.primitive == kGroundPrimitive) return kLabelFloor;
+  if (hit.primitive < 0) return kLabelNone;
   return scene.primitives[static_cast<std::size_t>(hit.primitive)].label;
 }
 
@@ -286,7 +286,7 @@ double surface_distance(const Scene& scene, int primitive, const Eigen::Vector3d
 
 double distance_to_label(const Scene& scene, std::uint32_t label, const Eigen::Vector3d& q) {
   double best = std::numeric_limits<double>::infinity();
-  if (label == cloud::kLabelFloor) best = std::abs(q.z());
+  if (label == kLabelFloor) best = std::abs(q.z());
   for (std::size_t i = 0; i < scene.primitives.size(); ++i)
     if (scene.primitives[i].label == label)
       best = std::min(best, surface_distance(scene, static_cast<int>(i), q));

@@ -38,7 +38,7 @@ Hit cast_ray(const Scene& scene, const Ray& ray, double t_max, std::span<const i
 bool any_hit(const Scene& scene, const Ray& ray, double t_max, std::span<const int> candidates = {},
              bool use_candidates = false);
 
-// The label of what a hit hit (cloud::Label values; objects 100 + k).
+// The label of what a hit hit (Label values; objects 100 + k).
 std::uint32_t hit_label(const Scene& scene, const Hit& hit);
 
 // Distance (m) from p (Σw) to the surface of one primitive (or the ground).

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::sim {
 namespace {
@@ -52,7 +52,7 @@ TEST(RayCastTest, RayDownOntoAStandingCanHitsItsTop) {
   const Ray ray{can.base_world + Eigen::Vector3d(0, 0, 1.0), -Eigen::Vector3d::UnitZ()};
   const Hit hit = cast_ray(scene, ray, 10);
   ASSERT_TRUE(hit.hit());
-  EXPECT_EQ(hit_label(scene, hit), cloud::kLabelObjectBase);
+  EXPECT_EQ(hit_label(scene, hit), kLabelObjectBase);
   EXPECT_NEAR(hit.t, 1.0 - length, 1e-9);
   EXPECT_NEAR(hit.normal.z(), 1.0, 1e-9);
   // Beside the can the same ray reaches the floor at z = 0.

@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::sim {
 namespace {
@@ -249,14 +249,14 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
     }
   };
   add_long_box({far_x / 2 - 3, o.wall_left_y + 0.25, 2.25}, {far_x / 2 + 3, 0.25, 2.25},
-               Surface::kFacade, cloud::kLabelWall, srgb(200, 190, 170), 0);
+               Surface::kFacade, kLabelWall, srgb(200, 190, 170), 0);
   add_long_box({far_x / 2 - 3, -9.25, 2.0}, {far_x / 2 + 3, 0.25, 2.0}, Surface::kFacade,
-               cloud::kLabelWall, srgb(170, 160, 150), 1);
+               kLabelWall, srgb(170, 160, 150), 1);
   add_long_box({far_x + 0.25, (o.wall_left_y - 9.5) / 2, 3.0},
-               {0.25, (o.wall_left_y + 9.5) / 2, 3.0}, Surface::kFacade, cloud::kLabelWall,
+               {0.25, (o.wall_left_y + 9.5) / 2, 3.0}, Surface::kFacade, kLabelWall,
                srgb(190, 180, 165), 2);
   add_long_box({far_x / 2 - 3, o.kerb_right_y - 0.075, 0.06}, {far_x / 2 + 3, 0.075, 0.06},
-               Surface::kKerbStone, cloud::kLabelKerb, srgb(175, 175, 170), -1);
+               Surface::kKerbStone, kLabelKerb, srgb(175, 175, 170), -1);
 
   // Litter: non-overlapping footprints in the window ahead.
   std::vector<int> kinds;
@@ -302,7 +302,7 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
     p.world_from_local_rotation =
         frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
     p.world_from_local_translation = obj.base_world;
-    p.label = cloud::kLabelObjectBase + static_cast<std::uint32_t>(i);
+    p.label = kLabelObjectBase + static_cast<std::uint32_t>(i);
     p.owner = static_cast<int>(i);
     p.update_bound();
     s.primitives.push_back(p);
@@ -326,7 +326,7 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
         paper ? srgb(uniform(rng, 200, 245), uniform(rng, 200, 240), uniform(rng, 190, 235))
               : srgb(uniform(rng, 90, 170), uniform(rng, 60, 130), uniform(rng, 20, 50));
     s.primitives.push_back(make_box({c.x(), c.y(), half.z()}, half, uniform(rng, 0, 3.2),
-                                    paper ? Surface::kPaper : Surface::kLeaf, cloud::kLabelClutter,
+                                    paper ? Surface::kPaper : Surface::kLeaf, kLabelClutter,
                                     colour));
   }
 
@@ -348,7 +348,7 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
       Primitive p;
       p.surface = part == 3 ? Surface::kSkin : Surface::kCloth;
       p.colour = part < 2 ? ped.trousers : part == 3 ? ped.skin : ped.shirt;
-      p.label = cloud::kLabelPedestrian;
+      p.label = kLabelPedestrian;
       p.owner = i;
       s.primitives.push_back(p);
     }

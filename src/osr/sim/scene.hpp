@@ -40,7 +40,7 @@ struct Primitive {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // m, see Shape
   Eigen::Vector3f colour{0.5f, 0.5f, 0.5f};        // linear RGB albedo
   int kind = -1;            // litter kind (kRevolution), shop index (kFacade)
-  std::uint32_t label = 0;  // cloud::Label of its points
+  std::uint32_t label = 0;  // Label of its points
   int owner = -1;           // litter object index, pedestrian index, or -1
   Eigen::Vector3d bound_centre = Eigen::Vector3d::Zero();  // Σw
   double bound_radius = 0.0;                               // m
@@ -112,7 +112,7 @@ struct Scene {
   double time_s = 0.0;                // the time the dynamic parts are posed at
   std::vector<Primitive> primitives;  // static first, pedestrians' parts last
   std::size_t first_dynamic = 0;      // index of the first pedestrian primitive
-  std::vector<LitterObject> litter;   // label of object k = cloud::kLabelObjectBase + k
+  std::vector<LitterObject> litter;   // label of object k = kLabelObjectBase + k
   std::vector<Pedestrian> pedestrians;
   // Ground appearance (Σw): tile size, base albedo, stains as (x, y, radius, darkening).
   double tile_size = 0.30;  // m

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::sim {
 namespace {
@@ -37,7 +37,7 @@ TEST(SceneTest, LitterRestsOnTheGroundWithoutOverlapInsideTheWindow) {
       EXPECT_GE(d, o.litter_near_m - kind.length);
       EXPECT_LE(d, o.litter_far_m + kind.length);
       EXPECT_EQ(litter_primitive(s, static_cast<int>(k))->label,
-                cloud::kLabelObjectBase + static_cast<std::uint32_t>(k));
+                kLabelObjectBase + static_cast<std::uint32_t>(k));
     }
   }
 }

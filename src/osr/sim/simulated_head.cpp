@@ -40,7 +40,7 @@ std::string SimulatedHeadOptions::validate() const {
 }
 
 SimulatedHead::SimulatedHead(Scene scene, const geometry::HeadGeometry& geometry,
-                             const lrf::UrgParameters& urg, const SimulatedHeadOptions& options,
+                             const UrgParameters& urg, const SimulatedHeadOptions& options,
                              const geometry::Transform& world_from_robot)
     : scene_(std::move(scene)),
       geometry_(geometry),

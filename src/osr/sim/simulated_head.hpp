@@ -39,12 +39,12 @@ class SimulatedHead : public head::SensorHead {
  public:
   // Owns its copy of the scene. The robot stands at `world_from_robot` until moved.
   SimulatedHead(Scene scene, const geometry::HeadGeometry& geometry,
-                const lrf::UrgParameters& urg = {}, const SimulatedHeadOptions& options = {},
+                const UrgParameters& urg = {}, const SimulatedHeadOptions& options = {},
                 const geometry::Transform& world_from_robot = geometry::Transform::Identity());
 
   // head::SensorHead
   const geometry::HeadGeometry& geometry() const override { return geometry_; }
-  const lrf::UrgParameters& urg() const override { return urg_; }
+  const UrgParameters& urg() const override { return urg_; }
   head::Duration now() const override { return now_; }
   void wait(head::Duration duration) override;
   geometry::MotorAngles angles() const override;
@@ -67,7 +67,7 @@ class SimulatedHead : public head::SensorHead {
  private:
   Scene scene_;
   geometry::HeadGeometry geometry_;
-  lrf::UrgParameters urg_;
+  UrgParameters urg_;
   SimulatedHeadOptions options_;
   geometry::Transform world_from_robot_;
   StereoRenderer renderer_;
@@ -83,7 +83,7 @@ class SimulatedHead : public head::SensorHead {
 // point grid in Σr (scan.pcd) and the per-step truth.
 struct SimulatedTiltScan {
   lrf::RawTiltScan raw;
-  cloud::PointGrid grid;                      // WIDTH = steps, HEIGHT = lines; NaN holes
+  PointGrid grid;                      // WIDTH = steps, HEIGHT = lines; NaN holes
   std::vector<std::vector<StepTruth>> truth;  // [line][step]
 };
 

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 #include "osr/geometry/rotation.hpp"
 #include "osr/sim/camera_renderer.hpp"
 #include "osr/sim/scene.hpp"
@@ -46,7 +46,7 @@ Scene bottle_scene(const Scene& base, int kind, double distance, double rotation
   r.col(1) = z.cross(r.col(0));
   p.world_from_local_rotation = r;
   p.world_from_local_translation = obj.base_world;
-  p.label = cloud::kLabelObjectBase;
+  p.label = kLabelObjectBase;
   p.owner = 0;
   p.update_bound();
   s.primitives.push_back(p);

@@ -159,7 +159,7 @@ nlohmann::json truth_to_json(const SceneTruth& t) {
   j["lighting"] = t.lighting;
   j["objects"] = nlohmann::json::array();
   for (const auto& o : t.objects) {
-    j["objects"].push_back({{"label", cloud::kLabelObjectBase + o.index},
+    j["objects"].push_back({{"label", kLabelObjectBase + o.index},
                             {"kind", o.kind_name},
                             {"kind_index", o.kind},
                             {"class", to_string(o.cls)},
@@ -185,17 +185,17 @@ nlohmann::json truth_to_json(const SceneTruth& t) {
 
 cv::Vec3b label_colour(std::uint32_t label) {
   switch (label) {
-    case cloud::kLabelNone:
+    case kLabelNone:
       return {255, 255, 255};
-    case cloud::kLabelFloor:
+    case kLabelFloor:
       return {130, 130, 130};
-    case cloud::kLabelWall:
+    case kLabelWall:
       return {60, 100, 170};
-    case cloud::kLabelKerb:
+    case kLabelKerb:
       return {40, 200, 230};
-    case cloud::kLabelClutter:
+    case kLabelClutter:
       return {60, 170, 60};
-    case cloud::kLabelPedestrian:
+    case kLabelPedestrian:
       return {220, 60, 220};
     default:
       break;
@@ -203,15 +203,15 @@ cv::Vec3b label_colour(std::uint32_t label) {
   static const cv::Vec3b palette[] = {{0, 0, 255},   {255, 128, 0}, {0, 255, 255}, {255, 0, 128},
                                       {0, 255, 0},   {255, 255, 0}, {128, 0, 255}, {0, 128, 255},
                                       {255, 0, 255}, {128, 255, 0}};
-  return palette[(label - cloud::kLabelObjectBase) % 10];
+  return palette[(label - kLabelObjectBase) % 10];
 }
 
-cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const cloud::PointGrid& grid,
+cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const PointGrid& grid,
                   const SceneTruth& truth) {
   const int h = left.rows;
   cv::Mat l = left.clone(), r = right.clone();
   for (const auto& o : truth.objects) {
-    const cv::Vec3b c = label_colour(cloud::kLabelObjectBase + o.index);
+    const cv::Vec3b c = label_colour(kLabelObjectBase + o.index);
     for (const auto& [img, box] : {std::pair{&l, o.box_left}, std::pair{&r, o.box_right}}) {
       if (!box) continue;
       cv::rectangle(*img,
@@ -237,7 +237,7 @@ cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const cloud::PointG
     const cv::Point q = to_px(p.x(), p.y());
     if (q.x < 0 || q.y < 0 || q.x >= h || q.y >= h) continue;
     const std::uint32_t label = grid.has_labels() ? grid.labels[i] : 0;
-    if (label >= cloud::kLabelPedestrian) {  // small things drawn larger, to be seen
+    if (label >= kLabelPedestrian) {  // small things drawn larger, to be seen
       const cv::Vec3b c = label_colour(label);
       cv::circle(top, q, 1, cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
     } else {
@@ -245,7 +245,7 @@ cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const cloud::PointG
     }
   }
   for (const auto& o : truth.objects) {
-    const cv::Vec3b c = label_colour(cloud::kLabelObjectBase + o.index);
+    const cv::Vec3b c = label_colour(kLabelObjectBase + o.index);
     const Eigen::Vector3d a = o.centre_robot - o.axis_robot * (o.length / 2);
     const Eigen::Vector3d b = o.centre_robot + o.axis_robot * (o.length / 2);
     cv::circle(top, to_px(o.centre_robot.x(), o.centre_robot.y()),

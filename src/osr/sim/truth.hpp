@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/sim/camera_renderer.hpp"
 #include "osr/sim/scene.hpp"
@@ -71,7 +71,7 @@ cv::Vec3b label_colour(std::uint32_t label);
 
 // left | right (truth boxes drawn) | the grid's points seen from above in Σr (x up, y left),
 // 5 m × 5 m, coloured by label, with the objects' true axes.
-cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const cloud::PointGrid& grid,
+cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const PointGrid& grid,
                   const SceneTruth& truth);
 
 }  // namespace osr::sim

@@ -97,7 +97,7 @@ std::string PtyEmulatorOptions::validate() const {
   return faults.validate();
 }
 
-PtyEmulator::PtyEmulator(PtyEmulatorOptions options, RangeSource& ranges, lrf::UrgParameters urg,
+PtyEmulator::PtyEmulator(PtyEmulatorOptions options, RangeSource& ranges, UrgParameters urg,
                          UrgIdentity identity)
     : options_(std::move(options)),
       protocol_(std::move(urg), std::move(identity), ranges, options_.scan_period_s),

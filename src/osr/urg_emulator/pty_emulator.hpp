@@ -59,7 +59,7 @@ struct EmulatorCounters {
 
 class PtyEmulator {
  public:
-  PtyEmulator(PtyEmulatorOptions options, RangeSource& ranges, lrf::UrgParameters urg = {},
+  PtyEmulator(PtyEmulatorOptions options, RangeSource& ranges, UrgParameters urg = {},
               UrgIdentity identity = {});
   ~PtyEmulator();
   PtyEmulator(const PtyEmulator&) = delete;

@@ -291,7 +291,7 @@ TEST(PtyEmulatorTest, ServesTheTrafficOfHokuyosCLibrary) {
   EXPECT_EQ(pp->frame.status_line, "00P");
   const lrf::scip::KeyValueResult kv = lrf::scip::decode_key_values(pp->frame);
   ASSERT_TRUE(kv.ok()) << kv.detail;
-  lrf::UrgParameters params;
+  UrgParameters params;
   EXPECT_EQ(lrf::scip::parameters_from_pp(kv.values, params), lrf::scip::DecodeError::kNone);
   // get_distance: MD without BM, 10 frames, then QT (terminated CR+LF here: also accepted).
   port->write("MD0044072501000\r\n", quiet);

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 namespace osr::urg_emulator {
 
@@ -19,7 +19,7 @@ class RangeSource {
   // The raw values (mm; < DMIN = URG error code) of scan number `scan_index` taken at
   // `time_s` seconds after power-up, one per step 0..kLastStep (out.size() = kLastStep + 1).
   // Must be deterministic in (scan_index, time_s).
-  virtual void measure(const lrf::UrgParameters& urg, std::uint64_t scan_index, double time_s,
+  virtual void measure(const UrgParameters& urg, std::uint64_t scan_index, double time_s,
                        std::vector<std::uint16_t>& out) = 0;
 };
 

@@ -13,7 +13,7 @@ SimulatedSceneSource::SimulatedSceneSource(sim::Scene scene, geometry::HeadKinem
       model_(std::move(model)),
       seed_(seed) {}
 
-void SimulatedSceneSource::measure(const lrf::UrgParameters& urg, std::uint64_t scan_index,
+void SimulatedSceneSource::measure(const UrgParameters& urg, std::uint64_t scan_index,
                                    double time_s, std::vector<std::uint16_t>& out) {
   sim::ScanPose pose;
   pose.start = angles_;

@@ -19,7 +19,7 @@ class SimulatedSceneSource final : public RangeSource {
   SimulatedSceneSource(sim::Scene scene, geometry::HeadKinematics head,
                        geometry::MotorAngles angles, sim::UrgErrorModel model = {},
                        std::uint64_t seed = 1);
-  void measure(const lrf::UrgParameters& urg, std::uint64_t scan_index, double time_s,
+  void measure(const UrgParameters& urg, std::uint64_t scan_index, double time_s,
                std::vector<std::uint16_t>& out) override;
 
  private:

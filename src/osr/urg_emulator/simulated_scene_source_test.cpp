@@ -15,7 +15,7 @@ TEST(SimulatedSceneSourceTest, PlaneAndCylinderSceneGivesTheFloorWhenTilted) {
   const double tilt = 30.0 * M_PI / 180.0;
   SimulatedSceneSource source(sim::make_named_scene("plane-cylinder", 1), head, {0.0, tilt, 0.0},
                               sim::UrgErrorModel::noise_free());
-  const lrf::UrgParameters urg;
+  const UrgParameters urg;
   std::vector<std::uint16_t> a, b;
   source.measure(urg, 0, 0.0, a);
   source.measure(urg, 0, 0.0, b);

@@ -32,7 +32,7 @@ struct Cylinder {  // a circle in the scan plane, metres
 class SyntheticRoom final : public RangeSource {
  public:
   explicit SyntheticRoom(SyntheticRoomOptions options = {});
-  void measure(const lrf::UrgParameters& urg, std::uint64_t scan_index, double time_s,
+  void measure(const UrgParameters& urg, std::uint64_t scan_index, double time_s,
                std::vector<std::uint16_t>& out) override;
   // The noise-free distance (m) along the beam at angle `theta` (rad, Σl) and the cosine of
   // its incidence; infinity when nothing is hit.

@@ -25,7 +25,7 @@ TEST(SyntheticRoomTest, DefaultRoomDistancesWorkedByHand) {
 
 TEST(SyntheticRoomTest, ScansAreNoisyDeterministicAndCarryErrorCodes) {
   SyntheticRoom room;
-  const lrf::UrgParameters urg;
+  const UrgParameters urg;
   std::vector<std::uint16_t> a, b, c;
   room.measure(urg, 5, 0.5, a);
   room.measure(urg, 5, 0.5, b);

@@ -7,7 +7,7 @@ namespace osr::urg_emulator {
 
 namespace scip = lrf::scip;
 
-UrgProtocol::UrgProtocol(lrf::UrgParameters urg, UrgIdentity identity, RangeSource& ranges,
+UrgProtocol::UrgProtocol(UrgParameters urg, UrgIdentity identity, RangeSource& ranges,
                          double scan_period_s)
     : urg_(std::move(urg)),
       id_(std::move(identity)),

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "osr/lrf/scip_codec.hpp"
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 #include "osr/urg_emulator/range_source.hpp"
 
 namespace osr::urg_emulator {
@@ -36,7 +36,7 @@ struct SentScan {
 class UrgProtocol {
  public:
   // `scan_period_s` = 0 takes 60/SCAN of `urg` (100 ms); tests may run faster.
-  UrgProtocol(lrf::UrgParameters urg, UrgIdentity identity, RangeSource& ranges,
+  UrgProtocol(UrgParameters urg, UrgIdentity identity, RangeSource& ranges,
               double scan_period_s = 0.0);
 
   // The reply bytes to one command line (terminator removed) received at `now_s` seconds
@@ -62,7 +62,7 @@ class UrgProtocol {
                      std::string_view status);
   std::uint32_t timer_ms(double t_s) const;
 
-  lrf::UrgParameters urg_;
+  UrgParameters urg_;
   UrgIdentity id_;
   RangeSource& ranges_;
   double period_s_;

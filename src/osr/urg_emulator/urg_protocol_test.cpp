@@ -12,7 +12,7 @@ namespace scip = lrf::scip;
 // Range of step s = 1000 + s mm, except a few error codes, and scan k adds k mm.
 class RampSource final : public RangeSource {
  public:
-  void measure(const lrf::UrgParameters&, std::uint64_t scan_index, double,
+  void measure(const UrgParameters&, std::uint64_t scan_index, double,
                std::vector<std::uint16_t>& out) override {
     out.resize(kLastStep + 1);
     for (int s = 0; s <= kLastStep; ++s)
@@ -35,7 +35,7 @@ scip::Frame one_frame(const std::string& bytes) {
 class UrgProtocolTest : public ::testing::Test {
  protected:
   RampSource ramp_;
-  UrgProtocol urg_{lrf::UrgParameters{}, UrgIdentity{}, ramp_};
+  UrgProtocol urg_{UrgParameters{}, UrgIdentity{}, ramp_};
 };
 
 TEST_F(UrgProtocolTest, AnswersVvPpIiAsAUrg04lx) {
@@ -45,7 +45,7 @@ TEST_F(UrgProtocolTest, AnswersVvPpIiAsAUrg04lx) {
   EXPECT_EQ(vv.values.at("PROT"), "SCIP 2.0");
   const scip::KeyValueResult pp = scip::decode_key_values(one_frame(urg_.handle("PP", 0)));
   ASSERT_TRUE(pp.ok());
-  lrf::UrgParameters p;
+  UrgParameters p;
   ASSERT_EQ(scip::parameters_from_pp(pp.values, p), scip::DecodeError::kNone);
   EXPECT_EQ(p.first_step, 44);
   EXPECT_EQ(p.last_step, 725);

@@ -1,13 +1,11 @@
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 #include <gtest/gtest.h>
 
-#include <numbers>
+#include "osr/core/units.hpp"
 
-namespace osr::lrf {
+namespace osr {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(UrgParametersTest, StepAnglesMatchTheUrg04lx) {
   const UrgParameters urg;
@@ -29,4 +27,4 @@ TEST(UrgParametersTest, PointsLieInTheScanPlaneCounterClockwise) {
 }
 
 }  // namespace
-}  // namespace osr::lrf
+}  // namespace osr

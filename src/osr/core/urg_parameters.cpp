@@ -1,11 +1,11 @@
-#include "osr/lrf/urg_parameters.hpp"
+#include "osr/core/urg_parameters.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace osr::lrf {
+namespace osr {
 
-double UrgParameters::step_angle(int step) const {
+double UrgParameters::step_angle(double step) const {
   return (step - front_step) * 2.0 * std::numbers::pi / angular_resolution;
 }
 
@@ -29,4 +29,4 @@ std::string UrgParameters::validate() const {
   return {};
 }
 
-}  // namespace osr::lrf
+}  // namespace osr

@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-namespace osr::cloud {
+namespace osr {
 
 // Point labels of simulated ground truth (the `label` field of scan.pcd).
 enum Label : std::uint32_t {
@@ -46,4 +46,4 @@ struct PointGrid {
   }
 };
 
-}  // namespace osr::cloud
+}  // namespace osr

@@ -1,8 +1,8 @@
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 #include <gtest/gtest.h>
 
-namespace osr::cloud {
+namespace osr {
 namespace {
 
 TEST(PointGridTest, NewGridIsAllHolesAndRowMajor) {
@@ -20,4 +20,4 @@ TEST(PointGridTest, NewGridIsAllHolesAndRowMajor) {
 }
 
 }  // namespace
-}  // namespace osr::cloud
+}  // namespace osr

@@ -1,8 +1,8 @@
-#include "osr/cloud/point_grid.hpp"
+#include "osr/core/point_grid.hpp"
 
 #include <algorithm>
 
-namespace osr::cloud {
+namespace osr {
 
 PointGrid::PointGrid(int width_, int height_)
     : width(width_),
@@ -20,4 +20,4 @@ bool PointGrid::consistent() const {
          (labels.empty() || labels.size() == points.size());
 }
 
-}  // namespace osr::cloud
+}  // namespace osr

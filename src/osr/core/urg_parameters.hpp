@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <string>
 
-namespace osr::lrf {
+namespace osr {
 
 struct UrgParameters {
   std::string model = "URG-04LX";  // MODL
@@ -18,8 +18,9 @@ struct UrgParameters {
   int front_step = 384;            // AFRT: the step along Σl's x axis
   int scan_rpm = 600;              // SCAN: motor speed, so 60/600 s = 100 ms per scan
 
-  // Angle of a step in Σl, rad, counter-clockwise seen from above: (s − AFRT)·2π/ARES.
-  double step_angle(int step) const;
+  // Angle of a step in Σl, rad, counter-clockwise seen from above: (s − AFRT)·2π/ARES. Steps
+  // may be fractional (a beam between two steps).
+  double step_angle(double step) const;
   // Seconds per scan (60 / SCAN).
   double scan_period_s() const;
   // Steps of the forward field the chapter uses: AFRT ± half of `field_deg` (170° → ±242).
@@ -29,4 +30,4 @@ struct UrgParameters {
   std::string validate() const;
 };
 
-}  // namespace osr::lrf
+}  // namespace osr
