@@ -29,7 +29,7 @@ add_dependencies(sim_cli_test osr_cli)
 # osr train / detect / eval detect (issue 5).
 osr_add_test(cli_vision_test
   SOURCES cli_vision_test.cpp
-  DEPS osr_vision nlohmann_json::nlohmann_json opencv_imgcodecs)
+  DEPS osr_vision osr_synthetic nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_compile_definitions(cli_vision_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(cli_vision_test osr_cli)
 osr_add_test(scan_cli_test

@@ -13,7 +13,7 @@
 
 #include "cli_test_util.hpp"
 #include "osr/vision/eigen_model.hpp"
-#include "osr/vision/synthetic_bottles.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
 
 namespace osr {
 namespace {
@@ -46,13 +46,13 @@ class CliVisionTest : public ::testing::Test {
     dir_ = process_dir();
     fs::remove_all(dir_);
     fs::create_directories(dir_ + "/templates");
-    const auto set = vision::synthetic_template_set(2, 12);
+    const auto set = synthetic::synthetic_template_set(2, 12);
     for (size_t i = 0; i < set.size(); ++i)
       cv::imwrite(dir_ + "/templates/t" + std::to_string(100 + i) + ".png", set[i]);
     std::mt19937_64 rng(3);
-    cv::Mat frame = vision::synthetic_ground({640, 480}, rng);
-    vision::paste_template(frame, set[5], {300, 330}, 1.0, true);  // near the bottom centre
-    vision::paste_template(frame, set[14], {20, 20}, 1.0, true);
+    cv::Mat frame = synthetic::synthetic_ground({640, 480}, rng);
+    synthetic::paste_template(frame, set[5], {300, 330}, 1.0, true);  // near the bottom centre
+    synthetic::paste_template(frame, set[14], {20, 20}, 1.0, true);
     cv::imwrite(dir_ + "/frame.png", frame);
     const auto r = run_osr("train --templates " + dir_ + "/templates --out " + dir_ +
                            "/model.osr --k 12 --montage " + dir_ + "/montage.png --json");
@@ -138,14 +138,14 @@ TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
   const std::string voc = dir_ + "/voc";
   fs::create_directories(voc);
   std::mt19937_64 rng(8);
-  const auto set = vision::synthetic_template_set(2, 12);
+  const auto set = synthetic::synthetic_template_set(2, 12);
   // The annotation is the bottle itself: the template's object box, halved, at (60, 40).
   const cv::Rect2f object = vision::template_object_box(set[3], set[3].cols, set[3].rows);
   const int x0 = 60 + cvRound(object.x / 2), y0 = 40 + cvRound(object.y / 2);
   const int x1 = x0 + cvRound(object.width / 2), y1 = y0 + cvRound(object.height / 2);
   for (const char* name : {"a", "b"}) {
-    cv::Mat photo = vision::synthetic_ground({320, 240}, rng);
-    vision::paste_template(photo, set[3], {60, 40}, 0.5, true);  // 75×55 at (60, 40)
+    cv::Mat photo = synthetic::synthetic_ground({320, 240}, rng);
+    synthetic::paste_template(photo, set[3], {60, 40}, 0.5, true);  // 75×55 at (60, 40)
     cv::imwrite(voc + "/" + std::string(name) + ".png", photo);
     std::ofstream(voc + "/" + std::string(name) + ".xml")
         << "<annotation><filename>" << name << ".png</filename><size><width>320</width>"
@@ -191,7 +191,7 @@ TEST_F(CliVisionTest, TrainTakesObjectBoxesFromTemplatesJson) {
   // tell the bottle, templates.json's object_box does.
   const std::string d = dir_ + "/floor_templates";
   fs::create_directories(d);
-  const auto set = vision::synthetic_template_set(1, 12);
+  const auto set = synthetic::synthetic_template_set(1, 12);
   nlohmann::json index = {{"templates", nlohmann::json::array()}};
   std::vector<cv::Rect> boxes;
   for (size_t i = 0; i < set.size(); ++i) {

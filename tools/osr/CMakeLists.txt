@@ -8,10 +8,9 @@ add_executable(osr_cli
   cmd_bench_lrf.cpp
   cmd_scan.cpp
   cmd_eval_scan.cpp
-  cmd_bench_scan.cpp
-  scan_render.cpp)
+  cmd_bench_scan.cpp)
 set_target_properties(osr_cli PROPERTIES OUTPUT_NAME osr)
-target_link_libraries(osr_cli PRIVATE osr_app osr_io osr_geometry osr_lrf CLI11::CLI11
+target_link_libraries(osr_cli PRIVATE osr_eval osr_draw osr_synthetic osr_io osr_geometry osr_lrf CLI11::CLI11
                       nlohmann_json::nlohmann_json opencv_imgcodecs)
 target_link_libraries(osr_cli PRIVATE osr_cloud opencv_imgproc)
 target_compile_definitions(osr_cli PRIVATE OSR_VERSION="${PROJECT_VERSION}")
@@ -22,9 +21,8 @@ target_link_libraries(osr_cli PRIVATE osr_sim)
 
 # Eigenspace bottle detection (issue 5).
 target_sources(osr_cli PRIVATE cmd_train.cpp cmd_detect.cpp cmd_eval_detect.cpp
-               cmd_bench_detect.cpp template_sources.cpp eval_detect_scenes.cpp)
-target_link_libraries(osr_cli PRIVATE osr_vision ${OSR_FFTW3F_LIBRARY} Threads::Threads)
-target_include_directories(osr_cli PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
+               cmd_bench_detect.cpp)
+target_link_libraries(osr_cli PRIVATE osr_vision)
 
 # `osr bench scan`'s baseline, PCL's RANSAC plane segmentation: benchmark-only (make bench).
 # Debian 12's PCL config fails on its VTK dependency unless VTK lookup is disabled.

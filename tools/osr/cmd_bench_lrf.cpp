@@ -6,9 +6,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "osr/app/bench_harness.hpp"
+#include "osr/eval/bench_report.hpp"
 #include "osr/lrf/scip_codec.hpp"
-#include "osr/urg_emulator/synthetic_room.hpp"
+#include "osr/synthetic/synthetic_room.hpp"
 
 namespace osr::tools {
 namespace {
@@ -21,7 +21,7 @@ struct BenchLrfOptions {
 void run(const BenchLrfOptions& o) {
   namespace scip = lrf::scip;
   const UrgParameters urg;
-  urg_emulator::SyntheticRoom room;
+  synthetic::SyntheticRoom room;
   const scip::ScanRequest request;  // MD0044072501000: 682 values, the full field
   // A stream of distinct MD data frames of the synthetic room, as the device sends them.
   std::string stream;
@@ -35,7 +35,7 @@ void run(const BenchLrfOptions& o) {
                                       scip::Encoding::kThreeChar);
   }
   std::size_t decoded = 0;
-  app::BenchReport report("lrf");
+  eval::BenchReport report("lrf");
   const double frame_ms = report.time_case("frame_md", [&] {
     scip::FrameParser parser;
     parser.feed(stream);

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "osr/app/bench_harness.hpp"
+#include "osr/eval/bench_report.hpp"
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
-#include "osr/cloud/synthetic_scene.hpp"
+#include "osr/synthetic/synthetic_scene.hpp"
 #ifdef OSR_HAVE_PCL
 #include "pcl_ransac.hpp"
 #endif
@@ -33,21 +33,21 @@ struct BenchScanOptions {
 // A street scene: floor, a wall 2.5 m ahead, three bottles; `points` grid points (485 beams ×
 // rows, the tilt step shrunk to fit).
 PointGrid bench_cloud(int points) {
-  cloud::SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back({});
-  cloud::SyntheticPlane wall;
+  synthetic::SyntheticPlane wall;
   wall.normal = {-1, 0, 0};
   wall.offset = -2.5;
   wall.label = kLabelWall;
   scene.planes.push_back(wall);
-  scene.cylinders.push_back(cloud::lying_bottle(scene.planes[0], {0.8, 0.1, 0}, 0.5, 0.035, 0.22));
-  scene.cylinders.push_back(cloud::lying_bottle(scene.planes[0], {1.3, -0.4, 0}, -1.0, 0.04, 0.28));
-  scene.cylinders.push_back(cloud::standing_bottle(scene.planes[0], {1.6, 0.5, 0}, 0.033, 0.2));
-  cloud::SyntheticScanOptions scan;
+  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {0.8, 0.1, 0}, 0.5, 0.035, 0.22));
+  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.3, -0.4, 0}, -1.0, 0.04, 0.28));
+  scene.cylinders.push_back(synthetic::standing_bottle(scene.planes[0], {1.6, 0.5, 0}, 0.033, 0.2));
+  synthetic::SyntheticScanOptions scan;
   const int rows = std::max(2, points / (2 * scan.half_width_steps + 1));
   scan.tilt_step = (scan.tilt_max - scan.tilt_min) / (rows - 1);
   std::mt19937_64 rng(42);
-  return cloud::render_synthetic_scan(scene, scan, rng);
+  return synthetic::render_synthetic_scan(scene, scan, rng);
 }
 
 // F1 of `inliers` against the points labelled floor.
@@ -77,9 +77,9 @@ constexpr const char* kNote =
     "normals (RANSAC uses none); all methods: inliers within 10 mm of the plane";
 
 void run(const BenchScanOptions& o) {
-  app::BenchOptions bench_options;
+  eval::BenchOptions bench_options;
   bench_options.runs = o.runs;
-  app::BenchReport report("scan", bench_options);
+  eval::BenchReport report("scan", bench_options);
   double valid_20k = 1, valid_400k = 1;
   for (const auto& [label, n] : {std::pair{"20k", 20000}, {"100k", 100000}, {"400k", 400000}}) {
     const PointGrid grid = bench_cloud(n);
@@ -93,7 +93,7 @@ void run(const BenchScanOptions& o) {
     cloud::PsfOptions psf;
     psf.max_planes = 1;
     psf.tolerance = kInlierDistance;
-    psf.viewpoint = cloud::SyntheticScanOptions{}.kinematics.pivot_in_robot;
+    psf.viewpoint = synthetic::SyntheticScanOptions{}.kinematics.pivot_in_robot;
     cloud::PlaneSet psf_planes;
     const double psf_ms =
         report.time_case("psf_" + tag, [&] { psf_planes = cloud::find_planes_psf(grid, psf); });

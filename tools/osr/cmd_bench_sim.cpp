@@ -6,7 +6,8 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "osr/app/bench_harness.hpp"
+#include "osr/geometry/standard_pose.hpp"
+#include "osr/eval/bench_report.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/sim/camera_renderer.hpp"
@@ -27,10 +28,10 @@ void run(const BenchSimOptions& o) {
   if (o.runs < 1) throw io::InputError("--runs", "", "must be >= 1");
   const geometry::HeadGeometry geo = io::default_head_geometry();
   sim::Scene scene = sim::make_street_scene(o.seed);
-  app::BenchOptions bo;
+  eval::BenchOptions bo;
   bo.runs = o.runs;
-  app::BenchReport report("sim", bo);
-  const geometry::MotorAngles angles{0.0, 25.0 * 3.14159265358979 / 180.0, 0.0};
+  eval::BenchReport report("sim", bo);
+  const geometry::MotorAngles angles = geometry::kStandardHeadAngles;
   const geometry::Transform robot = geometry::Transform::Identity();
   for (int threads : {o.threads, 1}) {
     sim::CameraOptions co;

@@ -4,12 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "commands.hpp"
 #include "head_options.hpp"
-#include "osr/app/geometry_demo.hpp"
+#include "osr/draw/geometry_demo_view.hpp"
+#include "osr/geometry/forward_scan.hpp"
+#include "osr/io/image_files.hpp"
 #include "osr/io/config_error.hpp"
 
 namespace osr::tools {
@@ -23,7 +24,7 @@ struct DemoOptions {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-void print_camera_summary(const char* name, const app::GeometryDemoResult& r, bool left) {
+void print_camera_summary(const char* name, const geometry::GeometryDemoResult& r, bool left) {
   double bmin = 1e9, bmax = -1e9, umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
   int hits = 0;
   for (const auto& beam : r.beams) {
@@ -52,11 +53,11 @@ std::string pixel_text(const geometry::Projection& p) {
 
 void run(const DemoOptions& o) {
   const geometry::HeadGeometry head = o.head.load_head();
-  app::GeometryDemoOptions options;
+  geometry::GeometryDemoOptions options;
   options.range_m = o.range_m;
   options.angles = o.head.angles(head);
   const UrgParameters urg;
-  const app::GeometryDemoResult r = app::map_forward_scan(head, urg, options);
+  const geometry::GeometryDemoResult r = geometry::map_forward_scan(head, urg, options);
 
   std::printf("osr demo: geometry of the sensor head (%s)\n", o.head.config_name().c_str());
   std::printf("URG-04LX forward %.0f° scan, every beam at %.2f m: %zu beams, steps %d..%d\n",
@@ -79,8 +80,7 @@ void run(const DemoOptions& o) {
   }
   std::filesystem::create_directories(o.out_dir);
   const std::string png = (std::filesystem::path(o.out_dir) / "geometry.png").string();
-  if (!cv::imwrite(png, app::render_geometry_demo(head, r, options)))
-    throw io::InputError(png, "", "cannot write PNG");
+  io::write_image(draw::render_geometry_demo(head, r, options), png);
   std::printf("\nwrote %s (left | right | top view)\n", png.c_str());
 }
 

@@ -9,11 +9,12 @@
 #include <string>
 
 #include "commands.hpp"
+#include "osr/draw/detections_view.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/vision/subspace_detector.hpp"
-#include "template_sources.hpp"
+#include "osr/eval/peak_memory.hpp"
 
 namespace osr::tools {
 namespace {
@@ -26,23 +27,6 @@ struct DetectOptions {
   bool single_scale = false;
   bool json = false;
 };
-
-cv::Mat annotate(const cv::Mat& gray, const std::vector<vision::Detection>& dets,
-                 std::optional<size_t> target) {
-  cv::Mat out;
-  cv::cvtColor(gray, out, cv::COLOR_GRAY2BGR);
-  for (size_t i = 0; i < dets.size(); ++i) {
-    const bool is_target = target && *target == i;
-    const cv::Scalar colour = is_target ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 0);
-    const cv::Rect box(cvRound(dets[i].box.x), cvRound(dets[i].box.y), cvRound(dets[i].box.width),
-                       cvRound(dets[i].box.height));
-    cv::rectangle(out, box, colour, is_target ? 3 : 1);
-    char label[32];
-    std::snprintf(label, sizeof label, "%.2f", dets[i].score);
-    cv::putText(out, label, box.tl() + cv::Point(3, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1);
-  }
-  return out;
-}
 
 void run(DetectOptions o) {
   if (o.single_scale) o.detector.scales = {1.0};
@@ -70,7 +54,7 @@ void run(DetectOptions o) {
   const auto target = vision::select_target(dets, gray.size());
   const double setup_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   const double ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
-  if (!o.out.empty()) io::write_image(annotate(gray, dets, target), o.out);
+  if (!o.out.empty()) io::write_image(draw::draw_detections(gray, dets, target), o.out);
   if (o.json) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& d : dets)
@@ -87,7 +71,7 @@ void run(DetectOptions o) {
                         {"setup_ms", setup_ms},
                         {"levels", detector.levels()},
                         {"image", {gray.cols, gray.rows}},
-                        {"peak_memory_mib", peak_memory_mib()}};
+                        {"peak_memory_mib", eval::peak_memory_mib()}};
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
@@ -100,7 +84,7 @@ void run(DetectOptions o) {
                 d.score, d.scale, d.transposed ? "  transposed" : "");
   }
   std::printf("target: %s\n", target ? std::to_string(*target).c_str() : "none");
-  std::printf("peak memory: %.1f MiB\n", peak_memory_mib());
+  std::printf("peak memory: %.1f MiB\n", eval::peak_memory_mib());
   if (!o.out.empty()) std::printf("annotated: %s\n", o.out.c_str());
 }
 

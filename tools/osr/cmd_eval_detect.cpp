@@ -2,25 +2,16 @@
 // annotated photos (Pascal-VOC), for a model trained on the simulator's templates and for one
 // trained on real crops of the other half of the photos.
 
-#include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
-#include <set>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
-#include "eval_detect_scenes.hpp"
-#include "osr/io/config_error.hpp"
+#include "osr/eval/detect_photos.hpp"
+#include "osr/eval/detect_scenes.hpp"
+#include "osr/eval/simulator_templates.hpp"
 #include "osr/io/eigen_model_file.hpp"
-#include "osr/io/image_files.hpp"
-#include "osr/io/voc_annotation.hpp"
-#include "osr/sim/templates.hpp"
-#include "osr/vision/detection_metrics.hpp"
-#include "osr/vision/subspace_detector.hpp"
-#include "template_sources.hpp"
 
 namespace osr::tools {
 namespace {
@@ -41,162 +32,83 @@ struct EvalOptions {
   bool json = false;
 };
 
-const std::vector<double> kSweep = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
-
-struct ModelResult {
-  std::string name;
-  std::string trained_on;
-  int templates = 0;
-  std::map<double, vision::MatchCounts> at;  // threshold → counts
-  double mean_ms = 0;
-};
-
-ModelResult evaluate(const std::string& name, const std::string& trained_on,
-                     const vision::EigenModel& model, const std::vector<io::VocAnnotation>& test,
-                     const EvalOptions& o) {
-  ModelResult res;
-  res.name = name;
-  res.trained_on = trained_on;
-  res.templates = model.templates;
-  vision::DetectorOptions d;
-  d.threshold = std::min(kSweep.front(), o.threshold);
-  d.transposed_too = true;  // real bottles lie along either axis of the photo
-  d.min_ncc = o.min_ncc;
-  d.max_detections = 200;
-  std::map<std::pair<int, int>, std::unique_ptr<vision::SubspaceDetector>> detectors;
-  double total_ms = 0;
-  for (const auto& a : test) {
-    const cv::Mat photo = io::read_gray_image(a.image_path);
-    cv::Mat gray;
-    cv::resize(photo, gray, cv::Size(), o.upscale, o.upscale,
-               o.upscale > 1 ? cv::INTER_LINEAR : cv::INTER_AREA);
-    auto& det = detectors[{gray.cols, gray.rows}];
-    if (!det) det = std::make_unique<vision::SubspaceDetector>(model, gray.size(), d);
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto found = det->detect(gray);
-    total_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const double sx = static_cast<double>(gray.cols) / a.width;
-    const double sy = static_cast<double>(gray.rows) / a.height;
-    std::vector<cv::Rect2d> truth;
-    for (const auto& obj : a.objects)
-      truth.emplace_back(obj.box.x * sx, obj.box.y * sy, obj.box.width * sx, obj.box.height * sy);
-    std::set<double> thresholds(kSweep.begin(), kSweep.end());
-    thresholds.insert(o.threshold);
-    for (double th : thresholds) {
-      std::vector<vision::Detection> kept;
-      for (const auto& f : found)
-        if (f.score >= th) kept.push_back(f);
-      res.at[th] += vision::match_detections(kept, truth, 0.5);
-    }
-  }
-  res.mean_ms = test.empty() ? 0 : total_ms / test.size();
-  return res;
-}
-
-nlohmann::json counts_json(const vision::MatchCounts& c) {
-  return {{"precision", c.precision()},
-          {"recall", c.recall()},
-          {"true_positives", c.true_positives},
-          {"false_positives", c.false_positives},
-          {"false_negatives", c.false_negatives}};
-}
-
-SimulatorTemplates simulator_set(const EvalOptions& o) {
+eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
   return {o.sunny_templates, o.sun_azimuths, o.ground_templates};
 }
 
+void print_scenes(const eval::SceneDetectionReport& r) {
+  std::printf(
+      "osr eval detect: %d simulated street scenes from seed %llu, model %s (%d×%d, K %d)\n",
+      r.scenes, static_cast<unsigned long long>(r.first_seed), r.model.c_str(), r.template_width,
+      r.template_height, r.k);
+  std::printf("  to find: %s\n", r.to_find.c_str());
+  std::printf("  IoU ≥ 0.5, %.0f ms per frame\n", r.mean_ms_per_frame);
+  for (const eval::LightingResult& e : r.by_lighting) {
+    std::printf("\n%s: %d scenes\n", e.lighting.c_str(), e.scenes);
+    std::printf("  %6s %9s %7s %5s %5s %5s %7s\n", "R_th", "precision", "recall", "tp", "fp", "fn",
+                "ignored");
+    for (const eval::ThresholdCounts& t : e.sweep)
+      std::printf("  %6.2f %9.3f %7.3f %5d %5d %5d %7d%s\n", t.threshold, t.counts.precision(),
+                  t.counts.recall(), t.counts.true_positives, t.counts.false_positives,
+                  t.counts.false_negatives, t.counts.ignored,
+                  t.threshold == r.threshold ? "  ← R_th" : "");
+  }
+  std::printf("\nprecision %.3f recall %.3f (R_th %.2f, all scenes)\n", r.all.precision(),
+              r.all.recall(), r.threshold);
+}
+
+void print_photos(const eval::PhotoDetectionReport& r) {
+  std::printf(
+      "osr eval detect on %s: %zu test photos (odd-numbered), %zu boxes, IoU ≥ 0.5, "
+      "photos ×%.1f, both axes searched\n",
+      r.data.c_str(), r.test_photos, r.test_boxes, r.upscale);
+  for (const auto& m : r.models) {
+    std::printf("\n%s (%d templates: %s), %.0f ms per photo\n", m.name.c_str(), m.templates,
+                m.trained_on.c_str(), m.mean_ms);
+    std::printf("  %6s %9s %7s %5s %5s %5s\n", "R_th", "precision", "recall", "tp", "fp", "fn");
+    for (const auto& [th, c] : m.at)
+      std::printf("  %6.2f %9.3f %7.3f %5d %5d %5d%s\n", th, c.precision(), c.recall(),
+                  c.true_positives, c.false_positives, c.false_negatives,
+                  th == r.threshold ? "  ← R_th" : "");
+  }
+  const eval::ModelResult& main = r.models.back();
+  const vision::MatchCounts& headline = main.at.at(r.threshold);
+  std::printf("\nprecision %.3f recall %.3f (%s, R_th %.2f)\n", headline.precision(),
+              headline.recall(), main.name.c_str(), r.threshold);
+}
+
 void run(const EvalOptions& o) {
+  const bool given = !o.model.empty();
+  std::optional<vision::EigenModel> model;
+  if (given) model = io::read_eigen_model(o.model);
   if (o.scenes > 0) {
-    SceneEvalOptions so;
+    eval::SceneEvalOptions so;
     so.scenes = o.scenes;
     so.first_seed = o.first_seed;
     so.threshold = o.threshold;
     so.min_ncc = o.min_ncc;
-    const bool given = !o.model.empty();
-    const SimulatorTemplates set = simulator_set(o);
-    const vision::EigenModel model = given
-                                         ? io::read_eigen_model(o.model)
-                                         : simulator_template_model(o.size[0], o.size[1], o.k, set);
-    const nlohmann::json r = evaluate_on_scenes(
-        model, given ? o.model : "simulator_templates (" + describe(set) + ")", so);
+    const eval::SimulatorTemplates set = simulator_set(o);
+    if (!model) model = eval::simulator_template_model(o.size[0], o.size[1], o.k, set);
+    const eval::SceneDetectionReport r = eval::evaluate_on_scenes(
+        *model, given ? o.model : "simulator_templates (" + eval::describe(set) + ")", so);
     if (o.json)
-      std::printf("%s\n", r.dump(2).c_str());
+      std::printf("%s\n", eval::to_json(r).dump(2).c_str());
     else
-      print_scene_evaluation(r);
+      print_scenes(r);
     return;
   }
   if (o.voc_dir.empty()) throw CLI::RequiredError("--voc (or --scenes)");
-  const auto all = io::read_voc_folder(o.voc_dir);
-  const auto train = voc_half(all, 0);
-  const auto test = voc_half(all, 1);
-  size_t test_boxes = 0;
-  for (const auto& a : test) test_boxes += a.objects.size();
-  std::vector<ModelResult> results;
-  vision::TrainingOptions t;
-  t.k = o.k;
-  if (!o.model.empty()) {
-    results.push_back(evaluate("given_model", o.model, io::read_eigen_model(o.model), test, o));
-  } else {
-    // The simulator's templates as the chapter shot them: the 432 subset (osr sim templates
-    // --chapter-432), converted to luminance, at the chapter's 150×110.
-    const SimulatorTemplates set = simulator_set(o);
-    results.push_back(evaluate("simulator_templates",
-                               describe(set) + " (12 kinds, 3 per depression angle, 36 rotations)",
-                               simulator_template_model(t.width, t.height, t.k, set), test, o));
-    auto real = vision::train_eigen_model(templates_from_voc(train), t);
-    if (!real.model) throw io::InputError(o.voc_dir, "", real.error);
-    results.push_back(evaluate("real_crops",
-                               "crops of the even-numbered photos (" +
-                                   std::to_string(train.size()) + "), aligned and augmented",
-                               *real.model, test, o));
-  }
-  const ModelResult& main = results.back();
-  const vision::MatchCounts& headline = main.at.at(o.threshold);
-  if (o.json) {
-    nlohmann::json models = nlohmann::json::object();
-    for (const auto& r : results) {
-      nlohmann::json sweep = nlohmann::json::array();
-      for (const auto& [th, c] : r.at) {
-        nlohmann::json row = counts_json(c);
-        row["threshold"] = th;
-        sweep.push_back(row);
-      }
-      nlohmann::json m = counts_json(r.at.at(o.threshold));
-      m["trained_on"] = r.trained_on;
-      m["templates"] = r.templates;
-      m["mean_ms_per_photo"] = r.mean_ms;
-      m["sweep"] = sweep;
-      models[r.name] = m;
-    }
-    const nlohmann::json j = {{"precision", headline.precision()},
-                              {"recall", headline.recall()},
-                              {"model", main.name},
-                              {"threshold", o.threshold},
-                              {"iou", 0.5},
-                              {"test_photos", test.size()},
-                              {"test_boxes", test_boxes},
-                              {"upscale", o.upscale},
-                              {"data", o.voc_dir},
-                              {"models", models}};
-    std::printf("%s\n", j.dump(2).c_str());
-    return;
-  }
-  std::printf(
-      "osr eval detect on %s: %zu test photos (odd-numbered), %zu boxes, IoU ≥ 0.5, "
-      "photos ×%.1f, both axes searched\n",
-      o.voc_dir.c_str(), test.size(), test_boxes, o.upscale);
-  for (const auto& r : results) {
-    std::printf("\n%s (%d templates: %s), %.0f ms per photo\n", r.name.c_str(), r.templates,
-                r.trained_on.c_str(), r.mean_ms);
-    std::printf("  %6s %9s %7s %5s %5s %5s\n", "R_th", "precision", "recall", "tp", "fp", "fn");
-    for (const auto& [th, c] : r.at)
-      std::printf("  %6.2f %9.3f %7.3f %5d %5d %5d%s\n", th, c.precision(), c.recall(),
-                  c.true_positives, c.false_positives, c.false_negatives,
-                  th == o.threshold ? "  ← R_th" : "");
-  }
-  std::printf("\nprecision %.3f recall %.3f (%s, R_th %.2f)\n", headline.precision(),
-              headline.recall(), main.name.c_str(), o.threshold);
+  eval::PhotoEvalOptions po;
+  po.threshold = o.threshold;
+  po.min_ncc = o.min_ncc;
+  po.upscale = o.upscale;
+  po.k = o.k;
+  po.templates = simulator_set(o);
+  const eval::PhotoDetectionReport r = eval::evaluate_on_photos(o.voc_dir, model, o.model, po);
+  if (o.json)
+    std::printf("%s\n", eval::to_json(r).dump(2).c_str());
+  else
+    print_photos(r);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "osr/app/scan_eval.hpp"
+#include "osr/eval/scan_eval.hpp"
 #include "osr/io/head_config.hpp"
 
 namespace osr::tools {
@@ -46,14 +46,14 @@ void print_group(const std::string& name, const nlohmann::json& g) {
 }
 
 void run(const EvalScanOptions& o) {
-  app::ScanEvalOptions e;
-  e.source = o.source == "synthetic" ? app::ScanSource::kSynthetic : app::ScanSource::kSimulator;
+  eval::ScanEvalOptions e;
+  e.source = o.source == "synthetic" ? eval::ScanSource::kSynthetic : eval::ScanSource::kSimulator;
   e.scenes = o.scenes;
   e.first_seed = o.seed;
   e.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
   e.score.min_points = o.min_points;
   e.list_objects = o.objects;
-  const nlohmann::json out = app::evaluate_scans(e, io::default_head_geometry());
+  const nlohmann::json out = eval::evaluate_scans(e, io::default_head_geometry());
   if (o.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;
@@ -90,7 +90,7 @@ void add_eval_scan_command(CLI::App& eval) {
       ->check(CLI::IsMember({"psf", "rht"}))
       ->capture_default_str();
   cmd->add_option("--source", o->source,
-                  "sim: the simulator's street scenes; synthetic: cloud::random_scene")
+                  "sim: the simulator's street scenes; synthetic: synthetic::random_scene")
       ->check(CLI::IsMember({"sim", "synthetic"}))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "first scene seed (synthetic: the generators' seed)")

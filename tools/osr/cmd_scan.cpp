@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "osr/draw/scan_views.hpp"
+#include "osr/io/image_files.hpp"
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
@@ -17,7 +19,6 @@
 #include "osr/io/scan_raw.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "scan_json.hpp"
-#include "scan_render.hpp"
 
 namespace osr::tools {
 namespace {
@@ -63,7 +64,7 @@ void run(const ScanCommandOptions& o) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!o.ply.empty()) io::write_ply(o.ply, grid, m.labels);
-  if (!o.png.empty()) write_scan_png(o.png, grid, m);
+  if (!o.png.empty()) io::write_image(draw::draw_scan_views(grid, m), o.png);
   if (o.json) {
     std::printf("%s\n", scan_json(m, ms).dump(2).c_str());
     return;

@@ -11,8 +11,12 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "osr/geometry/standard_pose.hpp"
 #include "head_options.hpp"
+#include "osr/draw/quicklook.hpp"
+#include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/image_files.hpp"
 #include "osr/io/pcd.hpp"
 #include "osr/io/scan_raw.hpp"
 #include "osr/sim/scene.hpp"
@@ -47,18 +51,15 @@ void prepare_out_dir(const std::string& dir, const std::vector<std::string>& nam
 }
 
 void write_png(const fs::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image))
-    throw io::InputError(path.string(), "", "cannot write PNG");
+  io::write_image(image, path.string());
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  if (!f) throw io::InputError(path.string(), "", "cannot write file");
+  io::write_file_atomically(path.string(), text);
 }
 
 geometry::MotorAngles image_angles(const HeadOptions& h, const geometry::HeadGeometry& head) {
-  if (h.angles_deg.empty() && h.pulses.empty()) return {0.0, 25.0 * kDeg, 0.0};
+  if (h.angles_deg.empty() && h.pulses.empty()) return geometry::kStandardHeadAngles;
   return h.angles(head);
 }
 
@@ -107,7 +108,7 @@ void run_scene(const SceneCmd& o) {
   io::write_pcd((dir / "scan.pcd").string(), scan.grid, io::PcdEncoding::kBinaryCompressed);
   io::write_scan_raw((dir / "scan_raw.txt").string(), scan.raw);
   write_text(dir / "truth.json", sim::truth_to_json(truth).dump(2) + "\n");
-  write_png(dir / "quicklook.png", sim::quicklook(frame.left, frame.right, scan.grid, truth));
+  write_png(dir / "quicklook.png", draw::quicklook(frame.left, frame.right, scan.grid, truth));
   int visible = 0;
   for (const auto& ob : truth.objects) visible += ob.box_left ? 1 : 0;
   if (o.json) {

@@ -11,8 +11,8 @@
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/voc_annotation.hpp"
-#include "osr/vision/synthetic_bottles.hpp"
-#include "template_sources.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
+#include "osr/io/template_folder.hpp"
 
 namespace osr::tools {
 namespace {
@@ -52,7 +52,7 @@ void run(const TrainOptions& o) {
   std::string source;
   if (!o.templates_dirs.empty()) {
     for (const std::string& dir : o.templates_dirs) {
-      const TemplateFolder folder = read_template_folder(dir);
+      const io::TemplateFolder folder = io::read_template_folder(dir);
       templates.insert(templates.end(), folder.images.begin(), folder.images.end());
       object_boxes.insert(object_boxes.end(), folder.object_boxes.begin(),
                           folder.object_boxes.end());
@@ -60,12 +60,12 @@ void run(const TrainOptions& o) {
       source += dir;
     }
   } else if (!o.voc_dir.empty()) {
-    templates = templates_from_voc(io::read_voc_folder(o.voc_dir));
+    templates = io::templates_from_voc(io::read_voc_folder(o.voc_dir));
     source = o.voc_dir + " (VOC boxes, aligned + augmented)";
     if (templates.empty())
       throw io::InputError(o.voc_dir, "", "no usable boxes in the annotations");
   } else {
-    templates = vision::synthetic_template_set(12, 36, cv::Size(o.size[0], o.size[1]));
+    templates = synthetic::synthetic_template_set(12, 36, cv::Size(o.size[0], o.size[1]));
     source = "built-in synthetic bottles (12 kinds × 36 rotations)";
   }
   vision::TrainingOptions t;

@@ -15,7 +15,7 @@
 #include "osr/sim/scene.hpp"
 #include "osr/urg_emulator/pty_emulator.hpp"
 #include "osr/urg_emulator/simulated_scene_source.hpp"
-#include "osr/urg_emulator/synthetic_room.hpp"
+#include "osr/synthetic/synthetic_room.hpp"
 
 namespace osr::tools {
 namespace {
@@ -55,11 +55,11 @@ std::unique_ptr<urg_emulator::RangeSource> make_source(const EmulatorCliOptions&
     }
     throw bad_scene();
   };
-  if (o.scene == "default") return std::make_unique<urg_emulator::SyntheticRoom>();
+  if (o.scene == "default") return std::make_unique<synthetic::SyntheticRoom>();
   if (!o.scene.empty() && o.scene[0] >= '0' && o.scene[0] <= '9') {
-    urg_emulator::SyntheticRoomOptions room;
+    synthetic::SyntheticRoomOptions room;
     room.seed = parse_seed(o.scene);
-    return std::make_unique<urg_emulator::SyntheticRoom>(room);
+    return std::make_unique<synthetic::SyntheticRoom>(room);
   }
   const std::size_t colon = o.scene.find(':');
   const std::string name = o.scene.substr(0, colon);

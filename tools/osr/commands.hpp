@@ -19,7 +19,7 @@ void add_eval_scan_command(CLI::App& eval);
 void add_bench_scan_command(CLI::App& bench);
 
 // `osr eval <what>` and `osr bench <what>`: each method adds its own under these parents
-// (created in main.cpp). Benchmarks report with app::BenchReport.
+// (created in main.cpp). Benchmarks report with eval::BenchReport.
 void add_eval_detect_command(CLI::App& eval);
 void add_bench_detect_command(CLI::App& bench);
 

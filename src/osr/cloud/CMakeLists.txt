@@ -7,8 +7,6 @@ osr_add_library(cloud
     segmentation.cpp
     bottle_posture.cpp
     scan_measurement.cpp
-    synthetic_scene.cpp
-    scan_evaluation.cpp
   DEPS osr_geometry)
 
 osr_add_test(cloud_test
@@ -18,6 +16,4 @@ osr_add_test(cloud_test
     rht_test.cpp
     bottle_posture_test.cpp
     scan_measurement_test.cpp
-    synthetic_scene_test.cpp
-    scan_evaluation_test.cpp
-  DEPS osr_cloud)
+  DEPS osr_cloud osr_synthetic)

@@ -22,12 +22,12 @@ double yaw_difference_deg(double a, double b) {
 
 struct Fit {
   std::optional<BottlePosture> posture;
-  SyntheticCylinder truth;
+  synthetic::SyntheticCylinder truth;
 };
 
-Fit fit_one(const SyntheticCylinder& bottle, const SyntheticPlane& floor_truth, std::uint64_t seed,
-            const SyntheticScanOptions& scan = {}) {
-  SyntheticScene scene;
+Fit fit_one(const synthetic::SyntheticCylinder& bottle, const synthetic::SyntheticPlane& floor_truth, std::uint64_t seed,
+            const synthetic::SyntheticScanOptions& scan = {}) {
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(floor_truth);
   scene.cylinders.push_back(bottle);
   const PointGrid grid = testing::render(scene, seed, scan);
@@ -51,14 +51,14 @@ Fit fit_one(const SyntheticCylinder& bottle, const SyntheticPlane& floor_truth, 
 // falls between two rows is known only to that interval: there the median must hold and no
 // case may be off by more than 20 mm.
 TEST(BottlePostureTest, LyingBottleYawAndCentreOverYawAndDistance) {
-  const SyntheticPlane floor = testing::tilted_floor(0.0);
+  const synthetic::SyntheticPlane floor = testing::tilted_floor(0.0);
   constexpr double kFarMaxCentreError = 0.020;  // m
   for (double dist : {0.6, 1.0, 1.5}) {
     std::vector<double> centre_errors;
     for (int yaw_deg = 0; yaw_deg < 180; yaw_deg += 15) {
       const double yaw = yaw_deg * kDeg;
       const Fit f =
-          fit_one(lying_bottle(floor, {dist, 0.05, 0}, yaw, 0.033, 0.2), floor, 100 + yaw_deg);
+          fit_one(synthetic::lying_bottle(floor, {dist, 0.05, 0}, yaw, 0.033, 0.2), floor, 100 + yaw_deg);
       ASSERT_TRUE(f.posture) << dist << " " << yaw_deg;
       const BottlePosture& b = *f.posture;
       EXPECT_FALSE(b.standing) << dist << " " << yaw_deg;
@@ -76,9 +76,9 @@ TEST(BottlePostureTest, LyingBottleYawAndCentreOverYawAndDistance) {
 }
 
 TEST(BottlePostureTest, StandingBottlesAreStandingWithTheirAxisOnTheFloorNormal) {
-  const SyntheticPlane floor = testing::tilted_floor(5 * kDeg, {1, 0, 0});
+  const synthetic::SyntheticPlane floor = testing::tilted_floor(5 * kDeg, {1, 0, 0});
   for (double dist : {0.6, 1.0, 1.5}) {
-    const Fit f = fit_one(standing_bottle(floor, {dist, -0.1, 0}, 0.04, 0.28), floor, 7);
+    const Fit f = fit_one(synthetic::standing_bottle(floor, {dist, -0.1, 0}, 0.04, 0.28), floor, 7);
     ASSERT_TRUE(f.posture);
     EXPECT_TRUE(f.posture->standing) << dist;
     EXPECT_TRUE(std::isnan(f.posture->yaw));
@@ -89,8 +89,8 @@ TEST(BottlePostureTest, StandingBottlesAreStandingWithTheirAxisOnTheFloorNormal)
 }
 
 TEST(BottlePostureTest, CentreIsBehindTheVisibleSurfaceNotAtItsCentroid) {
-  const SyntheticPlane floor = testing::tilted_floor(0.0);
-  const SyntheticCylinder bottle = lying_bottle(floor, {0.8, 0.0, 0}, 90 * kDeg, 0.045, 0.25);
+  const synthetic::SyntheticPlane floor = testing::tilted_floor(0.0);
+  const synthetic::SyntheticCylinder bottle = synthetic::lying_bottle(floor, {0.8, 0.0, 0}, 90 * kDeg, 0.045, 0.25);
   const Fit f = fit_one(bottle, floor, 3);
   ASSERT_TRUE(f.posture);
   EXPECT_LT((f.posture->center - bottle.center).norm(), kCentreTol);

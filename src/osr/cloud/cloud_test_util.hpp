@@ -6,7 +6,7 @@
 #include <random>
 
 #include "osr/cloud/plane.hpp"
-#include "osr/cloud/synthetic_scene.hpp"
+#include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::cloud::testing {
 
@@ -19,8 +19,8 @@ inline constexpr double kCentreTol = 0.010;       // m
 inline constexpr double kAxisTolDeg = 3.0;
 
 // Bottles and balls in the air, no plane anywhere.
-inline SyntheticScene planeless_scene(std::uint64_t seed) {
-  SyntheticScene scene;
+inline synthetic::SyntheticScene planeless_scene(std::uint64_t seed) {
+  synthetic::SyntheticScene scene;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int k = 0; k < 6; ++k) {
@@ -34,9 +34,9 @@ inline SyntheticScene planeless_scene(std::uint64_t seed) {
 }
 
 // A floor through the robot origin, its normal tilted from z by `tilt` about `about`.
-inline SyntheticPlane tilted_floor(double tilt,
+inline synthetic::SyntheticPlane tilted_floor(double tilt,
                                    const Eigen::Vector3d& about = Eigen::Vector3d::UnitY()) {
-  SyntheticPlane floor;
+  synthetic::SyntheticPlane floor;
   floor.normal = Eigen::AngleAxisd(tilt, about.normalized()) * Eigen::Vector3d::UnitZ();
   floor.offset = 0.0;
   return floor;
@@ -48,15 +48,15 @@ inline double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 // Offset difference of a found plane against the truth, with the normals aligned.
-inline double offset_error(const Plane& found, const SyntheticPlane& truth) {
+inline double offset_error(const Plane& found, const synthetic::SyntheticPlane& truth) {
   const double s = found.normal.dot(truth.normal) >= 0 ? 1.0 : -1.0;
   return std::abs(s * found.offset - truth.offset);
 }
 
-inline PointGrid render(const SyntheticScene& scene, std::uint64_t seed,
-                        const SyntheticScanOptions& options = {}) {
+inline PointGrid render(const synthetic::SyntheticScene& scene, std::uint64_t seed,
+                        const synthetic::SyntheticScanOptions& options = {}) {
   std::mt19937_64 rng(seed);
-  return render_synthetic_scan(scene, options, rng);
+  return synthetic::render_synthetic_scan(scene, options, rng);
 }
 
 // Precision and recall of a plane's inliers against the points labelled `label`.

@@ -29,9 +29,9 @@ class PsfAttitudeTest : public ::testing::TestWithParam<Attitude> {};
 
 TEST_P(PsfAttitudeTest, FindsTiltedFloorUnderUrgNoise) {
   const Attitude a = GetParam();
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(a.tilt_deg * kDeg, a.about));
-  scene.cylinders.push_back(lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
+  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
   const PointGrid grid = testing::render(scene, 11);
   PsfOptions o;
   const PlaneSet found = find_planes_psf(grid, o);
@@ -58,21 +58,21 @@ namespace osr::cloud {
 namespace {
 
 // A floor and a wall 2.2 m ahead facing the robot at `heading` (deg) about z.
-SyntheticScene floor_and_wall(double heading_deg) {
-  SyntheticScene scene;
+synthetic::SyntheticScene floor_and_wall(double heading_deg) {
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(0.0));
-  SyntheticPlane wall;
+  synthetic::SyntheticPlane wall;
   const double h = heading_deg * kDeg;
   wall.normal = -Eigen::Vector3d(std::cos(h), std::sin(h), 0);
   wall.offset = -2.2;
   wall.label = kLabelWall;
   scene.planes.push_back(wall);
-  scene.cylinders.push_back(lying_bottle(scene.planes[0], {1.0, -0.2, 0}, 1.0, 0.04, 0.25));
+  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.0, -0.2, 0}, 1.0, 0.04, 0.25));
   return scene;
 }
 
 // The found plane nearest in angle to `truth`.
-const Plane* match(const PlaneSet& found, const SyntheticPlane& truth) {
+const Plane* match(const PlaneSet& found, const synthetic::SyntheticPlane& truth) {
   const Plane* best = nullptr;
   for (const Plane& p : found.planes) {
     if (!best || angle_deg(p.normal, truth.normal) < angle_deg(best->normal, truth.normal)) {
@@ -86,13 +86,13 @@ const Plane* match(const PlaneSet& found, const SyntheticPlane& truth) {
 // heading 90°, near its pole; PSF must find floor and wall in every case (§6.3).
 TEST(PsfTest, FindsFloorAndWallAtEveryHeading) {
   for (double heading : {0.0, 30.0, 60.0}) {
-    const SyntheticScene scene = floor_and_wall(heading);
-    SyntheticScanOptions scan;
+    const synthetic::SyntheticScene scene = floor_and_wall(heading);
+    synthetic::SyntheticScanOptions scan;
     scan.pan = heading * kDeg;  // look at the wall
     const PointGrid grid = testing::render(scene, 5, scan);
     const PlaneSet found = find_planes_psf(grid, PsfOptions{});
     ASSERT_GE(found.planes.size(), 2u) << heading;
-    for (const SyntheticPlane& truth : scene.planes) {
+    for (const synthetic::SyntheticPlane& truth : scene.planes) {
       const Plane* p = match(found, truth);
       ASSERT_NE(p, nullptr);
       EXPECT_LT(angle_deg(p->normal, truth.normal), kPlaneAngleTolDeg) << heading;
@@ -105,7 +105,7 @@ TEST(PsfTest, FindsFloorAndWallAtEveryHeading) {
 // Normals exactly on the poles and seams of the working frames: the floor with the expected
 // normal set along x puts it on frame A's pole, so frame B must find it.
 TEST(PsfTest, FindsAPlaneWhoseNormalIsOnAWorkingFramePole) {
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(0.0));
   const PointGrid grid = testing::render(scene, 9);
   for (const Eigen::Vector3d& expected :
@@ -121,7 +121,7 @@ TEST(PsfTest, FindsAPlaneWhoseNormalIsOnAWorkingFramePole) {
 
 // Bottles and balls in the air, no plane anywhere: PSF reports none.
 TEST(PsfTest, SceneWithoutPlanesReportsNone) {
-  const SyntheticScene scene = testing::planeless_scene(4);
+  const synthetic::SyntheticScene scene = testing::planeless_scene(4);
   const PointGrid grid = testing::render(scene, 2);
   ASSERT_GT(grid.count_valid(), 2000u);
   EXPECT_TRUE(find_planes_psf(grid, PsfOptions{}).planes.empty());
@@ -142,9 +142,9 @@ TEST(PsfTest, AllHoleAndTinyGridsGiveNoPlanes) {
 // 25 or the automatic step find the same floor within the tolerance, and so does PSF
 // with the normals handed in.
 TEST(PsfTest, VoteStrideFindsTheSamePlane) {
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(5 * kDeg, {1, 1, 0}));
-  scene.cylinders.push_back(lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
+  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
   const PointGrid grid = testing::render(scene, 17);
   PsfOptions o;
   o.vote_stride = 1;
@@ -175,7 +175,7 @@ TEST(PsfTest, VoteStrideFindsTheSamePlane) {
 // The refits on a sample of the inliers (refit_max_points) give the plane of the refits on
 // all of them, and a single refit round stays within the tolerance too.
 TEST(PsfTest, SampledRefitsGiveThePlaneOfFullRefits) {
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(15 * kDeg, Eigen::Vector3d::UnitX()));
   const PointGrid grid = testing::render(scene, 23);
   PsfOptions all;

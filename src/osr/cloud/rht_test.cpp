@@ -21,9 +21,9 @@ PlaneSet run_rht(const PointGrid& grid, const RhtOptions& o = {}, std::uint64_t 
 
 TEST(RhtTest, FindsTiltedFloorsAndAgreesWithPsf) {
   for (double tilt : {0.0, 5.0, 15.0}) {
-    SyntheticScene scene;
+    synthetic::SyntheticScene scene;
     scene.planes.push_back(testing::tilted_floor(tilt * kDeg, {1, 1, 0}));
-    scene.cylinders.push_back(lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
+    scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
     const PointGrid grid = testing::render(scene, 31);
     const PlaneSet rht = run_rht(grid);
     ASSERT_GE(rht.planes.size(), 1u) << tilt;
@@ -43,9 +43,9 @@ TEST(RhtTest, FindsTiltedFloorsAndAgreesWithPsf) {
 }
 
 TEST(RhtTest, FindsFloorAndWall) {
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(0.0));
-  SyntheticPlane wall;
+  synthetic::SyntheticPlane wall;
   wall.normal = -Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0);
   wall.offset = -2.0;
   wall.label = kLabelWall;
@@ -53,7 +53,7 @@ TEST(RhtTest, FindsFloorAndWall) {
   const PointGrid grid = testing::render(scene, 8);
   const PlaneSet found = run_rht(grid);
   ASSERT_GE(found.planes.size(), 2u);
-  for (const SyntheticPlane& truth : scene.planes) {
+  for (const synthetic::SyntheticPlane& truth : scene.planes) {
     bool seen = false;
     for (const Plane& p : found.planes) {
       seen = seen || (angle_deg(p.normal, truth.normal) < kPlaneAngleTolDeg &&
@@ -64,9 +64,9 @@ TEST(RhtTest, FindsFloorAndWall) {
 }
 
 TEST(RhtTest, SameSeedSameResultAndFloorOnlyStopsAtTheFloor) {
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(3 * kDeg));
-  SyntheticPlane wall;
+  synthetic::SyntheticPlane wall;
   wall.normal = {-1, 0, 0};
   wall.offset = -1.8;
   wall.label = kLabelWall;
@@ -88,7 +88,7 @@ TEST(RhtTest, SameSeedSameResultAndFloorOnlyStopsAtTheFloor) {
 }
 
 TEST(RhtTest, SceneWithoutPlanesReportsNoneAndEmptyGridsNothing) {
-  const SyntheticScene scene = testing::planeless_scene(4);
+  const synthetic::SyntheticScene scene = testing::planeless_scene(4);
   const PointGrid grid = testing::render(scene, 2);
   const PlaneSet found = run_rht(grid);
   EXPECT_TRUE(found.planes.empty());
@@ -126,9 +126,9 @@ TEST(RhtTest, BallAccumulatorCellsHaveAboutEqualArea) {
 // The support test's normals from a lattice (support_normal_stride) or from every point:
 // the same floor within the tolerance.
 TEST(RhtTest, SupportNormalStrideFindsTheSameFloor) {
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(5 * kDeg, {1, 1, 0}));
-  scene.cylinders.push_back(lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
+  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
   const PointGrid grid = testing::render(scene, 31);
   for (int stride : {1, 0, 4}) {
     RhtOptions o;

@@ -29,11 +29,11 @@ class ScanMeasurementTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ScanMeasurementTest, FindsPlaneAndCylinderPosture) {
   const Case c = GetParam();
-  SyntheticScene scene;
+  synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(c.tilt_deg * kDeg, c.about));
   scene.cylinders.push_back(c.standing
-                                ? standing_bottle(scene.planes[0], {0.9, -0.15, 0}, 0.04, 0.25)
-                                : lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.6, 0.035, 0.22));
+                                ? synthetic::standing_bottle(scene.planes[0], {0.9, -0.15, 0}, 0.04, 0.25)
+                                : synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.6, 0.035, 0.22));
   const PointGrid grid = testing::render(scene, 21);
   ScanMeasurementOptions o;
   o.method = c.method;
@@ -45,7 +45,7 @@ TEST_P(ScanMeasurementTest, FindsPlaneAndCylinderPosture) {
   EXPECT_LT(testing::offset_error(floor, scene.planes[0]), kPlaneOffsetTol) << c.name;
   ASSERT_EQ(m.objects.size(), 1u) << c.name;
   const BottlePosture& b = m.objects[0].posture;
-  const SyntheticCylinder& truth = scene.cylinders[0];
+  const synthetic::SyntheticCylinder& truth = scene.cylinders[0];
   EXPECT_EQ(b.standing, c.standing) << c.name;
   EXPECT_LT((b.center - truth.center).norm(), kCentreTol) << c.name;
   EXPECT_LT(angle_deg(b.axis, truth.axis), kAxisTolDeg) << c.name;

@@ -3,6 +3,7 @@
 osr_add_library(core
   SOURCES
     error.cpp
+    label_colour.cpp
     point_grid.cpp
     urg_parameters.cpp
   DEPS Eigen3::Eigen)

@@ -1,6 +1,7 @@
 osr_add_library(geometry
   SOURCES
     distortion.cpp
+    forward_scan.cpp
     frames.cpp
     head_geometry.cpp
     head_kinematics.cpp
@@ -13,6 +14,7 @@ osr_add_library(geometry
 osr_add_test(geometry_test
   SOURCES
     distortion_test.cpp
+    forward_scan_test.cpp
     frames_test.cpp
     head_geometry_test.cpp
     head_kinematics_test.cpp

@@ -8,22 +8,23 @@ osr_add_library(io
     config_error.cpp
     detail/yaml_reader.cpp
     head_config.cpp
-    detail/atomic_file.cpp
+    atomic_file.cpp
     detail/lzf.cpp
     pcd.cpp
     ply.cpp
     scan_raw.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp"
   DEPS osr_geometry osr_cloud osr_lrf
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 osr_add_test(io_test
-  SOURCES detail/atomic_file_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
+  SOURCES atomic_file_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
   DEPS osr_io)
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).
-target_sources(osr_io PRIVATE eigen_model_file.cpp image_files.cpp voc_annotation.cpp)
+target_sources(osr_io PRIVATE eigen_model_file.cpp image_files.cpp template_folder.cpp
+               voc_annotation.cpp)
 target_link_libraries(osr_io PUBLIC osr_vision opencv_core PRIVATE opencv_imgcodecs)
 osr_add_test(io_vision_test
   SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp
-  DEPS osr_io)
+  DEPS osr_io osr_synthetic)

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "osr/io/config_error.hpp"
-#include "osr/io/detail/atomic_file.hpp"
+#include "osr/io/atomic_file.hpp"
 
 namespace osr::io {
 
@@ -151,7 +151,7 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
 void write_eigen_model(const vision::EigenModel& model, const std::string& path) {
   if (const std::string bad = model.validate(); !bad.empty()) throw InputError(path, "", bad);
   const std::string bytes = encode_eigen_model(model);
-  detail::write_file_atomically(path, bytes);
+  write_file_atomically(path, bytes);
 }
 
 vision::EigenModel read_eigen_model(const std::string& path) {

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "osr/io/config_error.hpp"
-#include "osr/vision/synthetic_bottles.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
 
 namespace osr::io {
 namespace {
@@ -17,7 +17,7 @@ vision::EigenModel small_model() {
   o.width = 30;
   o.height = 22;
   o.k = 5;
-  auto r = vision::train_eigen_model(vision::synthetic_template_set(1, 8), o);
+  auto r = vision::train_eigen_model(synthetic::synthetic_template_set(1, 8), o);
   EXPECT_TRUE(r.model) << r.error;
   return *r.model;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
 
 namespace osr::io {
@@ -47,13 +48,17 @@ cv::Mat read_gray_image(const std::string& path) {
 }
 
 void write_image(const cv::Mat& image, const std::string& path) {
+  const std::string extension = fs::path(path).extension().string();
+  std::vector<unsigned char> bytes;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, image);
+    ok = !extension.empty() && cv::imencode(extension, image, bytes);
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw InputError(path, "", "cannot write the image");
+  if (!ok) throw InputError(path, "", "cannot encode the image as " + extension);
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                               bytes.size()));
 }
 
 }  // namespace osr::io

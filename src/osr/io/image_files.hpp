@@ -19,7 +19,8 @@ std::vector<std::string> list_image_files(const std::string& dir);
 // an image OpenCV can decode.
 cv::Mat read_gray_image(const std::string& path);
 
-// Writes a PNG (or whatever the extension says). Throws InputError on failure.
+// Writes a PNG (or whatever the extension says) through a temporary and a rename, so the old
+// file stays whole when writing fails. Throws InputError on failure.
 void write_image(const cv::Mat& image, const std::string& path);
 
 }  // namespace osr::io

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "osr/io/config_error.hpp"
-#include "osr/io/detail/atomic_file.hpp"
+#include "osr/io/atomic_file.hpp"
 #include "osr/io/detail/lzf.hpp"
 
 namespace osr::io {
@@ -383,7 +383,7 @@ std::string format_pcd(const PointGrid& grid, PcdEncoding encoding) {
 
 void write_pcd(const std::string& path, const PointGrid& grid, PcdEncoding encoding) {
   const std::string bytes = format_pcd(grid, encoding);
-  detail::write_file_atomically(path, bytes);
+  write_file_atomically(path, bytes);
 }
 
 }  // namespace osr::io

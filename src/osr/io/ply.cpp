@@ -5,19 +5,9 @@
 #include <fstream>
 
 #include "osr/io/config_error.hpp"
-#include "osr/io/detail/atomic_file.hpp"
+#include "osr/io/atomic_file.hpp"
 
 namespace osr::io {
-
-std::array<std::uint8_t, 3> label_colour(std::uint32_t label) {
-  static constexpr std::array<std::array<std::uint8_t, 3>, 6> kObjects = {
-      {{230, 40, 40}, {255, 140, 0}, {220, 0, 200}, {0, 200, 230}, {255, 230, 0}, {140, 90, 255}}};
-  if (label == 0) return {110, 110, 110};
-  if (label == 1) return {90, 120, 170};
-  if (label == 2) return {60, 170, 80};
-  if (label < 100) return {200, 200, 60};
-  return kObjects[(label - 100) % kObjects.size()];
-}
 
 std::string format_ply(const PointGrid& grid, const std::vector<std::uint32_t>& labels) {
   if (!grid.consistent() || (!labels.empty() && labels.size() != grid.size())) {
@@ -35,7 +25,7 @@ std::string format_ply(const PointGrid& grid, const std::vector<std::uint32_t>& 
     if (!grid.points[k].allFinite()) continue;
     char rec[15];
     std::memcpy(rec, grid.points[k].data(), 12);
-    const auto c = label_colour(labels.empty() ? 0 : labels[k]);
+    const auto c = label_rgb(labels.empty() ? 0 : labels[k]);
     std::memcpy(rec + 12, c.data(), 3);
     out.append(rec, sizeof rec);
   }
@@ -45,7 +35,7 @@ std::string format_ply(const PointGrid& grid, const std::vector<std::uint32_t>& 
 void write_ply(const std::string& path, const PointGrid& grid,
                const std::vector<std::uint32_t>& labels) {
   const std::string bytes = format_ply(grid, labels);
-  detail::write_file_atomically(path, bytes);
+  write_file_atomically(path, bytes);
 }
 
 }  // namespace osr::io

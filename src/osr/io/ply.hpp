@@ -7,13 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "osr/core/label_colour.hpp"
 #include "osr/core/point_grid.hpp"
 
 namespace osr::io {
-
-// The colour of a label: 0 grey (none), 1 blue-grey (floor), 2 green (other planes), 3–99
-// yellow, ≥ 100 one of a cycle of bright colours (objects).
-std::array<std::uint8_t, 3> label_colour(std::uint32_t label);
 
 // The bytes of the PLY file of the valid points, each coloured by labels[k] (labels must be
 // empty — all grey — or one per point).

@@ -23,10 +23,10 @@ TEST(PlyTest, WritesValidPointsWithTheirLabelColours) {
   std::memcpy(xyz, body.data() + 15, 12);
   EXPECT_EQ(xyz[0], -1.f);
   EXPECT_EQ(xyz[1], 0.5f);
-  const auto floor = label_colour(1), object = label_colour(101);
+  const auto floor = label_rgb(1), object = label_rgb(101);
   EXPECT_EQ(static_cast<std::uint8_t>(body[12]), floor[0]);
   EXPECT_EQ(static_cast<std::uint8_t>(body[15 + 13]), object[1]);
-  EXPECT_NE(label_colour(100), label_colour(101));
+  EXPECT_NE(label_rgb(100), label_rgb(101));
   EXPECT_THROW(format_ply(grid, {1, 2}), InputError);
 }
 

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/head/sensor_head.hpp"
 #include "osr/sim/scene.hpp"
 #include "osr/sim/truth.hpp"
@@ -17,7 +18,7 @@ struct SequenceOptions {
   double frame_period_s = 0.1;   // s between frames (the tracker's ≈10 fps)
   double robot_speed = 0.3;      // m/s toward the target
   double stop_distance_m = 0.5;  // m, the robot stops this far before the target
-  geometry::MotorAngles angles{0.0, 0.4363323, 0.0};  // head angles during the drive (β 25°)
+  geometry::MotorAngles angles = geometry::kStandardHeadAngles;  // head angles during the drive
   std::string validate() const;
 };
 

@@ -2,6 +2,7 @@
 // Shared fixtures of the sim tests: the default head and a scene whose pedestrians stand still
 // (so a point can be checked against where its pedestrian was).
 
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/sim/scene.hpp"
 
@@ -19,6 +20,6 @@ inline Scene still_scene(std::uint64_t seed, int light = -1) {
   return s;
 }
 
-inline constexpr double kImageTilt = 0.4363323;  // β = 25°, the images' default
+inline constexpr double kImageTilt = geometry::kStandardTilt;  // the images' default
 
 }  // namespace osr::sim::testing

@@ -66,12 +66,4 @@ SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
 // center_world, axis_world, radius, length, pose, box_left, box_right (null if not visible).
 nlohmann::json truth_to_json(const SceneTruth& truth);
 
-// BGR colour of a label in the quick-look.
-cv::Vec3b label_colour(std::uint32_t label);
-
-// left | right (truth boxes drawn) | the grid's points seen from above in Σr (x up, y left),
-// 5 m × 5 m, coloured by label, with the objects' true axes.
-cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const PointGrid& grid,
-                  const SceneTruth& truth);
-
 }  // namespace osr::sim

@@ -2,7 +2,6 @@ osr_add_library(urg_emulator
   SOURCES
     pty_emulator.cpp
     simulated_scene_source.cpp
-    synthetic_room.cpp
     urg_protocol.cpp
   DEPS osr_lrf osr_sim)
 
@@ -10,6 +9,5 @@ osr_add_test(urg_emulator_test
   SOURCES
     pty_emulator_test.cpp
     simulated_scene_source_test.cpp
-    synthetic_room_test.cpp
     urg_protocol_test.cpp
-  DEPS osr_urg_emulator)
+  DEPS osr_urg_emulator osr_synthetic)

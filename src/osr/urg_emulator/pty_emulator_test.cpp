@@ -13,7 +13,7 @@
 
 #include "osr/lrf/scan_queue.hpp"
 #include "osr/lrf/urg_driver.hpp"
-#include "osr/urg_emulator/synthetic_room.hpp"
+#include "osr/synthetic/synthetic_room.hpp"
 
 namespace osr::urg_emulator {
 namespace {
@@ -54,7 +54,7 @@ struct Rig {
     d.max_reconnect_attempts = 40;
     return d;
   }
-  SyntheticRoom room;
+  synthetic::SyntheticRoom room;
   std::unique_ptr<PtyEmulator> emulator;
   std::string path;
   std::atomic<bool> stop{false};

@@ -7,7 +7,6 @@ osr_add_library(vision
     detection_metrics.cpp
     eigen_model.cpp
     subspace_detector.cpp
-    synthetic_bottles.cpp
     template_cutting.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
@@ -19,4 +18,4 @@ osr_add_test(vision_test
     eigen_model_test.cpp
     subspace_detector_test.cpp
     template_cutting_test.cpp
-  DEPS osr_vision)
+  DEPS osr_vision osr_synthetic)

@@ -66,14 +66,14 @@ TEST(EigenModelTest, FullRankModelScoresEveryTemplateOne) {
 TEST(EigenModelTest, TrainingKClampsToRankAndSaysSo) {
   TrainingOptions o;
   o.k = 50;
-  const auto r = train_eigen_model(synthetic_template_set(1, 12), o);
+  const auto r = train_eigen_model(synthetic::synthetic_template_set(1, 12), o);
   ASSERT_TRUE(r.model);
   EXPECT_TRUE(r.k_clamped);
   EXPECT_EQ(r.model->k, 11);
 }
 
 TEST(EigenModelTest, CumulativeProportionChoosesSmallestK) {
-  const auto templates = synthetic_template_set(4, 12);
+  const auto templates = synthetic::synthetic_template_set(4, 12);
   TrainingOptions o;
   o.cumulative = 0.5;
   const auto r = train_eigen_model(templates, o);
@@ -118,7 +118,7 @@ TEST(EigenModelTest, BadTemplatesAreRefusedWithAReason) {
   EXPECT_FALSE(train_eigen_model({}, {}).model);
   EXPECT_EQ(train_eigen_model({}, {}).error, "no templates");
   const cv::Mat flat(110, 150, CV_8UC1, cv::Scalar(40));
-  const auto r = train_eigen_model({render_bottle_template({}, 0, 0.3), flat}, {});
+  const auto r = train_eigen_model({synthetic::render_bottle_template({}, 0, 0.3), flat}, {});
   EXPECT_FALSE(r.model);
   EXPECT_NE(r.error.find("template 1 is flat"), std::string::npos) << r.error;
   const cv::Mat colour(110, 150, CV_8UC3, cv::Scalar(1, 2, 3));
@@ -130,7 +130,7 @@ TEST(EigenModelTest, BadTemplatesAreRefusedWithAReason) {
 
 TEST(EigenModelTest, GivenObjectBoxesAreScaledToTheModelSize) {
   // Templates on a textured floor: brightness cannot find the bottle, the caller's box can.
-  std::vector<cv::Mat> templates = synthetic_template_set(1, 4);
+  std::vector<cv::Mat> templates = synthetic::synthetic_template_set(1, 4);
   for (cv::Mat& t : templates) t += cv::Scalar(60);
   std::vector<cv::Rect2f> boxes;
   for (int l = 0; l < 4; ++l) boxes.emplace_back(10.0f + l, 20.0f, 100.0f, 50.0f);

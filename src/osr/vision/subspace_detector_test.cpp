@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "osr/vision/synthetic_bottles.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
 #include "osr/vision/vision_test_util.hpp"
 
 namespace osr::vision {
@@ -23,9 +23,9 @@ DetectorOptions single_scale() {
 // A frame with texture, pasted bottles and a flat block (constant patches must score 0).
 cv::Mat test_frame(cv::Size size, const std::vector<cv::Mat>& templates, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  cv::Mat frame = synthetic_ground(size, rng);
-  paste_template(frame, templates[0], {40, 30}, 1.0, true);
-  paste_template(frame, templates[5], {size.width - 200, size.height - 150}, 1.0, false);
+  cv::Mat frame = synthetic::synthetic_ground(size, rng);
+  synthetic::paste_template(frame, templates[0], {40, 30}, 1.0, true);
+  synthetic::paste_template(frame, templates[5], {size.width - 200, size.height - 150}, 1.0, false);
   frame(cv::Rect(size.width / 2 - 100, 0, 200, 130)).setTo(77);
   return frame;
 }
@@ -82,9 +82,9 @@ TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {
   const auto set = testing::trained_set(3, 12, 20);
   std::mt19937_64 rng(11);
   for (const double scale : {1.0, 1.0 / 0.63, 2.0}) {
-    cv::Mat frame = synthetic_ground({640, 480}, rng);
+    cv::Mat frame = synthetic::synthetic_ground({640, 480}, rng);
     const cv::Point at(181, 97);
-    const cv::Rect truth = paste_template(frame, set.templates[17], at, scale, true);
+    const cv::Rect truth = synthetic::paste_template(frame, set.templates[17], at, scale, true);
     SubspaceDetector det(set.model, frame.size());
     const auto found = det.detect(frame);
     ASSERT_FALSE(found.empty()) << "scale " << scale;
@@ -108,8 +108,8 @@ TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {
 TEST(SubspaceDetectorTest, SecondTestKeepsTheTemplateAndDropsWeakerMatches) {
   const auto set = testing::trained_set(3, 12, 20);
   std::mt19937_64 rng(17);
-  cv::Mat frame = synthetic_ground({320, 240}, rng);
-  paste_template(frame, set.templates[5], {90, 60}, 1.0, true);
+  cv::Mat frame = synthetic::synthetic_ground({320, 240}, rng);
+  synthetic::paste_template(frame, set.templates[5], {90, 60}, 1.0, true);
   SubspaceDetector plain(set.model, frame.size(), single_scale());
   const auto all = plain.detect(frame);
   ASSERT_FALSE(all.empty());
@@ -133,8 +133,8 @@ TEST(SubspaceDetectorTest, FindsBottleBetweenPyramidScales) {
   // the 2^(1/3) step. The bottle must still pass R_th with a box that overlaps the truth.
   const auto set = testing::trained_set(3, 12, 20);
   std::mt19937_64 rng(13);
-  cv::Mat frame = synthetic_ground({640, 480}, rng);
-  const cv::Rect truth = paste_template(frame, set.templates[8], {211, 143}, 1.12, true);
+  cv::Mat frame = synthetic::synthetic_ground({640, 480}, rng);
+  const cv::Rect truth = synthetic::paste_template(frame, set.templates[8], {211, 143}, 1.12, true);
   SubspaceDetector det(set.model, frame.size());
   const auto found = det.detect(frame);
   ASSERT_FALSE(found.empty());
@@ -148,9 +148,9 @@ TEST(SubspaceDetectorTest, ModelRecallsItsOwnTemplates) {
   std::mt19937_64 rng(5);
   int found = 0;
   for (size_t l = 0; l < set.templates.size(); ++l) {
-    cv::Mat frame = synthetic_ground({320, 240}, rng);
+    cv::Mat frame = synthetic::synthetic_ground({320, 240}, rng);
     const cv::Point at(20 + static_cast<int>(l * 7 % 140), 10 + static_cast<int>(l * 13 % 110));
-    const cv::Rect truth = paste_template(frame, set.templates[l], at, 1.0, true);
+    const cv::Rect truth = synthetic::paste_template(frame, set.templates[l], at, 1.0, true);
     const auto dets = det.detect(frame);
     for (const Detection& d : dets)
       if (intersection_over_union(d.window, truth) >= 0.5) {
@@ -165,10 +165,10 @@ TEST(SubspaceDetectorTest, ModelRecallsItsOwnTemplates) {
 TEST(SubspaceDetectorTest, TransposedSearchFindsBottleAlongTheOtherAxis) {
   const auto set = testing::trained_set(2, 12, 20);
   std::mt19937_64 rng(9);
-  cv::Mat frame = synthetic_ground({480, 480}, rng);
+  cv::Mat frame = synthetic::synthetic_ground({480, 480}, rng);
   cv::Mat upright;
   cv::transpose(set.templates[4], upright);  // 110 wide × 150 high
-  const cv::Rect truth = paste_template(frame, upright, {300, 200}, 1.0, true);
+  const cv::Rect truth = synthetic::paste_template(frame, upright, {300, 200}, 1.0, true);
   DetectorOptions o = single_scale();
   o.transposed_too = true;
   SubspaceDetector det(set.model, frame.size(), o);
@@ -183,8 +183,8 @@ TEST(SubspaceDetectorTest, TransposedSearchFindsBottleAlongTheOtherAxis) {
 TEST(SubspaceDetectorTest, MovedDetectorStillWorks) {
   const auto set = testing::trained_set(1, 12, 20);
   std::mt19937_64 rng(2);
-  cv::Mat frame = synthetic_ground({320, 240}, rng);
-  paste_template(frame, set.templates[3], {100, 50}, 1.0, true);
+  cv::Mat frame = synthetic::synthetic_ground({320, 240}, rng);
+  synthetic::paste_template(frame, set.templates[3], {100, 50}, 1.0, true);
   SubspaceDetector a(set.model, frame.size(), single_scale());
   SubspaceDetector b = std::move(a);
   const auto found = b.detect(frame);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "osr/vision/eigen_model.hpp"
-#include "osr/vision/synthetic_bottles.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
 
 namespace osr::vision::testing {
 
@@ -19,7 +19,7 @@ struct TrainedSet {
 
 inline TrainedSet trained_set(int kinds, int rotations, int k) {
   TrainedSet s;
-  s.templates = synthetic_template_set(kinds, rotations);
+  s.templates = synthetic::synthetic_template_set(kinds, rotations);
   TrainingOptions o;
   o.k = k;
   TrainingResult r = train_eigen_model(s.templates, o);

@@ -1,0 +1,25 @@
+# Evaluations against truth and benchmark cases, returning typed results; the tools parse
+# options, call one of these and print.
+osr_add_library(eval
+  SOURCES
+    bench_report.cpp
+    detect_bench.cpp
+    detect_photos.cpp
+    detect_scenes.cpp
+    fft_lower_bound.cpp
+    peak_memory.cpp
+    rank_correlation.cpp
+    scan_eval.cpp
+    scan_evaluation.cpp
+    simulator_templates.cpp
+  DEPS osr_core osr_geometry osr_lrf osr_cloud osr_vision osr_head osr_sim osr_io
+       osr_synthetic nlohmann_json::nlohmann_json ${OSR_FFTW3F_LIBRARY} Threads::Threads)
+target_include_directories(osr_eval PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
+
+osr_add_test(eval_test
+  SOURCES
+    bench_report_test.cpp
+    rank_correlation_test.cpp
+    scan_eval_test.cpp
+    scan_evaluation_test.cpp
+  DEPS osr_eval)

@@ -1,0 +1,55 @@
+#pragma once
+// `osr eval detect --voc DIR`: precision and recall (IoU ≥ 0.5) of the eigenspace detector on
+// annotated photos (Pascal-VOC): the odd-numbered photos are scored, for a model trained on the
+// simulator's templates and for one trained on crops of the even-numbered photos, or for a
+// given model.
+
+#include <cstddef>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "osr/eval/simulator_templates.hpp"
+#include "osr/vision/detection_metrics.hpp"
+#include "osr/vision/eigen_model.hpp"
+
+namespace osr::eval {
+
+struct PhotoEvalOptions {
+  double threshold = 0.7;        // R_th of the headline figures
+  double min_ncc = 0.0;          // the detector's second test (0: off)
+  double upscale = 2.0;          // photos resized by this before searching
+  int k = 20;                    // K of the models trained here
+  SimulatorTemplates templates;  // which simulator templates the default model uses
+  std::string validate() const;
+};
+
+struct ModelResult {
+  std::string name;        // given_model, simulator_templates or real_crops
+  std::string trained_on;  // for a person
+  int templates = 0;       // L
+  std::map<double, vision::MatchCounts> at;  // threshold → counts
+  double mean_ms = 0;                        // detector time per photo
+};
+
+struct PhotoDetectionReport {
+  std::string data;              // the folder
+  std::size_t test_photos = 0;   // scored photos
+  std::size_t test_boxes = 0;    // their boxes
+  double threshold = 0.7, upscale = 2.0, iou = 0.5;
+  std::vector<ModelResult> models;  // the headline model last
+};
+
+// Reads the folder, trains what it needs and scores. `given`: the model to test, with its name;
+// without it, the simulator-template model and the real-crops model. Throws io::InputError on
+// an unreadable folder or photo, InvalidOptions on invalid options.
+PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
+                                        const std::optional<vision::EigenModel>& given,
+                                        const std::string& given_name,
+                                        const PhotoEvalOptions& options);
+
+nlohmann::json to_json(const PhotoDetectionReport& report);
+
+}  // namespace osr::eval

@@ -1,0 +1,231 @@
+#include "osr/eval/scan_eval.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "osr/synthetic/synthetic_scene.hpp"
+#include "osr/sim/litter_catalog.hpp"
+#include "osr/sim/simulated_head.hpp"
+
+namespace osr::eval {
+
+namespace {
+
+constexpr double kBandSplit = 1.25;  // m: the near and far distance bands meet here
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// The figures of one group of scored objects.
+struct Group {
+  std::size_t objects = 0, detected = 0, pose_ok = 0;
+  std::vector<double> centre_mm, axis_deg, yaw_deg;
+
+  void add(const eval::BottleScore& b) {
+    ++objects;
+    if (!b.detected) return;
+    ++detected;
+    pose_ok += b.pose_correct;
+    centre_mm.push_back(b.center_error * 1000);
+    axis_deg.push_back(b.axis_error_deg);
+    if (!b.truly_standing && b.pose_correct) yaw_deg.push_back(b.yaw_error_deg);
+  }
+  nlohmann::json to_json() const {
+    const auto ratio = [](std::size_t a, std::size_t b) {
+      return number(b ? static_cast<double>(a) / static_cast<double>(b) : std::nan(""));
+    };
+    return {{"objects", objects},
+            {"detected", detected},
+            {"detection_rate", ratio(detected, objects)},
+            {"pose_accuracy", ratio(pose_ok, detected)},
+            {"center_error_mm_median", number(median(centre_mm))},
+            {"center_error_mm_p90", number(quantile(centre_mm, 0.9))},
+            {"axis_error_deg_median", number(median(axis_deg))},
+            {"axis_error_deg_p90", number(quantile(axis_deg, 0.9))},
+            {"yaw_error_deg_median", number(median(yaw_deg))},
+            {"yaw_error_deg_p90", number(quantile(yaw_deg, 0.9))}};
+  }
+};
+
+}  // namespace
+
+std::string ScanEvalOptions::validate() const {
+  if (scenes < 1) return "scenes must be >= 1";
+  if (auto why = sweep.validate(); !why.empty()) return "sweep: " + why;
+  if (!(score.match_distance > 0)) return "score.match_distance must be > 0";
+  if (!(score.min_distance >= 0 && score.max_distance > score.min_distance))
+    return "need 0 <= score.min_distance < score.max_distance";
+  return {};
+}
+
+eval::ScanTruth scan_truth(const sim::Scene& scene, const geometry::Transform& world_from_robot) {
+  eval::ScanTruth t;
+  const geometry::Transform robot_from_world = world_from_robot.inverse();
+  t.floor_normal = world_from_robot.linear().transpose() * Eigen::Vector3d::UnitZ();
+  t.floor_offset = -Eigen::Vector3d::UnitZ().dot(world_from_robot.translation());
+  for (std::size_t k = 0; k < scene.litter.size(); ++k) {
+    const sim::LitterObject& ob = scene.litter[k];
+    const sim::LitterKind& kind = sim::litter_catalog()[static_cast<std::size_t>(ob.kind)];
+    eval::TrueObject o;
+    o.center = robot_from_world * ob.centre_world();
+    o.axis = (robot_from_world.linear() * ob.axis_world).normalized();
+    o.radius = kind.radius;
+    o.length = kind.length;
+    o.standing = ob.standing;
+    o.label = kLabelObjectBase + static_cast<std::uint32_t>(k);
+    o.cls = sim::to_string(kind.cls);
+    t.objects.push_back(o);
+  }
+  return t;
+}
+
+SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGeometry& head,
+                                      const head::TiltSweep& sweep) {
+  sim::SimulatedHeadOptions ho;
+  ho.seed = seed;
+  sim::SimulatedHead sim_head(sim::make_street_scene(seed), head, {}, ho);
+  if (!sim_head.move_to(kImageAngles)) throw std::invalid_argument("image angles beyond limits");
+  sim_head.grab_stereo();
+  SimulatedScanCase c;
+  c.grid = sim::simulate_tilt_scan(sim_head, sweep).grid;
+  c.truth = scan_truth(sim_head.scene(), sim_head.world_from_robot());
+  c.viewpoint = head.kinematics.pivot_in_robot;
+  return c;
+}
+
+nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
+  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
+  const bool sim = o.source == ScanSource::kSimulator;
+  cloud::ScanMeasurementOptions measure;
+  measure.method = o.method;
+  eval::ScoreOptions score = o.score;
+  const synthetic::SyntheticScanOptions synthetic_scan;
+  if (!sim) {  // every object of the synthetic scenes is scored (they lie at 0.5–2 m)
+    score.min_distance = 0.0;
+    score.max_distance = 1e9;
+    score.min_points = 0;
+  }
+  std::mt19937_64 scene_rng(o.first_seed), noise_rng(o.first_seed ^ 0x9E3779B97F4A7C15ull);
+  std::size_t tp = 0, inliers = 0, floor_truth = 0, extra = 0, out_of_range = 0, too_few = 0;
+  int floors_found = 0;
+  std::vector<double> angle, ms;
+  Group all;
+  std::map<std::string, Group> by_class;
+  Group near, far;
+  nlohmann::json per_object = nlohmann::json::array();
+  for (int s = 0; s < o.scenes; ++s) {
+    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
+    PointGrid grid;
+    eval::ScanTruth truth;
+    if (sim) {
+      SimulatedScanCase c = simulated_scan_case(seed, head, o.sweep);
+      grid = std::move(c.grid);
+      truth = std::move(c.truth);
+      measure.psf.viewpoint = measure.rht.viewpoint = c.viewpoint;
+    } else {
+      const synthetic::SyntheticScene scene = synthetic::random_scene({}, scene_rng);
+      grid = synthetic::render_synthetic_scan(scene, synthetic_scan, noise_rng);
+      truth = eval::scan_truth(scene);
+      measure.psf.viewpoint = measure.rht.viewpoint = synthetic_scan.kinematics.pivot_in_robot;
+    }
+    measure.seed = seed;
+    const auto t0 = std::chrono::steady_clock::now();
+    const cloud::ScanMeasurement m = cloud::measure_scan(grid, measure);
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const eval::SceneScore sc = eval::score_scan(truth, grid, m, score);
+    tp += sc.floor_true_positive;
+    inliers += sc.floor_inliers;
+    floor_truth += sc.floor_truth;
+    floors_found += sc.floor_found;
+    if (sc.floor_found) angle.push_back(sc.floor_angle_error_deg);
+    extra += sc.unmatched_objects;
+    for (const eval::BottleScore& b : sc.bottles) {
+      if (!b.scored) {
+        const bool in_range = b.distance >= score.min_distance && b.distance <= score.max_distance;
+        (in_range ? too_few : out_of_range)++;
+        continue;
+      }
+      all.add(b);
+      if (o.list_objects) {
+        per_object.push_back(
+            {{"seed", seed},
+             {"object", &b - sc.bottles.data()},
+             {"class", b.cls},
+             {"standing", b.truly_standing},
+             {"distance", b.distance},
+             {"points", b.points},
+             {"detected", b.detected},
+             {"pose_correct", b.pose_correct},
+             {"center_error_mm", b.center_error * 1000},
+             {"center_offset_mm",
+              {b.center_offset.x() * 1000, b.center_offset.y() * 1000, b.center_offset.z() * 1000}},
+             {"axis_error_deg", b.axis_error_deg},
+             {"yaw_error_deg", b.yaw_error_deg}});
+      }
+      by_class[b.cls].add(b);
+      (b.distance < kBandSplit ? near : far).add(b);
+    }
+  }
+  const auto ratio = [](std::size_t a, std::size_t b) {
+    return number(b ? static_cast<double>(a) / static_cast<double>(b) : std::nan(""));
+  };
+  char near_name[64], far_name[64], rule[256];
+  std::snprintf(near_name, sizeof near_name, "%.2g-%.3gm", score.min_distance, kBandSplit);
+  std::snprintf(far_name, sizeof far_name, "%.3g-%.2gm", kBandSplit, score.max_distance);
+  std::snprintf(rule, sizeof rule,
+                "objects %.2g-%.2g m from the robot (horizontal) with >= %d points in the scan",
+                score.min_distance, score.max_distance, score.min_points);
+  nlohmann::json out = {
+      {"what", "scan"},
+      {"source", sim ? "sim" : "synthetic"},
+      {"method", o.method == cloud::PlaneMethod::kRht ? "rht" : "psf"},
+      {"scenes", o.scenes},
+      {"first_seed", o.first_seed},
+      {"data", sim ? "simulated street scenes (sim::make_street_scene, seeds first_seed…), the "
+                     "simulated head's URG-04LX tilt sweep"
+                   : "synthetic URG-04LX tilt scans (synthetic::random_scene, geometric URG model)"},
+      {"should_detect", sim ? std::string(rule) : std::string("every cylinder of the scene")},
+      {"floor_found", floors_found},
+      {"floor_precision", ratio(tp, inliers)},
+      {"floor_recall", ratio(tp, floor_truth)},
+      {"plane_angle_error_deg", number(median(angle))},
+  };
+  const nlohmann::json overall = all.to_json();
+  for (auto it = overall.begin(); it != overall.end(); ++it) out[it.key()] = it.value();
+  out["unmatched_objects"] = extra;
+  if (sim) {
+    out["not_scored_out_of_range"] = out_of_range;
+    out["not_scored_too_few_points"] = too_few;
+  }
+  nlohmann::json classes = nlohmann::json::object();
+  for (const auto& [cls, g] : by_class) classes[cls] = g.to_json();
+  out["by_class"] = classes;
+  out["by_distance"] = {{near_name, near.to_json()}, {far_name, far.to_json()}};
+  out["ms_median"] = number(median(ms));
+  if (o.list_objects) out["per_object"] = per_object;
+  out["goals"] = {{"center_error_mm_median", 10.0}, {"axis_error_deg_median", 3.0}};
+  return out;
+}
+
+}  // namespace osr::eval
