@@ -101,30 +101,24 @@ Eigen::Matrix3d frame_with_x_along(const Eigen::Vector3d& first, const Eigen::Ve
   return r;
 }
 
-PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptions& o) {
-  PlaneSet out;
-  out.plane_of_point.assign(grid.size(), -1);
-  if (grid.size() == 0) return out;
-
-  // Two working frames with orthogonal poles (§6.3): A has e (the expected floor normal) at
-  // θ = φ = 0 and pole u; B has u at θ = φ = 0 and pole v; e, v, u orthonormal.
-  const Eigen::Vector3d e = o.expected_floor_normal.normalized();
+// Two working frames with orthogonal poles (§6.3 "Singular directions"): A has e (the
+// expected floor normal) at θ = φ = 0 and pole u; B has u at θ = φ = 0 and pole v; e, v, u
+// orthonormal.
+std::array<Eigen::Matrix3d, 2> working_frames(const Eigen::Vector3d& expected_floor_normal) {
+  const Eigen::Vector3d e = expected_floor_normal.normalized();
   Eigen::Vector3d u = e.unitOrthogonal();
   const Eigen::Vector3d v = u.cross(e);
-  const std::array<Eigen::Matrix3d, 2> work_from_grid = {frame_with_x_along(e, v),
-                                                         frame_with_x_along(u, e)};
-  const int bins = std::max(2, static_cast<int>(std::lround(180.0 / o.angle_bin_deg)));
-  const double max_phi = o.polar_cap_deg * kDeg;  // |φ| allowed in a frame
-  const double cos_window = std::cos(o.peak_window_deg * kDeg);
-  const double per_vote =
-      static_cast<double>(voters.step) * voters.step;  // points a vote stands for
+  return {frame_with_x_along(e, v), frame_with_x_along(u, e)};
+}
 
-  // Each voting normal's (θ, φ) bin in both working frames (Eq. 20), once: −1 inside a polar
-  // cap. The angles by a polynomial atan2 (error 0.001°, bins of 1–2°).
+// Step 2 (Eq. 20): each voting normal's (θ, φ) bin in both working frames, once; −1 inside a
+// polar cap (|φ| > max_phi, rad). The angles by a polynomial atan2 (error 0.001°, bins of
+// 1–2°).
+std::array<std::vector<std::int32_t>, 2> angle_bins_in_frames(
+    const SampledNormals& voters, const std::array<Eigen::Matrix3d, 2>& work_from_grid, int bins,
+    double max_phi) {
   const std::size_t nv = voters.size();
-  std::vector<char> voting(nv, 1);
   std::array<std::vector<std::int32_t>, 2> bin_of;
-  std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
   // Components in a working frame, flipped to n^x ≥ 0, as arrays (the angle loop vectorises).
   std::vector<float> xs(nv), ys(nv), zs(nv), hs(nv);
   for (int f = 0; f < 2; ++f) {
@@ -143,138 +137,222 @@ PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptio
     detail::angle_bins(xs.data(), ys.data(), zs.data(), hs.data(), nv, bins,
                        static_cast<float>(max_phi), bin_of[f].data());
   }
+  return bin_of;
+}
 
-  std::vector<std::size_t> candidates, support;
+// The highest smoothed (θ, φ) bin over both working frames.
+struct AnglePeak {
+  int votes = 0;  // its 3×3 box sum, votes
+  int frame = 0;  // 0: A, 1: B
+  int theta_bin = 0, phi_bin = 0;
+};
+
+// Step 3: the (θ, φ) histograms of the normals still voting, smoothed, and their peak.
+AnglePeak angle_histogram_peak(std::array<AngleHistogram, 2>& hist,
+                               const std::array<std::vector<std::int32_t>, 2>& bin_of,
+                               const std::vector<char>& voting) {
+  AnglePeak best;
+  for (int f = 0; f < 2; ++f) {
+    std::fill(hist[f].counts.begin(), hist[f].counts.end(), 0);
+    for (std::size_t s = 0; s < voting.size(); ++s) {
+      if (voting[s] && bin_of[f][s] >= 0) ++hist[f].counts[static_cast<std::size_t>(bin_of[f][s])];
+    }
+    const std::size_t peak = hist[f].box_filter();
+    if (hist[f].smooth[peak] > best.votes) {
+      best.votes = hist[f].smooth[peak], best.frame = f;
+      best.theta_bin = static_cast<int>(peak) / hist[f].bins;
+      best.phi_bin = static_cast<int>(peak) % hist[f].bins;
+    }
+  }
+  return best;
+}
+
+// Buffers one peak's stages fill, kept across peaks.
+struct PeakScratch {
+  std::vector<std::size_t> candidates;  // voters within the wide cone about the peak
   std::vector<Eigen::Vector3f> candidate_normals;
-  candidates.reserve(nv);
-  candidate_normals.reserve(nv);
-  support.reserve(nv);
-  std::vector<double> rho;
-  rho.reserve(nv);
+  std::vector<std::size_t> support;  // voters within peak_window_deg of the refined peak
+  std::vector<double> rho;           // m: ρ' of each supporting normal's point
   std::vector<int> rho_hist;
+  explicit PeakScratch(std::size_t voters) {
+    candidates.reserve(voters);
+    candidate_normals.reserve(voters);
+    support.reserve(voters);
+    rho.reserve(voters);
+  }
+};
+
+// The peak's direction n0 (Σr) refined by mean shift: n0 ← the mean of the voting normals
+// within peak_window_deg, each flipped onto n0's side (weights 0 or ±1 rather than branches),
+// over candidates taken once in a wider cone. Fills s.support with the voters within the
+// window of the result.
+Eigen::Vector3d mean_shift_peak(Eigen::Vector3d n0, const SampledNormals& voters,
+                                const std::vector<char>& voting, const PsfOptions& o,
+                                PeakScratch& s) {
+  const float cos_wide =
+      static_cast<float>(std::cos(std::min(89.0, 1.5 * o.peak_window_deg) * kDeg));
+  s.candidates.clear();
+  s.candidate_normals.clear();
+  {
+    const Eigen::Vector3f n0f = n0.cast<float>();
+    for (std::size_t v = 0; v < voters.size(); ++v) {
+      if (voting[v] && std::abs(voters.normal[v].dot(n0f)) >= cos_wide) {
+        s.candidates.push_back(v);
+        s.candidate_normals.push_back(voters.normal[v]);
+      }
+    }
+  }
+  const float cos_window_f = static_cast<float>(std::cos(o.peak_window_deg * kDeg));
+  for (int it = 0; it < 4; ++it) {
+    float sx = 0, sy = 0, sz = 0;
+    const Eigen::Vector3f n0f = n0.cast<float>();
+    for (const Eigen::Vector3f& n : s.candidate_normals) {
+      const float c = n.dot(n0f);
+      const float w = std::abs(c) >= cos_window_f ? std::copysign(1.0f, c) : 0.0f;
+      sx += w * n.x(), sy += w * n.y(), sz += w * n.z();
+    }
+    const Eigen::Vector3d sum(sx, sy, sz);
+    if (sum.norm() == 0) break;
+    n0 = sum.normalized();
+  }
+  s.support.clear();
+  const Eigen::Vector3f n0f = n0.cast<float>();
+  for (std::size_t c = 0; c < s.candidates.size(); ++c) {
+    if (std::abs(s.candidate_normals[c].dot(n0f)) >= cos_window_f) {
+      s.support.push_back(s.candidates[c]);
+    }
+  }
+  return n0;
+}
+
+// A plane hypothesis from the two histograms.
+struct OffsetPeak {
+  Eigen::Vector3d normal;  // Σr, unit: rebuilt from the peak's (θ, φ), = ±n0
+  double rho = 0;          // m: the mean ρ' within the tolerance of the ρ' peak (else the peak)
+  int inliers = 0;         // supporting normals within the tolerance of the ρ' peak
+};
+
+// Steps 4–5: ρ' (Eq. 27, consistent sign) of the supporting points in the peak's working
+// frame into s.rho, its histogram (smoothed by 3 bins) and its peak.
+OffsetPeak offset_peak(const PointGrid& grid, const SampledNormals& voters,
+                       const Eigen::Matrix3d& work_from_grid, const Eigen::Vector3d& n0,
+                       const PsfOptions& o, PeakScratch& s) {
+  const Eigen::Vector3d n_work = work_from_grid * n0;
+  const NormalAngles angles = normal_angles(n_work);
+  OffsetPeak out;
+  out.normal = work_from_grid.transpose() * normal_from_angles(angles.theta, angles.phi);
+  // Eq. 27 with the consistent sign: (x cos θ − y sin θ) cos φ − z sin φ, trig hoisted.
+  const double ct = std::cos(angles.theta), st = std::sin(angles.theta);
+  const double cp = std::cos(angles.phi), sp = std::sin(angles.phi);
+  const Eigen::Matrix3f work = work_from_grid.cast<float>();
+  s.rho.resize(s.support.size());
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t k = 0; k < s.support.size(); ++k) {
+    const Eigen::Vector3d x = (work * grid.points[voters.index[s.support[k]]]).cast<double>();
+    s.rho[k] = (x.x() * ct - x.y() * st) * cp - x.z() * sp;
+    lo = std::min(lo, s.rho[k]);
+    hi = std::max(hi, s.rho[k]);
+  }
+  const int rho_bins = std::clamp(static_cast<int>((hi - lo) / o.rho_bin) + 1, 1, 1 << 20);
+  s.rho_hist.assign(static_cast<std::size_t>(rho_bins), 0);
+  for (double r : s.rho) {
+    ++s.rho_hist[std::min(rho_bins - 1, static_cast<int>((r - lo) / o.rho_bin))];
+  }
+  int best_rho = 0, best_rho_count = -1;
+  for (int b = 0; b < rho_bins; ++b) {
+    int sum = s.rho_hist[b];
+    if (b > 0) sum += s.rho_hist[b - 1];
+    if (b + 1 < rho_bins) sum += s.rho_hist[b + 1];
+    if (sum > best_rho_count) best_rho_count = sum, best_rho = b;
+  }
+  const double rho_peak = lo + (best_rho + 0.5) * o.rho_bin;
+  double rho_sum = 0;
+  for (double r : s.rho) {
+    if (std::abs(r - rho_peak) < o.tolerance) rho_sum += r, ++out.inliers;
+  }
+  out.rho = out.inliers > 0 ? rho_sum / out.inliers : rho_peak;
+  return out;
+}
+
+// Step 6 and the least-squares refinement: the plane through the hypothesis' inliers, if it
+// passes the support test. A hypothesis whose inliers (each standing for per_vote grid
+// points) cannot make min_points is rejected without refining.
+std::optional<detail::PlaneFit> supported_plane(const PointGrid& grid, const SampledNormals& voters,
+                                                const std::vector<int>& plane_of_point,
+                                                const OffsetPeak& peak, double per_vote,
+                                                const PsfOptions& o) {
+  if (!(peak.inliers * per_vote >= o.support.min_points * o.support.min_agreeing)) {
+    return std::nullopt;
+  }
+  std::optional<detail::PlaneFit> fit = detail::refine_plane(
+      grid, plane_of_point, peak.normal, peak.rho, o.tolerance, o.support, o.viewpoint);
+  if (fit && !detail::plane_supported(grid, *fit, voters, plane_of_point, o.tolerance, o.support)) {
+    return std::nullopt;
+  }
+  return fit;
+}
+
+// Adds the plane to `out` (its inliers labelled with its index) and stops the voting of the
+// normals at its points.
+void accept_plane(Plane plane, const SampledNormals& voters, PlaneSet& out,
+                  std::vector<char>& voting) {
+  const int id = static_cast<int>(out.planes.size());
+  for (std::size_t k : plane.inliers) out.plane_of_point[k] = id;
+  for (std::size_t v = 0; v < voters.size(); ++v) {
+    if (out.plane_of_point[voters.index[v]] >= 0) voting[v] = 0;
+  }
+  out.planes.push_back(std::move(plane));
+}
+
+// Not a plane: its votes are spent, so the next peak can show — the supporting normals within
+// the tolerance of ρ (all of them when the ρ' peak had none). Returns how many.
+std::size_t spend_votes(const PeakScratch& s, const OffsetPeak& peak, const PsfOptions& o,
+                        std::vector<char>& voting) {
+  std::size_t removed = 0;
+  for (std::size_t k = 0; k < s.support.size(); ++k) {
+    if (std::abs(s.rho[k] - peak.rho) < o.tolerance || peak.inliers == 0) {
+      voting[s.support[k]] = 0, ++removed;
+    }
+  }
+  return removed;
+}
+
+// §6.2: the normals' bins once (steps 1–2), then peak after peak: the (θ, φ) peak (step 3),
+// refined by mean shift, the ρ' peak of its supporting points (steps 4–5), the plane's inliers
+// and least-squares refit (step 6); accepted planes stop their normals voting, rejected peaks
+// spend their votes.
+PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptions& o) {
+  PlaneSet out;
+  out.plane_of_point.assign(grid.size(), -1);
+  if (grid.size() == 0) return out;
+
+  const std::array<Eigen::Matrix3d, 2> work_from_grid = working_frames(o.expected_floor_normal);
+  const int bins = std::max(2, static_cast<int>(std::lround(180.0 / o.angle_bin_deg)));
+  const double per_vote =
+      static_cast<double>(voters.step) * voters.step;  // points a vote stands for
+  const std::array<std::vector<std::int32_t>, 2> bin_of =
+      angle_bins_in_frames(voters, work_from_grid, bins, o.polar_cap_deg * kDeg);
+  std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
+  std::vector<char> voting(voters.size(), 1);
+  PeakScratch scratch(voters.size());
   int rejections = 0;
   while (static_cast<int>(out.planes.size()) < o.max_planes && rejections <= o.max_rejections) {
-    // Step 3: the (θ, φ) histograms of the normals still voting, smoothed, and their peak.
-    int best = 0, best_f = 0, best_t = 0, best_p = 0;
-    for (int f = 0; f < 2; ++f) {
-      std::fill(hist[f].counts.begin(), hist[f].counts.end(), 0);
-      for (std::size_t s = 0; s < nv; ++s) {
-        if (voting[s] && bin_of[f][s] >= 0)
-          ++hist[f].counts[static_cast<std::size_t>(bin_of[f][s])];
-      }
-      const std::size_t peak = hist[f].box_filter();
-      if (hist[f].smooth[peak] > best) {
-        best = hist[f].smooth[peak], best_f = f;
-        best_t = static_cast<int>(peak) / bins, best_p = static_cast<int>(peak) % bins;
-      }
-    }
-    if (best * per_vote < o.min_votes) break;
-
-    // The peak's direction in Σr, refined by the mean of the normals near it.
-    Eigen::Vector3d n0 =
-        work_from_grid[best_f].transpose() *
-        normal_from_angles(hist[best_f].centre(best_t), hist[best_f].centre(best_p));
-    // Candidates once (a wider cone), then mean-shift iterations over them only.
-    const float cos_wide =
-        static_cast<float>(std::cos(std::min(89.0, 1.5 * o.peak_window_deg) * kDeg));
-    candidates.clear();
-    candidate_normals.clear();
-    {
-      const Eigen::Vector3f n0f = n0.cast<float>();
-      for (std::size_t s = 0; s < nv; ++s) {
-        if (voting[s] && std::abs(voters.normal[s].dot(n0f)) >= cos_wide) {
-          candidates.push_back(s);
-          candidate_normals.push_back(voters.normal[s]);
-        }
-      }
-    }
-    // Mean shift: n0 ← the mean of the candidates within the window, each flipped onto n0's
-    // side; weights 0 or ±1 rather than branches.
-    const float cos_window_f = static_cast<float>(cos_window);
-    for (int it = 0; it < 4; ++it) {
-      float sx = 0, sy = 0, sz = 0;
-      const Eigen::Vector3f n0f = n0.cast<float>();
-      for (const Eigen::Vector3f& n : candidate_normals) {
-        const float c = n.dot(n0f);
-        const float w = std::abs(c) >= cos_window_f ? std::copysign(1.0f, c) : 0.0f;
-        sx += w * n.x(), sy += w * n.y(), sz += w * n.z();
-      }
-      const Eigen::Vector3d sum(sx, sy, sz);
-      if (sum.norm() == 0) break;
-      n0 = sum.normalized();
-    }
-    support.clear();
-    {
-      const Eigen::Vector3f n0f = n0.cast<float>();
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
-        if (std::abs(candidate_normals[c].dot(n0f)) >= cos_window_f) {
-          support.push_back(candidates[c]);
-        }
-      }
-    }
-    if (support.empty()) break;
-
-    // Steps 4–5: ρ' (Eq. 27, consistent sign) of the supporting points, in the peak's working
-    // frame, and its histogram.
-    const Eigen::Vector3d n_work = work_from_grid[best_f] * n0;
-    const NormalAngles peak = normal_angles(n_work);
-    const Eigen::Vector3d n_peak =
-        work_from_grid[best_f].transpose() * normal_from_angles(peak.theta, peak.phi);  // = ±n0
-    // Eq. 27 with the consistent sign: (x cos θ − y sin θ) cos φ − z sin φ, trig hoisted.
-    const double ct = std::cos(peak.theta), st = std::sin(peak.theta);
-    const double cp = std::cos(peak.phi), sp = std::sin(peak.phi);
-    const Eigen::Matrix3f work = work_from_grid[best_f].cast<float>();
-    rho.resize(support.size());
-    double lo = 1e300, hi = -1e300;
-    for (std::size_t s = 0; s < support.size(); ++s) {
-      const Eigen::Vector3d x = (work * grid.points[voters.index[support[s]]]).cast<double>();
-      rho[s] = (x.x() * ct - x.y() * st) * cp - x.z() * sp;
-      lo = std::min(lo, rho[s]);
-      hi = std::max(hi, rho[s]);
-    }
-    const int rho_bins = std::clamp(static_cast<int>((hi - lo) / o.rho_bin) + 1, 1, 1 << 20);
-    rho_hist.assign(static_cast<std::size_t>(rho_bins), 0);
-    for (double r : rho) ++rho_hist[std::min(rho_bins - 1, static_cast<int>((r - lo) / o.rho_bin))];
-    int best_rho = 0, best_rho_count = -1;
-    for (int b = 0; b < rho_bins; ++b) {
-      int s = rho_hist[b];
-      if (b > 0) s += rho_hist[b - 1];
-      if (b + 1 < rho_bins) s += rho_hist[b + 1];
-      if (s > best_rho_count) best_rho_count = s, best_rho = b;
-    }
-    const double rho_peak = lo + (best_rho + 0.5) * o.rho_bin;
-    double rho_sum = 0;
-    int rho_n = 0;
-    for (double r : rho) {
-      if (std::abs(r - rho_peak) < o.tolerance) rho_sum += r, ++rho_n;
-    }
-    const double rho0 = rho_n > 0 ? rho_sum / rho_n : rho_peak;
-
-    // Step 6 + least-squares refinement, then the support test. A peak whose supporting
-    // normals in the ρ' band (each standing for per_vote grid points) cannot make min_points
-    // is rejected without refining.
-    std::optional<detail::PlaneFit> fit;
-    if (rho_n * per_vote >= o.support.min_points * o.support.min_agreeing) {
-      fit = detail::refine_plane(grid, out.plane_of_point, n_peak, rho0, o.tolerance, o.support,
-                                 o.viewpoint);
-    }
-    if (fit &&
-        detail::plane_supported(grid, *fit, voters, out.plane_of_point, o.tolerance, o.support)) {
-      const int id = static_cast<int>(out.planes.size());
-      for (std::size_t k : fit->plane.inliers) out.plane_of_point[k] = id;
-      for (std::size_t s = 0; s < nv; ++s) {
-        if (out.plane_of_point[voters.index[s]] >= 0) voting[s] = 0;
-      }
-      out.planes.push_back(std::move(fit->plane));
+    const AnglePeak angle_peak = angle_histogram_peak(hist, bin_of, voting);
+    if (angle_peak.votes * per_vote < o.min_votes) break;
+    const AngleHistogram& h = hist[angle_peak.frame];
+    const Eigen::Vector3d n0 = mean_shift_peak(
+        work_from_grid[angle_peak.frame].transpose() *
+            normal_from_angles(h.centre(angle_peak.theta_bin), h.centre(angle_peak.phi_bin)),
+        voters, voting, o, scratch);
+    if (scratch.support.empty()) break;
+    const OffsetPeak peak =
+        offset_peak(grid, voters, work_from_grid[angle_peak.frame], n0, o, scratch);
+    if (auto fit = supported_plane(grid, voters, out.plane_of_point, peak, per_vote, o)) {
+      accept_plane(std::move(fit->plane), voters, out, voting);
       rejections = 0;
       continue;
     }
-    // Not a plane: its votes are spent, so the next peak can show.
-    std::size_t removed = 0;
-    for (std::size_t s = 0; s < support.size(); ++s) {
-      if (std::abs(rho[s] - rho0) < o.tolerance || rho_n == 0) voting[support[s]] = 0, ++removed;
-    }
-    if (removed == 0) break;
+    if (spend_votes(scratch, peak, o, voting) == 0) break;
     ++rejections;
   }
   return out;
