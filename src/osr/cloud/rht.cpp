@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
+#include <utility>
 
 namespace osr::cloud {
 
@@ -65,135 +67,214 @@ int BallAccumulatorLayout::total_angular_cells() const {
 
 namespace {
 
+// An accumulator cell: its votes and the sums of their normals and offsets.
 struct Cell {
   int votes = 0;
   Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();
   double rho_sum = 0.0;
 };
 
-PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOptions& o,
-             std::mt19937_64& rng) {
-  PlaneSet out;
-  out.plane_of_point.assign(grid.size(), -1);
-  if (grid.size() == 0) return out;
-  std::vector<int>& plane_of = out.plane_of_point;
-  const detail::BallAccumulatorLayout layout(o.angle_bin_deg * M_PI / 180.0, o.rho_bin);
-  const double min_d2 = o.min_distance * o.min_distance, max_d2 = o.max_distance * o.max_distance;
-  const double cos_floor = std::cos(o.floor_angle_deg * M_PI / 180.0);
-  const Eigen::Vector3d floor_dir = o.expected_floor_normal.normalized();
+// Uniform draws by multiply-shift on 32-bit halves of one 64-bit word (bias below n / 2^32,
+// nil for grids of these sizes), no divisions: a draw in [0, n) from the low half of `half`.
+std::size_t scaled(std::uint64_t half, std::uint64_t n) {
+  return static_cast<std::size_t>(((half & 0xffffffffu) * n) >> 32);
+}
 
-  // A point is free while it is valid and in no plane yet.
-  const auto free = [&](std::size_t k) { return plane_of[k] < 0 && grid.points[k].allFinite(); };
-  const std::size_t start = grid.count_valid();
-  std::size_t left = start;  // free points
-  // p1 is drawn from the whole grid and redrawn while it is not free, as long as most of the
-  // grid is free; from a list of the free points once fewer than 1/8 are.
-  std::vector<std::size_t> remaining;
-  bool from_list = false;
-  const auto update_list = [&] {
-    if (!from_list && left * 8 >= grid.size()) return;
-    from_list = true;
-    remaining.clear();
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      if (free(k)) remaining.push_back(k);
-    }
-  };
-  update_list();
-  std::unordered_map<long long, Cell> accumulator;
-  accumulator.reserve(4096);
-  int trash = 0;
-  long long last_accept = 0;
-  // Uniform draws by multiply-shift on 32-bit halves of one 64-bit word (bias below n / 2^32,
-  // nil for grids of these sizes), no divisions.
-  const auto scaled = [](std::uint64_t half, std::uint64_t n) {
-    return static_cast<std::size_t>(((half & 0xffffffffu) * n) >> 32);
-  };
-  const auto below = [&](std::uint64_t n) { return scaled(rng() >> 32, n); };
+// Step 1: draws from the free points (valid and in no plane yet). p1 is drawn from the whole
+// grid and redrawn while it is not free, as long as most of the grid is free; from a list of
+// the free points once fewer than 1/8 are. p2 and p3 are drawn near p1 in the grid (§7.4,
+// local sampling).
+class FreePointSampler {
+ public:
+  FreePointSampler(const PointGrid& grid, const std::vector<int>& plane_of, int window,
+                   std::mt19937_64& rng)
+      : grid_(grid), plane_of_(plane_of), window_(window), rng_(rng) {}
 
-  // A free point near p1 in the grid (the window clipped to the grid, uniform within it);
-  // false after a few misses.
-  auto draw_near = [&](std::size_t p1, std::size_t& out_k) {
-    const int i = static_cast<int>(p1 % grid.width), j = static_cast<int>(p1 / grid.width);
-    const int i0 = std::max(0, i - o.sample_window), j0 = std::max(0, j - o.sample_window);
-    const std::uint64_t ni_count = std::min(grid.width - 1, i + o.sample_window) - i0 + 1;
-    const std::uint64_t nj_count = std::min(grid.height - 1, j + o.sample_window) - j0 + 1;
-    for (int attempt = 0; attempt < 8; ++attempt) {
-      const std::uint64_t r = rng();
-      const int ni = i0 + static_cast<int>(scaled(r, ni_count));
-      const int nj = j0 + static_cast<int>(scaled(r >> 32, nj_count));
-      const std::size_t k = grid.index(ni, nj);
-      if (k != p1 && free(k)) {
-        out_k = k;
-        return true;
-      }
+  bool free(std::size_t k) const { return plane_of_[k] < 0 && grid_.points[k].allFinite(); }
+
+  // To be called when `left` points are free: lists them once fewer than 1/8 are.
+  void update(std::size_t left) {
+    if (!from_list_ && left * 8 >= grid_.size()) return;
+    from_list_ = true;
+    remaining_.clear();
+    for (std::size_t k = 0; k < grid_.size(); ++k) {
+      if (free(k)) remaining_.push_back(k);
     }
-    return false;
-  };
+  }
+
+  // p1, p2 and p3 of a triple, distinct; false after a few misses.
+  bool draw_triple(std::size_t& p1, std::size_t& p2, std::size_t& p3) {
+    return draw_first(p1) && draw_near(p1, p2) && draw_near(p1, p3) && p2 != p3;
+  }
+
+ private:
+  std::size_t below(std::uint64_t n) { return scaled(rng_() >> 32, n); }
+
   // p1: a free point, or false after a few misses.
-  auto draw_first = [&](std::size_t& out_k) {
-    if (from_list) {
-      out_k = remaining[below(remaining.size())];
+  bool draw_first(std::size_t& out_k) {
+    if (from_list_) {
+      out_k = remaining_[below(remaining_.size())];
       return true;
     }
     for (int attempt = 0; attempt < 32; ++attempt) {
-      const std::size_t k = below(grid.size());
+      const std::size_t k = below(grid_.size());
       if (free(k)) {
         out_k = k;
         return true;
       }
     }
     return false;
-  };
+  }
 
-  while (out.draws < o.max_draws && static_cast<int>(out.planes.size()) < o.max_planes &&
-         trash <= o.trash_max && left >= 3 && out.draws - last_accept < o.max_draws_without_plane &&
-         static_cast<double>(left) >= o.min_remaining_fraction * static_cast<double>(start)) {
+  // A free point near p1 in the grid (the window clipped to the grid, uniform within it);
+  // false after a few misses.
+  bool draw_near(std::size_t p1, std::size_t& out_k) {
+    const int i = static_cast<int>(p1 % grid_.width), j = static_cast<int>(p1 / grid_.width);
+    const int i0 = std::max(0, i - window_), j0 = std::max(0, j - window_);
+    const std::uint64_t ni_count = std::min(grid_.width - 1, i + window_) - i0 + 1;
+    const std::uint64_t nj_count = std::min(grid_.height - 1, j + window_) - j0 + 1;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const std::uint64_t r = rng_();
+      const int ni = i0 + static_cast<int>(scaled(r, ni_count));
+      const int nj = j0 + static_cast<int>(scaled(r >> 32, nj_count));
+      const std::size_t k = grid_.index(ni, nj);
+      if (k != p1 && free(k)) {
+        out_k = k;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  const PointGrid& grid_;
+  const std::vector<int>& plane_of_;
+  int window_;
+  std::mt19937_64& rng_;
+  bool from_list_ = false;
+  std::vector<std::size_t> remaining_;
+};
+
+// A plane in Hesse form about the viewpoint: n·(p − viewpoint) = ρ.
+struct PlaneHypothesis {
+  Eigen::Vector3d normal;  // unit
+  double rho = 0;          // m, ≥ 0
+};
+
+// Steps 2–3: the plane through three points, nullopt unless every side lies in [d_min,
+// d_max], the points are not nearly collinear and ρ < rho_max.
+std::optional<PlaneHypothesis> plane_through(const Eigen::Vector3f& p1, const Eigen::Vector3f& p2,
+                                             const Eigen::Vector3f& p3, const RhtOptions& o) {
+  const double min_d2 = o.min_distance * o.min_distance, max_d2 = o.max_distance * o.max_distance;
+  const Eigen::Vector3d a = p1.cast<double>() - o.viewpoint;
+  const Eigen::Vector3d b = p2.cast<double>() - o.viewpoint;
+  const Eigen::Vector3d c = p3.cast<double>() - o.viewpoint;
+  const double d12 = (a - b).squaredNorm(), d13 = (a - c).squaredNorm(),
+               d23 = (b - c).squaredNorm();
+  if (d12 < min_d2 || d13 < min_d2 || d23 < min_d2 || d12 > max_d2 || d13 > max_d2 ||
+      d23 > max_d2) {
+    return std::nullopt;
+  }
+  Eigen::Vector3d n = (c - b).cross(a - b);
+  const double len = n.norm();
+  if (!(len > 0.2 * std::sqrt(d12 * d23))) return std::nullopt;  // nearly collinear
+  n /= len;
+  double rho = n.dot(a);
+  if (rho < 0) n = -n, rho = -rho;
+  if (rho >= o.rho_max) return std::nullopt;
+  return PlaneHypothesis{n, rho};
+}
+
+// Step 4: the vote for a hypothesis; returns its cell.
+Cell& vote(std::unordered_map<long long, Cell>& accumulator,
+           const detail::BallAccumulatorLayout& layout, const PlaneHypothesis& h) {
+  Cell& cell = accumulator[layout.key(h.normal, h.rho)];
+  ++cell.votes;
+  cell.normal_sum += h.normal;
+  cell.rho_sum += h.rho;
+  return cell;
+}
+
+// Steps 4.1–4.3: the plane of a full cell (its mean normal and offset, in Σr), refined by
+// least squares over its inliers, if it passes the support test.
+std::optional<detail::PlaneFit> plane_of_cell(const Cell& cell, const PointGrid& grid,
+                                              const SampledNormals& normals,
+                                              const std::vector<int>& plane_of,
+                                              const RhtOptions& o) {
+  const Eigen::Vector3d n_mean = cell.normal_sum.normalized();
+  const double offset_grid = cell.rho_sum / cell.votes + n_mean.dot(o.viewpoint);
+  std::optional<detail::PlaneFit> fit = detail::refine_plane(grid, plane_of, n_mean, offset_grid,
+                                                             o.tolerance, o.support, o.viewpoint);
+  if (!fit || !detail::plane_supported(grid, *fit, normals, plane_of, o.tolerance, o.support)) {
+    return std::nullopt;
+  }
+  return fit;
+}
+
+// Where the search stands, for step 5's stop test.
+struct Progress {
+  std::size_t start = 0;      // valid points at the start
+  std::size_t left = 0;       // free points
+  int trash = 0;              // rejected candidates in a row
+  long long last_accept = 0;  // the draw that found the last plane
+};
+
+// Step 5: whether to draw again — within max_draws and max_planes, at most trash_max
+// rejections in a row, a plane within max_draws_without_plane draws, three free points and
+// min_remaining_fraction of the start left.
+bool keep_drawing(const PlaneSet& out, const Progress& p, const RhtOptions& o) {
+  return out.draws < o.max_draws && static_cast<int>(out.planes.size()) < o.max_planes &&
+         p.trash <= o.trash_max && p.left >= 3 &&
+         out.draws - p.last_accept < o.max_draws_without_plane &&
+         static_cast<double>(p.left) >= o.min_remaining_fraction * static_cast<double>(p.start);
+}
+
+// Step 4.5: the plane's inliers labelled with its index in `out`.
+void add_plane(Plane plane, PlaneSet& out) {
+  const int id = static_cast<int>(out.planes.size());
+  for (std::size_t k : plane.inliers) out.plane_of_point[k] = id;
+  out.planes.push_back(std::move(plane));
+}
+
+// §7.3: draw a triple near in the grid (steps 1–2), vote for the plane through it (steps 3–4);
+// a full cell's plane is refined and, if supported, accepted and its points removed, the
+// accumulator reset either way; stop by step 5, or at the floor with floor_only.
+PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOptions& o,
+             std::mt19937_64& rng) {
+  PlaneSet out;
+  out.plane_of_point.assign(grid.size(), -1);
+  if (grid.size() == 0) return out;
+  const detail::BallAccumulatorLayout layout(o.angle_bin_deg * M_PI / 180.0, o.rho_bin);
+  const double cos_floor = std::cos(o.floor_angle_deg * M_PI / 180.0);
+  const Eigen::Vector3d floor_dir = o.expected_floor_normal.normalized();
+  FreePointSampler sampler(grid, out.plane_of_point, o.sample_window, rng);
+  Progress progress;
+  progress.start = progress.left = grid.count_valid();
+  sampler.update(progress.left);
+  std::unordered_map<long long, Cell> accumulator;
+  accumulator.reserve(4096);
+
+  while (keep_drawing(out, progress, o)) {
     ++out.draws;
-    // Steps 1–2: a triple, p2 and p3 near p1, with every side in [d_min, d_max].
     std::size_t p1 = 0, p2 = 0, p3 = 0;
-    if (!draw_first(p1) || !draw_near(p1, p2) || !draw_near(p1, p3) || p2 == p3) continue;
-    const Eigen::Vector3d a = grid.points[p1].cast<double>() - o.viewpoint;
-    const Eigen::Vector3d b = grid.points[p2].cast<double>() - o.viewpoint;
-    const Eigen::Vector3d c = grid.points[p3].cast<double>() - o.viewpoint;
-    const double d12 = (a - b).squaredNorm(), d13 = (a - c).squaredNorm(),
-                 d23 = (b - c).squaredNorm();
-    if (d12 < min_d2 || d13 < min_d2 || d23 < min_d2 || d12 > max_d2 || d13 > max_d2 ||
-        d23 > max_d2) {
-      continue;
-    }
-    // Step 3: the plane through them, ρ ≥ 0 (Hesse form about the viewpoint).
-    Eigen::Vector3d n = (c - b).cross(a - b);
-    const double len = n.norm();
-    if (!(len > 0.2 * std::sqrt(d12 * d23))) continue;  // nearly collinear
-    n /= len;
-    double rho = n.dot(a);
-    if (rho < 0) n = -n, rho = -rho;
-    if (rho >= o.rho_max) continue;
-    // Step 4: vote; a full cell is a candidate.
-    Cell& cell = accumulator[layout.key(n, rho)];
-    ++cell.votes;
-    cell.normal_sum += n;
-    cell.rho_sum += rho;
+    if (!sampler.draw_triple(p1, p2, p3)) continue;
+    const std::optional<PlaneHypothesis> hypothesis =
+        plane_through(grid.points[p1], grid.points[p2], grid.points[p3], o);
+    if (!hypothesis) continue;
+    const Cell& cell = vote(accumulator, layout, *hypothesis);
     if (cell.votes < o.threshold) continue;
-
-    const Eigen::Vector3d n_mean = cell.normal_sum.normalized();
-    const double offset_grid = cell.rho_sum / cell.votes + n_mean.dot(o.viewpoint);
+    std::optional<detail::PlaneFit> fit = plane_of_cell(cell, grid, normals, out.plane_of_point, o);
     accumulator.clear();
-    std::optional<detail::PlaneFit> fit = detail::refine_plane(grid, plane_of, n_mean, offset_grid,
-                                                               o.tolerance, o.support, o.viewpoint);
-    if (!fit || !detail::plane_supported(grid, *fit, normals, plane_of, o.tolerance, o.support)) {
-      ++trash;
+    if (!fit) {
+      ++progress.trash;
       continue;
     }
-    trash = 0;
-    last_accept = out.draws;
-    const int id = static_cast<int>(out.planes.size());
-    for (std::size_t k : fit->plane.inliers) plane_of[k] = id;
-    left -= fit->plane.inliers.size();
+    progress.trash = 0;
+    progress.last_accept = out.draws;
+    progress.left -= fit->plane.inliers.size();
     const bool is_floor = std::abs(fit->plane.normal.dot(floor_dir)) >= cos_floor;
-    out.planes.push_back(std::move(fit->plane));
+    add_plane(std::move(fit->plane), out);
     if (o.floor_only && is_floor) break;
-    update_list();
+    sampler.update(progress.left);
   }
   return out;
 }
