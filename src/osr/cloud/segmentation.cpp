@@ -19,12 +19,22 @@ std::string SegmentOptions::validate() const {
   return {};
 }
 
-std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
-                                                      const std::vector<char>& use,
-                                                      const Eigen::Vector3d& viewpoint,
-                                                      const SegmentOptions& o) {
-  std::vector<std::vector<std::size_t>> objects;
-  if (use.size() != grid.size()) return objects;
+namespace {
+
+// Connected pieces, each with its points' bounding box.
+struct Pieces {
+  std::vector<std::vector<std::size_t>> points;  // grid indices of each piece
+  std::vector<Eigen::Vector3f> lo, hi;           // the box's corners, per piece
+  std::size_t size() const { return points.size(); }
+};
+
+// The connected pieces of the used, valid points by flood fill over the grid: neighbours
+// within `window` grid steps join when their 3-D gap is at most max_gap + gap_per_metre ×
+// the distance from the viewpoint. In the order of their first point.
+std::vector<std::vector<std::size_t>> connected_pieces(const PointGrid& grid,
+                                                       const std::vector<char>& use,
+                                                       const Eigen::Vector3d& viewpoint,
+                                                       const SegmentOptions& o) {
   std::vector<std::vector<std::size_t>> pieces;
   std::vector<char> seen(grid.size(), 0);
   const Eigen::Vector3f view = viewpoint.cast<float>();
@@ -55,81 +65,123 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
     }
     pieces.push_back(std::move(component));
   }
-  // Bounding boxes; pieces that could be part of an object join their near neighbours.
-  const std::size_t n = pieces.size();
-  std::vector<Eigen::Vector3f> lo(n), hi(n);
+  return pieces;
+}
+
+// The pieces with their bounding boxes.
+Pieces with_boxes(const PointGrid& grid, std::vector<std::vector<std::size_t>> points) {
+  Pieces p;
+  p.points = std::move(points);
+  const std::size_t n = p.size();
+  p.lo.resize(n);
+  p.hi.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
-    lo[c] = hi[c] = grid.points[pieces[c][0]];
-    for (std::size_t k : pieces[c]) {
-      lo[c] = lo[c].cwiseMin(grid.points[k]);
-      hi[c] = hi[c].cwiseMax(grid.points[k]);
+    p.lo[c] = p.hi[c] = grid.points[p.points[c][0]];
+    for (std::size_t k : p.points[c]) {
+      p.lo[c] = p.lo[c].cwiseMin(grid.points[k]);
+      p.hi[c] = p.hi[c].cwiseMax(grid.points[k]);
     }
   }
-  const auto gap_between = [&](std::size_t a, std::size_t b) {
-    const float box = (lo[b] - hi[a]).cwiseMax(lo[a] - hi[b]).cwiseMax(0.0f).norm();
-    if (box > o.merge_gap) return box;
-    float best = std::numeric_limits<float>::max();
-    for (std::size_t p : pieces[a]) {
-      for (std::size_t q : pieces[b]) {
-        best = std::min(best, (grid.points[p] - grid.points[q]).squaredNorm());
-      }
+  return p;
+}
+
+// m: the gap between pieces a and b — their boxes' when that exceeds merge_gap, else that of
+// their nearest points.
+float gap_between(const PointGrid& grid, const Pieces& p, std::size_t a, std::size_t b,
+                  double merge_gap) {
+  const float box = (p.lo[b] - p.hi[a]).cwiseMax(p.lo[a] - p.hi[b]).cwiseMax(0.0f).norm();
+  if (box > merge_gap) return box;
+  float best = std::numeric_limits<float>::max();
+  for (std::size_t i : p.points[a]) {
+    for (std::size_t j : p.points[b]) {
+      best = std::min(best, (grid.points[i] - grid.points[j]).squaredNorm());
     }
-    return std::sqrt(best);
-  };
-  const auto centroid = [&](const std::vector<std::size_t>& piece) {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (std::size_t k : piece) c += grid.points[k].cast<double>();
-    return Eigen::Vector3d(c / static_cast<double>(piece.size()));
-  };
-  const auto principal_axis = [&](const std::vector<std::size_t>& piece) {
-    const Eigen::Vector3d c = centroid(piece);
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::size_t k : piece) {
-      const Eigen::Vector3d d = grid.points[k].cast<double>() - c;
-      cov += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    return std::pair<Eigen::Vector3d, Eigen::Vector3d>(c, eig.eigenvectors().col(2));
-  };
+  }
+  return std::sqrt(best);
+}
+
+// Σr: the mean of a piece's points.
+Eigen::Vector3d centroid(const PointGrid& grid, const std::vector<std::size_t>& piece) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (std::size_t k : piece) c += grid.points[k].cast<double>();
+  return Eigen::Vector3d(c / static_cast<double>(piece.size()));
+}
+
+// Σr: a piece's centroid and principal axis (the covariance's largest eigenvector, unit).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> principal_axis(const PointGrid& grid,
+                                                           const std::vector<std::size_t>& piece) {
+  const Eigen::Vector3d c = centroid(grid, piece);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t k : piece) {
+    const Eigen::Vector3d d = grid.points[k].cast<double>() - c;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  return std::pair<Eigen::Vector3d, Eigen::Vector3d>(c, eig.eigenvectors().col(2));
+}
+
+// The pairs (gap, a, b), a < b, of pieces no larger than merge_max_extent whose gap is at most
+// merge_gap: those that could be parts of one object. Nearest first.
+std::vector<std::tuple<float, std::size_t, std::size_t>> near_pairs(const PointGrid& grid,
+                                                                    const Pieces& p,
+                                                                    const SegmentOptions& o) {
   std::vector<std::tuple<float, std::size_t, std::size_t>> near;
-  for (std::size_t a = 0; a < n; ++a) {
-    if ((hi[a] - lo[a]).norm() > o.merge_max_extent) continue;
-    for (std::size_t b = a + 1; b < n; ++b) {
-      if ((hi[b] - lo[b]).norm() > o.merge_max_extent) continue;
-      const float g = gap_between(a, b);
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    if ((p.hi[a] - p.lo[a]).norm() > o.merge_max_extent) continue;
+    for (std::size_t b = a + 1; b < p.size(); ++b) {
+      if ((p.hi[b] - p.lo[b]).norm() > o.merge_max_extent) continue;
+      const float g = gap_between(grid, p, a, b, o.merge_gap);
       if (g <= o.merge_gap) near.emplace_back(g, a, b);
     }
   }
   std::sort(near.begin(), near.end());
-  std::vector<std::size_t> root(n);
+  return near;
+}
+
+// The root of c's set in a union-find forest, halving the path on the way.
+std::size_t find_root(std::vector<std::size_t>& root, std::size_t c) {
+  while (root[c] != c) c = root[c] = root[root[c]];
+  return c;
+}
+
+// Joins the near pairs, nearest first, into the larger set's root (its points and box), when
+// the union stays within merge_max_extent and the smaller piece lies on the larger one's axis
+// (a cap beyond its body), not beside it (a foot beside a standing bottle). Returns the
+// union-find forest; the joined pieces are left empty.
+std::vector<std::size_t> merge_near_pieces(
+    const PointGrid& grid, Pieces& p,
+    const std::vector<std::tuple<float, std::size_t, std::size_t>>& near, const SegmentOptions& o) {
+  std::vector<std::size_t> root(p.size());
   std::iota(root.begin(), root.end(), std::size_t{0});
-  const auto find = [&](std::size_t c) {
-    while (root[c] != c) c = root[c] = root[root[c]];
-    return c;
-  };
   for (const auto& [g, a0, b0] : near) {
-    const std::size_t a = find(a0), b = find(b0);
+    const std::size_t a = find_root(root, a0), b = find_root(root, b0);
     if (a == b) continue;
-    const Eigen::Vector3f l = lo[a].cwiseMin(lo[b]), h = hi[a].cwiseMax(hi[b]);
+    const Eigen::Vector3f l = p.lo[a].cwiseMin(p.lo[b]), h = p.hi[a].cwiseMax(p.hi[b]);
     if ((h - l).norm() > o.merge_max_extent) continue;
-    // The smaller piece must lie on the larger one's axis (a cap beyond its body), not beside
-    // it (a foot beside a standing bottle).
-    const bool a_larger = pieces[a].size() >= pieces[b].size();
-    const Eigen::Vector3d small_centre = centroid(pieces[a_larger ? b : a]);
-    const auto [centre, axis] = principal_axis(pieces[a_larger ? a : b]);
+    const bool a_larger = p.points[a].size() >= p.points[b].size();
+    const Eigen::Vector3d small_centre = centroid(grid, p.points[a_larger ? b : a]);
+    const auto [centre, axis] = principal_axis(grid, p.points[a_larger ? a : b]);
     const Eigen::Vector3d off = small_centre - centre;
     if ((off - axis * off.dot(axis)).norm() > o.merge_off_axis) continue;
     root[b] = a;
-    lo[a] = l;
-    hi[a] = h;
-    pieces[a].insert(pieces[a].end(), pieces[b].begin(), pieces[b].end());
-    pieces[b].clear();
+    p.lo[a] = l;
+    p.hi[a] = h;
+    p.points[a].insert(p.points[a].end(), p.points[b].begin(), p.points[b].end());
+    p.points[b].clear();
   }
-  for (std::size_t c = 0; c < n; ++c) {
-    if (find(c) != c) continue;
-    std::vector<std::size_t>& component = pieces[c];
+  return root;
+}
+
+// The merged pieces with at least min_points points and an extent in [min_extent,
+// max_extent], each sorted, largest first (ties in piece order).
+std::vector<std::vector<std::size_t>> objects_of(Pieces& p, std::vector<std::size_t>& root,
+                                                 const SegmentOptions& o) {
+  std::vector<std::vector<std::size_t>> objects;
+  for (std::size_t c = 0; c < p.size(); ++c) {
+    if (find_root(root, c) != c) continue;
+    std::vector<std::size_t>& component = p.points[c];
     if (component.size() < static_cast<std::size_t>(o.min_points)) continue;
-    const double extent = (hi[c] - lo[c]).norm();
+    const double extent = (p.hi[c] - p.lo[c]).norm();
     if (extent < o.min_extent || extent > o.max_extent) continue;
     std::sort(component.begin(), component.end());
     objects.push_back(std::move(component));
@@ -137,6 +189,20 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
   std::stable_sort(objects.begin(), objects.end(),
                    [](const auto& a, const auto& b) { return a.size() > b.size(); });
   return objects;
+}
+
+}  // namespace
+
+// §7.6.2 step 2: connected pieces over the grid, then the pieces of one object (a cap beyond a
+// body, split by a gap) joined, then the objects kept by size.
+std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
+                                                      const std::vector<char>& use,
+                                                      const Eigen::Vector3d& viewpoint,
+                                                      const SegmentOptions& o) {
+  if (use.size() != grid.size()) return {};
+  Pieces pieces = with_boxes(grid, connected_pieces(grid, use, viewpoint, o));
+  std::vector<std::size_t> root = merge_near_pieces(grid, pieces, near_pairs(grid, pieces, o), o);
+  return objects_of(pieces, root, o);
 }
 
 }  // namespace osr::cloud
