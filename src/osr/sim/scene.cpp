@@ -119,6 +119,187 @@ std::vector<float> make_noise(std::mt19937_64& rng) {
   return out;
 }
 
+// The ground (tiles or asphalt) and the light (sun or overcast), each drawn unless the options
+// fix it; in the sun, its direction and strength.
+void draw_ground_and_light(Scene& s, const SceneOptions& o, std::mt19937_64& rng) {
+  s.ground = o.ground >= 0 ? static_cast<Ground>(o.ground)
+                           : (uniform(rng, 0, 1) < 0.6 ? Ground::kTiles : Ground::kAsphalt);
+  const Light light = o.light >= 0 ? static_cast<Light>(o.light)
+                                   : (uniform(rng, 0, 1) < 0.6 ? Light::kSunny : Light::kOvercast);
+  s.lighting.kind = light;
+  if (light == Light::kSunny) {
+    // The sun over the road's side (the shop fronts' shadow then falls on them, not the street),
+    // high enough that the far building's shadow ends at the kerb.
+    const double azimuth = uniform(rng, -2.7, 0.2);
+    const double elevation = uniform(rng, 0.6, 1.05);
+    s.lighting.to_sun = {std::cos(azimuth) * std::cos(elevation),
+                         std::sin(azimuth) * std::cos(elevation), std::sin(elevation)};
+    s.lighting.sun = uniform(rng, 2.6, 3.6);
+    s.lighting.sky = 0.55;
+  } else {
+    s.lighting.sun = 0.0;
+    s.lighting.sky = uniform(rng, 1.0, 1.3);
+    s.lighting.sky_colour = {0.95f, 0.97f, 1.0f};
+  }
+}
+
+// The ground's look: tile size, colour, the noise texture, and stains (gum, spills) on it.
+void draw_ground_appearance(Scene& s, const SceneOptions& o, std::mt19937_64& rng) {
+  s.tile_size = uniform(rng, 0.2, 0.4);
+  const double grey = s.ground == Ground::kTiles ? uniform(rng, 135, 175) : uniform(rng, 80, 100);
+  const double warm = s.ground == Ground::kTiles ? uniform(rng, 0, 14) : uniform(rng, 0, 4);
+  s.ground_colour = srgb(grey, grey - 0.4 * warm, grey - warm);
+  s.noise = make_noise(rng);
+  const int stains = static_cast<int>(uniform(rng, 8, 16));
+  for (int i = 0; i < stains; ++i) {
+    const bool gum = i % 2 == 0;
+    s.stains.emplace_back(uniform(rng, 0.2, 6.0), uniform(rng, o.kerb_right_y, o.wall_left_y),
+                          gum ? uniform(rng, 0.006, 0.015) : uniform(rng, 0.08, 0.45),
+                          gum ? uniform(rng, 0.4, 0.7) : uniform(rng, 0.15, 0.45));
+  }
+}
+
+// A box along x or y (its longer half-extent) added as pieces of at most 1.5 m, so that
+// culling by bounding sphere (screen tiles, shadow grid) keeps working for it.
+void add_long_box(Scene& s, const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
+                  Surface surface, std::uint32_t label, const Eigen::Vector3f& colour, int kind) {
+  const int axis = half.x() >= half.y() ? 0 : 1;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(2 * half[axis] / 1.5)));
+  for (int i = 0; i < pieces; ++i) {
+    Eigen::Vector3d c = centre, h = half;
+    h[axis] = half[axis] / pieces;
+    c[axis] = centre[axis] - half[axis] + (2 * i + 1) * h[axis];
+    Primitive b = make_box(c, h, 0.0, surface, label, colour);
+    b.kind = kind;
+    s.primitives.push_back(b);
+  }
+}
+
+// Shop fronts on the left, a far building on the right beyond the road, the street's end,
+// the kerb.
+void add_street_walls(Scene& s, const SceneOptions& o) {
+  const double far_x = o.street_end_x;
+  add_long_box(s, {far_x / 2 - 3, o.wall_left_y + 0.25, 2.25}, {far_x / 2 + 3, 0.25, 2.25},
+               Surface::kFacade, kLabelWall, srgb(200, 190, 170), 0);
+  add_long_box(s, {far_x / 2 - 3, -9.25, 2.0}, {far_x / 2 + 3, 0.25, 2.0}, Surface::kFacade,
+               kLabelWall, srgb(170, 160, 150), 1);
+  add_long_box(s, {far_x + 0.25, (o.wall_left_y - 9.5) / 2, 3.0},
+               {0.25, (o.wall_left_y + 9.5) / 2, 3.0}, Surface::kFacade, kLabelWall,
+               srgb(190, 180, 165), 2);
+  add_long_box(s, {far_x / 2 - 3, o.kerb_right_y - 0.075, 0.06}, {far_x / 2 + 3, 0.075, 0.06},
+               Surface::kKerbStone, kLabelKerb, srgb(175, 175, 170), -1);
+}
+
+// The litter's kinds: o.bottles bottle kinds, then o.cans can kinds, drawn uniformly.
+std::vector<int> draw_litter_kinds(const SceneOptions& o, std::mt19937_64& rng) {
+  std::vector<int> kinds;
+  for (int i = 0; i < o.bottles; ++i)
+    kinds.push_back(static_cast<int>(uniform(rng, 0, kBottleKinds - 1e-9)));
+  for (int i = 0; i < o.cans; ++i)
+    kinds.push_back(kBottleKinds + static_cast<int>(uniform(rng, 0, kCanKinds - 1e-9)));
+  return kinds;
+}
+
+// One litter object of `kind`, standing or lying, on a footprint in the window ahead that
+// clears the walls and the `footprints` (x, y, radius) so far, to which its own is added
+// (after 200 tries, the last place drawn).
+LitterObject place_litter_object(int kind, const SceneOptions& o,
+                                 std::vector<Eigen::Vector3d>& footprints, std::mt19937_64& rng) {
+  const LitterKind& k = litter_catalog()[static_cast<std::size_t>(kind)];
+  LitterObject obj;
+  obj.kind = kind;
+  obj.standing = uniform(rng, 0, 1) < o.standing_fraction;
+  obj.roll = uniform(rng, 0, 2 * std::numbers::pi);
+  const double yaw = uniform(rng, 0, 2 * std::numbers::pi);
+  const double foot = obj.standing ? k.radius : k.length / 2;
+  Eigen::Vector2d c;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const double d = uniform(rng, o.litter_near_m, o.litter_far_m);
+    const double bearing = uniform(rng, -o.litter_half_angle, o.litter_half_angle);
+    c = {d * std::cos(bearing), d * std::sin(bearing)};
+    bool free = c.y() < o.wall_left_y - foot - 0.1 && c.y() > o.kerb_right_y + foot + 0.1;
+    for (const auto& f : footprints)
+      if ((c - f.head<2>()).norm() < f.z() + foot + 0.08) free = false;
+    if (free) break;
+  }
+  footprints.emplace_back(c.x(), c.y(), foot);
+  if (obj.standing) {
+    obj.axis_world = Eigen::Vector3d::UnitZ();
+    obj.base_world = {c.x(), c.y(), 0.0};
+  } else {
+    obj.axis_world = {std::cos(yaw), std::sin(yaw), 0.0};
+    obj.base_world = Eigen::Vector3d(c.x(), c.y(), k.radius) - obj.axis_world * (k.length / 2);
+  }
+  return obj;
+}
+
+// The surface of revolution of litter object i.
+Primitive make_litter_primitive(const LitterObject& obj, std::size_t i) {
+  Primitive p;
+  p.shape = Shape::kRevolution;
+  p.surface = Surface::kLitter;
+  p.kind = obj.kind;
+  p.world_from_local_rotation =
+      frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
+  p.world_from_local_translation = obj.base_world;
+  p.label = kLabelObjectBase + static_cast<std::uint32_t>(i);
+  p.owner = static_cast<int>(i);
+  p.update_bound();
+  return p;
+}
+
+// Clutter: paper and leaves lying flat, not on top of the litter's `footprints`.
+void add_clutter(Scene& s, const SceneOptions& o, const std::vector<Eigen::Vector3d>& footprints,
+                 std::mt19937_64& rng) {
+  for (int i = 0; i < o.clutter; ++i) {
+    const bool paper = uniform(rng, 0, 1) < 0.35;
+    Eigen::Vector2d c;
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      c = {uniform(rng, 0.3, 6.0), uniform(rng, o.kerb_right_y + 0.05, o.wall_left_y - 0.05)};
+      bool free = true;
+      for (const auto& f : footprints)
+        if ((c - f.head<2>()).norm() < f.z() + 0.12) free = false;
+      if (free) break;
+    }
+    const Eigen::Vector3d half =
+        paper ? Eigen::Vector3d(uniform(rng, 0.04, 0.10), uniform(rng, 0.03, 0.07), 0.001)
+              : Eigen::Vector3d(uniform(rng, 0.015, 0.035), uniform(rng, 0.01, 0.02), 0.0012);
+    const Eigen::Vector3f colour =
+        paper ? srgb(uniform(rng, 200, 245), uniform(rng, 200, 240), uniform(rng, 190, 235))
+              : srgb(uniform(rng, 90, 170), uniform(rng, 60, 130), uniform(rng, 20, 50));
+    s.primitives.push_back(make_box({c.x(), c.y(), half.z()}, half, uniform(rng, 0, 3.2),
+                                    paper ? Surface::kPaper : Surface::kLeaf, kLabelClutter,
+                                    colour));
+  }
+}
+
+// Pedestrians crossing the street, each with its kPedestrianParts primitives (posed later by
+// Scene::set_time), from s.first_dynamic on.
+void add_pedestrians(Scene& s, const SceneOptions& o, std::mt19937_64& rng) {
+  s.first_dynamic = s.primitives.size();
+  for (int i = 0; i < o.pedestrians; ++i) {
+    Pedestrian ped;
+    ped.x = uniform(rng, 1.8, 4.5);
+    ped.y_min = o.kerb_right_y - 2.0;
+    ped.y_max = o.wall_left_y - 0.4;
+    ped.y0 = uniform(rng, ped.y_min, ped.y_max);
+    ped.speed = (uniform(rng, 0, 1) < 0.5 ? -1 : 1) * uniform(rng, 0.9, 1.5);
+    ped.height = uniform(rng, 1.55, 1.85);
+    ped.shirt = srgb(uniform(rng, 20, 230), uniform(rng, 20, 230), uniform(rng, 20, 230));
+    ped.trousers = srgb(uniform(rng, 20, 90), uniform(rng, 20, 90), uniform(rng, 30, 120));
+    ped.skin = srgb(uniform(rng, 120, 230), uniform(rng, 90, 190), uniform(rng, 70, 160));
+    s.pedestrians.push_back(ped);
+    for (int part = 0; part < kPedestrianParts; ++part) {
+      Primitive p;
+      p.surface = part == 3 ? Surface::kSkin : Surface::kCloth;
+      p.colour = part < 2 ? ped.trousers : part == 3 ? ped.skin : ped.shirt;
+      p.label = kLabelPedestrian;
+      p.owner = i;
+      s.primitives.push_back(p);
+    }
+  }
+}
+
 }  // namespace
 
 void Primitive::update_bound() {
@@ -191,6 +372,8 @@ void Scene::set_time(double t_s) {
     pose_pedestrian(pedestrians[p], t_s, &primitives[first_dynamic + p * kPedestrianParts]);
 }
 
+// The street scene, drawn from `seed` in this order: ground and light, the ground's look, the
+// walls and kerb, the litter, the clutter, the pedestrians (posed at t = 0).
 Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
   if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
   std::mt19937_64 rng(seed);
@@ -198,161 +381,18 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
   s.seed = seed;
   s.wall_left_y = o.wall_left_y;
   s.kerb_right_y = o.kerb_right_y;
-  s.ground = o.ground >= 0 ? static_cast<Ground>(o.ground)
-                           : (uniform(rng, 0, 1) < 0.6 ? Ground::kTiles : Ground::kAsphalt);
-  const Light light = o.light >= 0 ? static_cast<Light>(o.light)
-                                   : (uniform(rng, 0, 1) < 0.6 ? Light::kSunny : Light::kOvercast);
-  s.lighting.kind = light;
-  if (light == Light::kSunny) {
-    // The sun over the road's side (the shop fronts' shadow then falls on them, not the street),
-    // high enough that the far building's shadow ends at the kerb.
-    const double azimuth = uniform(rng, -2.7, 0.2);
-    const double elevation = uniform(rng, 0.6, 1.05);
-    s.lighting.to_sun = {std::cos(azimuth) * std::cos(elevation),
-                         std::sin(azimuth) * std::cos(elevation), std::sin(elevation)};
-    s.lighting.sun = uniform(rng, 2.6, 3.6);
-    s.lighting.sky = 0.55;
-  } else {
-    s.lighting.sun = 0.0;
-    s.lighting.sky = uniform(rng, 1.0, 1.3);
-    s.lighting.sky_colour = {0.95f, 0.97f, 1.0f};
-  }
-  s.tile_size = uniform(rng, 0.2, 0.4);
-  const double grey = s.ground == Ground::kTiles ? uniform(rng, 135, 175) : uniform(rng, 80, 100);
-  const double warm = s.ground == Ground::kTiles ? uniform(rng, 0, 14) : uniform(rng, 0, 4);
-  s.ground_colour = srgb(grey, grey - 0.4 * warm, grey - warm);
-  s.noise = make_noise(rng);
-  const int stains = static_cast<int>(uniform(rng, 8, 16));
-  for (int i = 0; i < stains; ++i) {
-    const bool gum = i % 2 == 0;
-    s.stains.emplace_back(uniform(rng, 0.2, 6.0), uniform(rng, o.kerb_right_y, o.wall_left_y),
-                          gum ? uniform(rng, 0.006, 0.015) : uniform(rng, 0.08, 0.45),
-                          gum ? uniform(rng, 0.4, 0.7) : uniform(rng, 0.15, 0.45));
-  }
-
-  const double far_x = o.street_end_x;
-  // Shop fronts on the left, a far building on the right beyond the road, the street's end,
-  // the kerb. Long boxes are cut into 1.5 m pieces so that culling by bounding sphere (screen
-  // tiles, shadow grid) keeps working for them.
-  auto add_long_box = [&](const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
-                          Surface surface, std::uint32_t label, const Eigen::Vector3f& colour,
-                          int kind) {
-    const int axis = half.x() >= half.y() ? 0 : 1;
-    const int pieces = std::max(1, static_cast<int>(std::ceil(2 * half[axis] / 1.5)));
-    for (int i = 0; i < pieces; ++i) {
-      Eigen::Vector3d c = centre, h = half;
-      h[axis] = half[axis] / pieces;
-      c[axis] = centre[axis] - half[axis] + (2 * i + 1) * h[axis];
-      Primitive b = make_box(c, h, 0.0, surface, label, colour);
-      b.kind = kind;
-      s.primitives.push_back(b);
-    }
-  };
-  add_long_box({far_x / 2 - 3, o.wall_left_y + 0.25, 2.25}, {far_x / 2 + 3, 0.25, 2.25},
-               Surface::kFacade, kLabelWall, srgb(200, 190, 170), 0);
-  add_long_box({far_x / 2 - 3, -9.25, 2.0}, {far_x / 2 + 3, 0.25, 2.0}, Surface::kFacade,
-               kLabelWall, srgb(170, 160, 150), 1);
-  add_long_box({far_x + 0.25, (o.wall_left_y - 9.5) / 2, 3.0},
-               {0.25, (o.wall_left_y + 9.5) / 2, 3.0}, Surface::kFacade, kLabelWall,
-               srgb(190, 180, 165), 2);
-  add_long_box({far_x / 2 - 3, o.kerb_right_y - 0.075, 0.06}, {far_x / 2 + 3, 0.075, 0.06},
-               Surface::kKerbStone, kLabelKerb, srgb(175, 175, 170), -1);
-
-  // Litter: non-overlapping footprints in the window ahead.
-  std::vector<int> kinds;
-  for (int i = 0; i < o.bottles; ++i)
-    kinds.push_back(static_cast<int>(uniform(rng, 0, kBottleKinds - 1e-9)));
-  for (int i = 0; i < o.cans; ++i)
-    kinds.push_back(kBottleKinds + static_cast<int>(uniform(rng, 0, kCanKinds - 1e-9)));
-  std::vector<Eigen::Vector3d> footprints;  // x, y, radius
-  for (int kind : kinds) {
-    const LitterKind& k = litter_catalog()[static_cast<std::size_t>(kind)];
-    LitterObject obj;
-    obj.kind = kind;
-    obj.standing = uniform(rng, 0, 1) < o.standing_fraction;
-    obj.roll = uniform(rng, 0, 2 * std::numbers::pi);
-    const double yaw = uniform(rng, 0, 2 * std::numbers::pi);
-    const double foot = obj.standing ? k.radius : k.length / 2;
-    Eigen::Vector2d c;
-    for (int attempt = 0; attempt < 200; ++attempt) {
-      const double d = uniform(rng, o.litter_near_m, o.litter_far_m);
-      const double bearing = uniform(rng, -o.litter_half_angle, o.litter_half_angle);
-      c = {d * std::cos(bearing), d * std::sin(bearing)};
-      bool free = c.y() < o.wall_left_y - foot - 0.1 && c.y() > o.kerb_right_y + foot + 0.1;
-      for (const auto& f : footprints)
-        if ((c - f.head<2>()).norm() < f.z() + foot + 0.08) free = false;
-      if (free) break;
-    }
-    footprints.emplace_back(c.x(), c.y(), foot);
-    if (obj.standing) {
-      obj.axis_world = Eigen::Vector3d::UnitZ();
-      obj.base_world = {c.x(), c.y(), 0.0};
-    } else {
-      obj.axis_world = {std::cos(yaw), std::sin(yaw), 0.0};
-      obj.base_world = Eigen::Vector3d(c.x(), c.y(), k.radius) - obj.axis_world * (k.length / 2);
-    }
-    s.litter.push_back(obj);
+  draw_ground_and_light(s, o, rng);
+  draw_ground_appearance(s, o, rng);
+  add_street_walls(s, o);
+  std::vector<Eigen::Vector3d> footprints;  // the litter's: x, y, radius
+  for (int kind : draw_litter_kinds(o, rng)) {
+    s.litter.push_back(place_litter_object(kind, o, footprints, rng));
   }
   for (std::size_t i = 0; i < s.litter.size(); ++i) {
-    const LitterObject& obj = s.litter[i];
-    Primitive p;
-    p.shape = Shape::kRevolution;
-    p.surface = Surface::kLitter;
-    p.kind = obj.kind;
-    p.world_from_local_rotation =
-        frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
-    p.world_from_local_translation = obj.base_world;
-    p.label = kLabelObjectBase + static_cast<std::uint32_t>(i);
-    p.owner = static_cast<int>(i);
-    p.update_bound();
-    s.primitives.push_back(p);
+    s.primitives.push_back(make_litter_primitive(s.litter[i], i));
   }
-
-  // Clutter: paper and leaves lying flat, not on top of the litter.
-  for (int i = 0; i < o.clutter; ++i) {
-    const bool paper = uniform(rng, 0, 1) < 0.35;
-    Eigen::Vector2d c;
-    for (int attempt = 0; attempt < 50; ++attempt) {
-      c = {uniform(rng, 0.3, 6.0), uniform(rng, o.kerb_right_y + 0.05, o.wall_left_y - 0.05)};
-      bool free = true;
-      for (const auto& f : footprints)
-        if ((c - f.head<2>()).norm() < f.z() + 0.12) free = false;
-      if (free) break;
-    }
-    const Eigen::Vector3d half =
-        paper ? Eigen::Vector3d(uniform(rng, 0.04, 0.10), uniform(rng, 0.03, 0.07), 0.001)
-              : Eigen::Vector3d(uniform(rng, 0.015, 0.035), uniform(rng, 0.01, 0.02), 0.0012);
-    const Eigen::Vector3f colour =
-        paper ? srgb(uniform(rng, 200, 245), uniform(rng, 200, 240), uniform(rng, 190, 235))
-              : srgb(uniform(rng, 90, 170), uniform(rng, 60, 130), uniform(rng, 20, 50));
-    s.primitives.push_back(make_box({c.x(), c.y(), half.z()}, half, uniform(rng, 0, 3.2),
-                                    paper ? Surface::kPaper : Surface::kLeaf, kLabelClutter,
-                                    colour));
-  }
-
-  // Pedestrians crossing, posed at t = 0.
-  s.first_dynamic = s.primitives.size();
-  for (int i = 0; i < o.pedestrians; ++i) {
-    Pedestrian ped;
-    ped.x = uniform(rng, 1.8, 4.5);
-    ped.y_min = o.kerb_right_y - 2.0;
-    ped.y_max = o.wall_left_y - 0.4;
-    ped.y0 = uniform(rng, ped.y_min, ped.y_max);
-    ped.speed = (uniform(rng, 0, 1) < 0.5 ? -1 : 1) * uniform(rng, 0.9, 1.5);
-    ped.height = uniform(rng, 1.55, 1.85);
-    ped.shirt = srgb(uniform(rng, 20, 230), uniform(rng, 20, 230), uniform(rng, 20, 230));
-    ped.trousers = srgb(uniform(rng, 20, 90), uniform(rng, 20, 90), uniform(rng, 30, 120));
-    ped.skin = srgb(uniform(rng, 120, 230), uniform(rng, 90, 190), uniform(rng, 70, 160));
-    s.pedestrians.push_back(ped);
-    for (int part = 0; part < kPedestrianParts; ++part) {
-      Primitive p;
-      p.surface = part == 3 ? Surface::kSkin : Surface::kCloth;
-      p.colour = part < 2 ? ped.trousers : part == 3 ? ped.skin : ped.shirt;
-      p.label = kLabelPedestrian;
-      p.owner = i;
-      s.primitives.push_back(p);
-    }
-  }
+  add_clutter(s, o, footprints, rng);
+  add_pedestrians(s, o, rng);
   s.set_time(0.0);
   return s;
 }
