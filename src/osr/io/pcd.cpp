@@ -53,11 +53,19 @@ long long to_integer(const std::string& text, const std::string& file, const std
   return v;
 }
 
-Header parse_header(const std::string& bytes, const std::string& file) {
+// The header's lines as they stand: the fields' names, width, height, points and the DATA
+// line in `h`; the SIZE, TYPE and COUNT entries unchecked.
+struct HeaderLines {
   Header h;
   std::vector<std::string> sizes, types, counts;
-  std::size_t pos = 0;
   bool have_fields = false;
+};
+
+// Reads the header's lines up to and including DATA; throws on an unknown or malformed line.
+HeaderLines read_header_lines(const std::string& bytes, const std::string& file) {
+  HeaderLines r;
+  Header& h = r.h;
+  std::size_t pos = 0;
   while (pos < bytes.size()) {
     std::size_t eol = bytes.find('\n', pos);
     if (eol == std::string::npos) eol = bytes.size();
@@ -73,13 +81,13 @@ Header parse_header(const std::string& bytes, const std::string& file) {
       continue;
     } else if (key == "FIELDS" || key == "COLUMNS") {
       for (const auto& v : values) h.fields.push_back(Field{v});
-      have_fields = true;
+      r.have_fields = true;
     } else if (key == "SIZE") {
-      sizes = values;
+      r.sizes = values;
     } else if (key == "TYPE") {
-      types = values;
+      r.types = values;
     } else if (key == "COUNT") {
-      counts = values;
+      r.counts = values;
     } else if (key == "WIDTH" && values.size() == 1) {
       h.width = static_cast<int>(to_integer(values[0], file, key));
     } else if (key == "HEIGHT" && values.size() == 1) {
@@ -94,33 +102,46 @@ Header parse_header(const std::string& bytes, const std::string& file) {
       throw InputError(file, key, "unknown or malformed PCD header line '" + line + "'");
     }
   }
+  return r;
+}
+
+// Throws unless the header has DATA and FIELDS and one SIZE, TYPE and (if any) COUNT entry a
+// field.
+void check_field_lists(const HeaderLines& r, const std::string& file) {
+  const Header& h = r.h;
   if (h.data.empty()) throw InputError(file, "DATA", "missing (not a PCD file, or header cut)");
-  if (!have_fields || h.fields.empty()) throw InputError(file, "FIELDS", "missing");
-  if (sizes.size() != h.fields.size()) {
+  if (!r.have_fields || h.fields.empty()) throw InputError(file, "FIELDS", "missing");
+  if (r.sizes.size() != h.fields.size()) {
     throw InputError(file, "SIZE",
-                     "has " + std::to_string(sizes.size()) + " entries for " +
+                     "has " + std::to_string(r.sizes.size()) + " entries for " +
                          std::to_string(h.fields.size()) + " fields");
   }
-  if (types.size() != h.fields.size()) {
+  if (r.types.size() != h.fields.size()) {
     throw InputError(file, "TYPE",
-                     "has " + std::to_string(types.size()) + " entries for " +
+                     "has " + std::to_string(r.types.size()) + " entries for " +
                          std::to_string(h.fields.size()) + " fields");
   }
-  if (!counts.empty() && counts.size() != h.fields.size()) {
+  if (!r.counts.empty() && r.counts.size() != h.fields.size()) {
     throw InputError(file, "COUNT",
-                     "has " + std::to_string(counts.size()) + " entries for " +
+                     "has " + std::to_string(r.counts.size()) + " entries for " +
                          std::to_string(h.fields.size()) + " fields");
   }
+}
+
+// Each field's size, type (I, U or F) and count from the entries, its byte offset in a binary
+// record, and the record's size; throws on an entry that is not one.
+void lay_out_fields(HeaderLines& r, const std::string& file) {
+  Header& h = r.h;
   std::size_t offset = 0;
   for (std::size_t k = 0; k < h.fields.size(); ++k) {
     Field& f = h.fields[k];
-    f.size = static_cast<int>(to_integer(sizes[k], file, "SIZE"));
-    if (types[k].size() != 1 || std::string("IUF").find(types[k][0]) == std::string::npos) {
+    f.size = static_cast<int>(to_integer(r.sizes[k], file, "SIZE"));
+    if (r.types[k].size() != 1 || std::string("IUF").find(r.types[k][0]) == std::string::npos) {
       throw InputError(
           file, "TYPE",
-          "unknown field type '" + types[k] + "' of field '" + f.name + "' (expected I, U or F)");
+          "unknown field type '" + r.types[k] + "' of field '" + f.name + "' (expected I, U or F)");
     }
-    f.type = types[k][0];
+    f.type = r.types[k][0];
     const bool size_ok = f.type == 'F' ? (f.size == 4 || f.size == 8)
                                        : (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8);
     if (!size_ok) {
@@ -128,12 +149,17 @@ Header parse_header(const std::string& bytes, const std::string& file) {
                        "field '" + f.name + "' of type " + std::string(1, f.type) +
                            " cannot have size " + std::to_string(f.size));
     }
-    f.count = counts.empty() ? 1 : static_cast<int>(to_integer(counts[k], file, "COUNT"));
+    f.count = r.counts.empty() ? 1 : static_cast<int>(to_integer(r.counts[k], file, "COUNT"));
     if (f.count < 1) throw InputError(file, "COUNT", "field '" + f.name + "' has count < 1");
     f.offset = offset;
     offset += static_cast<std::size_t>(f.size) * f.count;
   }
   h.record_size = offset;
+}
+
+// HEIGHT (default 1) and POINTS (default WIDTH × HEIGHT) filled in; throws unless WIDTH,
+// POINTS and the DATA encoding are sound.
+void check_dimensions(Header& h, const std::string& file) {
   if (h.width < 0) throw InputError(file, "WIDTH", "missing or negative");
   if (h.height < 0) h.height = 1;
   if (h.points < 0) h.points = static_cast<long long>(h.width) * h.height;
@@ -146,7 +172,15 @@ Header parse_header(const std::string& bytes, const std::string& file) {
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed") {
     throw InputError(file, "DATA", "unknown encoding '" + h.data + "'");
   }
-  return h;
+}
+
+// The header, checked: lines, field lists, field layout, dimensions.
+Header parse_header(const std::string& bytes, const std::string& file) {
+  HeaderLines r = read_header_lines(bytes, file);
+  check_field_lists(r, file);
+  lay_out_fields(r, file);
+  check_dimensions(r.h, file);
+  return r.h;
 }
 
 double read_binary_value(const std::uint8_t* p, const Field& f) {
@@ -196,119 +230,151 @@ std::uint32_t to_label(double v) {
              : 0u;
 }
 
-}  // namespace
+// The indices of the fields a grid is read from: x, y, z (type F) and label (-1 if none).
+struct GridFields {
+  int x = -1, y = -1, z = -1, label = -1;
+};
 
-PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
-  const Header h = parse_header(bytes, file);
-  const int ix = field_index(h, "x"), iy = field_index(h, "y"), iz = field_index(h, "z");
-  if (ix < 0 || iy < 0 || iz < 0) throw InputError(file, "FIELDS", "needs x, y and z");
-  for (int k : {ix, iy, iz}) {
+GridFields grid_fields(const Header& h, const std::string& file) {
+  GridFields g{field_index(h, "x"), field_index(h, "y"), field_index(h, "z"),
+               field_index(h, "label")};
+  if (g.x < 0 || g.y < 0 || g.z < 0) throw InputError(file, "FIELDS", "needs x, y and z");
+  for (int k : {g.x, g.y, g.z}) {
     if (h.fields[k].type != 'F') {
       throw InputError(file, "TYPE", "field '" + h.fields[k].name + "' must be of type F");
     }
   }
-  const int il = field_index(h, "label");
-  PointGrid grid(h.width, h.height);
-  if (il >= 0) grid.labels.assign(grid.size(), kLabelNone);
-  const std::size_t n = grid.size();
+  return g;
+}
 
-  if (h.data == "ascii") {
-    std::size_t pos = h.data_start;
-    std::size_t values_per_point = 0;
-    for (const Field& f : h.fields) values_per_point += f.count;
-    for (std::size_t p = 0; p < n; ++p) {
-      // One point per non-empty line.
-      std::size_t eol;
-      std::string line;
-      do {
-        if (pos >= bytes.size()) {
-          throw InputError(
-              file, "DATA",
-              "truncated: " + std::to_string(p) + " of " + std::to_string(n) + " points present");
-        }
-        eol = bytes.find('\n', pos);
-        if (eol == std::string::npos) eol = bytes.size();
-        line = bytes.substr(pos, eol - pos);
-        pos = eol + 1;
-      } while (line.find_first_not_of(" \t\r") == std::string::npos);
-      const std::vector<std::string> words = split(line);
-      if (words.size() != values_per_point) {
-        throw InputError(file, "DATA",
-                         "point " + std::to_string(p) + " has " + std::to_string(words.size()) +
-                             " values, expected " + std::to_string(values_per_point));
+// DATA ascii: one point per non-empty line, its values in the fields' order (a field of count
+// c takes c values, the first is read). Throws on a missing line, a wrong count or a
+// non-number.
+void read_ascii_points(const std::string& bytes, const Header& h, const GridFields& g,
+                       PointGrid& grid, const std::string& file) {
+  const std::size_t n = grid.size();
+  std::size_t pos = h.data_start;
+  std::size_t values_per_point = 0;
+  for (const Field& f : h.fields) values_per_point += f.count;
+  for (std::size_t p = 0; p < n; ++p) {
+    std::size_t eol;
+    std::string line;
+    do {
+      if (pos >= bytes.size()) {
+        throw InputError(
+            file, "DATA",
+            "truncated: " + std::to_string(p) + " of " + std::to_string(n) + " points present");
       }
-      auto value = [&](int field) {
-        std::size_t first = 0;
-        for (int k = 0; k < field; ++k) first += h.fields[k].count;
-        const std::string& w = words[first];
-        char* end = nullptr;
-        const double v = std::strtod(w.c_str(), &end);
-        if (end == w.c_str() || *end != '\0') {
-          throw InputError(file, "DATA",
-                           "point " + std::to_string(p) + ": '" + w + "' is not a number");
-        }
-        return v;
-      };
-      grid.points[p] = Eigen::Vector3f(static_cast<float>(value(ix)), static_cast<float>(value(iy)),
-                                       static_cast<float>(value(iz)));
-      if (il >= 0) grid.labels[p] = to_label(value(il));
-    }
-  } else if (h.data == "binary") {
-    const std::size_t need = n * h.record_size;
-    if (bytes.size() - h.data_start < need) {
+      eol = bytes.find('\n', pos);
+      if (eol == std::string::npos) eol = bytes.size();
+      line = bytes.substr(pos, eol - pos);
+      pos = eol + 1;
+    } while (line.find_first_not_of(" \t\r") == std::string::npos);
+    const std::vector<std::string> words = split(line);
+    if (words.size() != values_per_point) {
       throw InputError(file, "DATA",
-                       "truncated binary data: " + std::to_string(bytes.size() - h.data_start) +
-                           " bytes for " + std::to_string(need));
+                       "point " + std::to_string(p) + " has " + std::to_string(words.size()) +
+                           " values, expected " + std::to_string(values_per_point));
     }
-    const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
-    for (std::size_t p = 0; p < n; ++p) {
-      const std::uint8_t* rec = base + p * h.record_size;
-      grid.points[p] = Eigen::Vector3f(
-          static_cast<float>(read_binary_value(rec + h.fields[ix].offset, h.fields[ix])),
-          static_cast<float>(read_binary_value(rec + h.fields[iy].offset, h.fields[iy])),
-          static_cast<float>(read_binary_value(rec + h.fields[iz].offset, h.fields[iz])));
-      if (il >= 0)
-        grid.labels[p] = to_label(read_binary_value(rec + h.fields[il].offset, h.fields[il]));
-    }
-  } else {
-    if (bytes.size() - h.data_start < 8) {
-      throw InputError(file, "DATA", "truncated: no compressed sizes");
-    }
-    const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
-    std::uint32_t compressed = 0, uncompressed = 0;
-    std::memcpy(&compressed, base, 4);
-    std::memcpy(&uncompressed, base + 4, 4);
-    if (uncompressed != n * h.record_size) {
-      throw InputError(file, "DATA",
-                       "uncompressed size " + std::to_string(uncompressed) +
-                           " disagrees with the header's " + std::to_string(n * h.record_size) +
-                           " bytes");
-    }
-    if (bytes.size() - h.data_start - 8 < compressed) {
-      throw InputError(
-          file, "DATA",
-          "truncated compressed data: " + std::to_string(bytes.size() - h.data_start - 8) +
-              " bytes for " + std::to_string(compressed));
-    }
-    const auto data = detail::lzf_decompress(base + 8, compressed, uncompressed);
-    if (!data) throw InputError(file, "DATA", "corrupt LZF data");
-    // Field-major: all points' values of field 0, then of field 1, ...
-    std::vector<std::size_t> field_start(h.fields.size());
-    std::size_t start = 0;
-    for (std::size_t k = 0; k < h.fields.size(); ++k) {
-      field_start[k] = start;
-      start += n * static_cast<std::size_t>(h.fields[k].size) * h.fields[k].count;
-    }
-    auto value = [&](int k, std::size_t p) {
-      const Field& f = h.fields[k];
-      return read_binary_value(data->data() + field_start[k] + p * f.size * f.count, f);
+    auto value = [&](int field) {
+      std::size_t first = 0;
+      for (int k = 0; k < field; ++k) first += h.fields[k].count;
+      const std::string& w = words[first];
+      char* end = nullptr;
+      const double v = std::strtod(w.c_str(), &end);
+      if (end == w.c_str() || *end != '\0') {
+        throw InputError(file, "DATA",
+                         "point " + std::to_string(p) + ": '" + w + "' is not a number");
+      }
+      return v;
     };
-    for (std::size_t p = 0; p < n; ++p) {
-      grid.points[p] =
-          Eigen::Vector3f(static_cast<float>(value(ix, p)), static_cast<float>(value(iy, p)),
-                          static_cast<float>(value(iz, p)));
-      if (il >= 0) grid.labels[p] = to_label(value(il, p));
-    }
+    grid.points[p] = Eigen::Vector3f(static_cast<float>(value(g.x)), static_cast<float>(value(g.y)),
+                                     static_cast<float>(value(g.z)));
+    if (g.label >= 0) grid.labels[p] = to_label(value(g.label));
+  }
+}
+
+// DATA binary: one record of record_size bytes a point. Throws when the data are short.
+void read_binary_points(const std::string& bytes, const Header& h, const GridFields& g,
+                        PointGrid& grid, const std::string& file) {
+  const std::size_t n = grid.size();
+  const std::size_t need = n * h.record_size;
+  if (bytes.size() - h.data_start < need) {
+    throw InputError(file, "DATA",
+                     "truncated binary data: " + std::to_string(bytes.size() - h.data_start) +
+                         " bytes for " + std::to_string(need));
+  }
+  const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
+  const auto value = [&](const std::uint8_t* rec, int k) {
+    return read_binary_value(rec + h.fields[k].offset, h.fields[k]);
+  };
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::uint8_t* rec = base + p * h.record_size;
+    grid.points[p] =
+        Eigen::Vector3f(static_cast<float>(value(rec, g.x)), static_cast<float>(value(rec, g.y)),
+                        static_cast<float>(value(rec, g.z)));
+    if (g.label >= 0) grid.labels[p] = to_label(value(rec, g.label));
+  }
+}
+
+// DATA binary_compressed: the compressed and uncompressed sizes (uint32 each), then LZF data
+// that decompress to the fields one after another (all points' values of field 0, then of
+// field 1, ...). Throws on short or corrupt data or sizes that disagree with the header.
+void read_compressed_points(const std::string& bytes, const Header& h, const GridFields& g,
+                            PointGrid& grid, const std::string& file) {
+  const std::size_t n = grid.size();
+  if (bytes.size() - h.data_start < 8) {
+    throw InputError(file, "DATA", "truncated: no compressed sizes");
+  }
+  const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
+  std::uint32_t compressed = 0, uncompressed = 0;
+  std::memcpy(&compressed, base, 4);
+  std::memcpy(&uncompressed, base + 4, 4);
+  if (uncompressed != n * h.record_size) {
+    throw InputError(file, "DATA",
+                     "uncompressed size " + std::to_string(uncompressed) +
+                         " disagrees with the header's " + std::to_string(n * h.record_size) +
+                         " bytes");
+  }
+  if (bytes.size() - h.data_start - 8 < compressed) {
+    throw InputError(
+        file, "DATA",
+        "truncated compressed data: " + std::to_string(bytes.size() - h.data_start - 8) +
+            " bytes for " + std::to_string(compressed));
+  }
+  const auto data = detail::lzf_decompress(base + 8, compressed, uncompressed);
+  if (!data) throw InputError(file, "DATA", "corrupt LZF data");
+  std::vector<std::size_t> field_start(h.fields.size());
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    field_start[k] = start;
+    start += n * static_cast<std::size_t>(h.fields[k].size) * h.fields[k].count;
+  }
+  auto value = [&](int k, std::size_t p) {
+    const Field& f = h.fields[k];
+    return read_binary_value(data->data() + field_start[k] + p * f.size * f.count, f);
+  };
+  for (std::size_t p = 0; p < n; ++p) {
+    grid.points[p] =
+        Eigen::Vector3f(static_cast<float>(value(g.x, p)), static_cast<float>(value(g.y, p)),
+                        static_cast<float>(value(g.z, p)));
+    if (g.label >= 0) grid.labels[p] = to_label(value(g.label, p));
+  }
+}
+
+}  // namespace
+
+PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
+  const Header h = parse_header(bytes, file);
+  const GridFields g = grid_fields(h, file);
+  PointGrid grid(h.width, h.height);
+  if (g.label >= 0) grid.labels.assign(grid.size(), kLabelNone);
+  if (h.data == "ascii") {
+    read_ascii_points(bytes, h, g, grid, file);
+  } else if (h.data == "binary") {
+    read_binary_points(bytes, h, g, grid, file);
+  } else {
+    read_compressed_points(bytes, h, g, grid, file);
   }
   // Infinite coordinates are holes as well.
   for (auto& p : grid.points) {
