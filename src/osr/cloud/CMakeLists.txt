@@ -14,10 +14,12 @@ osr_add_library(cloud
 osr_add_test(cloud_test
   SOURCES
     normals_test.cpp
+    plane_test.cpp
     psf_test.cpp
     rht_test.cpp
     bottle_posture_test.cpp
     scan_measurement_test.cpp
     synthetic_scene_test.cpp
     scan_evaluation_test.cpp
+    segmentation_test.cpp
   DEPS osr_cloud)
