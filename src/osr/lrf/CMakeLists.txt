@@ -11,7 +11,9 @@ osr_add_test(lrf_test
   SOURCES
     scan_queue_test.cpp
     scip_codec_test.cpp
+    serial_port_test.cpp
     tilt_assembly_test.cpp
+    urg_driver_test.cpp
   DEPS osr_lrf)
 
 # libFuzzer target of the frame parser (preset `fuzz`: clang, the library built with
