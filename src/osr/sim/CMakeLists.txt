@@ -22,4 +22,5 @@ osr_add_test(sim_test
     sequence_test.cpp
     simulated_head_test.cpp
     templates_test.cpp
+    truth_test.cpp
   DEPS osr_sim osr_io)
