@@ -23,7 +23,7 @@ osr_add_test(io_test
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).
 target_sources(osr_io PRIVATE eigen_model_file.cpp image_files.cpp voc_annotation.cpp)
-target_link_libraries(osr_io PUBLIC osr_vision opencv_core PRIVATE opencv_imgcodecs)
+target_link_libraries(osr_io PUBLIC osr_vision opencv_core PRIVATE opencv_imgcodecs tinyxml2::tinyxml2)
 osr_add_test(io_vision_test
   SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp
   DEPS osr_io)

@@ -1,10 +1,13 @@
 #include "osr/io/voc_annotation.hpp"
 
+#include <tinyxml2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "osr/io/config_error.hpp"
 
@@ -14,24 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Element {
-  size_t begin = std::string::npos;  // first byte of the content
-  size_t end = std::string::npos;    // one past its last byte
-  bool found() const { return begin != std::string::npos; }
-};
-
-// The first <tag>…</tag> in text[from, to) (no attributes on the tags we read).
-Element find_element(const std::string& text, const std::string& tag, size_t from, size_t to) {
-  const std::string open = "<" + tag + ">", close = "</" + tag + ">";
-  Element e;
-  const size_t a = text.find(open, from);
-  if (a == std::string::npos || a >= to) return e;
-  const size_t b = text.find(close, a + open.size());
-  if (b == std::string::npos || b + close.size() > to) return e;
-  e.begin = a + open.size();
-  e.end = b;
-  return e;
-}
+using tinyxml2::XMLElement;
 
 std::string trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r\n");
@@ -40,17 +26,33 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-std::string text_of(const std::string& text, const std::string& tag, size_t from, size_t to,
-                    const std::string& file, const std::string& key) {
-  const Element e = find_element(text, tag, from, to);
-  if (!e.found()) throw InputError(file, key, "missing <" + tag + ">");
-  return trim(text.substr(e.begin, e.end - e.begin));
+// " (line N)": where in the file an element starts, for the error messages.
+std::string at_line(const XMLElement& e) {
+  return " (line " + std::to_string(e.GetLineNum()) + ")";
+}
+
+// The first child <tag> of `parent`; throws naming `key` when there is none.
+const XMLElement& child(const XMLElement& parent, const char* tag, const std::string& file,
+                        const std::string& key) {
+  const XMLElement* e = parent.FirstChildElement(tag);
+  if (!e) throw InputError(file, key, std::string("missing <") + tag + ">" + at_line(parent));
+  return *e;
+}
+
+// The element's own text, trimmed: its text and CDATA children joined (comments between them
+// dropped, entities resolved).
+std::string text_of(const XMLElement& e) {
+  std::string text;
+  for (const tinyxml2::XMLNode* n = e.FirstChild(); n; n = n->NextSibling())
+    if (const tinyxml2::XMLText* t = n->ToText()) text += t->Value();
+  return trim(text);
 }
 
 // A coordinate: an integer or decimal number (some exporters write 12.0).
-double number_of(const std::string& text, const std::string& tag, size_t from, size_t to,
-                 const std::string& file, const std::string& key) {
-  const std::string s = text_of(text, tag, from, to, file, key);
+double number_of(const XMLElement& parent, const char* tag, const std::string& file,
+                 const std::string& key) {
+  const XMLElement& e = child(parent, tag, file, key);
+  const std::string s = text_of(e);
   size_t used = 0;
   double v = 0;
   try {
@@ -59,8 +61,22 @@ double number_of(const std::string& text, const std::string& tag, size_t from, s
     used = 0;
   }
   if (s.empty() || used != s.size() || !std::isfinite(v))
-    throw InputError(file, key, "expected a number, got '" + s + "'");
+    throw InputError(file, key, "expected a number, got '" + s + "'" + at_line(e));
   return v;
+}
+
+// Line `n` (1-based) of `text`, trimmed and cut to 120 characters (a VOC line is shorter), for
+// an error message.
+std::string line_of(const std::string& text, int n) {
+  size_t begin = 0;
+  for (int k = 1; k < n && begin != std::string::npos; ++k) {
+    begin = text.find('\n', begin);
+    if (begin != std::string::npos) ++begin;
+  }
+  if (begin == std::string::npos || begin >= text.size()) return {};
+  const std::string line = trim(text.substr(begin, text.find('\n', begin) - begin));
+  constexpr size_t kShown = 120;
+  return line.size() > kShown ? line.substr(0, kShown) + "…" : line;
 }
 
 std::string read_text(const std::string& path) {
@@ -74,44 +90,48 @@ std::string read_text(const std::string& path) {
 }  // namespace
 
 VocAnnotation parse_voc_annotation(const std::string& xml, const std::string& file) {
-  const Element root = find_element(xml, "annotation", 0, xml.size());
-  if (!root.found()) throw InputError(file, "", "not a Pascal-VOC annotation (no <annotation>)");
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    const int line = doc.ErrorLineNum();
+    throw InputError(file, "",
+                     "not a Pascal-VOC annotation: malformed XML at line " + std::to_string(line) +
+                         " (" + doc.ErrorName() + "): '" + line_of(xml, line) + "'");
+  }
+  const XMLElement* root = doc.RootElement();
+  if (!root || std::string_view(root->Name()) != "annotation")
+    throw InputError(file, "", "not a Pascal-VOC annotation (no <annotation>)");
   VocAnnotation a;
   a.xml_path = file;
-  const std::string filename = text_of(xml, "filename", root.begin, root.end, file, "filename");
+  const std::string filename = text_of(child(*root, "filename", file, "filename"));
   if (filename.empty() || filename.find('/') != std::string::npos || filename == "..")
     throw InputError(file, "filename", "expected a plain file name beside the annotation");
   a.image_path = (fs::path(file).parent_path() / filename).string();
-  const Element size = find_element(xml, "size", root.begin, root.end);
-  if (!size.found()) throw InputError(file, "size", "missing <size>");
-  a.width = static_cast<int>(number_of(xml, "width", size.begin, size.end, file, "size.width"));
-  a.height = static_cast<int>(number_of(xml, "height", size.begin, size.end, file, "size.height"));
+  const XMLElement& size = child(*root, "size", file, "size");
+  a.width = static_cast<int>(number_of(size, "width", file, "size.width"));
+  a.height = static_cast<int>(number_of(size, "height", file, "size.height"));
   if (a.width < 1 || a.height < 1 || a.width > 100000 || a.height > 100000)
-    throw InputError(file, "size", "image size must be positive");
-  size_t from = root.begin;
-  for (int index = 0;; ++index) {
-    const Element obj = find_element(xml, "object", from, root.end);
-    if (!obj.found()) break;
+    throw InputError(file, "size", "image size must be positive" + at_line(size));
+  int index = 0;
+  for (const XMLElement* obj = root->FirstChildElement("object"); obj;
+       obj = obj->NextSiblingElement("object"), ++index) {
     const std::string key = "object[" + std::to_string(index) + "]";
     VocObject o;
-    o.name = text_of(xml, "name", obj.begin, obj.end, file, key + ".name");
-    const Element bb = find_element(xml, "bndbox", obj.begin, obj.end);
-    if (!bb.found()) throw InputError(file, key + ".bndbox", "missing <bndbox>");
-    const double xmin = number_of(xml, "xmin", bb.begin, bb.end, file, key + ".xmin");
-    const double xmax = number_of(xml, "xmax", bb.begin, bb.end, file, key + ".xmax");
-    const double ymin = number_of(xml, "ymin", bb.begin, bb.end, file, key + ".ymin");
-    const double ymax = number_of(xml, "ymax", bb.begin, bb.end, file, key + ".ymax");
+    o.name = text_of(child(*obj, "name", file, key + ".name"));
+    const XMLElement& bb = child(*obj, "bndbox", file, key + ".bndbox");
+    const double xmin = number_of(bb, "xmin", file, key + ".xmin");
+    const double xmax = number_of(bb, "xmax", file, key + ".xmax");
+    const double ymin = number_of(bb, "ymin", file, key + ".ymin");
+    const double ymax = number_of(bb, "ymax", file, key + ".ymax");
     if (!(xmax > xmin && ymax > ymin))
-      throw InputError(file, key + ".bndbox", "expected xmin < xmax and ymin < ymax");
+      throw InputError(file, key + ".bndbox", "expected xmin < xmax and ymin < ymax" + at_line(bb));
     if (xmin < -1 || ymin < -1 || xmax > a.width + 1 || ymax > a.height + 1)
-      throw InputError(file, key + ".bndbox", "box lies outside the image size");
+      throw InputError(file, key + ".bndbox", "box lies outside the image size" + at_line(bb));
     const int x0 = std::max(0, static_cast<int>(std::lround(xmin)));
     const int y0 = std::max(0, static_cast<int>(std::lround(ymin)));
     const int x1 = std::min(a.width, static_cast<int>(std::lround(xmax)));
     const int y1 = std::min(a.height, static_cast<int>(std::lround(ymax)));
     o.box = cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));
     a.objects.push_back(o);
-    from = obj.end;
   }
   return a;
 }

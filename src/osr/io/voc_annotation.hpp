@@ -1,6 +1,7 @@
 #pragma once
 // Pascal-VOC annotations (one .xml per photo, as in ../shared/data/bottles/images): the image
-// size and the objects' boxes. A small, strict reader for that one layout — no XML library.
+// size and the objects' boxes. A strict reader for that one layout, on a real XML parser
+// (tinyxml2): comments, attributes, CDATA and entities read as XML says.
 
 #include <opencv2/core.hpp>
 #include <string>

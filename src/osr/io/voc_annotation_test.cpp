@@ -60,6 +60,108 @@ TEST(VocAnnotationTest, MalformedFilesNameWhatIsWrong) {
             std::string::npos);
 }
 
+// The message of the InputError that `xml` gives, asserting that it names the file.
+std::string named_error_of(const std::string& xml) {
+  const std::string e = error_of(xml);
+  EXPECT_EQ(e.rfind("f.xml: ", 0), 0u) << e;
+  return e;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(VocAnnotationTest, MalformedXmlIsAnErrorWithItsLine) {
+  std::string s = kTwoBottles;
+  // A closing tag that does not match, on line 3.
+  const std::string mismatched = std::string(s).replace(s.find("</width>"), 8, "</height>");
+  const std::string e = named_error_of(mismatched);
+  EXPECT_TRUE(has(e, "malformed XML at line 3")) << e;
+  EXPECT_TRUE(has(e, "'<size><width>320</height>")) << e;  // the line, to find it by
+  EXPECT_TRUE(has(named_error_of(""), "malformed XML")) << error_of("");
+  EXPECT_TRUE(has(named_error_of("<annotation><filename>a.jpg</filename"), "malformed XML"));
+  EXPECT_TRUE(has(named_error_of(std::string(s).replace(s.find("<object>"), 8, "<object")),
+                  "malformed XML"));
+}
+
+TEST(VocAnnotationTest, MissingBoxFieldsAreNamed) {
+  std::string s = kTwoBottles;
+  const std::string no_ymin = std::string(s).replace(s.find("<ymin>87</ymin>"), 15, "");
+  std::string e = named_error_of(no_ymin);
+  EXPECT_TRUE(has(e, "'object[0].ymin': missing <ymin>")) << e;
+  const std::size_t bb = s.find("<bndbox><xmin>1<");
+  const std::string no_box =
+      std::string(s).replace(bb, s.find("</bndbox>", bb) + 9 - bb, "<difficult>0</difficult>");
+  e = named_error_of(no_box);
+  EXPECT_TRUE(has(e, "'object[1].bndbox': missing <bndbox>")) << e;
+  e = named_error_of(std::string(s).replace(s.find("<name>can</name>"), 16, ""));
+  EXPECT_TRUE(has(e, "'object[1].name': missing <name>")) << e;
+  e = named_error_of(std::string(s).replace(s.find("<height>240</height>"), 20, ""));
+  EXPECT_TRUE(has(e, "'size.height': missing <height>")) << e;
+  std::string no_size = std::string(s).replace(s.find("<size>"), 6, "<dims>");
+  no_size.replace(no_size.find("</size>"), 7, "</dims>");
+  e = named_error_of(no_size);
+  EXPECT_TRUE(has(e, "'size': missing <size>")) << e;
+}
+
+TEST(VocAnnotationTest, NonNumericCoordinatesAreNamedWithTheirText) {
+  std::string s = kTwoBottles;
+  const auto with_xmin = [&](const std::string& text) {
+    return std::string(s).replace(s.find("<xmin>20<"), 8, "<xmin>" + text);
+  };
+  EXPECT_TRUE(
+      has(named_error_of(with_xmin("abc")), "'object[0].xmin': expected a number, got 'abc'"));
+  EXPECT_TRUE(has(named_error_of(with_xmin("20px")), "got '20px'"));
+  EXPECT_TRUE(has(named_error_of(with_xmin("")), "got ''"));
+  EXPECT_TRUE(has(named_error_of(with_xmin("nan")), "got 'nan'"));
+  EXPECT_TRUE(has(named_error_of(with_xmin("1e999")), "got '1e999'"));
+  EXPECT_TRUE(has(named_error_of(std::string(s).replace(s.find("320"), 3, "wide")),
+                  "'size.width': expected a number"));
+  // Whitespace around a number is fine; so is a decimal.
+  const VocAnnotation a = parse_voc_annotation(with_xmin("\n\t 19.6 "), "f.xml");
+  EXPECT_EQ(a.objects[0].box.x, 20);
+}
+
+// A file that a search for "<tag>…</tag>" reads wrong and an XML parser reads right: the
+// first object and the first xmin are commented out, the root, size and second object carry
+// attributes, names are CDATA or hold an entity.
+const char* kXmlFeatures = R"(<?xml version="1.0" encoding="UTF-8"?>
+<!DOCTYPE annotation>
+<annotation verified="yes">
+  <folder>photos</folder>
+  <filename><![CDATA[b.jpg]]></filename>
+  <!-- <object><name>old</name><bndbox><xmin>1</xmin><xmax>2</xmax><ymin>1</ymin><ymax>2</ymax></bndbox></object> -->
+  <size units="px"><width>640</width><height>480</height></size>
+  <object>
+    <name><![CDATA[Plastic-bottle]]></name>
+    <bndbox><!-- <xmin>999</xmin> --><xmin>20</xmin><xmax>60</xmax><ymin>30</ymin><ymax>90</ymax></bndbox>
+  </object>
+  <object id="2" truncated="0">
+    <name>bottle &amp; cap</name>
+    <part><name>cap</name><bndbox><xmin>100</xmin><xmax>110</xmax><ymin>5</ymin><ymax>15</ymax></bndbox></part>
+    <bndbox><xmin>100</xmin><xmax>140</xmax><ymin>5</ymin><ymax>95</ymax></bndbox>
+  </object>
+</annotation>
+)";
+
+TEST(VocAnnotationTest, CommentsAttributesCdataAndEntitiesReadAsXml) {
+  const VocAnnotation a = parse_voc_annotation(kXmlFeatures, "/d/b.xml");
+  EXPECT_EQ(a.image_path, "/d/b.jpg");
+  EXPECT_EQ(a.width, 640);
+  EXPECT_EQ(a.height, 480);
+  ASSERT_EQ(a.objects.size(), 2u);  // not the commented-out one
+  EXPECT_EQ(a.objects[0].name, "Plastic-bottle");
+  EXPECT_EQ(a.objects[0].box, cv::Rect(20, 30, 40, 60));  // not xmin 999
+  EXPECT_EQ(a.objects[1].name, "bottle & cap");
+  // The object's own box, not its part's (which comes first).
+  EXPECT_EQ(a.objects[1].box, cv::Rect(100, 5, 40, 90));
+}
+
+TEST(VocAnnotationTest, RootThatIsNotAnAnnotationIsRefused) {
+  EXPECT_TRUE(has(named_error_of("<html><annotation></annotation></html>"), "not a Pascal-VOC"));
+  EXPECT_TRUE(has(named_error_of("<?xml version=\"1.0\"?><!-- nothing -->"), "Pascal-VOC"));
+}
+
 TEST(VocAnnotationTest, ReadsTheSharedBottlePhotos) {
   const std::string dir = std::string(OSR_SHARED_DIR) + "/data/bottles/images";
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no shared data at " << dir;
