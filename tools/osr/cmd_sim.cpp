@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "osr/core/units.hpp"
 #include "osr/geometry/standard_pose.hpp"
 #include "head_options.hpp"
 #include "osr/draw/quicklook.hpp"
@@ -29,7 +30,6 @@ namespace osr::tools {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Creates `dir` and checks that none of `names` exists there unless `force`.
 void prepare_out_dir(const std::string& dir, const std::vector<std::string>& names, bool force) {

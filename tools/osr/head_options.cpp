@@ -1,4 +1,5 @@
 #include "head_options.hpp"
+#include "osr/core/units.hpp"
 
 #include <numbers>
 
@@ -33,7 +34,6 @@ geometry::MotorAngles HeadOptions::angles(const geometry::HeadGeometry& head) co
   if (!pulses.empty()) {
     a = head.kinematics.angles_from_pulses({pulses[0], pulses[1], pulses[2]});
   } else if (!angles_deg.empty()) {
-    constexpr double kDeg = std::numbers::pi / 180.0;
     a = {angles_deg[0] * kDeg, angles_deg[1] * kDeg, angles_deg[2] * kDeg};
   }
   if (!head.kinematics.within_limits(a))

@@ -6,11 +6,12 @@
 #include <random>
 
 #include "osr/cloud/plane.hpp"
+#include "osr/core/units.hpp"
 #include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::cloud::testing {
 
-inline constexpr double kDeg = M_PI / 180.0;
+using ::osr::kDeg;
 
 // Issue 6 tolerances: plane to 0.5° and 5 mm, cylinder centre to 10 mm and axis to 3°.
 inline constexpr double kPlaneAngleTolDeg = 0.5;

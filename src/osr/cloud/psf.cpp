@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "osr/core/units.hpp"
+
 namespace osr::cloud {
 
 std::string PsfOptions::validate() const {
@@ -27,7 +29,6 @@ std::string PsfOptions::validate() const {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // θ × φ histogram over [−90°, 90°]²; θ wraps onto itself with φ mirrored (n^x = 0 seam).
 struct AngleHistogram {

@@ -42,7 +42,7 @@ ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions
       break;
     }
   }
-  const Plane* floor = out.floor >= 0 ? &out.planes.planes[out.floor] : nullptr;
+  const Plane* floor = out.floor ? &out.planes.planes[*out.floor] : nullptr;
   std::vector<char> use(grid.size(), 0);
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const int plane = out.planes.plane_of_point.empty() ? -1 : out.planes.plane_of_point[k];

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include "osr/cloud/bottle_posture.hpp"
@@ -57,7 +58,7 @@ enum MeasuredLabel : std::uint32_t {
 
 struct ScanMeasurement {
   PlaneSet planes;
-  int floor = -1;  // index into planes.planes, −1 when no plane is floor-like
+  std::optional<int> floor;  // index into planes.planes; unset when no plane is floor-like
   std::vector<ScanObject> objects;
   std::vector<std::uint32_t> labels;  // per grid point, MeasuredLabel
 };

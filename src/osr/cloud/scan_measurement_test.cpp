@@ -73,7 +73,7 @@ TEST(ScanMeasurementTest, EmptyAndAllHoleGridsGiveEmptyResults) {
       const ScanMeasurement m = measure_scan(grid, o);
       EXPECT_TRUE(m.planes.planes.empty());
       EXPECT_TRUE(m.objects.empty());
-      EXPECT_EQ(m.floor, -1);
+      EXPECT_FALSE(m.floor.has_value());
       EXPECT_EQ(m.labels.size(), grid.size());
     }
   }

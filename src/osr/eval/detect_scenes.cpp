@@ -74,7 +74,7 @@ SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
   for (int s = 0; s < o.scenes; ++s) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
     sim::SceneOptions so;
-    so.light = static_cast<int>(seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast);
+    so.light = seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast;
     sim::SimulatedHeadOptions ho;
     ho.seed = seed;
     sim::SimulatedHead head(sim::make_street_scene(seed, so), geo, {}, ho);

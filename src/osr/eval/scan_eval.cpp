@@ -93,7 +93,7 @@ eval::ScanTruth scan_truth(const sim::Scene& scene, const geometry::Transform& w
     o.length = kind.length;
     o.standing = ob.standing;
     o.label = kLabelObjectBase + static_cast<std::uint32_t>(k);
-    o.cls = sim::to_string(kind.cls);
+    o.cls = kind.cls;
     t.objects.push_back(o);
   }
   return t;
@@ -171,7 +171,7 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
         per_object.push_back(
             {{"seed", seed},
              {"object", &b - sc.bottles.data()},
-             {"class", b.cls},
+             {"class", sim::to_string(b.cls)},
              {"standing", b.truly_standing},
              {"distance", b.distance},
              {"points", b.points},
@@ -183,7 +183,7 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
              {"axis_error_deg", b.axis_error_deg},
              {"yaw_error_deg", b.yaw_error_deg}});
       }
-      by_class[b.cls].add(b);
+      by_class[sim::to_string(b.cls)].add(b);
       (b.distance < kBandSplit ? near : far).add(b);
     }
   }

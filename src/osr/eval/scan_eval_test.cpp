@@ -42,7 +42,7 @@ TEST(ScanEvalTest, WellSeenObjectsOfSimulatedStreetScenesHaveTheirTruePosture) {
     cloud::ScanMeasurementOptions options;
     options.psf.viewpoint = c.viewpoint;
     const cloud::ScanMeasurement m = cloud::measure_scan(c.grid, options);
-    ASSERT_GE(m.floor, 0) << seed;
+    ASSERT_TRUE(m.floor.has_value()) << seed;
     const eval::SceneScore s = eval::score_scan(c.truth, c.grid, m);
     EXPECT_LT(s.floor_angle_error_deg, 0.5) << seed;
     for (std::size_t k = 0; k < s.bottles.size(); ++k) {

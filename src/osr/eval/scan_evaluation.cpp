@@ -45,8 +45,8 @@ SceneScore score_scan(const ScanTruth& truth, const PointGrid& grid, const cloud
       points[t] += grid.labels[k] == truth.objects[t].label;
     }
   }
-  if (m.floor >= 0 && truth.has_floor) {
-    const cloud::Plane& floor = m.planes.planes[m.floor];
+  if (m.floor && truth.has_floor) {
+    const cloud::Plane& floor = m.planes.planes[*m.floor];
     s.floor_found = true;
     s.floor_inliers = floor.inliers.size();
     for (std::size_t k : floor.inliers) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "osr/cloud/scan_measurement.hpp"
+#include "osr/sim/litter_catalog.hpp"
 #include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::eval {
@@ -23,7 +24,7 @@ struct TrueObject {
   double length = 0.0;                               // m
   bool standing = false;
   std::uint32_t label = kLabelObjectBase;  // the grid label of its points
-  std::string cls = "bottle";              // "bottle" | "can"
+  sim::LitterClass cls = sim::LitterClass::kBottle;
 };
 
 struct ScanTruth {
@@ -49,7 +50,7 @@ struct ScoreOptions {
 };
 
 struct BottleScore {
-  std::string cls = "bottle";
+  sim::LitterClass cls = sim::LitterClass::kBottle;
   bool scored = false;  // should be detected (ScoreOptions)
   bool detected = false;
   bool truly_standing = false;

@@ -1,13 +1,13 @@
 #include "osr/geometry/head_geometry.hpp"
 
 #include <gtest/gtest.h>
+#include "osr/core/units.hpp"
 
 #include <numbers>
 
 namespace osr::geometry {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(HeadGeometryTest, ChapterDesignHasSymmetricCamerasParallelToScanPlane) {
   const HeadGeometry head;

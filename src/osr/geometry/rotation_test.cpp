@@ -1,6 +1,7 @@
 #include "osr/geometry/rotation.hpp"
 
 #include <gtest/gtest.h>
+#include "osr/core/units.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace osr::geometry {
 namespace {
 
 constexpr double kExact = 1e-12;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(RotationTest, ElementaryRotationsTurnAxesTheRightWay) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),

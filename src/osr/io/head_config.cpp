@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "osr/core/units.hpp"
 #include "osr/geometry/transform.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/detail/yaml_reader.hpp"
@@ -13,7 +14,6 @@ namespace osr::io {
 namespace {
 
 using detail::YamlNode;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,6 +1,7 @@
 #include "osr/lrf/tilt_assembly.hpp"
 
 #include <gtest/gtest.h>
+#include "osr/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -8,7 +9,6 @@
 namespace osr::lrf {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Ranges are whole millimetres: a point may sit up to 0.5 mm off along its ray.
 constexpr double kRoundingTolerance = 0.6e-3;
 

@@ -132,7 +132,7 @@ TEST(CameraRendererTest, SameSeedSameBytesDifferentSeedsDifferentImages) {
 TEST(CameraRendererTest, SunSaturatesBrightSurfacesAndShadowsAreDarker) {
   const geometry::HeadGeometry head = io::default_head_geometry();
   SceneOptions o;
-  o.light = static_cast<int>(Light::kSunny);
+  o.light = Light::kSunny;
   const Scene scene = make_street_scene(43, o);
   const geometry::MotorAngles angles{0.0, testing::kImageTilt, 0.0};
   CameraOptions shadows, none;

@@ -53,7 +53,7 @@ TEST(LrfSimulatorTest, NoiseFreePointsLieOnTheSurfaceTheyAreLabelledWith) {
 }
 
 TEST(LrfSimulatorTest, RangeResidualsFollowTheErrorModel) {
-  const Scene scene = testing::still_scene(22, static_cast<int>(Light::kOvercast));
+  const Scene scene = testing::still_scene(22, Light::kOvercast);
   const UrgErrorModel model;
   const SimulatedTiltScan scan = scan_of(scene, model);
   double near_sum2 = 0, far_sum2 = 0, sum = 0;
@@ -79,7 +79,7 @@ TEST(LrfSimulatorTest, RangeResidualsFollowTheErrorModel) {
 }
 
 TEST(LrfSimulatorTest, SunlitSurfacesAreNoisier) {
-  const Scene scene = testing::still_scene(22, static_cast<int>(Light::kSunny));
+  const Scene scene = testing::still_scene(22, Light::kSunny);
   const UrgErrorModel model;
   const SimulatedTiltScan scan = scan_of(scene, model);
   double sum2 = 0;

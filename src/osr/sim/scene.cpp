@@ -122,10 +122,10 @@ std::vector<float> make_noise(std::mt19937_64& rng) {
 // The ground (tiles or asphalt) and the light (sun or overcast), each drawn unless the options
 // fix it; in the sun, its direction and strength.
 void draw_ground_and_light(Scene& s, const SceneOptions& o, std::mt19937_64& rng) {
-  s.ground = o.ground >= 0 ? static_cast<Ground>(o.ground)
-                           : (uniform(rng, 0, 1) < 0.6 ? Ground::kTiles : Ground::kAsphalt);
-  const Light light = o.light >= 0 ? static_cast<Light>(o.light)
-                                   : (uniform(rng, 0, 1) < 0.6 ? Light::kSunny : Light::kOvercast);
+  s.ground = o.ground ? *o.ground
+                      : (uniform(rng, 0, 1) < 0.6 ? Ground::kTiles : Ground::kAsphalt);
+  const Light light =
+      o.light ? *o.light : (uniform(rng, 0, 1) < 0.6 ? Light::kSunny : Light::kOvercast);
   s.lighting.kind = light;
   if (light == Light::kSunny) {
     // The sun over the road's side (the shop fronts' shadow then falls on them, not the street),
@@ -362,7 +362,6 @@ std::string SceneOptions::validate() const {
   if (!(wall_left_y > 1.0 && kerb_right_y < -0.5))
     return "need wall_left_y > 1, kerb_right_y < -0.5";
   if (!(street_end_x > litter_far_m + 1)) return "street_end_x must lie beyond the litter";
-  if (ground < -1 || ground > 1 || light < -1 || light > 1) return "ground/light: -1, 0 or 1";
   return {};
 }
 
@@ -407,7 +406,7 @@ Scene make_named_scene(const std::string& name, std::uint64_t seed) {
   SceneOptions o;
   if (name == "street") return make_street_scene(seed, o);
   if (name == "street-sunny" || name == "street-overcast") {
-    o.light = name == "street-sunny" ? 0 : 1;
+    o.light = name == "street-sunny" ? Light::kSunny : Light::kOvercast;
     return make_street_scene(seed, o);
   }
   if (name == "plane-cylinder" || name == "empty") {
@@ -416,7 +415,7 @@ Scene make_named_scene(const std::string& name, std::uint64_t seed) {
     o.pedestrians = 0;
     o.clutter = 0;
     o.standing_fraction = 1.0;
-    o.light = 1;
+    o.light = Light::kOvercast;
     return make_street_scene(seed, o);
   }
   std::string known;

@@ -8,7 +8,7 @@
 
 namespace osr::sim::testing {
 
-inline Scene still_scene(std::uint64_t seed, int light = -1) {
+inline Scene still_scene(std::uint64_t seed, std::optional<Light> light = std::nullopt) {
   SceneOptions o;
   o.light = light;
   Scene s = make_street_scene(seed, o);

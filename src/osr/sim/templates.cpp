@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "osr/core/units.hpp"
 #include "osr/core/point_grid.hpp"
 #include "osr/geometry/rotation.hpp"
 #include "osr/sim/camera_renderer.hpp"
@@ -15,7 +16,6 @@
 namespace osr::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Camera 0.4 m above the origin looking along +x, pitched down by θp (optical frame in Σw).
 geometry::Transform world_from_camera(double height, double depression) {
@@ -158,8 +158,8 @@ std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
   if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
   SceneOptions so;
   so.bottles = so.cans = so.pedestrians = so.clutter = 0;
-  so.ground = static_cast<int>(Ground::kAsphalt);
-  so.light = static_cast<int>(o.sunny ? Light::kSunny : Light::kOvercast);
+  so.ground = Ground::kAsphalt;
+  so.light = o.sunny ? Light::kSunny : Light::kOvercast;
   Scene base = make_street_scene(o.seed, so);
   if (!o.sunny) base.lighting.sky = 1.0;
   CameraOptions co;
