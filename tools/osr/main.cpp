@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "commands.hpp"
-#include "osr/io/config_error.hpp"
+#include "osr/core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"osr: sensor head software for an outdoor litter-picking robot (OSR-02)."};
@@ -41,10 +41,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;  // usage error
-  } catch (const osr::io::InputError& e) {
+  } catch (const osr::Error& e) {
+    // Everything osr throws (docs/errors.md): bad options, a violated precondition, a bad
+    // file, a device that failed. One line, exit 1.
     std::fprintf(stderr, "osr: %s\n", e.what());
     return 1;
   } catch (const std::exception& e) {
+    // What a library beneath osr throws (OpenCV, the allocator): the same one line.
     std::fprintf(stderr, "osr: %s\n", e.what());
     return 1;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The one error policy of osr (docs/architecture.md, "Errors"). Everything osr throws derives
+// The one error policy of osr (docs/errors.md). Everything osr throws derives
 // from osr::Error, and only the tools (and a user's own program) catch it:
 // - InvalidOptions: an options struct whose validate() failed, at a public entry point. Every
 //   public function that takes options calls require_valid() first, so a bad option is one

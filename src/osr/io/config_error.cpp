@@ -9,6 +9,6 @@ std::string compose(const std::string& file, const std::string& key, const std::
 }  // namespace
 
 InputError::InputError(const std::string& file, const std::string& key, const std::string& what)
-    : std::runtime_error(compose(file, key, what)) {}
+    : osr::Error(compose(file, key, what)) {}
 
 }  // namespace osr::io
