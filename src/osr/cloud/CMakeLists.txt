@@ -13,6 +13,7 @@ osr_add_library(cloud
 
 osr_add_test(cloud_test
   SOURCES
+    cloud_bad_options_test.cpp
     normals_test.cpp
     psf_test.cpp
     rht_test.cpp

@@ -6,6 +6,8 @@
 #include <functional>
 #include <limits>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string BottlePostureOptions::validate() const {
@@ -16,6 +18,8 @@ std::string BottlePostureOptions::validate() const {
   if (iterations < 1) return "iterations must be >= 1";
   if (!(profile_bin > 0)) return "profile_bin must be > 0";
   if (!(body_tolerance > 0 && body_tolerance < 1)) return "body_tolerance must lie in (0, 1)";
+  if (!(range_sigma_near >= 0 && range_sigma_fraction >= 0))
+    return "range_sigma_near and range_sigma_fraction must be >= 0";
   return {};
 }
 
@@ -209,6 +213,7 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
                                                      const Plane* floor,
                                                      const Eigen::Vector3d& viewpoint,
                                                      const BottlePostureOptions& o) {
+  require_valid(o, "estimate_bottle_posture");
   if (indices.size() < 6) return std::nullopt;
   std::vector<Eigen::Vector3d> pts;
   pts.reserve(indices.size());

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string NormalOptions::validate() const {
@@ -93,6 +95,7 @@ bool normal_at(const PointGrid& grid, int i, int j, const NormalOptions& o, floa
 }  // namespace
 
 std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const NormalOptions& o) {
+  require_valid(o, "compute_normals");
   std::vector<Eigen::Vector3f> normals(grid.size(), PointGrid::hole());
   const float min_span2 = static_cast<float>(o.min_span * o.min_span);
   const float max_span2 = static_cast<float>(o.max_span * o.max_span);
@@ -106,6 +109,7 @@ std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const Normal
 }
 
 SampledNormals compute_normals_sampled(const PointGrid& grid, const NormalOptions& o, int step) {
+  require_valid(o, "compute_normals_sampled");
   SampledNormals out;
   out.step = std::max(1, step);
   const int s = out.step;
@@ -131,8 +135,8 @@ SampledNormals compute_normals_sampled(const PointGrid& grid, const NormalOption
 SampledNormals sample_normals(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
                               int step) {
   SampledNormals out;
+  OSR_CHECK(normals.size() == grid.size(), "sample_normals: one normal per grid point");
   out.step = std::max(1, step);
-  if (normals.size() != grid.size()) return out;
   for (int j = 0; j < grid.height; j += out.step) {
     for (int i = 0; i < grid.width; i += out.step) {
       const std::size_t k = grid.index(i, j);

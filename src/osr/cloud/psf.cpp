@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string PsfOptions::validate() const {
@@ -283,17 +285,15 @@ PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptio
 }  // namespace
 
 PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& o) {
+  require_valid(o, "find_planes_psf");
   const int step = lattice_step(grid, o.vote_stride, o.max_voters);
   return psf(grid, compute_normals_sampled(grid, o.normals, step), o);
 }
 
 PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
                          const PsfOptions& o) {
-  if (normals.size() != grid.size()) {
-    PlaneSet out;
-    out.plane_of_point.assign(grid.size(), -1);
-    return out;
-  }
+  require_valid(o, "find_planes_psf");
+  OSR_CHECK(normals.size() == grid.size(), "find_planes_psf: one normal per grid point");
   const int step = lattice_step(grid, o.vote_stride, o.max_voters);
   return psf(grid, sample_normals(grid, normals, step), o);
 }

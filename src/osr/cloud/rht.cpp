@@ -7,6 +7,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string RhtOptions::validate() const {
@@ -201,17 +203,15 @@ PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOpti
 }  // namespace
 
 PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& o, std::mt19937_64& rng) {
+  require_valid(o, "find_planes_rht");
   const int step = lattice_step(grid, o.support_normal_stride, o.max_support_normals);
   return rht(grid, compute_normals_sampled(grid, o.normals, step), o, rng);
 }
 
 PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
                          const RhtOptions& o, std::mt19937_64& rng) {
-  if (normals.size() != grid.size()) {
-    PlaneSet out;
-    out.plane_of_point.assign(grid.size(), -1);
-    return out;
-  }
+  require_valid(o, "find_planes_rht");
+  OSR_CHECK(normals.size() == grid.size(), "find_planes_rht: one normal per grid point");
   const int step = lattice_step(grid, o.support_normal_stride, o.max_support_normals);
   return rht(grid, sample_normals(grid, normals, step), o, rng);
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string ScanMeasurementOptions::validate() const {
@@ -21,6 +23,7 @@ std::string ScanMeasurementOptions::validate() const {
 }
 
 ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions& o) {
+  require_valid(o, "measure_scan");
   ScanMeasurement out;
   out.labels.assign(grid.size(), kMeasuredNone);
   const bool psf = o.method == PlaneMethod::kPsf;

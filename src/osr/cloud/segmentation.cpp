@@ -7,6 +7,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string SegmentOptions::validate() const {
@@ -23,8 +25,9 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const std::vector<char>& use,
                                                       const Eigen::Vector3d& viewpoint,
                                                       const SegmentOptions& o) {
+  require_valid(o, "segment_objects");
+  OSR_CHECK(use.size() == grid.size(), "segment_objects: one use flag per grid point");
   std::vector<std::vector<std::size_t>> objects;
-  if (use.size() != grid.size()) return objects;
   std::vector<std::vector<std::size_t>> pieces;
   std::vector<char> seen(grid.size(), 0);
   const Eigen::Vector3f view = viewpoint.cast<float>();

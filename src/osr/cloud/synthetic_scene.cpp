@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string SyntheticScanOptions::validate() const {
@@ -65,6 +67,7 @@ double hit_sphere(const SyntheticSphere& s, const Eigen::Vector3d& o, const Eige
 
 PointGrid render_synthetic_scan(const SyntheticScene& scene, const SyntheticScanOptions& o,
                                 std::mt19937_64& rng) {
+  require_valid(o, "render_synthetic_scan");
   const int width = 2 * o.half_width_steps + 1;
   const int height =
       static_cast<int>(std::floor((o.tilt_max - o.tilt_min) / o.tilt_step + 1e-9)) + 1;

@@ -12,6 +12,7 @@ osr_add_library(geometry
 
 osr_add_test(geometry_test
   SOURCES
+    geometry_bad_options_test.cpp
     distortion_test.cpp
     frames_test.cpp
     head_geometry_test.cpp

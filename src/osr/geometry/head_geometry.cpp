@@ -1,5 +1,6 @@
 #include "osr/geometry/head_geometry.hpp"
 
+#include "osr/core/error.hpp"
 #include "osr/geometry/rotation.hpp"
 
 namespace osr::geometry {
@@ -35,6 +36,7 @@ std::string HeadGeometry::validate() const {
 
 HeadPoint locate_lrf_point(const HeadGeometry& head, const MotorAngles& angles,
                            const Eigen::Vector3d& p_lrf) {
+  require_valid(head, "locate_lrf_point");
   HeadPoint out;
   out.lrf = p_lrf;
   out.robot = transform_point(head.kinematics.robot_from_lrf(angles), p_lrf);    // Eq. 4

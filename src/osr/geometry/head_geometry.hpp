@@ -40,6 +40,7 @@ struct HeadPoint {
   Projection right;
 };
 
+// Throw osr::InvalidOptions when head.validate() names a problem.
 HeadPoint locate_lrf_point(const HeadGeometry& head, const MotorAngles& angles,
                            const Eigen::Vector3d& p_lrf);
 HeadPoint locate_robot_point(const HeadGeometry& head, const MotorAngles& angles,

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "osr/core/error.hpp"
+
 namespace osr::geometry {
 
 std::string CameraIntrinsics::validate() const {
@@ -31,7 +33,9 @@ const char* to_string(ProjectionStatus status) {
 }
 
 PinholeCamera::PinholeCamera(const CameraIntrinsics& intrinsics)
-    : intrinsics_(intrinsics), max_ideal_radius_(intrinsics.distortion.max_monotonic_radius()) {}
+    : intrinsics_(intrinsics), max_ideal_radius_(intrinsics.distortion.max_monotonic_radius()) {
+  require_valid(intrinsics_, "PinholeCamera");
+}
 
 Projection PinholeCamera::project_unbounded(const Eigen::Vector3d& p_camera) const {
   Projection out;

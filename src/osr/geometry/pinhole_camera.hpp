@@ -49,6 +49,7 @@ const char* to_string(ProjectionStatus status);
 
 class PinholeCamera {
  public:
+  // Throws osr::InvalidOptions when intrinsics.validate() names a problem.
   explicit PinholeCamera(const CameraIntrinsics& intrinsics);
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }

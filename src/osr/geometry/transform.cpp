@@ -1,12 +1,13 @@
 #include "osr/geometry/transform.hpp"
 
-#include <cassert>
 #include <cmath>
+
+#include "osr/core/error.hpp"
 
 namespace osr::geometry {
 
 Transform make_transform(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation) {
-  assert(is_rigid(rotation, 1e-6));
+  OSR_CHECK(is_rigid(rotation, 1e-6), "make_transform: the rotation must be orthonormal, det +1");
   Transform h = Transform::Identity();
   h.linear() = rotation;
   h.translation() = translation;

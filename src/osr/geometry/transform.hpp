@@ -11,7 +11,8 @@ namespace osr::geometry {
 // = a_from_c) and inverts exactly as Eq. 5; these helpers name the chapter's equations.
 using Transform = Eigen::Isometry3d;
 
-// H = [R p; 0 1] (Eq. 1). `rotation` must be orthonormal with determinant +1.
+// H = [R p; 0 1] (Eq. 1). `rotation` must be orthonormal with determinant +1 (OSR_CHECK:
+// osr::ContractViolation otherwise).
 Transform make_transform(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation);
 
 // H⁻¹ = [Rᵀ, −Rᵀp; 0 1] (Eq. 5), written out rather than as a general 4×4 inverse.
