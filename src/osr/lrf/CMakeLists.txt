@@ -9,6 +9,7 @@ osr_add_library(lrf
 
 osr_add_test(lrf_test
   SOURCES
+    lrf_bad_options_test.cpp
     scan_queue_test.cpp
     scip_codec_test.cpp
     tilt_assembly_test.cpp

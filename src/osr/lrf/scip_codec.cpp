@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "osr/core/error.hpp"
+
 namespace osr::lrf::scip {
 
 namespace {
@@ -91,10 +93,12 @@ std::string ScanRequest::validate() const {
 }
 
 std::string md_command(const ScanRequest& r) {
+  require_valid(r, "md_command");
   return scan_command(r.encoding == Encoding::kThreeChar ? "MD" : "MS", r, true);
 }
 
 std::string gd_command(const ScanRequest& r) {
+  require_valid(r, "gd_command");
   return scan_command(r.encoding == Encoding::kThreeChar ? "GD" : "GS", r, false);
 }
 
@@ -274,6 +278,8 @@ DecodeError decode_data_block(const std::vector<std::string>& lines, std::size_t
 
 ScanDecodeResult decode_scan_frame(const Frame& frame, const ScanRequest& request, bool continuous,
                                    const UrgParameters& params, int* remaining) {
+  require_valid(request, "decode_scan_frame");
+  require_valid(params, "decode_scan_frame");
   ScanDecodeResult out;
   auto fail = [&out](DecodeError e, std::string detail) {
     out.error = e;

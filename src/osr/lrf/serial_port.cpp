@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "osr/core/error.hpp"
+
 namespace osr::lrf {
 
 namespace {
@@ -53,10 +55,7 @@ std::unique_ptr<SerialPort> SerialPort::open(const std::string& path,
   auto set_error = [&](const std::string& what) {
     if (error) *error = path + ": " + what;
   };
-  if (const std::string why = options.validate(); !why.empty()) {
-    set_error(why);
-    return nullptr;
-  }
+  require_valid(options, "SerialPort::open");
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     set_error(std::strerror(errno));

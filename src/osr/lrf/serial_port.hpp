@@ -39,7 +39,8 @@ struct SerialPortOptions {
 class SerialPort final : public SerialTransport {
  public:
   // Opens `path` (O_RDWR | O_NOCTTY), sets raw 8N1 at options.baud; nullptr and `*error` set
-  // when the path does not exist, is not a tty or cannot be configured.
+  // when the path does not exist, is not a tty or cannot be configured (a device that is not
+  // there is a value, not an error). Bad options throw osr::InvalidOptions.
   static std::unique_ptr<SerialPort> open(const std::string& path, const SerialPortOptions& options,
                                           std::string* error);
   ~SerialPort() override;

@@ -1,7 +1,8 @@
 #include "osr/lrf/tilt_assembly.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "osr/core/error.hpp"
 
 namespace osr::lrf {
 
@@ -18,7 +19,9 @@ Eigen::Vector3f robot_point(const geometry::HeadKinematics& head, const UrgParam
 }  // namespace
 
 PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinematics& head,
-                                    const UrgParameters& urg) {
+                             const UrgParameters& urg) {
+  require_valid(head, "assemble_tilt_scan");
+  require_valid(urg, "assemble_tilt_scan");
   const int width = raw.steps();
   PointGrid grid(width, static_cast<int>(raw.lines.size()));
   for (int j = 0; j < grid.height; ++j) {
@@ -40,12 +43,11 @@ PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinemat
   return grid;
 }
 
-PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
-                                    const std::vector<ScanPose>& poses,
-                                    const geometry::HeadKinematics& head,
-                                    const UrgParameters& urg) {
-  if (scans.size() != poses.size())
-    throw std::invalid_argument("assemble_tilt_scan: one pose per scan needed");
+PointGrid assemble_tilt_scan(const std::vector<Scan>& scans, const std::vector<ScanPose>& poses,
+                             const geometry::HeadKinematics& head, const UrgParameters& urg) {
+  require_valid(head, "assemble_tilt_scan");
+  require_valid(urg, "assemble_tilt_scan");
+  OSR_CHECK(scans.size() == poses.size(), "assemble_tilt_scan: one pose per scan needed");
   if (scans.empty()) return PointGrid(0, 0);
   const int width = static_cast<int>(scans[0].size());
   PointGrid grid(width, static_cast<int>(scans.size()));
@@ -54,8 +56,8 @@ PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
     const ScanPose& pose = poses[static_cast<std::size_t>(j)];
     if (static_cast<int>(scan.size()) != width) continue;
     const bool per_value = !pose.tilt_per_value.empty();
-    if (per_value && pose.tilt_per_value.size() != scan.size())
-      throw std::invalid_argument("assemble_tilt_scan: tilt_per_value must hold one β per value");
+    OSR_CHECK(!per_value || pose.tilt_per_value.size() == scan.size(),
+              "assemble_tilt_scan: tilt_per_value must hold one β per value");
     for (int i = 0; i < width; ++i) {
       const double r = scan.range_m(static_cast<std::size_t>(i));
       if (std::isnan(r)) continue;

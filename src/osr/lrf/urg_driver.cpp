@@ -54,8 +54,7 @@ UrgDriver::UrgDriver(UrgDriverOptions options)
 
 UrgDriver::UrgDriver(UrgDriverOptions options, Opener opener)
     : options_(std::move(options)), opener_(std::move(opener)) {
-  if (const std::string why = options_.validate(); !why.empty())
-    throw DriverError("UrgDriverOptions: " + why);
+  require_valid(options_, "UrgDriver");
 }
 
 UrgDriver::~UrgDriver() { close(); }
@@ -92,18 +91,19 @@ void UrgDriver::drop_port() {
   streaming_ = false;
 }
 
-void UrgDriver::send(const std::string& line) {
+UrgDriver::Fault UrgDriver::send(const std::string& line) {
   const IoStatus s = port_->write(line + "\n", reply_timeout());
-  if (s == IoStatus::kClosed) throw Lost{};
-  if (s == IoStatus::kTimeout) throw TimedOut{};
+  if (s == IoStatus::kClosed) return Fault::kLost;
+  if (s == IoStatus::kTimeout) return Fault::kTimedOut;
+  return Fault::kNone;
 }
 
-scip::Frame UrgDriver::read_frame(milliseconds timeout) {
+UrgDriver::Reply UrgDriver::read_frame(milliseconds timeout) {
   const Clock::time_point deadline = Clock::now() + timeout;
   char buffer[4096];
   for (;;) {
     while (std::optional<scip::FrameParser::Event> e = parser_.next()) {
-      if (e->is_frame) return std::move(e->frame);
+      if (e->is_frame) return {std::move(e->frame)};
       if (streaming_) ++stats_.dropped_scans;
       emit(DriverEventKind::kMalformedFrame,
            std::string(scip::to_string(e->error)) + ": " + e->detail);
@@ -113,97 +113,113 @@ scip::Frame UrgDriver::read_frame(milliseconds timeout) {
       parser_.reset();  // a partial frame is dropped, not completed later
       if (std::optional<scip::FrameParser::Event> e = parser_.next(); e && streaming_)
         ++stats_.dropped_scans;
-      throw TimedOut{};
+      return {{}, Fault::kTimedOut};
     }
     std::size_t got = 0;
     const IoStatus s = port_->read(buffer, sizeof buffer, left, &got);
-    if (s == IoStatus::kClosed) throw Lost{};
+    if (s == IoStatus::kClosed) return {{}, Fault::kLost};
     if (s == IoStatus::kOk) parser_.feed(std::string_view(buffer, got));
   }
 }
 
-scip::Frame UrgDriver::transact(const std::string& command, milliseconds timeout) {
-  send(command);
+UrgDriver::Reply UrgDriver::transact(const std::string& command, milliseconds timeout) {
+  if (const Fault f = send(command); f != Fault::kNone) return {{}, f};
   const Clock::time_point deadline = Clock::now() + timeout;
   for (;;) {
     const auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now());
-    if (left.count() <= 0) throw TimedOut{};
-    scip::Frame f = read_frame(left);
-    if (f.echo == command) return f;
+    if (left.count() <= 0) return {{}, Fault::kTimedOut};
+    Reply r = read_frame(left);
+    if (!r.ok() || r.frame.echo == command) return r;
     // Anything else is a leftover of an earlier command (e.g. MD frames still in flight).
   }
 }
 
-void UrgDriver::connect_once() {
+scip::Frame UrgDriver::transact_or_throw(const std::string& command) {
+  Reply r = transact(command, reply_timeout());
+  if (r.fault == Fault::kLost) {
+    drop_port();
+    throw DeviceError(options_.device + ": device vanished");
+  }
+  if (r.fault == Fault::kTimedOut) throw DeviceError(options_.device + ": no reply to " + command);
+  return std::move(r.frame);
+}
+
+std::string UrgDriver::handshake() {
+  const auto what = [](Fault f) {
+    return f == Fault::kLost ? "device vanished while connecting" : "no reply (timeout)";
+  };
+  // QT stops a stream left running and tells SCIP 2.0 from 1.1 (SCIP2.md §1): no reply in
+  // time is a device in SCIP 1.1.
+  const Reply probe = transact("QT", reply_timeout());
+  if (probe.fault == Fault::kLost) return what(probe.fault);
+  if (!probe.ok() || probe.frame.status_line != "00P") {
+    // Its status is ignored: 0E when the device already speaks 2.0.
+    const Reply to_scip2 = transact("SCIP2.0", reply_timeout());
+    if (!to_scip2.ok()) return what(to_scip2.fault);
+    const Reply qt = transact("QT", reply_timeout());
+    if (!qt.ok()) return what(qt.fault);
+    if (qt.frame.status_line != "00P") return "QT refused after SCIP2.0";
+  }
+  DeviceInfo info;
+  for (const auto& [command, values] :
+       {std::pair{"VV", &info.version}, {"PP", &info.pp}, {"II", &info.status}}) {
+    const Reply r = transact(command, reply_timeout());
+    if (!r.ok()) return what(r.fault);
+    const scip::KeyValueResult kv = scip::decode_key_values(r.frame);
+    if (!kv.ok())
+      return std::string(command) + " reply: " + scip::to_string(kv.error) + " (" + kv.detail + ")";
+    *values = kv.values;
+    std::string why;
+    if (values == &info.pp &&
+        scip::parameters_from_pp(info.pp, info.parameters, &why) != scip::DecodeError::kNone)
+      return why;
+  }
+  info_ = std::move(info);
+  return {};
+}
+
+std::string UrgDriver::connect_once() {
   drop_port();
   std::string error;
   std::unique_ptr<SerialTransport> port = opener_(&error);
-  if (!port) throw DriverError(error.empty() ? options_.device + ": cannot open" : error);
+  if (!port) return error.empty() ? options_.device + ": cannot open" : error;
   port_ = std::move(port);
   port_->discard_input();
-  auto fail = [this](const std::string& what) {
+  if (const std::string why = handshake(); !why.empty()) {
     drop_port();
-    throw DriverError(options_.device + ": " + what);
-  };
-  try {
-    // QT stops a stream left running and tells SCIP 2.0 from 1.1 (SCIP2.md §1).
-    bool scip2 = false;
-    try {
-      scip2 = transact("QT", reply_timeout()).status_line == "00P";
-    } catch (const TimedOut&) {
-    }
-    if (!scip2) {
-      transact("SCIP2.0", reply_timeout());  // status ignored: 0E when already in 2.0
-      if (transact("QT", reply_timeout()).status_line != "00P") fail("QT refused after SCIP2.0");
-    }
-    DeviceInfo info;
-    auto key_values = [&](const char* command) {
-      const scip::KeyValueResult kv = scip::decode_key_values(transact(command, reply_timeout()));
-      if (!kv.ok())
-        fail(std::string(command) + " reply: " + scip::to_string(kv.error) + " (" + kv.detail +
-             ")");
-      return kv.values;
-    };
-    info.version = key_values("VV");
-    info.pp = key_values("PP");
-    std::string why;
-    if (scip::parameters_from_pp(info.pp, info.parameters, &why) != scip::DecodeError::kNone)
-      fail(why);
-    info.status = key_values("II");
-    info_ = std::move(info);
-  } catch (const Lost&) {
-    fail("device vanished while connecting");
-  } catch (const TimedOut&) {
-    fail("no reply (timeout)");
+    return options_.device + ": " + why;
   }
+  return {};
 }
 
 void UrgDriver::connect() {
   stop_requested_ = false;
-  connect_once();
+  if (const std::string why = connect_once(); !why.empty()) throw DeviceError(why);
 }
 
-void UrgDriver::reconnect(const std::string& why) {
+UrgDriver::Reconnect UrgDriver::reconnect(const std::string& why, std::string* why_not) {
   double backoff = options_.reconnect_initial_s;
   std::string last = why;
   for (int attempt = 1; attempt <= options_.max_reconnect_attempts; ++attempt) {
     const Clock::time_point until = Clock::now() + ms_of(backoff);
     while (Clock::now() < until) {
-      if (stop_requested_) throw DriverError("stopped while reconnecting");
+      if (stop_requested_) {
+        *why_not = "stopped while reconnecting";
+        return Reconnect::kStopped;
+      }
       std::this_thread::sleep_for(milliseconds(5));
     }
-    try {
-      connect_once();
+    last = connect_once();
+    if (last.empty()) {
       emit(DriverEventKind::kReconnected,
            "after " + why + " (attempt " + std::to_string(attempt) + ")");
-      return;
-    } catch (const DriverError& e) {
-      last = e.what();
+      return Reconnect::kConnected;
     }
     backoff = std::min(std::max(backoff * 2, 0.01), options_.reconnect_max_s);
   }
-  throw DriverError("gave up after " + std::to_string(options_.max_reconnect_attempts) +
-                    " reconnect attempts: " + last);
+  *why_not = "gave up after " + std::to_string(options_.max_reconnect_attempts) +
+             " reconnect attempts: " + last;
+  return Reconnect::kGaveUp;
 }
 
 void UrgDriver::count_decode_failure(const scip::ScanDecodeResult& d) {
@@ -218,60 +234,64 @@ void UrgDriver::count_decode_failure(const scip::ScanDecodeResult& d) {
 
 void UrgDriver::laser_on() {
   if (!port_) connect();
-  try {
-    const scip::Frame f = transact("BM", reply_timeout());
-    if (f.status_line != "00P" && f.status_line != "02R")
-      throw DriverError("BM: laser cannot be switched on (status '" + f.status_line + "')");
-  } catch (const Lost&) {
-    drop_port();
-    throw DriverError(options_.device + ": device vanished");
-  } catch (const TimedOut&) {
-    throw DriverError(options_.device + ": no reply to BM");
-  }
+  const scip::Frame f = transact_or_throw("BM");
+  if (f.status_line != "00P" && f.status_line != "02R")
+    throw DeviceError("BM: laser cannot be switched on (status '" + f.status_line + "')");
 }
 
 Scan UrgDriver::single_scan(scip::ScanRequest request) {
-  if (const std::string why = request.validate(); !why.empty())
-    throw DriverError("scan request: " + why);
+  require_valid(request, "UrgDriver::single_scan");
   stop_requested_ = false;
   std::string last = "no attempt";
-  for (int attempt = 0; attempt < options_.max_reconnect_attempts; ++attempt) {
-    try {
-      if (!port_) reconnect(last);
-      const scip::Frame bm = transact("BM", reply_timeout());
-      if (bm.status_line != "00P" && bm.status_line != "02R")
-        throw DriverError("BM: laser cannot be switched on (status '" + bm.status_line + "')");
-      const std::string command = scip::gd_command(request);
-      const scip::Frame f = transact(command, reply_timeout());
-      scip::ScanDecodeResult d = scip::decode_scan_frame(f, request, false, info_.parameters);
-      if (d.ok()) {
-        d.scan.host_time = std::chrono::system_clock::now();
-        ++stats_.scans;
-        return d.scan;
-      }
-      if (d.error == scip::DecodeError::kBadStatus && f.status() >= "01" && f.status() <= "07")
-        throw DriverError(command + " refused: status " + f.status());
-      count_decode_failure(d);
-      last = d.detail;
-    } catch (const Lost&) {
+  // A lost port or a timeout: reported, the port dropped, and the next attempt reconnects.
+  const auto ride_out = [&](Fault fault) {
+    if (fault == Fault::kLost) {
       emit(DriverEventKind::kDisconnected, options_.device);
-      drop_port();
       last = "disconnect";
-    } catch (const TimedOut&) {
+    } else {
       emit(DriverEventKind::kTimeout, "GD reply");
-      drop_port();
       last = "timeout";
     }
+    drop_port();
+  };
+  for (int attempt = 0; attempt < options_.max_reconnect_attempts; ++attempt) {
+    if (!port_) {
+      std::string why_not;
+      if (reconnect(last, &why_not) != Reconnect::kConnected) throw DeviceError(why_not);
+    }
+    const Reply bm = transact("BM", reply_timeout());
+    if (!bm.ok()) {
+      ride_out(bm.fault);
+      continue;
+    }
+    if (bm.frame.status_line != "00P" && bm.frame.status_line != "02R")
+      throw DeviceError("BM: laser cannot be switched on (status '" + bm.frame.status_line + "')");
+    const std::string command = scip::gd_command(request);
+    const Reply gd = transact(command, reply_timeout());
+    if (!gd.ok()) {
+      ride_out(gd.fault);
+      continue;
+    }
+    const scip::Frame& f = gd.frame;
+    scip::ScanDecodeResult d = scip::decode_scan_frame(f, request, false, info_.parameters);
+    if (d.ok()) {
+      d.scan.host_time = std::chrono::system_clock::now();
+      ++stats_.scans;
+      return d.scan;
+    }
+    if (d.error == scip::DecodeError::kBadStatus && f.status() >= "01" && f.status() <= "07")
+      throw DeviceError(command + " refused: status " + f.status());
+    count_decode_failure(d);
+    last = d.detail;
   }
-  throw DriverError("no whole scan after " + std::to_string(options_.max_reconnect_attempts) +
+  throw DeviceError("no whole scan after " + std::to_string(options_.max_reconnect_attempts) +
                     " attempts: " + last);
 }
 
 std::size_t UrgDriver::stream(scip::ScanRequest request, std::size_t count,
                               const ScanHandler& on_scan) {
   request.scans = 0;
-  if (const std::string why = request.validate(); !why.empty())
-    throw DriverError("scan request: " + why);
+  require_valid(request, "UrgDriver::stream");
   stop_requested_ = false;
   if (!port_) connect();
   std::size_t delivered = 0;
@@ -279,99 +299,96 @@ std::size_t UrgDriver::stream(scip::ScanRequest request, std::size_t count,
       ms_of(info_.parameters.scan_period_s() * (request.interval + 1) + options_.scan_timeout_s);
   constexpr std::size_t kCountDigits = 13;  // M?ssss eeee cc i: the count follows
   auto done = [&] { return stop_requested_ || (count != 0 && delivered >= count); };
-  while (!done()) {
-    try {
-      if (!port_) reconnect("a fault");
-      const std::size_t left = count == 0 ? 0 : count - delivered;
-      request.scans = left > 99 ? 0 : static_cast<int>(left);
-      const std::string command = scip::md_command(request);
-      const scip::Frame first = transact(command, reply_timeout());
-      if (first.status_line != "00P") {
-        if (first.status_ok()) throw DriverError(command + " refused: status " + first.status());
-        emit(DriverEventKind::kMalformedFrame, "MD reply status '" + first.status_line + "'");
-        continue;
-      }
-      streaming_ = true;
-      for (;;) {
-        const scip::Frame f = read_frame(frame_timeout);
-        if (f.echo.size() != command.size() ||
-            f.echo.compare(0, kCountDigits, command, 0, kCountDigits) != 0) {
-          // Once the stream runs only its frames come: this is one mangled in its echo.
-          ++stats_.dropped_scans;
-          emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
-          continue;
-        }
-        int remaining = -1;
-        scip::ScanDecodeResult d =
-            scip::decode_scan_frame(f, request, true, info_.parameters, &remaining);
-        if (!d.ok()) {
-          count_decode_failure(d);
-          continue;
-        }
-        d.scan.host_time = std::chrono::system_clock::now();
-        ++stats_.scans;
-        ++delivered;
-        if (!on_scan(d.scan)) stop_requested_ = true;
-        if (done()) break;
-        if (request.scans != 0 && remaining == 0) break;  // this MD is over: ask again
-      }
-      streaming_ = false;
-    } catch (const Lost&) {
+  // A lost port or a timeout: reported, the port dropped, and the loop reconnects.
+  const auto ride_out = [&](Fault fault) {
+    if (fault == Fault::kLost)
       emit(DriverEventKind::kDisconnected, options_.device + " while streaming");
-      drop_port();
-    } catch (const TimedOut&) {
+    else
       emit(DriverEventKind::kTimeout,
            "no scan within " + std::to_string(frame_timeout.count()) + " ms");
-      drop_port();
-    } catch (const DriverError&) {
-      streaming_ = false;
-      if (stop_requested_) break;  // stopped during a reconnect
-      throw;
+    drop_port();
+  };
+  while (!done()) {
+    if (!port_) {
+      std::string why_not;
+      if (reconnect("a fault", &why_not) != Reconnect::kConnected) {
+        if (stop_requested_) break;  // stopped during a reconnect
+        throw DeviceError(why_not);
+      }
     }
+    const std::size_t left = count == 0 ? 0 : count - delivered;
+    request.scans = left > 99 ? 0 : static_cast<int>(left);
+    const std::string command = scip::md_command(request);
+    const Reply first = transact(command, reply_timeout());
+    if (!first.ok()) {
+      ride_out(first.fault);
+      continue;
+    }
+    if (first.frame.status_line != "00P") {
+      if (first.frame.status_ok()) {
+        if (stop_requested_) break;
+        throw DeviceError(command + " refused: status " + first.frame.status());
+      }
+      emit(DriverEventKind::kMalformedFrame, "MD reply status '" + first.frame.status_line + "'");
+      continue;
+    }
+    streaming_ = true;
+    Fault fault = Fault::kNone;
+    for (;;) {
+      const Reply r = read_frame(frame_timeout);
+      if (!r.ok()) {
+        fault = r.fault;
+        break;
+      }
+      const scip::Frame& f = r.frame;
+      if (f.echo.size() != command.size() ||
+          f.echo.compare(0, kCountDigits, command, 0, kCountDigits) != 0) {
+        // Once the stream runs only its frames come: this is one mangled in its echo.
+        ++stats_.dropped_scans;
+        emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
+        continue;
+      }
+      int remaining = -1;
+      scip::ScanDecodeResult d =
+          scip::decode_scan_frame(f, request, true, info_.parameters, &remaining);
+      if (!d.ok()) {
+        count_decode_failure(d);
+        continue;
+      }
+      d.scan.host_time = std::chrono::system_clock::now();
+      ++stats_.scans;
+      ++delivered;
+      if (!on_scan(d.scan)) stop_requested_ = true;
+      if (done()) break;
+      if (request.scans != 0 && remaining == 0) break;  // this MD is over: ask again
+    }
+    if (fault != Fault::kNone)
+      ride_out(fault);
+    else
+      streaming_ = false;
   }
   streaming_ = false;
-  if (port_) {
-    try {
-      transact("QT", reply_timeout());
-    } catch (const Lost&) {
-      drop_port();
-    } catch (const TimedOut&) {
-      drop_port();
-    }
-  }
+  if (port_ && !transact("QT", reply_timeout()).ok()) drop_port();
   return delivered;
 }
 
 void UrgDriver::stop() {
   if (!port_) return;
-  try {
-    const scip::Frame f = transact("QT", reply_timeout());
-    if (f.status_line != "00P") throw DriverError("QT: status '" + f.status_line + "'");
-  } catch (const Lost&) {
-    drop_port();
-    throw DriverError(options_.device + ": device vanished");
-  } catch (const TimedOut&) {
-    throw DriverError(options_.device + ": no reply to QT");
-  }
+  const scip::Frame f = transact_or_throw("QT");
+  if (f.status_line != "00P") throw DeviceError("QT: status '" + f.status_line + "'");
 }
 
 void UrgDriver::reset() {
   if (!port_) connect();
-  try {
-    const scip::Frame f = transact("RS", reply_timeout());
-    if (f.status_line != "00P") throw DriverError("RS: status '" + f.status_line + "'");
-  } catch (const Lost&) {
-    drop_port();
-    throw DriverError(options_.device + ": device vanished");
-  } catch (const TimedOut&) {
-    throw DriverError(options_.device + ": no reply to RS");
-  }
+  const scip::Frame f = transact_or_throw("RS");
+  if (f.status_line != "00P") throw DeviceError("RS: status '" + f.status_line + "'");
 }
 
 void UrgDriver::close() {
   if (!port_) return;
+  // close() runs in the destructor: the user's event handler must not make it throw.
   try {
-    transact("QT", milliseconds(200));
+    (void)transact("QT", milliseconds(200));
   } catch (...) {
   }
   drop_port();

@@ -2,21 +2,24 @@
 // The URG-04LX driver over SCIP 2.0 (ALGORITHMS.md §5.2, ../shared/SCIP2.md §10): connect
 // (QT probe, SCIP2.0 if needed, VV/PP/II), single GD scans, continuous MD streams to a
 // callback, QT, RS. Faults — a read timeout, checksum errors, a malformed stream, the device
-// vanishing — are reported as events and counted; the driver then reconnects with back-off
-// and goes on. A scan handed out is whole and checked, never half.
+// vanishing — are expected: they are values inside the driver, reported as events and
+// counted, and the driver then retries or reconnects with back-off and goes on. A scan handed
+// out is whole and checked, never half. Only what a caller cannot continue from throws
+// (docs/errors.md): DeviceError (the device gone for good, a request it refuses) and
+// osr::InvalidOptions (bad options or a bad scan request).
 
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
+#include "osr/core/error.hpp"
+#include "osr/core/urg_parameters.hpp"
 #include "osr/lrf/scan.hpp"
 #include "osr/lrf/scip_codec.hpp"
 #include "osr/lrf/serial_port.hpp"
-#include "osr/core/urg_parameters.hpp"
 
 namespace osr::lrf {
 
@@ -65,11 +68,13 @@ struct DriverStats {
   std::size_t reconnects = 0;
 };
 
-// A fault the driver could not get past (device gone for good, a request the device refuses).
-class DriverError : public std::runtime_error {
+// A fault the driver could not get past (device gone for good, a request the device refuses,
+// no reply to a one-off command).
+class DeviceError : public osr::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using osr::Error::Error;
 };
+using DriverError = DeviceError;  // the driver's older name for it
 
 class UrgDriver {
  public:
@@ -78,7 +83,7 @@ class UrgDriver {
   using EventHandler = std::function<void(const DriverEvent&)>;
   using ScanHandler = std::function<bool(const Scan&)>;  // false = stop streaming
 
-  // Opens options.device as a SerialPort.
+  // Opens options.device as a SerialPort. Both throw osr::InvalidOptions for bad options.
   explicit UrgDriver(UrgDriverOptions options);
   UrgDriver(UrgDriverOptions options, Opener opener);
   ~UrgDriver();
@@ -88,13 +93,14 @@ class UrgDriver {
   void set_event_handler(EventHandler handler) { on_event_ = std::move(handler); }
 
   // Opens the port and talks SCIP 2.0: QT (and SCIP2.0 if the device speaks 1.1), VV, PP, II.
-  // Throws DriverError when the device is not there or does not answer.
+  // Throws DeviceError when the device is not there or does not answer.
   void connect();
   bool connected() const { return port_ != nullptr; }
   const DeviceInfo& info() const { return info_; }
   const DriverStats& stats() const { return stats_; }
 
-  // One scan: BM, then GD/GS of `request`. Retries through faults (reconnecting).
+  // One scan: BM, then GD/GS of `request`. Retries through faults (reconnecting); DeviceError
+  // when none came after max_reconnect_attempts, osr::InvalidOptions for a bad request.
   Scan single_scan(scip::ScanRequest request = {});
   // Streams MD/MS scans of `request` (its `scans` field is ignored) to `on_scan` until `count`
   // scans were delivered (0 = no limit), on_scan returns false or request_stop() is called;
@@ -110,19 +116,36 @@ class UrgDriver {
   void close();     // QT if connected, then closes the port
 
  private:
-  struct Lost {};      // the port vanished
-  struct TimedOut {};  // nothing in time
+  // The expected faults of the port: values, handled where they happen (retry, reconnect).
+  enum class Fault {
+    kNone,
+    kLost,      // the port vanished or hung up
+    kTimedOut,  // nothing in time
+  };
+  // A frame, or the fault that came instead.
+  struct Reply {
+    scip::Frame frame;
+    Fault fault = Fault::kNone;
+    bool ok() const { return fault == Fault::kNone; }
+  };
+  enum class Reconnect { kConnected, kStopped, kGaveUp };
 
-  void connect_once();
-  void reconnect(const std::string& why);
+  // Opens the port and runs the handshake; empty when connected, else why not (port dropped).
+  std::string connect_once();
+  // The SCIP 2.0 handshake on the open port: empty when done, else what went wrong.
+  std::string handshake();
+  // Reconnects with back-off; *why_not says why when the result is not kConnected.
+  Reconnect reconnect(const std::string& why, std::string* why_not);
   void drop_port();
   void emit(DriverEventKind kind, const std::string& detail);
-  void send(const std::string& line);
-  // The next frame within `timeout`; parser errors are reported on the way. Throws Lost,
-  // TimedOut.
-  scip::Frame read_frame(std::chrono::milliseconds timeout);
+  Fault send(const std::string& line);
+  // The next frame within `timeout`; parser errors are reported on the way.
+  Reply read_frame(std::chrono::milliseconds timeout);
   // Sends `command` and returns the reply whose echo is `command` (others are skipped).
-  scip::Frame transact(const std::string& command, std::chrono::milliseconds timeout);
+  Reply transact(const std::string& command, std::chrono::milliseconds timeout);
+  // transact() of a one-off command (BM, QT, RS) whose caller cannot go on without its reply:
+  // a fault is a DeviceError.
+  scip::Frame transact_or_throw(const std::string& command);
   std::chrono::milliseconds reply_timeout() const;
   void count_decode_failure(const scip::ScanDecodeResult& d);
 
