@@ -9,12 +9,13 @@ osr_add_library(vision
     subspace_detector.cpp
     synthetic_bottles.cpp
     template_cutting.cpp
-  DEPS Eigen3::Eigen opencv_core opencv_imgproc
+  DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_vision PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
 
 osr_add_test(vision_test
   SOURCES
+    vision_bad_options_test.cpp
     detection_metrics_test.cpp
     eigen_model_test.cpp
     subspace_detector_test.cpp

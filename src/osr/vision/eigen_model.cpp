@@ -6,6 +6,8 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "osr/core/error.hpp"
+
 namespace osr::vision {
 
 namespace {
@@ -95,11 +97,8 @@ cv::Rect2f template_object_box(const cv::Mat& gray, int width, int height, int b
 TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
                                  const TrainingOptions& options,
                                  const std::vector<cv::Rect2f>& object_boxes) {
+  require_valid(options, "train_eigen_model");
   TrainingResult result;
-  if (const std::string bad = options.validate(); !bad.empty()) {
-    result.error = bad;
-    return result;
-  }
   if (templates.empty()) {
     result.error = "no templates";
     return result;
@@ -246,8 +245,9 @@ ScoreSummary summarise_scores(std::vector<double> scores, double threshold) {
 }
 
 cv::Mat reconstruct(const EigenModel& model, const cv::Mat& normalised_template) {
-  CV_Assert(normalised_template.type() == CV_64F && normalised_template.isContinuous() &&
-            normalised_template.total() == static_cast<size_t>(model.pixels()));
+  OSR_CHECK(normalised_template.type() == CV_64F && normalised_template.isContinuous() &&
+                normalised_template.total() == static_cast<size_t>(model.pixels()),
+            "reconstruct: a normalised template (normalise_template) of the model's size");
   const Eigen::Map<const Eigen::VectorXd> t(normalised_template.ptr<double>(), model.pixels());
   Eigen::VectorXd r = Eigen::VectorXd::Zero(model.pixels());
   for (int i = 0; i <= model.k; ++i) {

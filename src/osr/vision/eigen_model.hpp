@@ -66,7 +66,8 @@ struct TrainingResult {
 // Trains on grayscale (CV_8UC1) templates of any size: resize (INTER_AREA), normalise, form the
 // centred Q (Eq. 11), take its SVD by the snapshot method (eigen-decomposition of QᵀQ, never
 // the N×N matrix), keep K, build u_0 (Eq. 12–13) and U (Eq. 16). Fails (with a reason) on no
-// templates, a template that is not CV_8UC1, or a flat template (no zero-mean content).
+// templates, a template that is not CV_8UC1, or a flat template (no zero-mean content); bad
+// options throw osr::InvalidOptions.
 // object_boxes: where the object lies in each template, in that template's own pixels (one per
 // template); empty: found by template_object_box (the black-background templates).
 TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,

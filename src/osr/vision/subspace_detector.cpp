@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "osr/core/error.hpp"
+
 namespace osr::vision {
 
 namespace {
@@ -65,8 +67,9 @@ int next_fft_size(int n) {
 
 double direct_score(const EigenModel& model, const cv::Mat& gray, int x, int y,
                     double min_patch_variance) {
-  CV_Assert(gray.type() == CV_8UC1);
-  CV_Assert(x >= 0 && y >= 0 && x + model.width <= gray.cols && y + model.height <= gray.rows);
+  OSR_CHECK(gray.type() == CV_8UC1, "direct_score: the image must be 8-bit grayscale");
+  OSR_CHECK(x >= 0 && y >= 0 && x + model.width <= gray.cols && y + model.height <= gray.rows,
+            "direct_score: the template window must lie inside the image");
   const int n = model.pixels();
   std::vector<double> p(n);
   double mean = 0;
@@ -93,8 +96,9 @@ double direct_score(const EigenModel& model, const cv::Mat& gray, int x, int y,
 }
 
 TemplateMatch nearest_template(const EigenModel& model, const cv::Mat& gray, int x, int y) {
-  CV_Assert(gray.type() == CV_8UC1);
-  CV_Assert(x >= 0 && y >= 0 && x + model.width <= gray.cols && y + model.height <= gray.rows);
+  OSR_CHECK(gray.type() == CV_8UC1, "nearest_template: the image must be 8-bit grayscale");
+  OSR_CHECK(x >= 0 && y >= 0 && x + model.width <= gray.cols && y + model.height <= gray.rows,
+            "nearest_template: the template window must lie inside the image");
   const int n = model.pixels(), kk = model.k + 1;
   std::vector<float> p(n);
   double mean = 0;
@@ -161,9 +165,9 @@ struct SubspaceDetector::Impl {
 
   Impl(const EigenModel& m, cv::Size frame_size, DetectorOptions o)
       : model(m), frame(frame_size), options(std::move(o)) {
-    CV_Assert(options.validate().empty());
-    CV_Assert(model.validate().empty());
-    CV_Assert(frame.width > 0 && frame.height > 0);
+    require_valid(options, "SubspaceDetector");
+    require_valid(model, "SubspaceDetector: model");
+    OSR_CHECK(frame.width > 0 && frame.height > 0, "SubspaceDetector: the frame size must be > 0");
     make_planner_thread_safe();
     // Re-centre the stored float eigen-images so that u_iᵀ1 = 0 holds in float too.
     const int n = model.pixels();
@@ -237,7 +241,8 @@ struct SubspaceDetector::Impl {
     lv.inverse_rows.reset(fftwf_plan_many_dft_c2r(1, &n_cols, lv.out_h, product, nullptr, 1, half,
                                                   workers[0].out.get(), nullptr, 1, lv.fft_w,
                                                   flags));
-    CV_Assert(lv.forward && lv.inverse_columns && lv.inverse_rows);
+    OSR_CHECK(lv.forward && lv.inverse_columns && lv.inverse_rows,
+              "SubspaceDetector: FFTW made no plan");
     const float norm = 1.0f / static_cast<float>(real_n);
     for (int i = 0; i <= model.k; ++i) {
       std::fill(lv.real_in.get(), lv.real_in.get() + real_n, 0.0f);
@@ -383,7 +388,8 @@ struct SubspaceDetector::Impl {
   }
 
   std::vector<Detection> detect(const cv::Mat& gray) {
-    CV_Assert(gray.type() == CV_8UC1 && gray.size() == frame);
+    OSR_CHECK(gray.type() == CV_8UC1 && gray.size() == frame,
+              "SubspaceDetector::detect: an 8-bit grayscale frame of the detector's size");
     std::vector<Detection> found;
     if (options.transposed_too) cv::transpose(gray, transposed_frame);
     for (Level& lv : levels) {
@@ -425,6 +431,7 @@ cv::Size SubspaceDetector::frame_size() const { return impl_->frame; }
 const DetectorOptions& SubspaceDetector::options() const { return impl_->options; }
 
 size_t detector_memory_bytes(const EigenModel& model, cv::Size frame, const DetectorOptions& o) {
+  require_valid(o, "detector_memory_bytes");
   size_t total = 0, largest_spectrum = 0, largest_real = 0;
   for (int pass = 0; pass < (o.transposed_too ? 2 : 1); ++pass) {
     const cv::Size base = pass == 1 ? cv::Size(frame.height, frame.width) : frame;

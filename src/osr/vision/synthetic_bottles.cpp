@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "osr/core/error.hpp"
+
 namespace osr::vision {
 
 namespace {
@@ -117,7 +119,8 @@ cv::Mat synthetic_ground(cv::Size size, std::mt19937_64& rng) {
 
 cv::Rect paste_template(cv::Mat& frame, const cv::Mat& tpl, cv::Point top_left, double scale,
                         bool opaque) {
-  CV_Assert(frame.type() == CV_8UC1 && tpl.type() == CV_8UC1 && scale > 0);
+  OSR_CHECK(frame.type() == CV_8UC1 && tpl.type() == CV_8UC1 && scale > 0,
+            "paste_template: 8-bit grayscale images and a scale > 0");
   cv::Mat scaled;
   const cv::Size s(static_cast<int>(std::lround(tpl.cols * scale)),
                    static_cast<int>(std::lround(tpl.rows * scale)));

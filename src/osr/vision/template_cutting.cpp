@@ -4,6 +4,8 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "osr/core/error.hpp"
+
 namespace osr::vision {
 
 std::string CutOptions::validate() const {
@@ -34,8 +36,8 @@ cv::Mat rotated_cut(const cv::Mat& gray, const cv::Rect& box, double degrees) {
 
 std::vector<cv::Mat> cut_templates(const cv::Mat& gray, const std::vector<cv::Rect>& boxes,
                                    const CutOptions& options) {
-  CV_Assert(gray.type() == CV_8UC1);
-  CV_Assert(options.validate().empty());
+  require_valid(options, "cut_templates");
+  OSR_CHECK(gray.type() == CV_8UC1, "cut_templates: the image must be 8-bit grayscale");
   std::vector<cv::Mat> out;
   std::vector<double> turns = {0.0};
   turns.insert(turns.end(), options.rotations_deg.begin(), options.rotations_deg.end());
