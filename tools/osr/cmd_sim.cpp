@@ -80,7 +80,7 @@ void run_scene(const SceneCmd& o) {
   sim::Scene scene;
   try {
     scene = sim::make_named_scene(o.scene, o.seed);
-  } catch (const std::invalid_argument& e) {
+  } catch (const osr::InvalidOptions& e) {
     throw io::InputError("--scene", o.scene, e.what());
   }
   head::TiltSweep sweep{o.tilt_from_deg * kDeg, o.tilt_to_deg * kDeg, o.lines};
@@ -182,7 +182,7 @@ void run_sequence(const SequenceCmd& o) {
   sim::Scene scene;
   try {
     scene = sim::make_named_scene(o.scene, o.seed);
-  } catch (const std::invalid_argument& e) {
+  } catch (const osr::InvalidOptions& e) {
     throw io::InputError("--scene", o.scene, e.what());
   }
   std::vector<std::string> names = {"sequence.json"};

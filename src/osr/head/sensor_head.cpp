@@ -1,7 +1,8 @@
 #include "osr/head/sensor_head.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "osr/core/error.hpp"
 
 namespace osr::head {
 
@@ -14,7 +15,7 @@ std::string TiltSweep::validate() const {
 
 lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep,
                            const std::function<void(int line)>& after_line) {
-  if (auto why = sweep.validate(); !why.empty()) throw std::invalid_argument(why);
+  require_valid(sweep, "tilt_scan");
   const geometry::MotorAngles start = head.angles();
   lrf::RawTiltScan raw;
   raw.first_step = head.urg().first_step;
@@ -24,8 +25,8 @@ lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep,
     geometry::MotorAngles target = start;
     target.beta = sweep.beta_start + (sweep.beta_end - sweep.beta_start) * j / (sweep.lines - 1);
     if (!head.move_to(target))
-      throw std::invalid_argument("tilt sweep leaves the tilt motor's limits at line " +
-                                  std::to_string(j));
+      throw InvalidOptions("tilt_scan: the sweep leaves the tilt motor's limits at line " +
+                           std::to_string(j));
     raw.lines.push_back(head.scan());
     if (after_line) after_line(j);
   }

@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
+#include "osr/core/urg_parameters.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
-#include "osr/core/urg_parameters.hpp"
 
 namespace osr::head {
 
@@ -67,7 +67,7 @@ struct TiltSweep {
 };
 
 // Runs `sweep` on `head` at its current pan and roll and returns the raw scans in time order,
-// with the β of each line. Throws std::invalid_argument when the sweep is invalid or leaves the
+// with the β of each line. Throws osr::InvalidOptions when the sweep is invalid or leaves the
 // tilt motor's limits. `after_line(j)`, when given, runs right after line j is scanned (a
 // simulator keeps that line's truth there).
 lrf::RawTiltScan tilt_scan(SensorHead& head, const TiltSweep& sweep,

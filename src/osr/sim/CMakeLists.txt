@@ -15,6 +15,7 @@ osr_add_library(sim
 
 osr_add_test(sim_test
   SOURCES
+    sim_bad_options_test.cpp
     camera_renderer_test.cpp
     lrf_simulator_test.cpp
     ray_cast_test.cpp

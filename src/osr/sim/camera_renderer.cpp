@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
+#include "osr/core/error.hpp"
 #include "osr/sim/detail/appearance.hpp"
 #include "osr/sim/ray_cast.hpp"
 
@@ -100,7 +101,7 @@ double auto_exposure(const Lighting& lighting) {
 CameraRenderer::CameraRenderer(const geometry::CameraIntrinsics& intrinsics,
                                const CameraOptions& options)
     : intrinsics_(intrinsics), options_(options) {
-  if (auto why = options.validate(); !why.empty()) throw std::invalid_argument(why);
+  require_valid(options, "CameraRenderer");
   const geometry::PinholeCamera camera(intrinsics);
   rays_.resize(static_cast<std::size_t>(intrinsics.width) * intrinsics.height);
   for (int v = 0; v < intrinsics.height; ++v)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "osr/core/error.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "osr/sim/detail/appearance.hpp"
 #include "osr/sim/ray_cast.hpp"
@@ -65,6 +66,9 @@ std::string UrgErrorModel::validate() const {
 SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematics& kinematics,
                                      const UrgParameters& urg, const UrgErrorModel& model,
                                      const ScanPose& pose, std::mt19937_64& rng) {
+  require_valid(model, "simulate_scan_line");
+  require_valid(kinematics, "simulate_scan_line: kinematics");
+  require_valid(urg, "simulate_scan_line: urg");
   const int steps = urg.last_step - urg.first_step + 1;
   SimulatedScanLine out;
   out.line.time_s = pose.time_s;
@@ -235,9 +239,8 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
 }
 
 PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
-                                  const std::vector<std::vector<StepTruth>>& truth,
-                                  const geometry::HeadKinematics& kinematics,
-                                  const UrgParameters& urg) {
+                           const std::vector<std::vector<StepTruth>>& truth,
+                           const geometry::HeadKinematics& kinematics, const UrgParameters& urg) {
   // The points exactly as the pipeline assembles them from scan_raw.txt; the labels from the
   // ray caster's truth.
   PointGrid grid = lrf::assemble_tilt_scan(raw, kinematics, urg);

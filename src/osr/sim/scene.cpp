@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <stdexcept>
 
+#include "osr/core/error.hpp"
 #include "osr/core/point_grid.hpp"
 
 namespace osr::sim {
@@ -192,7 +192,7 @@ void Scene::set_time(double t_s) {
 }
 
 Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
-  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
+  require_valid(o, "make_street_scene");
   std::mt19937_64 rng(seed);
   Scene s;
   s.seed = seed;
@@ -381,7 +381,7 @@ Scene make_named_scene(const std::string& name, std::uint64_t seed) {
   }
   std::string known;
   for (const auto& n : scene_names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scene '" + name + "' (known: " + known + ")");
+  throw InvalidOptions("make_named_scene: unknown scene '" + name + "' (known: " + known + ")");
 }
 
 const Primitive* litter_primitive(const Scene& scene, int k) {

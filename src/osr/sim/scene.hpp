@@ -126,14 +126,14 @@ struct Scene {
   void set_time(double t_s);
 };
 
-// The default street scene from a seed. Throws std::invalid_argument on invalid options.
+// The default street scene from a seed. Throws osr::InvalidOptions on invalid options.
 Scene make_street_scene(std::uint64_t seed, const SceneOptions& options = {});
 
 // The names `osr sim scene --scene` accepts: "street" (seed-chosen ground and light),
 // "street-sunny", "street-overcast", "plane-cylinder" (floor and one standing can: the
 // ALGORITHMS.md §5.4.3 check scene), "empty" (floor, kerb and walls only).
 const std::vector<std::string>& scene_names();
-// nullopt-like: throws std::invalid_argument("unknown scene 'x' (known: …)").
+// nullopt-like: throws osr::InvalidOptions("unknown scene 'x' (known: …)").
 Scene make_named_scene(const std::string& name, std::uint64_t seed);
 
 // The primitive that carries litter object k.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "osr/core/error.hpp"
 #include "osr/core/point_grid.hpp"
 
 namespace osr::sim {
@@ -85,12 +86,12 @@ TEST(SceneTest, PedestriansWalkToAndFroWithinTheirPath) {
 
 TEST(SceneTest, NamedScenesAndBadOptions) {
   for (const auto& name : scene_names()) EXPECT_NO_THROW(make_named_scene(name, 1)) << name;
-  EXPECT_THROW(make_named_scene("moon", 1), std::invalid_argument);
+  EXPECT_THROW(make_named_scene("moon", 1), osr::InvalidOptions);
   EXPECT_EQ(make_named_scene("plane-cylinder", 1).litter.size(), 1u);
   SceneOptions o;
   o.bottles = -1;
   EXPECT_FALSE(o.validate().empty());
-  EXPECT_THROW(make_street_scene(1, o), std::invalid_argument);
+  EXPECT_THROW(make_street_scene(1, o), osr::InvalidOptions);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
+#include "osr/core/error.hpp"
 #include "osr/geometry/rotation.hpp"
 #include "osr/sim/simulated_head.hpp"
 
@@ -20,7 +20,7 @@ std::string SequenceOptions::validate() const {
 
 void run_sequence(Scene scene, const geometry::HeadGeometry& head, const SequenceOptions& o,
                   std::uint64_t seed, const std::function<void(const SequenceFrame&)>& on_frame) {
-  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
+  require_valid(o, "run_sequence");
   // Target: the nearest litter object ahead.
   int target = -1;
   double best = std::numeric_limits<double>::infinity();
@@ -51,7 +51,8 @@ void run_sequence(Scene scene, const geometry::HeadGeometry& head, const Sequenc
   ho.seed = seed;
   ho.frame_period_s = o.frame_period_s;
   SimulatedHead sim(std::move(scene), head, {}, ho);
-  if (!sim.move_to(o.angles)) throw std::invalid_argument("head angles beyond the motor limits");
+  if (!sim.move_to(o.angles))
+    throw InvalidOptions("run_sequence: angles beyond the head's motor limits");
   const head::Duration start = sim.now();
   for (int f = 0; f < o.frames; ++f) {
     const double t = head::to_seconds(sim.now() - start);

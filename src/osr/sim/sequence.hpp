@@ -30,7 +30,7 @@ struct SequenceFrame {
 
 // Runs the sequence, calling `on_frame` for every frame in order. The scene's pedestrians are
 // re-routed to cross the line of sight to the target during the sequence. Throws
-// std::invalid_argument on invalid options or angles beyond the motor limits.
+// osr::InvalidOptions on invalid options or angles beyond the motor limits.
 void run_sequence(Scene scene, const geometry::HeadGeometry& head, const SequenceOptions& options,
                   std::uint64_t seed, const std::function<void(const SequenceFrame&)>& on_frame);
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "osr/core/error.hpp"
 #include "osr/sim/detail/appearance.hpp"
 
 namespace osr::sim {
@@ -39,21 +39,32 @@ std::string SimulatedHeadOptions::validate() const {
   return {};
 }
 
+namespace {
+
+// `geometry`, once the head's inputs are known to be valid: before the renderer is built
+// from them.
+const geometry::HeadGeometry& validated(const geometry::HeadGeometry& geometry,
+                                        const UrgParameters& urg,
+                                        const SimulatedHeadOptions& options) {
+  require_valid(options, "SimulatedHead");
+  require_valid(urg, "SimulatedHead: urg");
+  require_valid(geometry, "SimulatedHead: geometry");
+  return geometry;
+}
+
+}  // namespace
+
 SimulatedHead::SimulatedHead(Scene scene, const geometry::HeadGeometry& geometry,
                              const UrgParameters& urg, const SimulatedHeadOptions& options,
                              const geometry::Transform& world_from_robot)
     : scene_(std::move(scene)),
-      geometry_(geometry),
+      geometry_(validated(geometry, urg, options)),
       urg_(urg),
       options_(options),
       world_from_robot_(world_from_robot),
       renderer_(geometry, options.camera),
       pulses_(geometry.kinematics.pulses_from_angles({})),
-      rng_(options.seed) {
-  if (auto why = options.validate(); !why.empty()) throw std::invalid_argument(why);
-  if (auto why = urg.validate(); !why.empty()) throw std::invalid_argument("urg: " + why);
-  if (auto why = geometry.validate(); !why.empty()) throw std::invalid_argument(why);
-}
+      rng_(options.seed) {}
 
 void SimulatedHead::wait(head::Duration duration) {
   if (duration.count() > 0) now_ += duration;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "osr/core/error.hpp"
 #include "osr/sim/sim_test_util.hpp"
 
 namespace osr::sim {
@@ -71,8 +72,8 @@ TEST(SimulatedHeadTest, TiltScanThroughTheInterfaceSweepsBetaLineByLine) {
       EXPECT_GE(raw.lines[j].time_s - raw.lines[j - 1].time_s, 0.1);
     }
   }
-  EXPECT_THROW(head::tilt_scan(iface, {0.0, 2.0, 5}), std::invalid_argument);
-  EXPECT_THROW(head::tilt_scan(iface, {0.0, 0.5, 1}), std::invalid_argument);
+  EXPECT_THROW(head::tilt_scan(iface, {0.0, 2.0, 5}), osr::InvalidOptions);
+  EXPECT_THROW(head::tilt_scan(iface, {0.0, 0.5, 1}), osr::InvalidOptions);
 }
 
 TEST(SimulatedHeadTest, SameSeedSameScanDifferentSeedDifferentNoise) {

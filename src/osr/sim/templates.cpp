@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
 
+#include "osr/core/error.hpp"
 #include "osr/core/point_grid.hpp"
 #include "osr/geometry/rotation.hpp"
 #include "osr/sim/camera_renderer.hpp"
@@ -155,7 +155,7 @@ std::string TemplateOptions::validate() const {
 }
 
 std::vector<TemplateImage> render_templates(const TemplateOptions& o) {
-  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
+  require_valid(o, "render_templates");
   SceneOptions so;
   so.bottles = so.cans = so.pedestrians = so.clutter = 0;
   so.ground = static_cast<int>(Ground::kAsphalt);

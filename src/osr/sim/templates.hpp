@@ -45,7 +45,7 @@ struct TemplateImage {
   cv::Rect object_box;         // the bottle's pixels' bounding box
 };
 
-// All templates in sun azimuth, kind, depression, rotation order. Throws std::invalid_argument on
+// All templates in sun azimuth, kind, depression, rotation order. Throws osr::InvalidOptions on
 // bad options.
 std::vector<TemplateImage> render_templates(const TemplateOptions& options);
 

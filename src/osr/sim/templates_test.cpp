@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "osr/core/error.hpp"
+
 namespace osr::sim {
 namespace {
 
@@ -43,7 +45,7 @@ TEST(TemplatesTest, ChapterSubsetHasThreeKindsPerDepression) {
   ASSERT_EQ(images.size(), 12u * 4u);  // 432 at 10° steps: 12 × 36
   for (const auto& t : images) EXPECT_EQ(t.kind / 3, static_cast<int>(t.depression_deg / 10) - 1);
   o.depressions_deg = {10, 95};
-  EXPECT_THROW(render_templates(o), std::invalid_argument);
+  EXPECT_THROW(render_templates(o), osr::InvalidOptions);
 }
 
 TEST(TemplatesTest, SunlitTemplatesShowTheSameBottleWithSunShading) {
@@ -122,7 +124,7 @@ TEST(TemplatesTest, GroundTemplatesKeepTheFloorAndTheShadowFallsAwayFromTheSun) 
   EXPECT_GE(ahead_shadowed, 44);  // of 48 (end-on toward the sun, a bottle casts little)
   EXPECT_GE(lower, compared - 2) << compared;
   o.sunny = false;
-  EXPECT_THROW(render_templates(o), std::invalid_argument) << "sun azimuths need sun";
+  EXPECT_THROW(render_templates(o), osr::InvalidOptions) << "sun azimuths need sun";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "osr/core/error.hpp"
 #include "osr/sim/ray_cast.hpp"
 
 namespace osr::sim {
@@ -69,6 +70,7 @@ std::optional<Box> pixel_box(const cv::Mat& ids, const std::vector<int>& prims) 
 SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
                          const geometry::MotorAngles& angles,
                          const geometry::Transform& world_from_robot, const StereoImages& images) {
+  require_valid(head, "compute_truth");
   SceneTruth t;
   t.seed = scene.seed;
   t.time_s = scene.time_s;

@@ -8,6 +8,7 @@ osr_add_library(urg_emulator
 
 osr_add_test(urg_emulator_test
   SOURCES
+    urg_emulator_bad_options_test.cpp
     pty_emulator_test.cpp
     simulated_scene_source_test.cpp
     synthetic_room_test.cpp

@@ -11,8 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <stdexcept>
 #include <thread>
+
+#include "osr/core/error.hpp"
 
 namespace osr::urg_emulator {
 
@@ -102,8 +103,7 @@ PtyEmulator::PtyEmulator(PtyEmulatorOptions options, RangeSource& ranges, UrgPar
     : options_(std::move(options)),
       protocol_(std::move(urg), std::move(identity), ranges, options_.scan_period_s),
       rng_(options_.fault_seed) {
-  if (const std::string why = options_.validate(); !why.empty())
-    throw std::invalid_argument("urg emulator: " + why);
+  require_valid(options_, "PtyEmulator");
   protocol_.set_boot_in_scip1(options_.boot_scip1);
 }
 
@@ -114,18 +114,18 @@ PtyEmulator::~PtyEmulator() {
 
 void PtyEmulator::open_pty() {
   const int m = ::posix_openpt(O_RDWR | O_NOCTTY);
-  if (m < 0) throw std::runtime_error(std::string("posix_openpt: ") + std::strerror(errno));
+  if (m < 0) throw osr::Error(std::string("posix_openpt: ") + std::strerror(errno));
   char name[128];
   if (::grantpt(m) != 0 || ::unlockpt(m) != 0 || ::ptsname_r(m, name, sizeof name) != 0) {
     ::close(m);
-    throw std::runtime_error(std::string("pty: ") + std::strerror(errno));
+    throw osr::Error(std::string("pty: ") + std::strerror(errno));
   }
   // Our own slave descriptor keeps the line raw before a client opens it (no echo of our
   // output back to us) and keeps the master readable while clients come and go.
   const int s = ::open(name, O_RDWR | O_NOCTTY);
   if (s < 0) {
     ::close(m);
-    throw std::runtime_error(std::string(name) + ": " + std::strerror(errno));
+    throw osr::Error(std::string(name) + ": " + std::strerror(errno));
   }
   termios tio{};
   tcgetattr(s, &tio);
@@ -143,7 +143,7 @@ void PtyEmulator::open_pty() {
     const std::string tmp = options_.link + ".new";
     ::unlink(tmp.c_str());
     if (::symlink(name, tmp.c_str()) != 0 || ::rename(tmp.c_str(), options_.link.c_str()) != 0)
-      throw std::runtime_error(options_.link + ": cannot link: " + std::strerror(errno));
+      throw osr::Error(options_.link + ": cannot link: " + std::strerror(errno));
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include "osr/core/error.hpp"
+
 namespace osr::urg_emulator {
 
 SimulatedSceneSource::SimulatedSceneSource(sim::Scene scene, geometry::HeadKinematics head,
@@ -11,7 +13,10 @@ SimulatedSceneSource::SimulatedSceneSource(sim::Scene scene, geometry::HeadKinem
       head_(std::move(head)),
       angles_(angles),
       model_(std::move(model)),
-      seed_(seed) {}
+      seed_(seed) {
+  require_valid(model_, "SimulatedSceneSource");
+  require_valid(head_, "SimulatedSceneSource: head");
+}
 
 void SimulatedSceneSource::measure(const UrgParameters& urg, std::uint64_t scan_index,
                                    double time_s, std::vector<std::uint16_t>& out) {

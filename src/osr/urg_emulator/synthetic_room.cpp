@@ -3,7 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <stdexcept>
+
+#include "osr/core/error.hpp"
 
 namespace osr::urg_emulator {
 
@@ -53,8 +54,7 @@ std::string SyntheticRoomOptions::validate() const {
 }
 
 SyntheticRoom::SyntheticRoom(SyntheticRoomOptions options) : options_(options) {
-  if (const std::string why = options_.validate(); !why.empty())
-    throw std::invalid_argument("SyntheticRoomOptions: " + why);
+  require_valid(options_, "SyntheticRoom");
   if (options_.seed == 1) {
     // A 7 m × 5 m room, the LRF 1.5 m from the back wall: two boxes and three cylinders in
     // front and to the sides, one far corner beyond DMAX (5.6 m).
@@ -99,8 +99,8 @@ double SyntheticRoom::true_range(double theta, double* incidence_cos) const {
   return best;
 }
 
-void SyntheticRoom::measure(const UrgParameters& urg, std::uint64_t scan_index,
-                            double /*time_s*/, std::vector<std::uint16_t>& out) {
+void SyntheticRoom::measure(const UrgParameters& urg, std::uint64_t scan_index, double /*time_s*/,
+                            std::vector<std::uint16_t>& out) {
   out.assign(kLastStep + 1, 0);
   std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ULL + scan_index);
   std::normal_distribution<double> gauss(0.0, 1.0);

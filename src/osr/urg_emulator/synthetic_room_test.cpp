@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "osr/core/error.hpp"
+
 namespace osr::urg_emulator {
 namespace {
 
@@ -62,7 +64,7 @@ TEST(SyntheticRoomTest, OtherSeedsGiveOtherRoomsAndBadOptionsAreRefused) {
   EXPECT_NE(one.true_range(0.3), two.true_range(0.3));
   SyntheticRoomOptions bad;
   bad.dropout_rate = 2;
-  EXPECT_THROW(SyntheticRoom{bad}, std::invalid_argument);
+  EXPECT_THROW(SyntheticRoom{bad}, osr::InvalidOptions);
 }
 
 }  // namespace

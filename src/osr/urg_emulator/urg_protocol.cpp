@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "osr/core/error.hpp"
+
 namespace osr::urg_emulator {
 
 namespace scip = lrf::scip;
@@ -12,7 +14,9 @@ UrgProtocol::UrgProtocol(UrgParameters urg, UrgIdentity identity, RangeSource& r
     : urg_(std::move(urg)),
       id_(std::move(identity)),
       ranges_(ranges),
-      period_s_(scan_period_s > 0 ? scan_period_s : urg_.scan_period_s()) {}
+      period_s_(scan_period_s > 0 ? scan_period_s : urg_.scan_period_s()) {
+  require_valid(urg_, "UrgProtocol");
+}
 
 void UrgProtocol::power_on(double now_s) {
   timer_zero_s_ = now_s;
