@@ -64,7 +64,7 @@ std::string TrainingOptions::validate() const {
   if (width < 2 || height < 2 || width > 4096 || height > 4096)
     return "template size must be 2 … 4096 pixels a side";
   if (k < 0) return "K must be ≥ 0";
-  if (cumulative < 0 || cumulative > 1) return "cumulative proportion must be in [0, 1]";
+  if (!(cumulative >= 0 && cumulative <= 1)) return "cumulative proportion must be in [0, 1]";
   return {};
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "osr/core/error.hpp"
 #include "osr/vision/subspace_detector.hpp"
 #include "osr/vision/vision_test_util.hpp"
 
@@ -125,7 +126,7 @@ TEST(EigenModelTest, BadTemplatesAreRefusedWithAReason) {
   EXPECT_FALSE(train_eigen_model({colour}, {}).model);
   TrainingOptions bad;
   bad.width = 0;
-  EXPECT_FALSE(train_eigen_model({flat}, bad).model);
+  EXPECT_THROW(train_eigen_model({flat}, bad), InvalidOptions);  // bad options are no template
 }
 
 TEST(EigenModelTest, GivenObjectBoxesAreScaledToTheModelSize) {
