@@ -59,8 +59,9 @@ void angle_bins(const float* xs, const float* ys, const float* zs, const float* 
                 std::size_t count, int bins, float max_phi, std::int32_t* out);
 }  // namespace detail
 
-// All planes PSF finds, in order of their histogram peaks. Only the voting lattice's normals
-// are computed.
+// All planes PSF finds, in order of their histogram peaks (none found: an empty set, not an
+// error). Only the voting lattice's normals are computed. Bad options throw
+// osr::InvalidOptions; normals of another size than the grid osr::ContractViolation.
 PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& options);
 // The same with normals already computed (compute_normals with options.normals); those of
 // the voting lattice vote.

@@ -52,6 +52,8 @@ struct RhtOptions {
 
 // All planes RHT finds (or only the floor, with floor_only). Deterministic for a given rng
 // state; out.draws counts the triples drawn. Only the support lattice's normals are computed.
+// Bad options throw osr::InvalidOptions; normals of another size than the grid
+// osr::ContractViolation.
 PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& options, std::mt19937_64& rng);
 // The same with normals already computed (compute_normals); those of the support lattice count.
 PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
