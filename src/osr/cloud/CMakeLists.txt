@@ -11,6 +11,7 @@ osr_add_library(cloud
 
 osr_add_test(cloud_test
   SOURCES
+    cloud_bad_options_test.cpp
     normals_test.cpp
     plane_test.cpp
     psf_test.cpp

@@ -7,6 +7,8 @@
 #include <limits>
 #include <utility>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string BottlePostureOptions::validate() const {
@@ -17,6 +19,8 @@ std::string BottlePostureOptions::validate() const {
   if (iterations < 1) return "iterations must be >= 1";
   if (!(profile_bin > 0)) return "profile_bin must be > 0";
   if (!(body_tolerance > 0 && body_tolerance < 1)) return "body_tolerance must lie in (0, 1)";
+  if (!(range_sigma_near >= 0 && range_sigma_fraction >= 0))
+    return "range_sigma_near and range_sigma_fraction must be >= 0";
   return {};
 }
 
@@ -525,6 +529,7 @@ std::optional<BottlePosture> estimate_bottle_posture(const PointGrid& grid,
                                                      const Plane* floor,
                                                      const Eigen::Vector3d& viewpoint,
                                                      const BottlePostureOptions& o) {
+  require_valid(o, "estimate_bottle_posture");
   if (indices.size() < 6) return std::nullopt;
   const ObjectPoints obj = principal_components(grid, indices);
   if (floor == nullptr) return posture_without_floor(obj, viewpoint, o);

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "osr/core/error.hpp"
+
 namespace osr::cloud {
 
 std::string SegmentOptions::validate() const {
@@ -199,7 +201,8 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const std::vector<char>& use,
                                                       const Eigen::Vector3d& viewpoint,
                                                       const SegmentOptions& o) {
-  if (use.size() != grid.size()) return {};
+  require_valid(o, "segment_objects");
+  OSR_CHECK(use.size() == grid.size(), "segment_objects: one use flag per grid point");
   Pieces pieces = with_boxes(grid, connected_pieces(grid, use, viewpoint, o));
   std::vector<std::size_t> root = merge_near_pieces(grid, pieces, near_pairs(grid, pieces, o), o);
   return objects_of(pieces, root, o);

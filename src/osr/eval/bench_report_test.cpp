@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "osr/core/error.hpp"
+
 namespace osr::eval {
 namespace {
 
@@ -18,7 +20,7 @@ TEST(BenchHarnessTest, ReportHasTheSharedShape) {
   EXPECT_EQ(j["cases"][0]["runs"], 3);
   EXPECT_TRUE(j["ratios"].contains("a/b"));
   EXPECT_TRUE(j["machine"].contains("cpus"));
-  EXPECT_THROW(report.add_ratio("a", "missing"), std::logic_error);
+  EXPECT_THROW(report.add_ratio("a", "missing"), ContractViolation);
 }
 
 TEST(BenchHarnessTest, MedianOfEvenAndOddCounts) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "osr/core/error.hpp"
 #include "osr/synthetic/synthetic_scene.hpp"
 #include "osr/sim/litter_catalog.hpp"
 #include "osr/sim/simulated_head.hpp"
@@ -104,7 +105,8 @@ SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGe
   sim::SimulatedHeadOptions ho;
   ho.seed = seed;
   sim::SimulatedHead sim_head(sim::make_street_scene(seed), head, {}, ho);
-  if (!sim_head.move_to(kImageAngles)) throw std::invalid_argument("image angles beyond limits");
+  if (!sim_head.move_to(kImageAngles))
+    throw InvalidOptions("simulated_scan_case: the image angles lie beyond the head's limits");
   sim_head.grab_stereo();
   SimulatedScanCase c;
   c.grid = sim::simulate_tilt_scan(sim_head, sweep).grid;
@@ -114,7 +116,7 @@ SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGe
 }
 
 nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
-  if (auto why = o.validate(); !why.empty()) throw std::invalid_argument(why);
+  require_valid(o, "evaluate_scans");
   const bool sim = o.source == ScanSource::kSimulator;
   cloud::ScanMeasurementOptions measure;
   measure.method = o.method;

@@ -59,7 +59,7 @@ SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGe
 // plane_angle_error_deg, centre/axis/yaw error medians, detection_rate and unmatched_objects over
 // all scored objects, then the same per class ("by_class") and per distance band ("by_distance":
 // 0.5–1.25 m, 1.25–2 m), and with list_objects each scored object's figures. Throws
-// std::invalid_argument on invalid options.
+// InvalidOptions on invalid options.
 nlohmann::json evaluate_scans(const ScanEvalOptions& options, const geometry::HeadGeometry& head);
 
 }  // namespace osr::eval

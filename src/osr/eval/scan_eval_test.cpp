@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "osr/core/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -119,7 +121,7 @@ TEST(ScanEvalTest, ReportCountsOnlyObjectsThatShouldBeDetected) {
   EXPECT_GT(s["detection_rate"].get<double>(), 0.9);
 
   o.scenes = 0;
-  EXPECT_THROW(evaluate_scans(o, head), std::invalid_argument);
+  EXPECT_THROW(evaluate_scans(o, head), InvalidOptions);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
+#include "osr/core/error.hpp"
 #include <poll.h>
 #include <unistd.h>
 
@@ -198,8 +200,8 @@ TEST(SerialPortTest, BaudRateThatTermiosLacksIsRefusedBeforeOpening) {
   Pty pty;
   ASSERT_TRUE(pty.ok());
   std::string error;
-  EXPECT_EQ(open_port(pty.slave_path(), &error, 12345), nullptr);
-  EXPECT_NE(error.find("baud"), std::string::npos) << error;
+  // Options are checked at the entry point (docs/errors.md): a bad baud is an InvalidOptions.
+  EXPECT_THROW(open_port(pty.slave_path(), &error, 12345), InvalidOptions);
   EXPECT_EQ(SerialPortOptions{12345}.validate().empty(), false);
   EXPECT_EQ(SerialPortOptions{19200}.validate(), "");
   EXPECT_NE(open_port(pty.slave_path(), &error, 19200), nullptr) << error;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "osr/core/error.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -345,9 +347,9 @@ TEST(UrgDriverTest, InvalidScanRequestIsRefusedBeforeAnyTraffic) {
   scip::ScanRequest r;
   r.start_step = 500;
   r.end_step = 400;
-  EXPECT_TRUE(contains(error_of([&] { driver.single_scan(r); }), "scan request"));
-  EXPECT_TRUE(contains(error_of([&] { driver.stream(r, 1, [](const Scan&) { return true; }); }),
-                       "scan request"));
+  // Options are checked at the entry point (docs/errors.md), before anything is sent.
+  EXPECT_THROW(driver.single_scan(r), InvalidOptions);
+  EXPECT_THROW(driver.stream(r, 1, [](const Scan&) { return true; }), InvalidOptions);
   EXPECT_TRUE(rig.peer.commands().empty());
 }
 

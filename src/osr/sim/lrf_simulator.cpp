@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "osr/core/error.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "osr/sim/detail/appearance.hpp"
 #include "osr/sim/ray_cast.hpp"
@@ -311,6 +312,9 @@ std::string UrgErrorModel::validate() const {
 SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematics& kinematics,
                                      const UrgParameters& urg, const UrgErrorModel& model,
                                      const ScanPose& pose, std::mt19937_64& rng) {
+  require_valid(model, "simulate_scan_line");
+  require_valid(kinematics, "simulate_scan_line: kinematics");
+  require_valid(urg, "simulate_scan_line: urg");
   ScanLineSimulator sim(scene, kinematics, urg, model, pose, rng);
   SimulatedScanLine out = empty_line(pose, sim.steps());
   for (int k = 0; k < sim.steps(); ++k) {

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <stdexcept>
+
+#include "osr/core/error.hpp"
 
 namespace osr::synthetic {
 
@@ -53,8 +54,7 @@ std::string SyntheticRoomOptions::validate() const {
 }
 
 SyntheticRoom::SyntheticRoom(SyntheticRoomOptions options) : options_(options) {
-  if (const std::string why = options_.validate(); !why.empty())
-    throw std::invalid_argument("SyntheticRoomOptions: " + why);
+  require_valid(options_, "SyntheticRoom");
   if (options_.seed == 1) {
     // A 7 m × 5 m room, the LRF 1.5 m from the back wall: two boxes and three cylinders in
     // front and to the sides, one far corner beyond DMAX (5.6 m).
