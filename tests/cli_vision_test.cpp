@@ -12,8 +12,8 @@
 #include <random>
 
 #include "cli_test_util.hpp"
-#include "osr/vision/eigen_model.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
+#include "osr/vision/eigen_model.hpp"
 
 namespace osr {
 namespace {

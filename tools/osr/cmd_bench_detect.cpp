@@ -10,8 +10,8 @@
 #include "osr/eval/detect_bench.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
-#include "osr/synthetic/synthetic_bottles.hpp"
 #include "osr/io/template_folder.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
 
 namespace osr::tools {
 namespace {

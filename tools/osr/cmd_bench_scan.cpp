@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "osr/eval/bench_report.hpp"
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
+#include "osr/eval/bench_report.hpp"
 #include "osr/synthetic/synthetic_scene.hpp"
 #ifdef OSR_HAVE_PCL
 #include "pcl_ransac.hpp"
@@ -40,8 +40,10 @@ PointGrid bench_cloud(int points) {
   wall.offset = -2.5;
   wall.label = kLabelWall;
   scene.planes.push_back(wall);
-  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {0.8, 0.1, 0}, 0.5, 0.035, 0.22));
-  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.3, -0.4, 0}, -1.0, 0.04, 0.28));
+  scene.cylinders.push_back(
+      synthetic::lying_bottle(scene.planes[0], {0.8, 0.1, 0}, 0.5, 0.035, 0.22));
+  scene.cylinders.push_back(
+      synthetic::lying_bottle(scene.planes[0], {1.3, -0.4, 0}, -1.0, 0.04, 0.28));
   scene.cylinders.push_back(synthetic::standing_bottle(scene.planes[0], {1.6, 0.5, 0}, 0.033, 0.2));
   synthetic::SyntheticScanOptions scan;
   const int rows = std::max(2, points / (2 * scan.half_width_steps + 1));

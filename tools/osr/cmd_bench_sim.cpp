@@ -6,8 +6,8 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "osr/geometry/standard_pose.hpp"
 #include "osr/eval/bench_report.hpp"
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/sim/camera_renderer.hpp"

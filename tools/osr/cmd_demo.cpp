@@ -10,8 +10,8 @@
 #include "head_options.hpp"
 #include "osr/draw/geometry_demo_view.hpp"
 #include "osr/geometry/forward_scan.hpp"
-#include "osr/io/image_files.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/image_files.hpp"
 
 namespace osr::tools {
 namespace {

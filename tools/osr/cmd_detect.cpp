@@ -10,11 +10,11 @@
 
 #include "commands.hpp"
 #include "osr/draw/detections_view.hpp"
+#include "osr/eval/peak_memory.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/vision/subspace_detector.hpp"
-#include "osr/eval/peak_memory.hpp"
 
 namespace osr::tools {
 namespace {

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "osr/draw/scan_views.hpp"
-#include "osr/io/image_files.hpp"
 #include "osr/cloud/scan_measurement.hpp"
+#include "osr/draw/scan_views.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
+#include "osr/io/image_files.hpp"
 #include "osr/io/pcd.hpp"
 #include "osr/io/ply.hpp"
 #include "osr/io/scan_raw.hpp"

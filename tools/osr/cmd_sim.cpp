@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "osr/core/units.hpp"
-#include "osr/geometry/standard_pose.hpp"
 #include "head_options.hpp"
+#include "osr/core/units.hpp"
 #include "osr/draw/quicklook.hpp"
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"

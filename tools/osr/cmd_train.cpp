@@ -10,9 +10,9 @@
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/template_folder.hpp"
 #include "osr/io/voc_annotation.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
-#include "osr/io/template_folder.hpp"
 
 namespace osr::tools {
 namespace {

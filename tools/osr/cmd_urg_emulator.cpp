@@ -13,9 +13,9 @@
 #include "head_options.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/sim/scene.hpp"
+#include "osr/synthetic/synthetic_room.hpp"
 #include "osr/urg_emulator/pty_emulator.hpp"
 #include "osr/urg_emulator/simulated_scene_source.hpp"
-#include "osr/synthetic/synthetic_room.hpp"
 
 namespace osr::tools {
 namespace {

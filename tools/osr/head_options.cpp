@@ -1,8 +1,8 @@
 #include "head_options.hpp"
-#include "osr/core/units.hpp"
 
 #include <numbers>
 
+#include "osr/core/units.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
 

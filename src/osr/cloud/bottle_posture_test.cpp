@@ -25,7 +25,8 @@ struct Fit {
   synthetic::SyntheticCylinder truth;
 };
 
-Fit fit_one(const synthetic::SyntheticCylinder& bottle, const synthetic::SyntheticPlane& floor_truth, std::uint64_t seed,
+Fit fit_one(const synthetic::SyntheticCylinder& bottle,
+            const synthetic::SyntheticPlane& floor_truth, std::uint64_t seed,
             const synthetic::SyntheticScanOptions& scan = {}) {
   synthetic::SyntheticScene scene;
   scene.planes.push_back(floor_truth);
@@ -57,8 +58,8 @@ TEST(BottlePostureTest, LyingBottleYawAndCentreOverYawAndDistance) {
     std::vector<double> centre_errors;
     for (int yaw_deg = 0; yaw_deg < 180; yaw_deg += 15) {
       const double yaw = yaw_deg * kDeg;
-      const Fit f =
-          fit_one(synthetic::lying_bottle(floor, {dist, 0.05, 0}, yaw, 0.033, 0.2), floor, 100 + yaw_deg);
+      const Fit f = fit_one(synthetic::lying_bottle(floor, {dist, 0.05, 0}, yaw, 0.033, 0.2), floor,
+                            100 + yaw_deg);
       ASSERT_TRUE(f.posture) << dist << " " << yaw_deg;
       const BottlePosture& b = *f.posture;
       EXPECT_FALSE(b.standing) << dist << " " << yaw_deg;
@@ -90,7 +91,8 @@ TEST(BottlePostureTest, StandingBottlesAreStandingWithTheirAxisOnTheFloorNormal)
 
 TEST(BottlePostureTest, CentreIsBehindTheVisibleSurfaceNotAtItsCentroid) {
   const synthetic::SyntheticPlane floor = testing::tilted_floor(0.0);
-  const synthetic::SyntheticCylinder bottle = synthetic::lying_bottle(floor, {0.8, 0.0, 0}, 90 * kDeg, 0.045, 0.25);
+  const synthetic::SyntheticCylinder bottle =
+      synthetic::lying_bottle(floor, {0.8, 0.0, 0}, 90 * kDeg, 0.045, 0.25);
   const Fit f = fit_one(bottle, floor, 3);
   ASSERT_TRUE(f.posture);
   EXPECT_LT((f.posture->center - bottle.center).norm(), kCentreTol);

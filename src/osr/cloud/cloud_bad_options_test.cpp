@@ -15,8 +15,8 @@
 #include "osr/cloud/rht.hpp"
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/cloud/segmentation.hpp"
-#include "osr/synthetic/synthetic_scene.hpp"
 #include "osr/core/error.hpp"
+#include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::cloud {
 namespace {

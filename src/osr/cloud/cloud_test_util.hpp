@@ -35,8 +35,8 @@ inline synthetic::SyntheticScene planeless_scene(std::uint64_t seed) {
 }
 
 // A floor through the robot origin, its normal tilted from z by `tilt` about `about`.
-inline synthetic::SyntheticPlane tilted_floor(double tilt,
-                                   const Eigen::Vector3d& about = Eigen::Vector3d::UnitY()) {
+inline synthetic::SyntheticPlane tilted_floor(
+    double tilt, const Eigen::Vector3d& about = Eigen::Vector3d::UnitY()) {
   synthetic::SyntheticPlane floor;
   floor.normal = Eigen::AngleAxisd(tilt, about.normalized()) * Eigen::Vector3d::UnitZ();
   floor.offset = 0.0;

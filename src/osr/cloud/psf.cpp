@@ -30,7 +30,6 @@ std::string PsfOptions::validate() const {
 
 namespace {
 
-
 // θ × φ histogram over [−90°, 90°]²; θ wraps onto itself with φ mirrored (n^x = 0 seam).
 struct AngleHistogram {
   int bins = 0;

@@ -31,7 +31,8 @@ TEST_P(PsfAttitudeTest, FindsTiltedFloorUnderUrgNoise) {
   const Attitude a = GetParam();
   synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(a.tilt_deg * kDeg, a.about));
-  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
+  scene.cylinders.push_back(
+      synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
   const PointGrid grid = testing::render(scene, 11);
   PsfOptions o;
   const PlaneSet found = find_planes_psf(grid, o);
@@ -67,7 +68,8 @@ synthetic::SyntheticScene floor_and_wall(double heading_deg) {
   wall.offset = -2.2;
   wall.label = kLabelWall;
   scene.planes.push_back(wall);
-  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.0, -0.2, 0}, 1.0, 0.04, 0.25));
+  scene.cylinders.push_back(
+      synthetic::lying_bottle(scene.planes[0], {1.0, -0.2, 0}, 1.0, 0.04, 0.25));
   return scene;
 }
 
@@ -144,7 +146,8 @@ TEST(PsfTest, AllHoleAndTinyGridsGiveNoPlanes) {
 TEST(PsfTest, VoteStrideFindsTheSamePlane) {
   synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(5 * kDeg, {1, 1, 0}));
-  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
+  scene.cylinders.push_back(
+      synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.4, 0.035, 0.22));
   const PointGrid grid = testing::render(scene, 17);
   PsfOptions o;
   o.vote_stride = 1;

@@ -23,7 +23,8 @@ TEST(RhtTest, FindsTiltedFloorsAndAgreesWithPsf) {
   for (double tilt : {0.0, 5.0, 15.0}) {
     synthetic::SyntheticScene scene;
     scene.planes.push_back(testing::tilted_floor(tilt * kDeg, {1, 1, 0}));
-    scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
+    scene.cylinders.push_back(
+        synthetic::lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
     const PointGrid grid = testing::render(scene, 31);
     const PlaneSet rht = run_rht(grid);
     ASSERT_GE(rht.planes.size(), 1u) << tilt;
@@ -128,7 +129,8 @@ TEST(RhtTest, BallAccumulatorCellsHaveAboutEqualArea) {
 TEST(RhtTest, SupportNormalStrideFindsTheSameFloor) {
   synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(5 * kDeg, {1, 1, 0}));
-  scene.cylinders.push_back(synthetic::lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
+  scene.cylinders.push_back(
+      synthetic::lying_bottle(scene.planes[0], {0.9, 0.0, 0}, -0.5, 0.03, 0.2));
   const PointGrid grid = testing::render(scene, 31);
   for (int stride : {1, 0, 4}) {
     RhtOptions o;

@@ -3,16 +3,16 @@
 // the floor among them, the rest segmented into objects, and each object's bottle posture.
 
 #include <cstdint>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "osr/cloud/bottle_posture.hpp"
 #include "osr/cloud/plane.hpp"
-#include "osr/core/point_grid.hpp"
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
 #include "osr/cloud/segmentation.hpp"
+#include "osr/core/point_grid.hpp"
 
 namespace osr::cloud {
 

@@ -31,9 +31,9 @@ TEST_P(ScanMeasurementTest, FindsPlaneAndCylinderPosture) {
   const Case c = GetParam();
   synthetic::SyntheticScene scene;
   scene.planes.push_back(testing::tilted_floor(c.tilt_deg * kDeg, c.about));
-  scene.cylinders.push_back(c.standing
-                                ? synthetic::standing_bottle(scene.planes[0], {0.9, -0.15, 0}, 0.04, 0.25)
-                                : synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.6, 0.035, 0.22));
+  scene.cylinders.push_back(
+      c.standing ? synthetic::standing_bottle(scene.planes[0], {0.9, -0.15, 0}, 0.04, 0.25)
+                 : synthetic::lying_bottle(scene.planes[0], {1.0, 0.1, 0}, 0.6, 0.035, 0.22));
   const PointGrid grid = testing::render(scene, 21);
   ScanMeasurementOptions o;
   o.method = c.method;

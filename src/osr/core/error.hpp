@@ -47,9 +47,9 @@ void require_valid(const Options& options, std::string_view where) {
 
 // Always-on precondition check: throws osr::ContractViolation naming the condition, the
 // message and the source line.
-#define OSR_CHECK(condition, message)                                                    \
-  do {                                                                                   \
-    if (!(condition)) {                                                                  \
+#define OSR_CHECK(condition, message)                                                     \
+  do {                                                                                    \
+    if (!(condition)) {                                                                   \
       ::osr::detail::throw_contract_violation(#condition, (message), __FILE__, __LINE__); \
-    }                                                                                    \
+    }                                                                                     \
   } while (false)

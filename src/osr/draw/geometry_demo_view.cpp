@@ -26,8 +26,8 @@ void label(cv::Mat& img, const std::string& text, cv::Point at, double scale = 0
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, kText, 1, cv::LINE_AA);
 }
 
-cv::Mat image_panel(const geometry::CameraIntrinsics& in, const geometry::GeometryDemoResult& result,
-                    bool left, double half_field) {
+cv::Mat image_panel(const geometry::CameraIntrinsics& in,
+                    const geometry::GeometryDemoResult& result, bool left, double half_field) {
   cv::Mat img(in.height, in.width, CV_8UC3, kBackground);
   for (int x = 0; x < in.width; x += 80) cv::line(img, {x, 0}, {x, in.height}, kGrid);
   for (int y = 0; y < in.height; y += 80) cv::line(img, {0, y}, {in.width, y}, kGrid);
@@ -89,7 +89,8 @@ cv::Mat top_view(const geometry::HeadGeometry& head, const geometry::GeometryDem
 
 }  // namespace
 
-cv::Mat render_geometry_demo(const geometry::HeadGeometry& head, const geometry::GeometryDemoResult& result,
+cv::Mat render_geometry_demo(const geometry::HeadGeometry& head,
+                             const geometry::GeometryDemoResult& result,
                              const geometry::GeometryDemoOptions& options) {
   const double half_field = options.field_deg / 2.0 * std::numbers::pi / 180.0;
   const cv::Mat left = image_panel(head.left_intrinsics, result, true, half_field);

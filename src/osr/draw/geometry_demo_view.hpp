@@ -11,7 +11,8 @@ namespace osr::draw {
 
 // left image | right image | top view of Σr; beams coloured by bearing, the same colour in
 // every panel, beams no camera sees drawn grey in the top view.
-cv::Mat render_geometry_demo(const geometry::HeadGeometry& head, const geometry::GeometryDemoResult& result,
+cv::Mat render_geometry_demo(const geometry::HeadGeometry& head,
+                             const geometry::GeometryDemoResult& result,
                              const geometry::GeometryDemoOptions& options);
 
 }  // namespace osr::draw

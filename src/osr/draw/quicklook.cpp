@@ -54,8 +54,8 @@ cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const PointGrid& gr
       cv::circle(top, q, 1, c, cv::FILLED);
     } else {
       const cv::Scalar c = label_bgr(label);
-      top.at<cv::Vec3b>(q) = cv::Vec3b(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]),
-                                        static_cast<uchar>(c[2]));
+      top.at<cv::Vec3b>(q) =
+          cv::Vec3b(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
     }
   }
   for (const auto& o : truth.objects) {
@@ -63,8 +63,7 @@ cv::Mat quicklook(const cv::Mat& left, const cv::Mat& right, const PointGrid& gr
     const Eigen::Vector3d a = o.centre_robot - o.axis_robot * (o.length / 2);
     const Eigen::Vector3d b = o.centre_robot + o.axis_robot * (o.length / 2);
     cv::circle(top, to_px(o.centre_robot.x(), o.centre_robot.y()),
-               std::max(2, static_cast<int>(o.length / 2 * scale)), c,
-               1);
+               std::max(2, static_cast<int>(o.length / 2 * scale)), c, 1);
     cv::line(top, to_px(a.x(), a.y()), to_px(b.x(), b.y()), cv::Scalar(255, 255, 255), 1);
   }
   cv::putText(top, "LRF from above (1 m grid)", {6, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45,

@@ -18,7 +18,6 @@ namespace {
 
 const std::vector<double> kSweep = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
 
-
 ModelResult evaluate(const std::string& name, const std::string& trained_on,
                      const vision::EigenModel& model, const std::vector<io::VocAnnotation>& test,
                      const PhotoEvalOptions& o) {
@@ -74,8 +73,7 @@ std::string PhotoEvalOptions::validate() const {
 
 PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
                                         const std::optional<vision::EigenModel>& given,
-                                        const std::string& given_name,
-                                        const PhotoEvalOptions& o) {
+                                        const std::string& given_name, const PhotoEvalOptions& o) {
   require_valid(o, "evaluate_on_photos");
   const auto all = io::read_voc_folder(voc_dir);
   const auto train = io::voc_half(all, 0);

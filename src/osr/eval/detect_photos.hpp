@@ -27,17 +27,17 @@ struct PhotoEvalOptions {
 };
 
 struct ModelResult {
-  std::string name;        // given_model, simulator_templates or real_crops
-  std::string trained_on;  // for a person
-  int templates = 0;       // L
+  std::string name;                          // given_model, simulator_templates or real_crops
+  std::string trained_on;                    // for a person
+  int templates = 0;                         // L
   std::map<double, vision::MatchCounts> at;  // threshold → counts
   double mean_ms = 0;                        // detector time per photo
 };
 
 struct PhotoDetectionReport {
-  std::string data;              // the folder
-  std::size_t test_photos = 0;   // scored photos
-  std::size_t test_boxes = 0;    // their boxes
+  std::string data;             // the folder
+  std::size_t test_photos = 0;  // scored photos
+  std::size_t test_boxes = 0;   // their boxes
   double threshold = 0.7, upscale = 2.0, iou = 0.5;
   std::vector<ModelResult> models;  // the headline model last
 };

@@ -54,8 +54,7 @@ std::string SceneEvalOptions::validate() const {
 }
 
 SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
-                                        const std::string& model_name,
-                                        const SceneEvalOptions& o) {
+                                        const std::string& model_name, const SceneEvalOptions& o) {
   require_valid(o, "evaluate_on_scenes");
   const geometry::HeadGeometry geo = io::default_head_geometry();
   const geometry::MotorAngles angles = geometry::kStandardHeadAngles;  // as `osr sim scene` looks

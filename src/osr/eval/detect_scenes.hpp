@@ -31,11 +31,11 @@ struct ThresholdCounts {
 };
 
 struct LightingResult {
-  std::string lighting;                 // "all", "overcast" or "sunny"
-  int scenes = 0;                       // scenes of this lighting
-  std::optional<int> bottles_to_find;   // per lighting; unset for "all"
-  vision::MatchCounts at_threshold;     // at the options' R_th
-  std::vector<ThresholdCounts> sweep;   // every swept R_th, ascending
+  std::string lighting;                // "all", "overcast" or "sunny"
+  int scenes = 0;                      // scenes of this lighting
+  std::optional<int> bottles_to_find;  // per lighting; unset for "all"
+  vision::MatchCounts at_threshold;    // at the options' R_th
+  std::vector<ThresholdCounts> sweep;  // every swept R_th, ascending
 };
 
 struct SceneDetectionReport {
@@ -45,9 +45,9 @@ struct SceneDetectionReport {
   int template_width = 0, template_height = 0, k = 0;
   double threshold = 0.0, min_ncc = 0.0, iou = 0.5;
   int bottles_to_find = 0;
-  std::string to_find;               // which bottles count, for a person
-  vision::MatchCounts all;           // all scenes at R_th: the headline precision and recall
-  double mean_ms_per_frame = 0.0;    // the detector alone
+  std::string to_find;                      // which bottles count, for a person
+  vision::MatchCounts all;                  // all scenes at R_th: the headline precision and recall
+  double mean_ms_per_frame = 0.0;           // the detector alone
   std::vector<LightingResult> by_lighting;  // "all", "overcast", "sunny"
 };
 

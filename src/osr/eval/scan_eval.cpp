@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "osr/core/error.hpp"
-#include "osr/synthetic/synthetic_scene.hpp"
 #include "osr/sim/litter_catalog.hpp"
 #include "osr/sim/simulated_head.hpp"
+#include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::eval {
 
@@ -204,9 +204,10 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
       {"method", o.method == cloud::PlaneMethod::kRht ? "rht" : "psf"},
       {"scenes", o.scenes},
       {"first_seed", o.first_seed},
-      {"data", sim ? "simulated street scenes (sim::make_street_scene, seeds first_seed…), the "
-                     "simulated head's URG-04LX tilt sweep"
-                   : "synthetic URG-04LX tilt scans (synthetic::random_scene, geometric URG model)"},
+      {"data",
+       sim ? "simulated street scenes (sim::make_street_scene, seeds first_seed…), the "
+             "simulated head's URG-04LX tilt sweep"
+           : "synthetic URG-04LX tilt scans (synthetic::random_scene, geometric URG model)"},
       {"should_detect", sim ? std::string(rule) : std::string("every cylinder of the scene")},
       {"floor_found", floors_found},
       {"floor_precision", ratio(tp, inliers)},

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "osr/cloud/scan_measurement.hpp"
 #include "osr/core/point_grid.hpp"
 #include "osr/eval/scan_evaluation.hpp"
-#include "osr/cloud/scan_measurement.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/geometry/standard_pose.hpp"
 #include "osr/head/sensor_head.hpp"
@@ -27,7 +27,7 @@ struct ScanEvalOptions {
   std::uint64_t first_seed = 1;  // sim: scene seeds first_seed … first_seed + scenes − 1;
                                  // synthetic: the seed of the scene and noise generators
   cloud::PlaneMethod method = cloud::PlaneMethod::kPsf;
-  eval::ScoreOptions score;  // matching, and which objects should be detected
+  eval::ScoreOptions score;   // matching, and which objects should be detected
   head::TiltSweep sweep;      // sim: the tilt sweep (osr sim scene's: 0°…40°, 100 lines)
   bool list_objects = false;  // add "per_object": one entry per scored object
   std::string validate() const;

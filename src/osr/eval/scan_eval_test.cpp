@@ -2,12 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include "osr/core/error.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "osr/core/error.hpp"
 #include "osr/io/head_config.hpp"
 
 namespace osr::eval {

@@ -33,8 +33,8 @@ ScanTruth scan_truth(const synthetic::SyntheticScene& scene) {
   return t;
 }
 
-SceneScore score_scan(const ScanTruth& truth, const PointGrid& grid, const cloud::ScanMeasurement& m,
-                      const ScoreOptions& o) {
+SceneScore score_scan(const ScanTruth& truth, const PointGrid& grid,
+                      const cloud::ScanMeasurement& m, const ScoreOptions& o) {
   SceneScore s;
   const bool labels = grid.has_labels();
   std::vector<std::size_t> points(truth.objects.size(), 0);
@@ -99,8 +99,8 @@ SceneScore score_scan(const ScanTruth& truth, const PointGrid& grid, const cloud
   return s;
 }
 
-SceneScore score_scan(const synthetic::SyntheticScene& scene, const PointGrid& grid, const cloud::ScanMeasurement& m,
-                      double match_distance) {
+SceneScore score_scan(const synthetic::SyntheticScene& scene, const PointGrid& grid,
+                      const cloud::ScanMeasurement& m, double match_distance) {
   ScoreOptions o;
   o.match_distance = match_distance;
   o.min_distance = 0.0;

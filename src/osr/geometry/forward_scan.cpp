@@ -1,10 +1,8 @@
 #include "osr/geometry/forward_scan.hpp"
 
-
 namespace osr::geometry {
 
-GeometryDemoResult map_forward_scan(const HeadGeometry& head,
-                                    const UrgParameters& urg,
+GeometryDemoResult map_forward_scan(const HeadGeometry& head, const UrgParameters& urg,
                                     const GeometryDemoOptions& options) {
   GeometryDemoResult out;
   const int half = urg.forward_half_width(options.field_deg);

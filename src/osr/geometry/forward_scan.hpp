@@ -4,15 +4,15 @@
 
 #include <vector>
 
-#include "osr/geometry/head_geometry.hpp"
 #include "osr/core/urg_parameters.hpp"
+#include "osr/geometry/head_geometry.hpp"
 
 namespace osr::geometry {
 
 struct GeometryDemoOptions {
-  double range_m = 1.0;          // every beam returns at this range, metres
-  double field_deg = 170.0;      // the chapter's forward field of the URG-04LX
-  MotorAngles angles;  // head angles, rad
+  double range_m = 1.0;      // every beam returns at this range, metres
+  double field_deg = 170.0;  // the chapter's forward field of the URG-04LX
+  MotorAngles angles;        // head angles, rad
 };
 
 struct DemoBeam {
@@ -28,9 +28,7 @@ struct GeometryDemoResult {
   int both_hits = 0;
 };
 
-GeometryDemoResult map_forward_scan(const HeadGeometry& head,
-                                    const UrgParameters& urg,
+GeometryDemoResult map_forward_scan(const HeadGeometry& head, const UrgParameters& urg,
                                     const GeometryDemoOptions& options);
-
 
 }  // namespace osr::geometry

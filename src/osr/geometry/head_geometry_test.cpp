@@ -1,13 +1,13 @@
 #include "osr/geometry/head_geometry.hpp"
 
 #include <gtest/gtest.h>
-#include "osr/core/units.hpp"
 
 #include <numbers>
 
+#include "osr/core/units.hpp"
+
 namespace osr::geometry {
 namespace {
-
 
 TEST(HeadGeometryTest, ChapterDesignHasSymmetricCamerasParallelToScanPlane) {
   const HeadGeometry head;

@@ -1,11 +1,12 @@
 #include "osr/geometry/rotation.hpp"
 
 #include <gtest/gtest.h>
-#include "osr/core/units.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
 #include <numbers>
+
+#include "osr/core/units.hpp"
 
 namespace osr::geometry {
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "osr/io/config_error.hpp"
 #include "osr/io/atomic_file.hpp"
+#include "osr/io/config_error.hpp"
 
 namespace osr::io {
 

@@ -57,8 +57,8 @@ void write_image(const cv::Mat& image, const std::string& path) {
     ok = false;
   }
   if (!ok) throw InputError(path, "", "cannot encode the image as " + extension);
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                               bytes.size()));
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace osr::io

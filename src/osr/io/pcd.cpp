@@ -10,8 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "osr/io/config_error.hpp"
 #include "osr/io/atomic_file.hpp"
+#include "osr/io/config_error.hpp"
 #include "osr/io/detail/lzf.hpp"
 
 namespace osr::io {

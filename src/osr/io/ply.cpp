@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "osr/io/config_error.hpp"
 #include "osr/io/atomic_file.hpp"
+#include "osr/io/config_error.hpp"
 
 namespace osr::io {
 

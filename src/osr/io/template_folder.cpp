@@ -43,8 +43,7 @@ std::map<std::string, cv::Rect2f> index_boxes(const std::string& dir) {
     if (!e["file"].is_string() || !b.is_array() || b.size() != 4 ||
         !std::all_of(b.begin(), b.end(), [](const auto& v) { return v.is_number(); }) ||
         !(b[2].get<double>() > 0 && b[3].get<double>() > 0))
-      throw InputError(where, "object_box",
-                           "expected [x, y, w, h] with w, h > 0 and a file name");
+      throw InputError(where, "object_box", "expected [x, y, w, h] with w, h > 0 and a file name");
     by_file[e["file"].get<std::string>()] =
         cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
   }

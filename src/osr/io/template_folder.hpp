@@ -33,5 +33,4 @@ std::vector<cv::Mat> templates_from_voc(const std::vector<VocAnnotation>& photos
 // Which half of a VOC folder: all photos, the even-numbered (by sorted name) or the odd ones.
 std::vector<VocAnnotation> voc_half(const std::vector<VocAnnotation>& all, int parity);
 
-
 }  // namespace osr::io

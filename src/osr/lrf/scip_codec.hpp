@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "osr/lrf/scan.hpp"
 #include "osr/core/urg_parameters.hpp"
+#include "osr/lrf/scan.hpp"
 
 namespace osr::lrf::scip {
 

@@ -2,8 +2,6 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
-
-#include "osr/core/error.hpp"
 #include <poll.h>
 #include <unistd.h>
 
@@ -13,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "osr/core/error.hpp"
 
 namespace osr::lrf {
 namespace {

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "osr/core/point_grid.hpp"
+#include "osr/core/urg_parameters.hpp"
 #include "osr/geometry/head_kinematics.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
 #include "osr/lrf/scan.hpp"
-#include "osr/core/urg_parameters.hpp"
 
 namespace osr::lrf {
 
@@ -32,15 +32,14 @@ struct ScanPose {
 // tilt_at). `urg` gives DMIN/DMAX and the step angles. A line whose ranges do not hold
 // steps() values is left all holes.
 PointGrid assemble_tilt_scan(const RawTiltScan& raw, const geometry::HeadKinematics& head,
-                                    const UrgParameters& urg);
+                             const UrgParameters& urg);
 
 // The grid of decoded scans and their poses (poses.size() must equal scans.size(); scans of
 // a different size than scans[0] are left all holes). Width = scans[0].size(). `urg` gives
 // the step angles (ARES, AFRT); each scan's own DMIN/DMAX decide the holes. A clustered value
 // sits at the centre of its cluster.
-PointGrid assemble_tilt_scan(const std::vector<Scan>& scans,
-                                    const std::vector<ScanPose>& poses,
-                                    const geometry::HeadKinematics& head, const UrgParameters& urg);
+PointGrid assemble_tilt_scan(const std::vector<Scan>& scans, const std::vector<ScanPose>& poses,
+                             const geometry::HeadKinematics& head, const UrgParameters& urg);
 
 // Collects scans one by one while the head tilts (the pipeline's form of the above).
 class TiltAssembler {

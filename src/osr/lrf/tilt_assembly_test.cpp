@@ -1,10 +1,11 @@
 #include "osr/lrf/tilt_assembly.hpp"
 
 #include <gtest/gtest.h>
-#include "osr/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
+
+#include "osr/core/units.hpp"
 
 namespace osr::lrf {
 namespace {

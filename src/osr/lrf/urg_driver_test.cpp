@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "osr/core/error.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/core/error.hpp"
 #include "osr/lrf/fake_serial_transport.hpp"
 
 namespace osr::lrf {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "osr/core/point_grid.hpp"
+#include "osr/core/urg_parameters.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
-#include "osr/core/urg_parameters.hpp"
 #include "osr/sim/scene.hpp"
 
 namespace osr::sim {
@@ -62,7 +62,7 @@ enum StepFlag : std::uint8_t {
 struct StepTruth {
   float true_range_m = 0.0f;  // exact range of the surface the reported value belongs to; 0 if none
   std::uint32_t label = kLabelNone;  // what the beam hit (0 for holes and mixed returns)
-  std::uint8_t flags = 0;                   // StepFlag bits
+  std::uint8_t flags = 0;            // StepFlag bits
 };
 
 struct SimulatedScanLine {
@@ -88,8 +88,7 @@ SimulatedScanLine simulate_scan_line(Scene& scene, const geometry::HeadKinematic
 // mapped with the β of its own step, Eq. 4; holes NaN) with each point's truth label (0 for
 // holes). `truth[j]` belongs to raw.lines[j].
 PointGrid truth_point_grid(const lrf::RawTiltScan& raw,
-                                  const std::vector<std::vector<StepTruth>>& truth,
-                                  const geometry::HeadKinematics& kinematics,
-                                  const UrgParameters& urg);
+                           const std::vector<std::vector<StepTruth>>& truth,
+                           const geometry::HeadKinematics& kinematics, const UrgParameters& urg);
 
 }  // namespace osr::sim

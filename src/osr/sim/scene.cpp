@@ -122,8 +122,7 @@ std::vector<float> make_noise(std::mt19937_64& rng) {
 // The ground (tiles or asphalt) and the light (sun or overcast), each drawn unless the options
 // fix it; in the sun, its direction and strength.
 void draw_ground_and_light(Scene& s, const SceneOptions& o, std::mt19937_64& rng) {
-  s.ground = o.ground ? *o.ground
-                      : (uniform(rng, 0, 1) < 0.6 ? Ground::kTiles : Ground::kAsphalt);
+  s.ground = o.ground ? *o.ground : (uniform(rng, 0, 1) < 0.6 ? Ground::kTiles : Ground::kAsphalt);
   const Light light =
       o.light ? *o.light : (uniform(rng, 0, 1) < 0.6 ? Light::kSunny : Light::kOvercast);
   s.lighting.kind = light;

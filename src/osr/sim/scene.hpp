@@ -101,8 +101,8 @@ struct SceneOptions {
   double wall_left_y = 2.8;         // m, the shop fronts (y of the wall face)
   double kerb_right_y = -1.9;       // m, the kerb's inner face
   double street_end_x = 12.0;       // m, the building closing the street
-  std::optional<Ground> ground;      // unset: chosen by the seed
-  std::optional<Light> light;        // unset: chosen by the seed
+  std::optional<Ground> ground;     // unset: chosen by the seed
+  std::optional<Light> light;       // unset: chosen by the seed
   std::string validate() const;
 };
 

@@ -38,8 +38,8 @@ struct SimulatedHeadOptions {
 class SimulatedHead : public head::SensorHead {
  public:
   // Owns its copy of the scene. The robot stands at `world_from_robot` until moved.
-  SimulatedHead(Scene scene, const geometry::HeadGeometry& geometry,
-                const UrgParameters& urg = {}, const SimulatedHeadOptions& options = {},
+  SimulatedHead(Scene scene, const geometry::HeadGeometry& geometry, const UrgParameters& urg = {},
+                const SimulatedHeadOptions& options = {},
                 const geometry::Transform& world_from_robot = geometry::Transform::Identity());
 
   // head::SensorHead
@@ -83,7 +83,7 @@ class SimulatedHead : public head::SensorHead {
 // point grid in Σr (scan.pcd) and the per-step truth.
 struct SimulatedTiltScan {
   lrf::RawTiltScan raw;
-  PointGrid grid;                      // WIDTH = steps, HEIGHT = lines; NaN holes
+  PointGrid grid;                             // WIDTH = steps, HEIGHT = lines; NaN holes
   std::vector<std::vector<StepTruth>> truth;  // [line][step]
 };
 

@@ -7,15 +7,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "osr/core/error.hpp"
-#include "osr/core/units.hpp"
 #include "osr/core/point_grid.hpp"
+#include "osr/core/units.hpp"
 #include "osr/geometry/rotation.hpp"
 #include "osr/sim/camera_renderer.hpp"
 #include "osr/sim/scene.hpp"
 
 namespace osr::sim {
 namespace {
-
 
 // Camera 0.4 m above the origin looking along +x, pitched down by θp (optical frame in Σw).
 geometry::Transform world_from_camera(double height, double depression) {

@@ -99,8 +99,8 @@ double SyntheticRoom::true_range(double theta, double* incidence_cos) const {
   return best;
 }
 
-void SyntheticRoom::measure(const UrgParameters& urg, std::uint64_t scan_index,
-                            double /*time_s*/, std::vector<std::uint16_t>& out) {
+void SyntheticRoom::measure(const UrgParameters& urg, std::uint64_t scan_index, double /*time_s*/,
+                            std::vector<std::uint16_t>& out) {
   out.assign(urg_emulator::kLastStep + 1, 0);
   std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ULL + scan_index);
   std::normal_distribution<double> gauss(0.0, 1.0);

@@ -8,9 +8,9 @@
 
 #include "osr/core/error.hpp"
 #include "osr/sim/scene.hpp"
+#include "osr/synthetic/synthetic_room.hpp"
 #include "osr/urg_emulator/pty_emulator.hpp"
 #include "osr/urg_emulator/simulated_scene_source.hpp"
-#include "osr/synthetic/synthetic_room.hpp"
 #include "osr/urg_emulator/urg_protocol.hpp"
 
 namespace osr::urg_emulator {

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "osr/lrf/scip_codec.hpp"
 #include "osr/core/urg_parameters.hpp"
+#include "osr/lrf/scip_codec.hpp"
 #include "osr/urg_emulator/range_source.hpp"
 
 namespace osr::urg_emulator {

@@ -6,8 +6,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "osr/vision/eigen_model.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
+#include "osr/vision/eigen_model.hpp"
 
 namespace osr::vision::testing {
 
