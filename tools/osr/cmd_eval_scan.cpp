@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -25,24 +26,20 @@ struct EvalScanOptions {
   bool json = false;
 };
 
-// A figure for people: counts as they are, ratios and errors to 3–4 digits, "-" for none.
-std::string text(const nlohmann::json& v) {
-  if (v.is_null()) return "-";
-  if (v.is_number_float()) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
-    return buf;
-  }
-  return v.is_string() ? v.get<std::string>() : v.dump();
+// A figure for people: ratios and errors to 3–4 digits, "-" for none.
+std::string text(const std::optional<double>& v) {
+  if (!v) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", *v);
+  return buf;
 }
 
-void print_group(const std::string& name, const nlohmann::json& g) {
-  std::printf("  %-10s %4s %4s %6s %6s %8s %8s %8s %8s %8s\n", name.c_str(),
-              text(g["objects"]).c_str(), text(g["detected"]).c_str(),
-              text(g["detection_rate"]).c_str(), text(g["pose_accuracy"]).c_str(),
-              text(g["center_error_mm_median"]).c_str(), text(g["center_error_mm_p90"]).c_str(),
-              text(g["axis_error_deg_median"]).c_str(), text(g["axis_error_deg_p90"]).c_str(),
-              text(g["yaw_error_deg_median"]).c_str());
+void print_group(const std::string& name, const eval::GroupFigures& g) {
+  std::printf("  %-10s %4zu %4zu %6s %6s %8s %8s %8s %8s %8s\n", name.c_str(), g.objects,
+              g.detected, text(g.detection_rate).c_str(), text(g.pose_accuracy).c_str(),
+              text(g.center_error_mm_median).c_str(), text(g.center_error_mm_p90).c_str(),
+              text(g.axis_error_deg_median).c_str(), text(g.axis_error_deg_p90).c_str(),
+              text(g.yaw_error_deg_median).c_str());
 }
 
 void run(const EvalScanOptions& o) {
@@ -53,28 +50,35 @@ void run(const EvalScanOptions& o) {
   e.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
   e.score.min_points = o.min_points;
   e.list_objects = o.objects;
-  const nlohmann::json out = eval::evaluate_scans(e, io::default_head_geometry());
+  const eval::ScanEvalReport r = eval::evaluate_scans(e, io::default_head_geometry());
   if (o.json) {
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", eval::to_json(r).dump(2).c_str());
     return;
   }
   std::printf("osr eval scan: %d %s scenes from seed %llu, method %s\n", o.scenes, o.source.c_str(),
               static_cast<unsigned long long>(o.seed), o.method.c_str());
-  std::printf("  scored: %s\n", out["should_detect"].get<std::string>().c_str());
-  for (const char* key :
-       {"floor_found", "floor_precision", "floor_recall", "plane_angle_error_deg",
-        "unmatched_objects", "not_scored_out_of_range", "not_scored_too_few_points", "ms_median"}) {
-    if (out.contains(key)) std::printf("  %-26s %s\n", key, text(out[key]).c_str());
-  }
+  std::printf("  scored: %s\n", r.should_detect.c_str());
+  std::printf("  %-26s %d\n", "floor_found", r.floor_found);
+  std::printf("  %-26s %s\n", "floor_precision", text(r.floor_precision).c_str());
+  std::printf("  %-26s %s\n", "floor_recall", text(r.floor_recall).c_str());
+  std::printf("  %-26s %s\n", "plane_angle_error_deg", text(r.plane_angle_error_deg).c_str());
+  std::printf("  %-26s %zu\n", "unmatched_objects", r.unmatched_objects);
+  if (r.not_scored_out_of_range)
+    std::printf("  %-26s %zu\n", "not_scored_out_of_range", *r.not_scored_out_of_range);
+  if (r.not_scored_too_few_points)
+    std::printf("  %-26s %zu\n", "not_scored_too_few_points", *r.not_scored_too_few_points);
+  std::printf("  %-26s %s\n", "ms_median", text(r.ms_median).c_str());
   std::printf("  %-10s %4s %4s %6s %6s %8s %8s %8s %8s %8s\n", "objects", "n", "det", "rate",
               "pose", "ctr_mm", "ctr_p90", "axis_deg", "axis_p90", "yaw_deg");
-  print_group("all", out);
-  for (const auto& [cls, g] : out["by_class"].items()) print_group(cls, g);
-  for (const auto& [band, g] : out["by_distance"].items()) print_group(band, g);
-  if (o.objects) {
-    for (const auto& ob : out["per_object"]) std::printf("  %s\n", ob.dump().c_str());
+  print_group("all", r.all);
+  for (const auto& [cls, g] : r.by_class) print_group(cls, g);
+  for (const auto& [band, g] : r.by_distance) print_group(band, g);
+  if (r.per_object) {
+    const nlohmann::json j = eval::to_json(r);
+    for (const auto& ob : j["per_object"]) std::printf("  %s\n", ob.dump().c_str());
   }
-  std::printf("  goals: median centre error <= 10 mm, median axis error <= 3 deg\n");
+  std::printf("  goals: median centre error <= %g mm, median axis error <= %g deg\n",
+              r.goal_center_error_mm, r.goal_axis_error_deg);
 }
 
 }  // namespace

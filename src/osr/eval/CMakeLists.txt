@@ -9,6 +9,7 @@ osr_add_library(eval
     fft_lower_bound.cpp
     peak_memory.cpp
     rank_correlation.cpp
+    scan_bench.cpp
     scan_eval.cpp
     scan_evaluation.cpp
     simulator_templates.cpp
@@ -20,6 +21,7 @@ osr_add_test(eval_test
   SOURCES
     bench_report_test.cpp
     rank_correlation_test.cpp
+    scan_bench_test.cpp
     scan_eval_test.cpp
     scan_evaluation_test.cpp
   DEPS osr_eval)

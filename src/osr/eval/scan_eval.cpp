@@ -33,8 +33,17 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
 }
 
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+std::optional<double> finite(double v) {
+  return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+// a / b, unset when b is 0.
+std::optional<double> ratio(std::size_t a, std::size_t b) {
+  return b ? std::optional<double>(static_cast<double>(a) / static_cast<double>(b)) : std::nullopt;
+}
+
+nlohmann::json number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
 // The figures of one group of scored objects.
@@ -51,22 +60,35 @@ struct Group {
     axis_deg.push_back(b.axis_error_deg);
     if (!b.truly_standing && b.pose_correct) yaw_deg.push_back(b.yaw_error_deg);
   }
-  nlohmann::json to_json() const {
-    const auto ratio = [](std::size_t a, std::size_t b) {
-      return number(b ? static_cast<double>(a) / static_cast<double>(b) : std::nan(""));
-    };
-    return {{"objects", objects},
-            {"detected", detected},
-            {"detection_rate", ratio(detected, objects)},
-            {"pose_accuracy", ratio(pose_ok, detected)},
-            {"center_error_mm_median", number(median(centre_mm))},
-            {"center_error_mm_p90", number(quantile(centre_mm, 0.9))},
-            {"axis_error_deg_median", number(median(axis_deg))},
-            {"axis_error_deg_p90", number(quantile(axis_deg, 0.9))},
-            {"yaw_error_deg_median", number(median(yaw_deg))},
-            {"yaw_error_deg_p90", number(quantile(yaw_deg, 0.9))}};
+  GroupFigures figures() const {
+    GroupFigures g;
+    g.objects = objects;
+    g.detected = detected;
+    g.pose_ok = pose_ok;
+    g.detection_rate = ratio(detected, objects);
+    g.pose_accuracy = ratio(pose_ok, detected);
+    g.center_error_mm_median = finite(median(centre_mm));
+    g.center_error_mm_p90 = finite(quantile(centre_mm, 0.9));
+    g.axis_error_deg_median = finite(median(axis_deg));
+    g.axis_error_deg_p90 = finite(quantile(axis_deg, 0.9));
+    g.yaw_error_deg_median = finite(median(yaw_deg));
+    g.yaw_error_deg_p90 = finite(quantile(yaw_deg, 0.9));
+    return g;
   }
 };
+
+nlohmann::json group_json(const GroupFigures& g) {
+  return {{"objects", g.objects},
+          {"detected", g.detected},
+          {"detection_rate", number(g.detection_rate)},
+          {"pose_accuracy", number(g.pose_accuracy)},
+          {"center_error_mm_median", number(g.center_error_mm_median)},
+          {"center_error_mm_p90", number(g.center_error_mm_p90)},
+          {"axis_error_deg_median", number(g.axis_error_deg_median)},
+          {"axis_error_deg_p90", number(g.axis_error_deg_p90)},
+          {"yaw_error_deg_median", number(g.yaw_error_deg_median)},
+          {"yaw_error_deg_p90", number(g.yaw_error_deg_p90)}};
+}
 
 }  // namespace
 
@@ -115,7 +137,7 @@ SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGe
   return c;
 }
 
-nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
+ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
   require_valid(o, "evaluate_scans");
   const bool sim = o.source == ScanSource::kSimulator;
   cloud::ScanMeasurementOptions measure;
@@ -134,7 +156,7 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
   Group all;
   std::map<std::string, Group> by_class;
   Group near, far;
-  nlohmann::json per_object = nlohmann::json::array();
+  std::vector<ScoredObject> per_object;
   for (int s = 0; s < o.scenes; ++s) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
     PointGrid grid;
@@ -170,64 +192,106 @@ nlohmann::json evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
       }
       all.add(b);
       if (o.list_objects) {
-        per_object.push_back(
-            {{"seed", seed},
-             {"object", &b - sc.bottles.data()},
-             {"class", sim::to_string(b.cls)},
-             {"standing", b.truly_standing},
-             {"distance", b.distance},
-             {"points", b.points},
-             {"detected", b.detected},
-             {"pose_correct", b.pose_correct},
-             {"center_error_mm", b.center_error * 1000},
-             {"center_offset_mm",
-              {b.center_offset.x() * 1000, b.center_offset.y() * 1000, b.center_offset.z() * 1000}},
-             {"axis_error_deg", b.axis_error_deg},
-             {"yaw_error_deg", b.yaw_error_deg}});
+        ScoredObject so;
+        so.seed = seed;
+        so.object = static_cast<std::size_t>(&b - sc.bottles.data());
+        so.cls = b.cls;
+        so.standing = b.truly_standing;
+        so.distance = b.distance;
+        so.points = b.points;
+        so.detected = b.detected;
+        so.pose_correct = b.pose_correct;
+        so.center_error_mm = b.center_error * 1000;
+        so.center_offset_mm = {b.center_offset.x() * 1000, b.center_offset.y() * 1000,
+                               b.center_offset.z() * 1000};
+        so.axis_error_deg = b.axis_error_deg;
+        so.yaw_error_deg = b.yaw_error_deg;
+        per_object.push_back(so);
       }
       by_class[sim::to_string(b.cls)].add(b);
       (b.distance < kBandSplit ? near : far).add(b);
     }
   }
-  const auto ratio = [](std::size_t a, std::size_t b) {
-    return number(b ? static_cast<double>(a) / static_cast<double>(b) : std::nan(""));
-  };
   char near_name[64], far_name[64], rule[256];
   std::snprintf(near_name, sizeof near_name, "%.2g-%.3gm", score.min_distance, kBandSplit);
   std::snprintf(far_name, sizeof far_name, "%.3g-%.2gm", kBandSplit, score.max_distance);
   std::snprintf(rule, sizeof rule,
                 "objects %.2g-%.2g m from the robot (horizontal) with >= %d points in the scan",
                 score.min_distance, score.max_distance, score.min_points);
+  ScanEvalReport r;
+  r.source = o.source;
+  r.method = o.method;
+  r.scenes = o.scenes;
+  r.first_seed = o.first_seed;
+  r.data = sim ? "simulated street scenes (sim::make_street_scene, seeds first_seed…), the "
+                 "simulated head's URG-04LX tilt sweep"
+               : "synthetic URG-04LX tilt scans (synthetic::random_scene, geometric URG model)";
+  r.should_detect = sim ? std::string(rule) : std::string("every cylinder of the scene");
+  r.floor_found = floors_found;
+  r.floor_precision = ratio(tp, inliers);
+  r.floor_recall = ratio(tp, floor_truth);
+  r.plane_angle_error_deg = finite(median(angle));
+  r.all = all.figures();
+  r.unmatched_objects = extra;
+  if (sim) {
+    r.not_scored_out_of_range = out_of_range;
+    r.not_scored_too_few_points = too_few;
+  }
+  for (const auto& [cls, g] : by_class) r.by_class.emplace_back(cls, g.figures());
+  r.by_distance = {{near_name, near.figures()}, {far_name, far.figures()}};
+  r.ms_median = finite(median(ms));
+  if (o.list_objects) r.per_object = std::move(per_object);
+  return r;
+}
+
+nlohmann::json to_json(const ScanEvalReport& r) {
+  const bool sim = r.source == ScanSource::kSimulator;
   nlohmann::json out = {
       {"what", "scan"},
       {"source", sim ? "sim" : "synthetic"},
-      {"method", o.method == cloud::PlaneMethod::kRht ? "rht" : "psf"},
-      {"scenes", o.scenes},
-      {"first_seed", o.first_seed},
-      {"data",
-       sim ? "simulated street scenes (sim::make_street_scene, seeds first_seed…), the "
-             "simulated head's URG-04LX tilt sweep"
-           : "synthetic URG-04LX tilt scans (synthetic::random_scene, geometric URG model)"},
-      {"should_detect", sim ? std::string(rule) : std::string("every cylinder of the scene")},
-      {"floor_found", floors_found},
-      {"floor_precision", ratio(tp, inliers)},
-      {"floor_recall", ratio(tp, floor_truth)},
-      {"plane_angle_error_deg", number(median(angle))},
+      {"method", r.method == cloud::PlaneMethod::kRht ? "rht" : "psf"},
+      {"scenes", r.scenes},
+      {"first_seed", r.first_seed},
+      {"data", r.data},
+      {"should_detect", r.should_detect},
+      {"floor_found", r.floor_found},
+      {"floor_precision", number(r.floor_precision)},
+      {"floor_recall", number(r.floor_recall)},
+      {"plane_angle_error_deg", number(r.plane_angle_error_deg)},
   };
-  const nlohmann::json overall = all.to_json();
+  const nlohmann::json overall = group_json(r.all);
   for (auto it = overall.begin(); it != overall.end(); ++it) out[it.key()] = it.value();
-  out["unmatched_objects"] = extra;
-  if (sim) {
-    out["not_scored_out_of_range"] = out_of_range;
-    out["not_scored_too_few_points"] = too_few;
-  }
+  out["unmatched_objects"] = r.unmatched_objects;
+  if (r.not_scored_out_of_range) out["not_scored_out_of_range"] = *r.not_scored_out_of_range;
+  if (r.not_scored_too_few_points) out["not_scored_too_few_points"] = *r.not_scored_too_few_points;
   nlohmann::json classes = nlohmann::json::object();
-  for (const auto& [cls, g] : by_class) classes[cls] = g.to_json();
+  for (const auto& [cls, g] : r.by_class) classes[cls] = group_json(g);
   out["by_class"] = classes;
-  out["by_distance"] = {{near_name, near.to_json()}, {far_name, far.to_json()}};
-  out["ms_median"] = number(median(ms));
-  if (o.list_objects) out["per_object"] = per_object;
-  out["goals"] = {{"center_error_mm_median", 10.0}, {"axis_error_deg_median", 3.0}};
+  nlohmann::json bands = nlohmann::json::object();
+  for (const auto& [band, g] : r.by_distance) bands[band] = group_json(g);
+  out["by_distance"] = bands;
+  out["ms_median"] = number(r.ms_median);
+  if (r.per_object) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const ScoredObject& b : *r.per_object) {
+      list.push_back({{"seed", b.seed},
+                      {"object", b.object},
+                      {"class", sim::to_string(b.cls)},
+                      {"standing", b.standing},
+                      {"distance", b.distance},
+                      {"points", b.points},
+                      {"detected", b.detected},
+                      {"pose_correct", b.pose_correct},
+                      {"center_error_mm", b.center_error_mm},
+                      {"center_offset_mm",
+                       {b.center_offset_mm.x(), b.center_offset_mm.y(), b.center_offset_mm.z()}},
+                      {"axis_error_deg", b.axis_error_deg},
+                      {"yaw_error_deg", b.yaw_error_deg}});
+    }
+    out["per_object"] = list;
+  }
+  out["goals"] = {{"center_error_mm_median", r.goal_center_error_mm},
+                  {"axis_error_deg_median", r.goal_axis_error_deg}};
   return out;
 }
 

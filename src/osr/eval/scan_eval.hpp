@@ -7,7 +7,10 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/core/point_grid.hpp"
@@ -55,11 +58,56 @@ inline constexpr geometry::MotorAngles kImageAngles = geometry::kStandardHeadAng
 SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGeometry& head,
                                       const head::TiltSweep& sweep = {});
 
-// Runs the evaluation and returns its report: floor_precision, floor_recall,
-// plane_angle_error_deg, centre/axis/yaw error medians, detection_rate and unmatched_objects over
-// all scored objects, then the same per class ("by_class") and per distance band ("by_distance":
-// 0.5–1.25 m, 1.25–2 m), and with list_objects each scored object's figures. Throws
-// InvalidOptions on invalid options.
-nlohmann::json evaluate_scans(const ScanEvalOptions& options, const geometry::HeadGeometry& head);
+// The figures of one group of scored objects; unset where the group has nothing to measure.
+struct GroupFigures {
+  std::size_t objects = 0;   // scored
+  std::size_t detected = 0;  // a measured centre within the match distance
+  std::size_t pose_ok = 0;   // detected with the right pose (lying / standing)
+  std::optional<double> detection_rate, pose_accuracy;
+  std::optional<double> center_error_mm_median, center_error_mm_p90;
+  std::optional<double> axis_error_deg_median, axis_error_deg_p90;
+  std::optional<double> yaw_error_deg_median, yaw_error_deg_p90;  // lying, pose right
+};
+
+// One scored object (ScanEvalOptions::list_objects).
+struct ScoredObject {
+  std::uint64_t seed = 0;
+  std::size_t object = 0;  // index in the scene's truth
+  sim::LitterClass cls = sim::LitterClass::kBottle;
+  bool standing = false;
+  double distance = 0;  // m, horizontal from the robot
+  std::size_t points = 0;
+  bool detected = false, pose_correct = false;
+  double center_error_mm = 0;
+  Eigen::Vector3d center_offset_mm = Eigen::Vector3d::Zero();  // measured − true, Σr
+  double axis_error_deg = 0, yaw_error_deg = 0;
+};
+
+struct ScanEvalReport {
+  ScanSource source = ScanSource::kSimulator;
+  cloud::PlaneMethod method = cloud::PlaneMethod::kPsf;
+  int scenes = 0;
+  std::uint64_t first_seed = 0;
+  std::string data;                                     // what was measured, for a person
+  std::string should_detect;                            // which objects are scored
+  int floor_found = 0;                                  // scenes whose floor was found
+  std::optional<double> floor_precision, floor_recall;  // over the ground-labelled points
+  std::optional<double> plane_angle_error_deg;          // median over the found floors
+  GroupFigures all;
+  std::size_t unmatched_objects = 0;  // measured objects matching no true one
+  std::optional<std::size_t> not_scored_out_of_range, not_scored_too_few_points;  // sim only
+  std::vector<std::pair<std::string, GroupFigures>> by_class;                     // "bottle", "can"
+  std::vector<std::pair<std::string, GroupFigures>> by_distance;  // near band, far band
+  std::optional<double> ms_median;                                // measure_scan per scene
+  std::optional<std::vector<ScoredObject>> per_object;            // with list_objects
+  double goal_center_error_mm = 10.0, goal_axis_error_deg = 3.0;  // issue 6's goals (medians)
+};
+
+// Runs the evaluation. Throws InvalidOptions on invalid options.
+ScanEvalReport evaluate_scans(const ScanEvalOptions& options, const geometry::HeadGeometry& head);
+
+// The report's JSON (`osr eval scan --json`): the overall figures at the top level, then
+// by_class, by_distance and per_object.
+nlohmann::json to_json(const ScanEvalReport& report);
 
 }  // namespace osr::eval

@@ -96,7 +96,7 @@ TEST(ScanEvalTest, ReportCountsOnlyObjectsThatShouldBeDetected) {
   const geometry::HeadGeometry head = io::default_head_geometry();
   ScanEvalOptions o;
   o.scenes = 2;
-  const nlohmann::json r = evaluate_scans(o, head);
+  const nlohmann::json r = to_json(evaluate_scans(o, head));
   EXPECT_EQ(r["source"], "sim");
   // Every litter object is either scored or said why not.
   std::size_t litter = 0;
@@ -114,7 +114,7 @@ TEST(ScanEvalTest, ReportCountsOnlyObjectsThatShouldBeDetected) {
 
   o.source = ScanSource::kSynthetic;
   o.scenes = 3;
-  const nlohmann::json s = evaluate_scans(o, head);
+  const nlohmann::json s = to_json(evaluate_scans(o, head));
   EXPECT_EQ(s["source"], "synthetic");
   EXPECT_FALSE(s.contains("not_scored_out_of_range"));
   EXPECT_GT(s["detection_rate"].get<double>(), 0.9);
