@@ -37,6 +37,68 @@ std::vector<cv::Mat> synthetic_bench_frames(const std::vector<cv::Mat>& tpl, int
   return out;
 }
 
+namespace {
+
+// Case (a): brute-force matchTemplate (NCC) with all L templates at the model's size, keeping
+// the best NCC at every position.
+class BruteForce {
+ public:
+  BruteForce(const std::vector<cv::Mat>& templates, const vision::EigenModel& model)
+      : size_(model.width, model.height) {
+    for (const auto& m : templates) {
+      cv::Mat r;
+      cv::resize(m, r, size_, 0, 0, cv::INTER_AREA);
+      templates_.push_back(r);
+    }
+  }
+  // The max NCC over the templates at every valid position of `frame`.
+  const cv::Mat& run(const cv::Mat& frame) {
+    best_.create(frame.rows - size_.height + 1, frame.cols - size_.width + 1, CV_32F);
+    best_.setTo(-1);
+    for (const cv::Mat& m : templates_) {
+      cv::matchTemplate(frame, m, ncc_, cv::TM_CCOEFF_NORMED);
+      cv::max(best_, ncc_, best_);
+    }
+    return best_;
+  }
+
+ private:
+  cv::Size size_;
+  std::vector<cv::Mat> templates_;
+  cv::Mat ncc_, best_;
+};
+
+// How well R agrees with the brute force's max NCC, at every valid position of every frame
+// (mostly ground texture) and near the bottles (max NCC ≥ 0.5); means over the frames.
+void add_rank_figures(BenchReport& report, const std::vector<cv::Mat>& frames,
+                      vision::SubspaceDetector& detector, BruteForce& brute) {
+  double rank_all = 0, rank_near = 0;
+  std::size_t near_positions = 0, positions = 0;
+  for (const cv::Mat& frame : frames) {
+    const cv::Mat& best = brute.run(frame);
+    detector.detect(frame);
+    const cv::Mat& r = detector.score_map(0);
+    std::vector<float> rv(r.begin<float>(), r.end<float>());
+    std::vector<float> nv(best.begin<float>(), best.end<float>());
+    std::vector<float> rv_near, nv_near;
+    for (std::size_t i = 0; i < nv.size(); ++i)
+      if (nv[i] >= 0.5f) {
+        rv_near.push_back(rv[i]);
+        nv_near.push_back(nv[i]);
+      }
+    rank_all += rank_correlation(rv, nv) / frames.size();
+    rank_near += rank_correlation(rv_near, nv_near) / frames.size();
+    near_positions += rv_near.size();
+    positions += rv.size();
+  }
+  report.add_figure("rank_correlation_R_vs_max_ncc", rank_all);
+  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5", rank_near);
+  report.add_figure("positions_where_ncc_ge_0.5", static_cast<double>(near_positions));
+  report.add_figure("positions", static_cast<double>(positions));
+}
+
+}  // namespace
+
 BenchReport bench_detect(const std::vector<cv::Mat>& templates, const std::vector<cv::Mat>& frames,
                          const DetectBenchOptions& o) {
   require_valid(o, "bench_detect");
@@ -49,12 +111,7 @@ BenchReport bench_detect(const std::vector<cv::Mat>& templates, const std::vecto
   const auto trained = vision::train_eigen_model(templates, t);
   if (!trained.model) throw InvalidOptions("bench_detect: " + trained.error);
   const vision::EigenModel& model = *trained.model;
-  std::vector<cv::Mat> tpl;  // at the model's size, for matchTemplate
-  for (const auto& m : templates) {
-    cv::Mat r;
-    cv::resize(m, r, cv::Size(model.width, model.height), 0, 0, cv::INTER_AREA);
-    tpl.push_back(r);
-  }
+  BruteForce brute(templates, model);
   using Clock = std::chrono::steady_clock;
   vision::DetectorOptions single;
   single.scales = {1.0};
@@ -93,16 +150,7 @@ BenchReport bench_detect(const std::vector<cv::Mat>& templates, const std::vecto
   report.time_case("fft_lower_bound_fftw_measure", [&] { fftw_measure.run(); });
   OpenCvLowerBound ocv(kFrame, model.k + 1, o.threads);
   report.time_case("opencv_dft_lower_bound", [&] { ocv.run(); });
-  cv::Mat ncc, best;
-  auto brute = [&](const cv::Mat& frame) {
-    best.create(frame.rows - model.height + 1, frame.cols - model.width + 1, CV_32F);
-    best.setTo(-1);
-    for (const cv::Mat& m : tpl) {
-      cv::matchTemplate(frame, m, ncc, cv::TM_CCOEFF_NORMED);
-      cv::max(best, ncc, best);
-    }
-  };
-  report.time_case("brute_force_matchtemplate", [&] { brute(next_frame()); });
+  report.time_case("brute_force_matchtemplate", [&] { brute.run(next_frame()); });
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale");
   report.add_ratio("subspace_single_scale", "fft_lower_bound");
   report.add_ratio("subspace_single_scale_fftw_measure", "fft_lower_bound_fftw_measure");
@@ -110,33 +158,9 @@ BenchReport bench_detect(const std::vector<cv::Mat>& templates, const std::vecto
   report.add_ratio("brute_force_matchtemplate", "subspace_single_scale_1_thread");
   report.add_ratio("opencv_dft_lower_bound", "fft_lower_bound");
 
-  // How well R agrees with the brute force's max NCC, at every valid position of every frame
-  // (mostly ground texture) and near the bottles (max NCC ≥ 0.5); means over the frames.
-  double rank_all = 0, rank_near = 0;
-  std::size_t near_positions = 0, positions = 0;
-  for (const cv::Mat& frame : frames) {
-    brute(frame);
-    det_single.detect(frame);
-    const cv::Mat& r = det_single.score_map(0);
-    std::vector<float> rv(r.begin<float>(), r.end<float>());
-    std::vector<float> nv(best.begin<float>(), best.end<float>());
-    std::vector<float> rv_near, nv_near;
-    for (std::size_t i = 0; i < nv.size(); ++i)
-      if (nv[i] >= 0.5f) {
-        rv_near.push_back(rv[i]);
-        nv_near.push_back(nv[i]);
-      }
-    rank_all += rank_correlation(rv, nv) / frames.size();
-    rank_near += rank_correlation(rv_near, nv_near) / frames.size();
-    near_positions += rv_near.size();
-    positions += rv.size();
-  }
   for (const auto& c : report.cases())
     report.add_figure(c.name + "_frames_per_s", 1000.0 / c.median_ms());
-  report.add_figure("rank_correlation_R_vs_max_ncc", rank_all);
-  report.add_figure("rank_correlation_R_vs_max_ncc_where_ncc_ge_0.5", rank_near);
-  report.add_figure("positions_where_ncc_ge_0.5", static_cast<double>(near_positions));
-  report.add_figure("positions", static_cast<double>(positions));
+  add_rank_figures(report, frames, det_single, brute);
   report.add_figure("templates_L", model.templates);
   report.add_figure("k", model.k);
   report.add_figure("frame_width", kFrame.width);

@@ -53,11 +53,49 @@ std::string SceneEvalOptions::validate() const {
   return {};
 }
 
+namespace {
+
+struct SceneCapture {
+  cv::Mat gray;  // the left image, luminance
+  sim::SceneTruth truth;
+};
+
+// The left image of street scene `seed` (odd seeds sunny, even overcast) with the head at its
+// standard pose, as `osr sim scene` looks, and the scene's truth.
+SceneCapture capture_scene(std::uint64_t seed, const geometry::HeadGeometry& geo) {
+  sim::SceneOptions so;
+  so.light = seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast;
+  sim::SimulatedHeadOptions ho;
+  ho.seed = seed;
+  sim::SimulatedHead head(sim::make_street_scene(seed, so), geo, {}, ho);
+  head.move_to(geometry::kStandardHeadAngles);
+  const head::StereoFrame frame = head.grab_stereo();
+  SceneCapture c;
+  c.truth = sim::compute_truth(head.scene(), geo, frame.angles, head.world_from_robot(),
+                               head.last_render());
+  cv::cvtColor(frame.left, c.gray, cv::COLOR_BGR2GRAY);
+  return c;
+}
+
+// The truth boxes to find and the don't-care boxes (other litter, pedestrians).
+std::pair<std::vector<cv::Rect2d>, std::vector<cv::Rect2d>> boxes_to_score(
+    const sim::SceneTruth& truth, cv::Size image, const SceneEvalOptions& o) {
+  std::vector<cv::Rect2d> wanted, dont_care;
+  for (const auto& ob : truth.objects) {
+    if (!ob.box_left) continue;
+    (must_find(ob, image, o) ? wanted : dont_care).push_back(to_rect(*ob.box_left));
+  }
+  for (const auto& p : truth.pedestrians)
+    if (p.box_left) dont_care.push_back(to_rect(*p.box_left));
+  return {wanted, dont_care};
+}
+
+}  // namespace
+
 SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
                                         const std::string& model_name, const SceneEvalOptions& o) {
   require_valid(o, "evaluate_on_scenes");
   const geometry::HeadGeometry geo = io::default_head_geometry();
-  const geometry::MotorAngles angles = geometry::kStandardHeadAngles;  // as `osr sim scene` looks
   vision::DetectorOptions d;
   d.threshold = std::min(kSweep.front(), o.threshold);
   d.nms_iou = o.nms_iou;
@@ -72,29 +110,15 @@ SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
   double total_ms = 0;
   for (int s = 0; s < o.scenes; ++s) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
-    sim::SceneOptions so;
-    so.light = seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast;
-    sim::SimulatedHeadOptions ho;
-    ho.seed = seed;
-    sim::SimulatedHead head(sim::make_street_scene(seed, so), geo, {}, ho);
-    head.move_to(angles);
-    const head::StereoFrame frame = head.grab_stereo();
-    const sim::SceneTruth truth = sim::compute_truth(head.scene(), geo, frame.angles,
-                                                     head.world_from_robot(), head.last_render());
-    cv::Mat gray;
-    cv::cvtColor(frame.left, gray, cv::COLOR_BGR2GRAY);
+    const SceneCapture capture = capture_scene(seed, geo);
+    const cv::Mat& gray = capture.gray;
+    const sim::SceneTruth& truth = capture.truth;
     if (!detector) detector.emplace(model, gray.size(), d);
     const auto t0 = std::chrono::steady_clock::now();
     const auto found = detector->detect(gray);
     total_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::vector<cv::Rect2d> wanted, dont_care;
-    for (const auto& ob : truth.objects) {
-      if (!ob.box_left) continue;
-      (must_find(ob, gray.size(), o) ? wanted : dont_care).push_back(to_rect(*ob.box_left));
-    }
-    for (const auto& p : truth.pedestrians)
-      if (p.box_left) dont_care.push_back(to_rect(*p.box_left));
+    const auto [wanted, dont_care] = boxes_to_score(truth, gray.size(), o);
     const std::string light = truth.lighting;
     ++scenes_per_light[light];
     bottles_per_light[light] += static_cast<int>(wanted.size());

@@ -137,13 +137,46 @@ SimulatedScanCase simulated_scan_case(std::uint64_t seed, const geometry::HeadGe
   return c;
 }
 
+namespace {
+
+// A scene of synthetic::random_scene rendered by the geometric URG model, with its truth.
+SimulatedScanCase synthetic_scan_case(std::mt19937_64& scene_rng, std::mt19937_64& noise_rng) {
+  const synthetic::SyntheticScanOptions scan;
+  const synthetic::SyntheticScene scene = synthetic::random_scene({}, scene_rng);
+  SimulatedScanCase c;
+  c.grid = synthetic::render_synthetic_scan(scene, scan, noise_rng);
+  c.truth = eval::scan_truth(scene);
+  c.viewpoint = scan.kinematics.pivot_in_robot;
+  return c;
+}
+
+// The report's entry of object `index` of scene `seed`, in mm and degrees.
+ScoredObject scored_object(std::uint64_t seed, std::size_t index, const eval::BottleScore& b) {
+  ScoredObject so;
+  so.seed = seed;
+  so.object = index;
+  so.cls = b.cls;
+  so.standing = b.truly_standing;
+  so.distance = b.distance;
+  so.points = b.points;
+  so.detected = b.detected;
+  so.pose_correct = b.pose_correct;
+  so.center_error_mm = b.center_error * 1000;
+  so.center_offset_mm = {b.center_offset.x() * 1000, b.center_offset.y() * 1000,
+                         b.center_offset.z() * 1000};
+  so.axis_error_deg = b.axis_error_deg;
+  so.yaw_error_deg = b.yaw_error_deg;
+  return so;
+}
+
+}  // namespace
+
 ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
   require_valid(o, "evaluate_scans");
   const bool sim = o.source == ScanSource::kSimulator;
   cloud::ScanMeasurementOptions measure;
   measure.method = o.method;
   eval::ScoreOptions score = o.score;
-  const synthetic::SyntheticScanOptions synthetic_scan;
   if (!sim) {  // every object of the synthetic scenes is scored (they lie at 0.5–2 m)
     score.min_distance = 0.0;
     score.max_distance = 1e9;
@@ -159,19 +192,11 @@ ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
   std::vector<ScoredObject> per_object;
   for (int s = 0; s < o.scenes; ++s) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
-    PointGrid grid;
-    eval::ScanTruth truth;
-    if (sim) {
-      SimulatedScanCase c = simulated_scan_case(seed, head, o.sweep);
-      grid = std::move(c.grid);
-      truth = std::move(c.truth);
-      measure.psf.viewpoint = measure.rht.viewpoint = c.viewpoint;
-    } else {
-      const synthetic::SyntheticScene scene = synthetic::random_scene({}, scene_rng);
-      grid = synthetic::render_synthetic_scan(scene, synthetic_scan, noise_rng);
-      truth = eval::scan_truth(scene);
-      measure.psf.viewpoint = measure.rht.viewpoint = synthetic_scan.kinematics.pivot_in_robot;
-    }
+    SimulatedScanCase c =
+        sim ? simulated_scan_case(seed, head, o.sweep) : synthetic_scan_case(scene_rng, noise_rng);
+    const PointGrid& grid = c.grid;
+    const eval::ScanTruth& truth = c.truth;
+    measure.psf.viewpoint = measure.rht.viewpoint = c.viewpoint;
     measure.seed = seed;
     const auto t0 = std::chrono::steady_clock::now();
     const cloud::ScanMeasurement m = cloud::measure_scan(grid, measure);
@@ -191,23 +216,9 @@ ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
         continue;
       }
       all.add(b);
-      if (o.list_objects) {
-        ScoredObject so;
-        so.seed = seed;
-        so.object = static_cast<std::size_t>(&b - sc.bottles.data());
-        so.cls = b.cls;
-        so.standing = b.truly_standing;
-        so.distance = b.distance;
-        so.points = b.points;
-        so.detected = b.detected;
-        so.pose_correct = b.pose_correct;
-        so.center_error_mm = b.center_error * 1000;
-        so.center_offset_mm = {b.center_offset.x() * 1000, b.center_offset.y() * 1000,
-                               b.center_offset.z() * 1000};
-        so.axis_error_deg = b.axis_error_deg;
-        so.yaw_error_deg = b.yaw_error_deg;
-        per_object.push_back(so);
-      }
+      if (o.list_objects)
+        per_object.push_back(
+            scored_object(seed, static_cast<std::size_t>(&b - sc.bottles.data()), b));
       by_class[sim::to_string(b.cls)].add(b);
       (b.distance < kBandSplit ? near : far).add(b);
     }
