@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "osr/draw/eigen_montage.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
@@ -77,7 +78,7 @@ void run(const TrainOptions& o) {
   if (!r.model) throw io::InputError(source, "", r.error);
   const vision::EigenModel& m = *r.model;
   io::write_eigen_model(m, o.out);
-  if (!o.montage.empty()) io::write_image(vision::eigen_montage(m, templates, 8), o.montage);
+  if (!o.montage.empty()) io::write_image(draw::eigen_montage(m, templates, 8), o.montage);
 
   const auto with_u0 = vision::summarise_scores(vision::template_self_scores(m, true), o.threshold);
   const auto without_u0 =

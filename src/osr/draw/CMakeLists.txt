@@ -3,6 +3,7 @@
 osr_add_library(draw
   SOURCES
     detections_view.cpp
+    eigen_montage.cpp
     geometry_demo_view.cpp
     quicklook.cpp
     scan_views.cpp
@@ -10,5 +11,6 @@ osr_add_library(draw
 
 osr_add_test(draw_test
   SOURCES
+    eigen_montage_test.cpp
     geometry_demo_view_test.cpp
-  DEPS osr_draw)
+  DEPS osr_draw osr_synthetic)

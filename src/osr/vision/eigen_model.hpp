@@ -98,10 +98,4 @@ ScoreSummary summarise_scores(std::vector<double> scores, double threshold);
 // as a CV_64F width×height image.
 cv::Mat reconstruct(const EigenModel& model, const cv::Mat& normalised_template);
 
-// A montage for a person (the chapter's Fig. 5b): the top row shows u_0 and the first
-// eigen-images, then pairs of rows with templates and their reconstructions from the K+1
-// coefficients; each tile stretched to 0…255. CV_8UC1.
-cv::Mat eigen_montage(const EigenModel& model, const std::vector<cv::Mat>& templates,
-                      int columns = 8);
-
 }  // namespace osr::vision

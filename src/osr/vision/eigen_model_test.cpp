@@ -158,12 +158,8 @@ TEST(EigenModelTest, GivenObjectBoxesAreScaledToTheModelSize) {
   EXPECT_EQ(mismatch.error, "object boxes do not match the templates");
 }
 
-TEST(EigenModelTest, MontageShowsEigenImagesAndReconstructions) {
+TEST(EigenModelTest, ReconstructionFromKPlusOneCoefficientsIsTheSelfScore) {
   const auto set = testing::trained_set(2, 12, 20);
-  const cv::Mat m = eigen_montage(set.model, set.templates, 8);
-  EXPECT_EQ(m.type(), CV_8UC1);
-  EXPECT_EQ(m.cols, 8 * 154 + 4);
-  EXPECT_EQ(m.rows, 3 * 114 + 4);
   // A reconstruction from K+1 coefficients is close to its template (R = ‖reconstruction‖²).
   const cv::Mat t = normalise_template(set.templates[3], 150, 110);
   const cv::Mat r = reconstruct(set.model, t);
