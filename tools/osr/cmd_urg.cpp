@@ -31,13 +31,8 @@ nlohmann::json stats_json(const lrf::DriverStats& s) {
           {"reconnects", s.reconnects}};
 }
 
-void run(const UrgOptions& o) {
-  lrf::UrgDriverOptions d;
-  d.device = o.device;
-  d.reply_timeout_s = o.timeout_s;
-  d.scan_timeout_s = o.timeout_s;
-  d.max_reconnect_attempts = 10;
-  lrf::UrgDriver driver(d);
+// N scans from the device (MD stream, or BM+GD one at a time), faults reported on stderr.
+std::vector<lrf::Scan> grab_scans(lrf::UrgDriver& driver, const UrgOptions& o) {
   driver.set_event_handler([](const lrf::DriverEvent& e) {
     std::fprintf(stderr, "osr urg: %s: %s\n", lrf::to_string(e.kind), e.detail.c_str());
   });
@@ -52,39 +47,46 @@ void run(const UrgOptions& o) {
     });
   }
   driver.close();
+  return scans;
+}
+
+void print_json(const UrgOptions& o, const lrf::UrgDriver& driver,
+                const std::vector<lrf::Scan>& scans) {
+  const lrf::DeviceInfo& info = driver.info();
+  nlohmann::json out;
+  out["info"] = {{"device", o.device},
+                 {"version", info.version},
+                 {"parameters", info.pp},
+                 {"status", info.status}};
+  out["scans"] = nlohmann::json::array();
+  for (const lrf::Scan& s : scans) {
+    const double host = std::chrono::duration<double>(s.host_time.time_since_epoch()).count();
+    out["scans"].push_back({{"timestamp", s.device_time_ms},
+                            {"host_time_s", host},
+                            {"first_step", s.first_step},
+                            {"last_step", s.last_step},
+                            {"error_codes", s.error_count()},
+                            {"ranges_mm", s.ranges_mm}});
+  }
+  out["stats"] = stats_json(driver.stats());
+  std::printf("%s\n", out.dump().c_str());
+}
+
+void print_csv(const UrgParameters& p, const std::vector<lrf::Scan>& scans) {
+  std::printf("timestamp_ms");
+  for (int step = p.first_step; step <= p.last_step; ++step) std::printf(",step%d", step);
+  std::printf("\n");
+  for (const lrf::Scan& s : scans) {
+    std::printf("%u", s.device_time_ms);
+    for (std::uint16_t r : s.ranges_mm) std::printf(",%u", r);
+    std::printf("\n");
+  }
+}
+
+void print_text(const UrgOptions& o, const lrf::UrgDriver& driver,
+                const std::vector<lrf::Scan>& scans) {
   const lrf::DeviceInfo& info = driver.info();
   const UrgParameters& p = info.parameters;
-  if (o.json) {
-    nlohmann::json out;
-    out["info"] = {{"device", o.device},
-                   {"version", info.version},
-                   {"parameters", info.pp},
-                   {"status", info.status}};
-    out["scans"] = nlohmann::json::array();
-    for (const lrf::Scan& s : scans) {
-      const double host = std::chrono::duration<double>(s.host_time.time_since_epoch()).count();
-      out["scans"].push_back({{"timestamp", s.device_time_ms},
-                              {"host_time_s", host},
-                              {"first_step", s.first_step},
-                              {"last_step", s.last_step},
-                              {"error_codes", s.error_count()},
-                              {"ranges_mm", s.ranges_mm}});
-    }
-    out["stats"] = stats_json(driver.stats());
-    std::printf("%s\n", out.dump().c_str());
-    return;
-  }
-  if (o.csv) {
-    std::printf("timestamp_ms");
-    for (int step = p.first_step; step <= p.last_step; ++step) std::printf(",step%d", step);
-    std::printf("\n");
-    for (const lrf::Scan& s : scans) {
-      std::printf("%u", s.device_time_ms);
-      for (std::uint16_t r : s.ranges_mm) std::printf(",%u", r);
-      std::printf("\n");
-    }
-    return;
-  }
   std::printf("device: %s\n", o.device.c_str());
   for (const auto& [key, value] : info.version)
     std::printf("  %s: %s\n", key.c_str(), value.c_str());
@@ -104,6 +106,22 @@ void run(const UrgOptions& o) {
   const lrf::DriverStats& st = driver.stats();
   std::printf("driver: %zu scans, %zu dropped, %zu checksum errors, %zu timeouts, %zu reconnects\n",
               st.scans, st.dropped_scans, st.checksum_errors, st.timeouts, st.reconnects);
+}
+
+void run(const UrgOptions& o) {
+  lrf::UrgDriverOptions d;
+  d.device = o.device;
+  d.reply_timeout_s = o.timeout_s;
+  d.scan_timeout_s = o.timeout_s;
+  d.max_reconnect_attempts = 10;
+  lrf::UrgDriver driver(d);
+  const std::vector<lrf::Scan> scans = grab_scans(driver, o);
+  if (o.json)
+    print_json(o, driver, scans);
+  else if (o.csv)
+    print_csv(driver.info().parameters, scans);
+  else
+    print_text(o, driver, scans);
 }
 
 }  // namespace
