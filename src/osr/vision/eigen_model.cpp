@@ -94,77 +94,100 @@ cv::Rect2f template_object_box(const cv::Mat& gray, int width, int height, int b
   return cv::Rect2f(bright);
 }
 
-TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
-                                 const TrainingOptions& options,
-                                 const std::vector<cv::Rect2f>& object_boxes) {
-  require_valid(options, "train_eigen_model");
-  TrainingResult result;
-  if (templates.empty()) {
-    result.error = "no templates";
-    return result;
-  }
-  if (!object_boxes.empty() && object_boxes.size() != templates.size()) {
-    result.error = "object boxes do not match the templates";
-    return result;
-  }
+namespace {
+
+// The normalised templates t_l as the columns of an N×L matrix and their object boxes
+// (x, y, w, h in template pixels, four floats each); `error` set (and the rest partial) when a
+// template cannot be used.
+struct NormalisedTemplates {
+  Eigen::MatrixXd t;
+  std::vector<float> boxes;
+  std::string error;
+};
+
+// The singular values d_1 ≥ … ≥ d_rank of Q and the right singular vectors v_i (as columns,
+// largest first) by the snapshot method.
+struct SnapshotSvd {
+  Eigen::MatrixXd v;
+  std::vector<double> d;
+};
+
+// Why the template set cannot be trained on (empty: it can): no templates, or boxes that do
+// not pair up with them.
+std::string template_set_error(const std::vector<cv::Mat>& templates,
+                               const std::vector<cv::Rect2f>& object_boxes) {
+  if (templates.empty()) return "no templates";
+  if (!object_boxes.empty() && object_boxes.size() != templates.size())
+    return "object boxes do not match the templates";
+  return {};
+}
+
+// Step 1: each template resized to width×height, zero mean, unit norm, and its object box in
+// those pixels; stops at the first template that is not CV_8UC1 or is flat.
+NormalisedTemplates normalise_templates(const std::vector<cv::Mat>& templates,
+                                        const TrainingOptions& options,
+                                        const std::vector<cv::Rect2f>& object_boxes) {
   const int n = options.width * options.height;
   const int l_count = static_cast<int>(templates.size());
-  Eigen::MatrixXd t(n, l_count);  // normalised templates t_l as columns
-  std::vector<float> boxes;
+  NormalisedTemplates out;
+  out.t.resize(n, l_count);
   for (int l = 0; l < l_count; ++l) {
     if (templates[l].empty() || templates[l].type() != CV_8UC1) {
-      result.error = "template " + std::to_string(l) + " is not an 8-bit grayscale image";
-      return result;
+      out.error = "template " + std::to_string(l) + " is not an 8-bit grayscale image";
+      return out;
     }
     cv::Mat norm = normalise_template(templates[l], options.width, options.height);
     if (norm.empty()) {
-      result.error = "template " + std::to_string(l) + " is flat (one intensity)";
-      return result;
+      out.error = "template " + std::to_string(l) + " is flat (one intensity)";
+      return out;
     }
-    t.col(l) = Eigen::Map<const Eigen::VectorXd>(norm.ptr<double>(), n);
+    out.t.col(l) = Eigen::Map<const Eigen::VectorXd>(norm.ptr<double>(), n);
     const cv::Rect2f box =
         object_boxes.empty()
             ? template_object_box(templates[l], options.width, options.height)
             : resized_box(object_boxes[l], templates[l].size(), options.width, options.height);
-    boxes.insert(boxes.end(), {box.x, box.y, box.width, box.height});
+    out.boxes.insert(out.boxes.end(), {box.x, box.y, box.width, box.height});
   }
-  const Eigen::VectorXd mean = t.rowwise().mean();
-  const Eigen::MatrixXd q = t.colwise() - mean;  // Eq. 11: Q = (q_1 − q̄, …, q_L − q̄)
+  return out;
+}
 
-  // Snapshot method: QᵀQ = V D² Vᵀ, u_i = Q v_i / d_i.
+// Step 2, snapshot method: QᵀQ = V D² Vᵀ (L×L, never the N×N matrix); d_i below
+// kRankTolerance·d_1 count as zero and end the list (the rank of Q).
+SnapshotSvd snapshot_svd(const Eigen::MatrixXd& q) {
   const Eigen::MatrixXd gram = q.transpose() * q;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
   const Eigen::VectorXd lambda = solver.eigenvalues().reverse();
-  const Eigen::MatrixXd v = solver.eigenvectors().rowwise().reverse();
-  std::vector<double> d;
-  for (int i = 0; i < l_count; ++i) {
+  SnapshotSvd out;
+  out.v = solver.eigenvectors().rowwise().reverse();
+  for (int i = 0; i < q.cols(); ++i) {
     const double di = std::sqrt(std::max(lambda(i), 0.0));
-    if (i > 0 && di <= kRankTolerance * d.front()) break;
+    if (i > 0 && di <= kRankTolerance * out.d.front()) break;
     if (i == 0 && di <= kRankTolerance) break;
-    d.push_back(di);
+    out.d.push_back(di);
   }
+  return out;
+}
+
+// Step 3: K as asked, or, with options.cumulative > 0, the smallest K with μ(K) ≥ it (Eq. 15,
+// sums of d); may exceed the rank (options.k), which the caller clamps.
+int choose_k(const std::vector<double>& d, const TrainingOptions& options) {
+  if (!(options.cumulative > 0)) return options.k;
   const int rank = static_cast<int>(d.size());
-
-  int k = options.k;
-  if (options.cumulative > 0) {
-    const double total = std::accumulate(d.begin(), d.end(), 0.0);
-    double sum = 0;
-    k = rank;
-    for (int i = 0; i < rank; ++i) {
-      sum += d[i];
-      if (sum >= options.cumulative * total - 1e-12) {
-        k = i + 1;
-        break;
-      }
-    }
+  const double total = std::accumulate(d.begin(), d.end(), 0.0);
+  double sum = 0;
+  for (int i = 0; i < rank; ++i) {
+    sum += d[i];
+    if (sum >= options.cumulative * total - 1e-12) return i + 1;
   }
-  if (k > rank) {
-    k = rank;
-    result.k_clamped = true;
-  }
+  return rank;
+}
 
-  Eigen::MatrixXd u(n, k + 1);
-  for (int i = 0; i < k; ++i) u.col(i + 1) = (q * v.col(i) / d[i]).normalized();
+// U = (u_0, u_1 … u_K) of Eq. 16 as N×(K+1) columns: u_i = Q v_i / d_i (Eq. 14) and u_0, the
+// unit part of the mean q̄ orthogonal to u_1 … u_K (Eq. 12–13).
+Eigen::MatrixXd eigen_basis(const Eigen::MatrixXd& q, const SnapshotSvd& svd, int k,
+                            const Eigen::VectorXd& mean, const Eigen::MatrixXd& t) {
+  Eigen::MatrixXd u(q.rows(), k + 1);
+  for (int i = 0; i < k; ++i) u.col(i + 1) = (q * svd.v.col(i) / svd.d[i]).normalized();
   // Eq. 12–13: u_0 = (q̄ − U'a_c)/‖q̄ − U'a_c‖ with a_c = U'ᵀq̄.
   Eigen::VectorXd u0 = mean;
   if (k > 0) u0 -= u.rightCols(k) * (u.rightCols(k).transpose() * mean);
@@ -175,13 +198,11 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
     if (k > 0) u0 -= u.rightCols(k) * (u.rightCols(k).transpose() * u0);
   }
   u.col(0) = u0.normalized();
+  return u;
+}
 
-  EigenModel m;
-  m.width = options.width;
-  m.height = options.height;
-  m.k = k;
-  m.templates = l_count;
-  m.singular_values = d;
+// μ(K) for every K in the chapter's form (sums of d, Eq. 15) and as energy (sums of d²).
+void store_cumulative_proportions(const std::vector<double>& d, EigenModel& m) {
   const double sum_d = std::accumulate(d.begin(), d.end(), 0.0);
   double sum_d2 = 0;
   for (double x : d) sum_d2 += x * x;
@@ -192,6 +213,15 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
     m.cumulative_d.push_back(run_d / sum_d);
     m.cumulative_energy.push_back(run_d2 / sum_d2);
   }
+}
+
+// The basis U row by row (u_i as a row of N floats) and each template's coefficients Uᵀt_l
+// (K+1 floats per template).
+void store_basis_and_coefficients(const Eigen::MatrixXd& u, const Eigen::MatrixXd& t,
+                                  EigenModel& m) {
+  const int n = static_cast<int>(u.rows());
+  const int k = m.k;
+  const int l_count = m.templates;
   m.basis.resize(static_cast<size_t>(k + 1) * n);
   for (int i = 0; i <= k; ++i)
     for (int p = 0; p < n; ++p)
@@ -202,8 +232,50 @@ TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
     for (int i = 0; i <= k; ++i)
       m.template_coefficients[static_cast<size_t>(l) * (k + 1) + i] =
           static_cast<float>(coeff(i, l));
+}
+
+// The model file's content: sizes, K, L, d, μ(K), U and the template coefficients and boxes.
+EigenModel assemble_model(const TrainingOptions& options, int k, const std::vector<double>& d,
+                          const Eigen::MatrixXd& u, const Eigen::MatrixXd& t,
+                          std::vector<float> boxes) {
+  EigenModel m;
+  m.width = options.width;
+  m.height = options.height;
+  m.k = k;
+  m.templates = static_cast<int>(t.cols());
+  m.singular_values = d;
+  store_cumulative_proportions(d, m);
+  store_basis_and_coefficients(u, t, m);
   m.template_boxes = std::move(boxes);
-  result.model = std::move(m);
+  return m;
+}
+
+}  // namespace
+
+TrainingResult train_eigen_model(const std::vector<cv::Mat>& templates,
+                                 const TrainingOptions& options,
+                                 const std::vector<cv::Rect2f>& object_boxes) {
+  require_valid(options, "train_eigen_model");
+  TrainingResult result;
+  result.error = template_set_error(templates, object_boxes);
+  if (!result.error.empty()) return result;
+  NormalisedTemplates normalised = normalise_templates(templates, options, object_boxes);
+  if (!normalised.error.empty()) {
+    result.error = std::move(normalised.error);
+    return result;
+  }
+  const Eigen::MatrixXd& t = normalised.t;
+  const Eigen::VectorXd mean = t.rowwise().mean();
+  const Eigen::MatrixXd q = t.colwise() - mean;  // Eq. 11: Q = (q_1 − q̄, …, q_L − q̄)
+  const SnapshotSvd svd = snapshot_svd(q);
+  const int rank = static_cast<int>(svd.d.size());
+  int k = choose_k(svd.d, options);
+  if (k > rank) {
+    k = rank;
+    result.k_clamped = true;
+  }
+  const Eigen::MatrixXd u = eigen_basis(q, svd, k, mean, t);
+  result.model = assemble_model(options, k, svd.d, u, t, std::move(normalised.boxes));
   return result;
 }
 
