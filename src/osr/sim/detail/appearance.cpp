@@ -194,106 +194,149 @@ const std::vector<int>& ShadowGrid::at(double x, double y, bool& all) const {
   return cells_[static_cast<std::size_t>(j) * nx_ + i];
 }
 
+namespace {
+
+// What a surface point reflects: diffuse albedo (linear RGB), the share of light it lets
+// through, and the strength and exponent of its specular lobe.
+struct Material {
+  Eigen::Vector3f albedo = Eigen::Vector3f(0.5f, 0.5f, 0.5f);
+  float transparency = 0.0f;
+  float specular = 0.0f;
+  float shininess = 20.0f;
+};
+
+// Radiance of the sky along `ray` (nothing hit): brighter towards the zenith.
+Eigen::Vector3f sky_radiance(const Lighting& light, const Ray& ray) {
+  const float up = static_cast<float>(std::max(ray.direction.z(), 0.0));
+  return light.sky_colour * static_cast<float>(light.sky) * (1.6f + 1.2f * up);
+}
+
+// The material at world point `p` of `hit`: the ground's texture when `prim` is null, else the
+// texture of the primitive's surface kind (shop glass and litter also reflect and transmit).
+Material material_at(const Scene& scene, const Primitive* prim, const Hit& hit,
+                     const Eigen::Vector3d& p) {
+  Material m;
+  if (!prim) {
+    m.albedo = ground_albedo(scene, p.x(), p.y());
+    return m;
+  }
+  switch (prim->surface) {
+    case Surface::kFacade: {
+      bool glass = false;
+      m.albedo = facade_albedo(scene, *prim, hit.local, p, glass);
+      if (glass) {
+        m.specular = 0.6f;
+        m.shininess = 200.0f;
+      }
+      break;
+    }
+    case Surface::kKerbStone:
+      m.albedo =
+          prim->colour * (0.92f + 0.12f * noise_at(scene, p.x() / 0.004, (p.y() + p.z()) / 0.004));
+      break;
+    case Surface::kPaper:
+      m.albedo = prim->colour *
+                 (0.95f + 0.05f * noise_at(scene, hit.local.x() / 0.002, hit.local.y() / 0.002));
+      if (std::fmod(std::abs(hit.local.y()) * 90.0, 1.0) < 0.3 &&
+          std::abs(hit.local.x()) < prim->size.x() * 0.8)
+        m.albedo *= 0.55f;  // printed lines
+      break;
+    case Surface::kLeaf:
+      m.albedo = prim->colour *
+                 (0.85f + 0.2f * noise_at(scene, hit.local.x() / 0.002, hit.local.y() / 0.002));
+      break;
+    case Surface::kCloth:
+      m.albedo = prim->colour *
+                 (0.9f + 0.1f * noise_at(scene, hit.local.x() / 0.003, hit.local.z() / 0.003));
+      break;
+    case Surface::kSkin:
+      m.albedo = hit.local.z() > 0.02 ? Eigen::Vector3f(0.05f, 0.04f, 0.03f)  // hair
+                                      : prim->colour;
+      break;
+    case Surface::kLitter: {
+      const LitterSurface ls = litter_surface(*prim, hit.local);
+      m.albedo = ls.albedo;
+      m.transparency = ls.transparency;
+      m.specular = ls.specular;
+      m.shininess = ls.shininess;
+      break;
+    }
+  }
+  return m;
+}
+
+// Direct sun at `p` (normal `n`) as sun·(n·L), 0 when facing away or, with `shadows`, when
+// something lies between it and the sun (ground points test only the grid's candidates).
+float sun_term(const Scene& scene, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+               const Primitive* prim, const ShadowGrid* grid, bool shadows) {
+  const Lighting& light = scene.lighting;
+  const Eigen::Vector3d L = light.to_sun;
+  const double ndl = n.dot(L);
+  if (!(light.sun > 0 && ndl > 0)) return 0.0f;
+  bool lit = true;
+  if (shadows) {
+    const Ray shadow_ray{p + n * 1e-4, L};
+    if (!prim && grid) {
+      bool all = false;
+      const auto& cands = grid->at(p.x(), p.y(), all);
+      lit = !any_hit(scene, shadow_ray, 1e3, cands, !all);
+    } else {
+      lit = !any_hit(scene, shadow_ray, 1e3);
+    }
+  }
+  return lit ? static_cast<float>(light.sun * ndl) : 0.0f;
+}
+
+// Diffuse radiance: albedo times sun (`sun`) plus sky from the upper hemisphere, less for
+// clear plastic, which scatters little light itself.
+Eigen::Vector3f diffuse_radiance(const Lighting& light, const Material& m, const Eigen::Vector3d& n,
+                                 float sun) {
+  const float sky_term = static_cast<float>(light.sky * (0.55 + 0.45 * n.z()));
+  // Clear plastic scatters little light itself: most of what it shows comes through it.
+  const float diffuse_share = m.transparency > 0 ? 1.0f - 0.8f * m.transparency : 1.0f;
+  return m.albedo.cwiseProduct(light.sun_colour * sun + light.sky_colour * sky_term) *
+         diffuse_share;
+}
+
+// Adds to `colour` the sun's highlight (when `sun` > 0) and the sky reflected at grazing
+// angles; `v` points from the surface to the viewer, cos_v = n·v clamped to [0, 1].
+void add_reflections(const Lighting& light, const Material& m, const Eigen::Vector3d& n,
+                     const Eigen::Vector3d& v, double cos_v, float sun, Eigen::Vector3f& colour) {
+  const Eigen::Vector3d L = light.to_sun;
+  const double ndl = n.dot(L);
+  const Eigen::Vector3d r = 2 * ndl * n - L;
+  const double rv = std::max(0.0, r.dot(v));
+  const float fresnel = 0.04f + 0.96f * static_cast<float>(std::pow(1.0 - cos_v, 5.0));
+  if (sun > 0)
+    colour += light.sun_colour *
+              (m.specular * static_cast<float>(light.sun * std::pow(rv, m.shininess)) * 6.0f);
+  // Sky reflected at grazing angles (what outlines clear bottles and glass).
+  colour += light.sky_colour * static_cast<float>(light.sky) * (m.specular * fresnel * 0.8f);
+}
+
+}  // namespace
+
 Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const ShadowGrid* grid,
                       bool shadows, int depth) {
   const Lighting& light = scene.lighting;
-  if (!hit.hit()) {
-    const float up = static_cast<float>(std::max(ray.direction.z(), 0.0));
-    return light.sky_colour * static_cast<float>(light.sky) * (1.6f + 1.2f * up);
-  }
+  if (!hit.hit()) return sky_radiance(light, ray);
   const Eigen::Vector3d p = ray.origin + hit.t * ray.direction;
   const Eigen::Vector3d& n = hit.normal;
-  Eigen::Vector3f albedo(0.5f, 0.5f, 0.5f);
-  float transparency = 0.0f, specular = 0.0f, shininess = 20.0f;
-  bool glass = false;
   const Primitive* prim =
       hit.primitive >= 0 ? &scene.primitives[static_cast<std::size_t>(hit.primitive)] : nullptr;
-  if (!prim) {
-    albedo = ground_albedo(scene, p.x(), p.y());
-  } else {
-    switch (prim->surface) {
-      case Surface::kFacade:
-        albedo = facade_albedo(scene, *prim, hit.local, p, glass);
-        if (glass) {
-          specular = 0.6f;
-          shininess = 200.0f;
-        }
-        break;
-      case Surface::kKerbStone:
-        albedo = prim->colour *
-                 (0.92f + 0.12f * noise_at(scene, p.x() / 0.004, (p.y() + p.z()) / 0.004));
-        break;
-      case Surface::kPaper:
-        albedo = prim->colour *
-                 (0.95f + 0.05f * noise_at(scene, hit.local.x() / 0.002, hit.local.y() / 0.002));
-        if (std::fmod(std::abs(hit.local.y()) * 90.0, 1.0) < 0.3 &&
-            std::abs(hit.local.x()) < prim->size.x() * 0.8)
-          albedo *= 0.55f;  // printed lines
-        break;
-      case Surface::kLeaf:
-        albedo = prim->colour *
-                 (0.85f + 0.2f * noise_at(scene, hit.local.x() / 0.002, hit.local.y() / 0.002));
-        break;
-      case Surface::kCloth:
-        albedo = prim->colour *
-                 (0.9f + 0.1f * noise_at(scene, hit.local.x() / 0.003, hit.local.z() / 0.003));
-        break;
-      case Surface::kSkin:
-        albedo = hit.local.z() > 0.02 ? Eigen::Vector3f(0.05f, 0.04f, 0.03f)  // hair
-                                      : prim->colour;
-        break;
-      case Surface::kLitter: {
-        const LitterSurface ls = litter_surface(*prim, hit.local);
-        albedo = ls.albedo;
-        transparency = ls.transparency;
-        specular = ls.specular;
-        shininess = ls.shininess;
-        break;
-      }
-    }
-  }
-  // Direct sun with a hard shadow, and the sky from the upper hemisphere.
-  float sun_term = 0.0f;
-  const Eigen::Vector3d L = light.to_sun;
-  const double ndl = n.dot(L);
-  if (light.sun > 0 && ndl > 0) {
-    bool lit = true;
-    if (shadows) {
-      const Ray shadow_ray{p + n * 1e-4, L};
-      if (!prim && grid) {
-        bool all = false;
-        const auto& cands = grid->at(p.x(), p.y(), all);
-        lit = !any_hit(scene, shadow_ray, 1e3, cands, !all);
-      } else {
-        lit = !any_hit(scene, shadow_ray, 1e3);
-      }
-    }
-    if (lit) sun_term = static_cast<float>(light.sun * ndl);
-  }
-  const float sky_term = static_cast<float>(light.sky * (0.55 + 0.45 * n.z()));
-  // Clear plastic scatters little light itself: most of what it shows comes through it.
-  const float diffuse_share = transparency > 0 ? 1.0f - 0.8f * transparency : 1.0f;
-  Eigen::Vector3f colour =
-      albedo.cwiseProduct(light.sun_colour * sun_term + light.sky_colour * sky_term) *
-      diffuse_share;
+  const Material m = material_at(scene, prim, hit, p);
+  const float sun = sun_term(scene, p, n, prim, grid, shadows);
+  Eigen::Vector3f colour = diffuse_radiance(light, m, n, sun);
   const Eigen::Vector3d v = -ray.direction;
   const double cos_v = std::clamp(n.dot(v), 0.0, 1.0);
-  if (specular > 0) {
-    const Eigen::Vector3d r = 2 * ndl * n - L;
-    const double rv = std::max(0.0, r.dot(v));
-    const float fresnel = 0.04f + 0.96f * static_cast<float>(std::pow(1.0 - cos_v, 5.0));
-    if (sun_term > 0)
-      colour += light.sun_colour *
-                (specular * static_cast<float>(light.sun * std::pow(rv, shininess)) * 6.0f);
-    // Sky reflected at grazing angles (what outlines clear bottles and glass).
-    colour += light.sky_colour * static_cast<float>(light.sky) * (specular * fresnel * 0.8f);
-  }
-  if (transparency > 0 && depth < 2) {
-    const float t_eff = transparency * static_cast<float>(0.15 + 0.85 * std::pow(cos_v, 0.6));
+  if (m.specular > 0) add_reflections(light, m, n, v, cos_v, sun, colour);
+  if (m.transparency > 0 && depth < 2) {
+    // See-through: what lies behind, filtered by the albedo, more of it seen head-on.
+    const float t_eff = m.transparency * static_cast<float>(0.15 + 0.85 * std::pow(cos_v, 0.6));
     const Ray through{p + ray.direction * 1e-4, ray.direction};
     const Hit behind = cast_ray(scene, through, 1e3, {}, false, hit.primitive);
     const Eigen::Vector3f back = shade(scene, through, behind, grid, shadows, depth + 1);
-    colour = colour * (1.0f - 0.5f * t_eff) + back.cwiseProduct(albedo) * t_eff;
+    colour = colour * (1.0f - 0.5f * t_eff) + back.cwiseProduct(m.albedo) * t_eff;
   }
   return colour;
 }
