@@ -60,105 +60,157 @@ SentScan UrgProtocol::make_scan(double t_s, const scip::ScanRequest& r, std::str
   return s;
 }
 
+// One command line being answered: a handler per SCIP command (SCIP2.md §6), each changing the
+// device's state as the command does and returning the reply bytes.
+struct UrgProtocol::CommandHandlers {
+  UrgProtocol& device;
+  const scip::Command& cmd;
+  const std::string& echo;  // the command line as received
+  double now_s;             // when it was received, seconds since power-up
+
+  // A reply of the echo and `code` alone.
+  std::string status(std::string_view code) const { return scip::encode_reply(echo, code); }
+
+  // In SCIP 1.1 only SCIP2.0 is understood: it switches to 2.0; anything else gets status E.
+  std::string in_scip1() const {
+    // SCIP 1.1 answers what it does not know with a one-character status, which is how a
+    // host tells the versions apart (SCIP2.md §1) [INF: the 1.1 reply texts are not modelled].
+    if (cmd.symbol != "SCIP2.0") return echo + "\nE\n\n";
+    device.scip1_ = false;
+    return echo + "\n0\n\n";
+  }
+
+  // VV: vendor, product, firmware, protocol, serial number.
+  std::string vv() const {
+    const UrgIdentity& id = device.id_;
+    return device.reply_key_values(
+        echo, {scip::key_value_line("VEND", id.vendor), scip::key_value_line("PROD", id.product),
+               scip::key_value_line("FIRM", id.firmware), scip::key_value_line("PROT", id.protocol),
+               scip::key_value_line("SERI", id.serial)});
+  }
+
+  // PP: the model and its range and step parameters (UrgParameters).
+  std::string pp() const {
+    const UrgParameters& urg = device.urg_;
+    return device.reply_key_values(
+        echo, {scip::key_value_line("MODL", device.id_.model),
+               scip::key_value_line("DMIN", std::to_string(urg.min_range_mm)),
+               scip::key_value_line("DMAX", std::to_string(urg.max_range_mm)),
+               scip::key_value_line("ARES", std::to_string(urg.angular_resolution)),
+               scip::key_value_line("AMIN", std::to_string(urg.first_step)),
+               scip::key_value_line("AMAX", std::to_string(urg.last_step)),
+               scip::key_value_line("AFRT", std::to_string(urg.front_step)),
+               scip::key_value_line("SCAN", std::to_string(urg.scan_rpm))});
+  }
+
+  // II: model, laser state, motor speed, mode, bit rate, timer and status.
+  std::string ii() const {
+    return device.reply_key_values(
+        echo,
+        {scip::key_value_line("MODL", device.id_.model),
+         scip::key_value_line("LASR", device.laser_on_ ? "ON" : "OFF"),
+         scip::key_value_line("SCSP", "Initial(" + std::to_string(device.urg_.scan_rpm) + "[rpm])"),
+         scip::key_value_line("MESM", "Measuring by Normal Mode"),
+         scip::key_value_line("SBPS", "USB only"),
+         scip::key_value_line("TIME", scip::encode(device.timer_ms(now_s), 4)),
+         scip::key_value_line("STAT", "Stable 000 no error.")});
+  }
+
+  // BM: laser on (02 when it already was).
+  std::string bm() const {
+    if (device.laser_on_) return status("02");
+    device.laser_on_ = true;
+    return status("00");
+  }
+
+  // QT: laser off and any stream stopped; RS also sets the timer back to zero.
+  std::string qt_or_rs() const {
+    device.laser_on_ = false;
+    device.streaming_ = false;
+    if (cmd.symbol == "RS") device.timer_zero_s_ = now_s;
+    return status("00");
+  }
+
+  // TM0 enters time-adjust mode (laser off, stream stopped), TM1 reads the timer there, TM2
+  // leaves it; out of order: 02/03/04, other parameters: 01.
+  std::string tm() const {
+    if (cmd.params == "0") {
+      if (device.time_adjust_) return status("02");
+      device.time_adjust_ = true;
+      device.laser_on_ = false;
+      device.streaming_ = false;
+      return status("00");
+    }
+    if (cmd.params == "1") {
+      if (!device.time_adjust_) return status("04");
+      return scip::encode_reply(echo, "00",
+                                {scip::with_checksum(scip::encode(device.timer_ms(now_s), 4))});
+    }
+    if (cmd.params == "2") {
+      if (!device.time_adjust_) return status("03");
+      device.time_adjust_ = false;
+      return status("00");
+    }
+    return status("01");
+  }
+
+  // SS: a bit rate of six digits is accepted (and has no effect on a pty); else 0C.
+  std::string ss() const { return status(cmd.params.size() != 6 ? "0C" : "00"); }
+
+  // MD/MS (stream) and GD/GS (one scan): bad parameters get their error status, steps beyond
+  // the last one 04.
+  std::string scan(bool single) const {
+    const scip::ParsedScanCommand p = scip::parse_scan_command(cmd);
+    if (!p.error_status.empty()) return status(p.error_status);
+    if (p.request.end_step > kLastStep) return status("04");
+    return single ? one_scan(p.request) : start_stream(p.request);
+  }
+
+  // GD/GS: the scan frame of the next mirror turn, or 10 when the laser is off.
+  std::string one_scan(const scip::ScanRequest& request) const {
+    if (!device.laser_on_) return status("10");
+    const double t = std::max(now_s, device.next_scan_s_);
+    SentScan s = device.make_scan(t, request, echo, "00");
+    ++device.scan_index_;
+    return s.bytes;
+  }
+
+  // MD/MS: the stream starts (its frames come from due_frames); the reply acknowledges it.
+  std::string start_stream(const scip::ScanRequest& request) const {
+    device.laser_on_ = true;  // MD/MS switch the laser on by themselves
+    device.streaming_ = true;
+    device.stream_ = request;
+    device.stream_echo_ = echo;
+    device.stream_left_ = request.scans == 0 ? -1 : request.scans;
+    device.skip_ = 0;
+    // The first scan starts one period after the command, on the mirror's rhythm.
+    device.next_scan_s_ = now_s + device.period_s_;
+    return status("00");
+  }
+};
+
 std::string UrgProtocol::handle(std::string_view line, double now_s) {
   if (line.empty()) return {};
   const scip::Command cmd = scip::parse_command(line);
   const std::string echo(line);
-  if (scip1_) {
-    // SCIP 1.1 answers what it does not know with a one-character status, which is how a
-    // host tells the versions apart (SCIP2.md §1) [INF: the 1.1 reply texts are not modelled].
-    if (cmd.symbol != "SCIP2.0") return echo + "\nE\n\n";
-    scip1_ = false;
-    return echo + "\n0\n\n";
-  }
-  if (cmd.has_tag && cmd.tag.size() > 16) return scip::encode_reply(echo, "0G");
-  if (time_adjust_ && cmd.symbol != "TM") return scip::encode_reply(echo, "0B");
+  const CommandHandlers on{*this, cmd, echo, now_s};
+  if (scip1_) return on.in_scip1();
+  if (cmd.has_tag && cmd.tag.size() > 16) return on.status("0G");
+  if (time_adjust_ && cmd.symbol != "TM") return on.status("0B");
 
-  if (cmd.symbol == "SCIP2.0") return scip::encode_reply(echo, "0E");  // already in 2.0
-  if (cmd.symbol == "VV" && cmd.params.empty())
-    return reply_key_values(
-        echo,
-        {scip::key_value_line("VEND", id_.vendor), scip::key_value_line("PROD", id_.product),
-         scip::key_value_line("FIRM", id_.firmware), scip::key_value_line("PROT", id_.protocol),
-         scip::key_value_line("SERI", id_.serial)});
-  if (cmd.symbol == "PP" && cmd.params.empty())
-    return reply_key_values(echo,
-                            {scip::key_value_line("MODL", id_.model),
-                             scip::key_value_line("DMIN", std::to_string(urg_.min_range_mm)),
-                             scip::key_value_line("DMAX", std::to_string(urg_.max_range_mm)),
-                             scip::key_value_line("ARES", std::to_string(urg_.angular_resolution)),
-                             scip::key_value_line("AMIN", std::to_string(urg_.first_step)),
-                             scip::key_value_line("AMAX", std::to_string(urg_.last_step)),
-                             scip::key_value_line("AFRT", std::to_string(urg_.front_step)),
-                             scip::key_value_line("SCAN", std::to_string(urg_.scan_rpm))});
-  if (cmd.symbol == "II" && cmd.params.empty())
-    return reply_key_values(
-        echo, {scip::key_value_line("MODL", id_.model),
-               scip::key_value_line("LASR", laser_on_ ? "ON" : "OFF"),
-               scip::key_value_line("SCSP", "Initial(" + std::to_string(urg_.scan_rpm) + "[rpm])"),
-               scip::key_value_line("MESM", "Measuring by Normal Mode"),
-               scip::key_value_line("SBPS", "USB only"),
-               scip::key_value_line("TIME", scip::encode(timer_ms(now_s), 4)),
-               scip::key_value_line("STAT", "Stable 000 no error.")});
-  if (cmd.symbol == "BM" && cmd.params.empty()) {
-    if (laser_on_) return scip::encode_reply(echo, "02");
-    laser_on_ = true;
-    return scip::encode_reply(echo, "00");
-  }
-  if ((cmd.symbol == "QT" || cmd.symbol == "RS") && cmd.params.empty()) {
-    laser_on_ = false;
-    streaming_ = false;
-    if (cmd.symbol == "RS") timer_zero_s_ = now_s;
-    return scip::encode_reply(echo, "00");
-  }
-  if (cmd.symbol == "TM") {
-    if (cmd.params == "0") {
-      if (time_adjust_) return scip::encode_reply(echo, "02");
-      time_adjust_ = true;
-      laser_on_ = false;
-      streaming_ = false;
-      return scip::encode_reply(echo, "00");
-    }
-    if (cmd.params == "1") {
-      if (!time_adjust_) return scip::encode_reply(echo, "04");
-      return scip::encode_reply(echo, "00",
-                                {scip::with_checksum(scip::encode(timer_ms(now_s), 4))});
-    }
-    if (cmd.params == "2") {
-      if (!time_adjust_) return scip::encode_reply(echo, "03");
-      time_adjust_ = false;
-      return scip::encode_reply(echo, "00");
-    }
-    return scip::encode_reply(echo, "01");
-  }
-  if (cmd.symbol == "SS") {
-    if (cmd.params.size() != 6) return scip::encode_reply(echo, "0C");
-    return scip::encode_reply(echo, "00");
-  }
-  const bool md = cmd.symbol == "MD" || cmd.symbol == "MS";
-  const bool gd = cmd.symbol == "GD" || cmd.symbol == "GS";
-  if (md || gd) {
-    const scip::ParsedScanCommand p = scip::parse_scan_command(cmd);
-    if (!p.error_status.empty()) return scip::encode_reply(echo, p.error_status);
-    if (p.request.end_step > kLastStep) return scip::encode_reply(echo, "04");
-    if (gd) {
-      if (!laser_on_) return scip::encode_reply(echo, "10");
-      const double t = std::max(now_s, next_scan_s_);
-      SentScan s = make_scan(t, p.request, echo, "00");
-      ++scan_index_;
-      return s.bytes;
-    }
-    laser_on_ = true;  // MD/MS switch the laser on by themselves
-    streaming_ = true;
-    stream_ = p.request;
-    stream_echo_ = echo;
-    stream_left_ = p.request.scans == 0 ? -1 : p.request.scans;
-    skip_ = 0;
-    // The first scan starts one period after the command, on the mirror's rhythm.
-    next_scan_s_ = now_s + period_s_;
-    return scip::encode_reply(echo, "00");
-  }
-  return scip::encode_reply(echo, "0E");  // undefined command
+  const std::string& symbol = cmd.symbol;
+  const bool bare = cmd.params.empty();
+  if (symbol == "SCIP2.0") return on.status("0E");  // already in 2.0
+  if (symbol == "VV" && bare) return on.vv();
+  if (symbol == "PP" && bare) return on.pp();
+  if (symbol == "II" && bare) return on.ii();
+  if (symbol == "BM" && bare) return on.bm();
+  if ((symbol == "QT" || symbol == "RS") && bare) return on.qt_or_rs();
+  if (symbol == "TM") return on.tm();
+  if (symbol == "SS") return on.ss();
+  if (symbol == "MD" || symbol == "MS") return on.scan(false);
+  if (symbol == "GD" || symbol == "GS") return on.scan(true);
+  return on.status("0E");  // undefined command
 }
 
 std::vector<SentScan> UrgProtocol::due_frames(double now_s) {

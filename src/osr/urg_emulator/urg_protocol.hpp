@@ -57,6 +57,8 @@ class UrgProtocol {
   double scan_period_s() const { return period_s_; }
 
  private:
+  struct CommandHandlers;  // one handler per SCIP command (urg_protocol.cpp)
+
   std::string reply_key_values(std::string_view echo, const std::vector<std::string>& lines);
   SentScan make_scan(double t_s, const lrf::scip::ScanRequest& r, std::string_view echo,
                      std::string_view status);
