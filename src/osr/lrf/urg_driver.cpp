@@ -288,88 +288,129 @@ Scan UrgDriver::single_scan(scip::ScanRequest request) {
                     " attempts: " + last);
 }
 
+// One stream() call: the request, the scans wanted and delivered, with a stage per step of its
+// loop: a port, an MD/MS started, its frames taken, a fault ridden out.
+struct UrgDriver::Streaming {
+  // How starting an MD/MS went.
+  enum class Start {
+    kStarted,  // 00P: its frames follow
+    kRetry,    // a fault (ridden out) or a mangled reply: try again
+    kStopped,  // refused after request_stop(): give up quietly
+  };
+  static constexpr std::size_t kCountDigits = 13;  // M?ssss eeee cc i: the count follows
+
+  UrgDriver& driver;
+  scip::ScanRequest& request;  // its `scans` set for each MD/MS sent
+  const std::size_t count;     // scans wanted (0 = no limit)
+  const ScanHandler& on_scan;
+  const milliseconds frame_timeout;  // longest wait for the next frame of a stream
+  std::size_t delivered = 0;         // scans handed to on_scan
+
+  // Stop asked for, or all scans wanted delivered.
+  bool done() const { return driver.stop_requested_ || (count != 0 && delivered >= count); }
+
+  // A lost port or a timeout: reported, the port dropped, and the loop reconnects.
+  void ride_out(Fault fault) const {
+    if (fault == Fault::kLost)
+      driver.emit(DriverEventKind::kDisconnected, driver.options_.device + " while streaming");
+    else
+      driver.emit(DriverEventKind::kTimeout,
+                  "no scan within " + std::to_string(frame_timeout.count()) + " ms");
+    driver.drop_port();
+  }
+
+  // An open port, reconnecting when there is none: false when stopped during a reconnect;
+  // DeviceError when the reconnect attempts ran out.
+  bool have_port() const {
+    if (driver.port_) return true;
+    std::string why_not;
+    if (driver.reconnect("a fault", &why_not) == Reconnect::kConnected) return true;
+    if (driver.stop_requested_) return false;  // stopped during a reconnect
+    throw DeviceError(why_not);
+  }
+
+  // The MD/MS command for the scans still wanted (request.scans set: 0 = unlimited when more
+  // than 99 are left).
+  std::string next_command() const {
+    const std::size_t left = count == 0 ? 0 : count - delivered;
+    request.scans = left > 99 ? 0 : static_cast<int>(left);
+    return scip::md_command(request);
+  }
+
+  // Sends `command` and reads its first reply; a refusal (a valid status other than 00) is a
+  // DeviceError unless stop was asked for.
+  Start start(const std::string& command) const {
+    const Reply first = driver.transact(command, driver.reply_timeout());
+    if (!first.ok()) {
+      ride_out(first.fault);
+      return Start::kRetry;
+    }
+    if (first.frame.status_line == "00P") return Start::kStarted;
+    if (first.frame.status_ok()) {
+      if (driver.stop_requested_) return Start::kStopped;
+      throw DeviceError(command + " refused: status " + first.frame.status());
+    }
+    driver.emit(DriverEventKind::kMalformedFrame,
+                "MD reply status '" + first.frame.status_line + "'");
+    return Start::kRetry;
+  }
+
+  // Takes the frames of the running `command`, decoding each and handing it to on_scan, until
+  // done(), this MD's last scan, or a fault (returned; kNone otherwise). Bad frames are
+  // counted and skipped.
+  Fault take_frames(const std::string& command) {
+    for (;;) {
+      const Reply r = driver.read_frame(frame_timeout);
+      if (!r.ok()) return r.fault;
+      const scip::Frame& f = r.frame;
+      if (f.echo.size() != command.size() ||
+          f.echo.compare(0, kCountDigits, command, 0, kCountDigits) != 0) {
+        // Once the stream runs only its frames come: this is one mangled in its echo.
+        ++driver.stats_.dropped_scans;
+        driver.emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
+        continue;
+      }
+      int remaining = -1;
+      scip::ScanDecodeResult d =
+          scip::decode_scan_frame(f, request, true, driver.info_.parameters, &remaining);
+      if (!d.ok()) {
+        driver.count_decode_failure(d);
+        continue;
+      }
+      d.scan.host_time = std::chrono::system_clock::now();
+      ++driver.stats_.scans;
+      ++delivered;
+      if (!on_scan(d.scan)) driver.stop_requested_ = true;
+      if (done()) return Fault::kNone;
+      if (request.scans != 0 && remaining == 0) return Fault::kNone;  // this MD is over: ask again
+    }
+  }
+};
+
 std::size_t UrgDriver::stream(scip::ScanRequest request, std::size_t count,
                               const ScanHandler& on_scan) {
   request.scans = 0;
   require_valid(request, "UrgDriver::stream");
   stop_requested_ = false;
   if (!port_) connect();
-  std::size_t delivered = 0;
-  const milliseconds frame_timeout =
-      ms_of(info_.parameters.scan_period_s() * (request.interval + 1) + options_.scan_timeout_s);
-  constexpr std::size_t kCountDigits = 13;  // M?ssss eeee cc i: the count follows
-  auto done = [&] { return stop_requested_ || (count != 0 && delivered >= count); };
-  // A lost port or a timeout: reported, the port dropped, and the loop reconnects.
-  const auto ride_out = [&](Fault fault) {
-    if (fault == Fault::kLost)
-      emit(DriverEventKind::kDisconnected, options_.device + " while streaming");
-    else
-      emit(DriverEventKind::kTimeout,
-           "no scan within " + std::to_string(frame_timeout.count()) + " ms");
-    drop_port();
-  };
-  while (!done()) {
-    if (!port_) {
-      std::string why_not;
-      if (reconnect("a fault", &why_not) != Reconnect::kConnected) {
-        if (stop_requested_) break;  // stopped during a reconnect
-        throw DeviceError(why_not);
-      }
-    }
-    const std::size_t left = count == 0 ? 0 : count - delivered;
-    request.scans = left > 99 ? 0 : static_cast<int>(left);
-    const std::string command = scip::md_command(request);
-    const Reply first = transact(command, reply_timeout());
-    if (!first.ok()) {
-      ride_out(first.fault);
-      continue;
-    }
-    if (first.frame.status_line != "00P") {
-      if (first.frame.status_ok()) {
-        if (stop_requested_) break;
-        throw DeviceError(command + " refused: status " + first.frame.status());
-      }
-      emit(DriverEventKind::kMalformedFrame, "MD reply status '" + first.frame.status_line + "'");
-      continue;
-    }
+  Streaming s{
+      *this, request, count, on_scan,
+      ms_of(info_.parameters.scan_period_s() * (request.interval + 1) + options_.scan_timeout_s)};
+  while (!s.done()) {
+    if (!s.have_port()) break;
+    const std::string command = s.next_command();
+    const Streaming::Start start = s.start(command);
+    if (start == Streaming::Start::kStopped) break;
+    if (start == Streaming::Start::kRetry) continue;
     streaming_ = true;
-    Fault fault = Fault::kNone;
-    for (;;) {
-      const Reply r = read_frame(frame_timeout);
-      if (!r.ok()) {
-        fault = r.fault;
-        break;
-      }
-      const scip::Frame& f = r.frame;
-      if (f.echo.size() != command.size() ||
-          f.echo.compare(0, kCountDigits, command, 0, kCountDigits) != 0) {
-        // Once the stream runs only its frames come: this is one mangled in its echo.
-        ++stats_.dropped_scans;
-        emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
-        continue;
-      }
-      int remaining = -1;
-      scip::ScanDecodeResult d =
-          scip::decode_scan_frame(f, request, true, info_.parameters, &remaining);
-      if (!d.ok()) {
-        count_decode_failure(d);
-        continue;
-      }
-      d.scan.host_time = std::chrono::system_clock::now();
-      ++stats_.scans;
-      ++delivered;
-      if (!on_scan(d.scan)) stop_requested_ = true;
-      if (done()) break;
-      if (request.scans != 0 && remaining == 0) break;  // this MD is over: ask again
-    }
-    if (fault != Fault::kNone)
-      ride_out(fault);
+    if (const Fault fault = s.take_frames(command); fault != Fault::kNone)
+      s.ride_out(fault);
     else
       streaming_ = false;
   }
   streaming_ = false;
   if (port_ && !transact("QT", reply_timeout()).ok()) drop_port();
-  return delivered;
+  return s.delivered;
 }
 
 void UrgDriver::stop() {

@@ -129,6 +129,7 @@ class UrgDriver {
     bool ok() const { return fault == Fault::kNone; }
   };
   enum class Reconnect { kConnected, kStopped, kGaveUp };
+  struct Streaming;  // one stream() call's loop, stage by stage (urg_driver.cpp)
 
   // Opens the port and runs the handshake; empty when connected, else why not (port dropped).
   std::string connect_once();
