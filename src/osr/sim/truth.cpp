@@ -65,12 +65,17 @@ std::optional<Box> pixel_box(const cv::Mat& ids, const std::vector<int>& prims) 
   return Box{umin - 0.5, vmin - 0.5, umax - umin + 1.0, vmax - vmin + 1.0};
 }
 
-}  // namespace
+// One of the head's cameras: its model and the world in its frame.
+struct CameraView {
+  geometry::PinholeCamera camera;
+  geometry::Transform camera_from_world;
+};
 
-SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
-                         const geometry::MotorAngles& angles,
-                         const geometry::Transform& world_from_robot, const StereoImages& images) {
-  require_valid(head, "compute_truth");
+// The scene's settings, the head's angles and pulses, the robot's pose and the ground plane
+// z_w = 0 in Σr (n·x = d); no objects or pedestrians yet.
+SceneTruth truth_header(const Scene& scene, const geometry::HeadGeometry& head,
+                        const geometry::MotorAngles& angles,
+                        const geometry::Transform& world_from_robot) {
   SceneTruth t;
   t.seed = scene.seed;
   t.time_s = scene.time_s;
@@ -83,59 +88,87 @@ SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
   const Eigen::Vector3d tr = world_from_robot.translation();
   t.floor_normal_robot = r.transpose() * Eigen::Vector3d::UnitZ();  // ground z_w = 0
   t.floor_offset_robot = 0.0 - Eigen::Vector3d::UnitZ().dot(tr);    // 0.0 −: no "-0" in JSON
+  return t;
+}
+
+// Visible pixels per primitive (index = primitive id) in an image's primitive map.
+std::vector<int> visible_pixel_counts(const cv::Mat& ids, std::size_t primitives) {
+  std::vector<int> counts(primitives, 0);
+  for (int v = 0; v < ids.rows; ++v)
+    for (int u = 0; u < ids.cols; ++u) {
+      const int id = ids.ptr<int>(v)[u];
+      if (id >= 0) ++counts[static_cast<std::size_t>(id)];
+    }
+  return counts;
+}
+
+// The truth of the litter object whose body is primitive `p`: kind, class, pose in Σw and Σr,
+// size, visible pixels, and its projected box in each image where any pixel of it shows.
+ObjectTruth object_truth(const Scene& scene, const Primitive& p,
+                         const geometry::Transform& robot_from_world, int visible_left,
+                         int visible_right, const CameraView& left, const CameraView& right) {
+  const LitterObject& obj = scene.litter[static_cast<std::size_t>(p.owner)];
+  const LitterKind& k = litter_catalog()[static_cast<std::size_t>(obj.kind)];
+  ObjectTruth o;
+  o.index = p.owner;
+  o.kind = obj.kind;
+  o.kind_name = k.name;
+  o.cls = k.cls;
+  o.centre_world = obj.centre_world();
+  o.axis_world = obj.axis_world;
+  o.centre_robot = robot_from_world * o.centre_world;
+  o.axis_robot = robot_from_world.linear() * o.axis_world;
+  o.radius = k.radius;
+  o.length = k.length;
+  o.standing = obj.standing;
+  o.visible_pixels_left = visible_left;
+  o.visible_pixels_right = visible_right;
+  if (o.visible_pixels_left > 0)
+    o.box_left = project_box(k, p, left.camera, left.camera_from_world);
+  if (o.visible_pixels_right > 0)
+    o.box_right = project_box(k, p, right.camera, right.camera_from_world);
+  return o;
+}
+
+// Pedestrian `k`: where it stands at the scene's time, and the boxes of its pixels.
+PedestrianTruth pedestrian_truth(const Scene& scene, std::size_t k, const StereoImages& images) {
+  PedestrianTruth pt;
+  pt.index = static_cast<int>(k);
+  const Eigen::Vector2d xy = scene.pedestrians[k].position(scene.time_s);
+  pt.position_world = {xy.x(), xy.y(), 0.0};
+  std::vector<int> prims;
+  for (std::size_t i = scene.first_dynamic; i < scene.primitives.size(); ++i)
+    if (scene.primitives[i].owner == static_cast<int>(k)) prims.push_back(static_cast<int>(i));
+  pt.box_left = pixel_box(images.left.primitive, prims);
+  pt.box_right = pixel_box(images.right.primitive, prims);
+  return pt;
+}
+
+}  // namespace
+
+SceneTruth compute_truth(const Scene& scene, const geometry::HeadGeometry& head,
+                         const geometry::MotorAngles& angles,
+                         const geometry::Transform& world_from_robot, const StereoImages& images) {
+  require_valid(head, "compute_truth");
+  SceneTruth t = truth_header(scene, head, angles, world_from_robot);
   const geometry::Transform robot_from_world = world_from_robot.inverse();
-  const geometry::PinholeCamera left_cam(head.left_intrinsics), right_cam(head.right_intrinsics);
-  const geometry::Transform left_from_world =
-      (world_from_robot * head.robot_from_left_camera(angles)).inverse();
-  const geometry::Transform right_from_world =
-      (world_from_robot * head.robot_from_right_camera(angles)).inverse();
-  // Visible pixel counts per primitive.
-  std::vector<int> count_left(scene.primitives.size(), 0), count_right(scene.primitives.size(), 0);
-  for (const auto& [ids, counts] : {std::pair{&images.left.primitive, &count_left},
-                                    std::pair{&images.right.primitive, &count_right}}) {
-    for (int v = 0; v < ids->rows; ++v)
-      for (int u = 0; u < ids->cols; ++u) {
-        const int id = ids->ptr<int>(v)[u];
-        if (id >= 0) ++(*counts)[static_cast<std::size_t>(id)];
-      }
-  }
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+  const CameraView left{geometry::PinholeCamera(head.left_intrinsics),
+                        (world_from_robot * head.robot_from_left_camera(angles)).inverse()};
+  const CameraView right{geometry::PinholeCamera(head.right_intrinsics),
+                         (world_from_robot * head.robot_from_right_camera(angles)).inverse()};
+  const std::size_t n = scene.primitives.size();
+  const std::vector<int> count_left = visible_pixel_counts(images.left.primitive, n);
+  const std::vector<int> count_right = visible_pixel_counts(images.right.primitive, n);
+  for (std::size_t i = 0; i < n; ++i) {
     const Primitive& p = scene.primitives[i];
     if (p.shape != Shape::kRevolution) continue;
-    const LitterObject& obj = scene.litter[static_cast<std::size_t>(p.owner)];
-    const LitterKind& k = litter_catalog()[static_cast<std::size_t>(obj.kind)];
-    ObjectTruth o;
-    o.index = p.owner;
-    o.kind = obj.kind;
-    o.kind_name = k.name;
-    o.cls = k.cls;
-    o.centre_world = obj.centre_world();
-    o.axis_world = obj.axis_world;
-    o.centre_robot = robot_from_world * o.centre_world;
-    o.axis_robot = robot_from_world.linear() * o.axis_world;
-    o.radius = k.radius;
-    o.length = k.length;
-    o.standing = obj.standing;
-    o.visible_pixels_left = count_left[i];
-    o.visible_pixels_right = count_right[i];
-    if (o.visible_pixels_left > 0) o.box_left = project_box(k, p, left_cam, left_from_world);
-    if (o.visible_pixels_right > 0) o.box_right = project_box(k, p, right_cam, right_from_world);
-    t.objects.push_back(o);
+    t.objects.push_back(
+        object_truth(scene, p, robot_from_world, count_left[i], count_right[i], left, right));
   }
   std::sort(t.objects.begin(), t.objects.end(),
             [](const ObjectTruth& a, const ObjectTruth& b) { return a.index < b.index; });
-  for (std::size_t k = 0; k < scene.pedestrians.size(); ++k) {
-    PedestrianTruth pt;
-    pt.index = static_cast<int>(k);
-    const Eigen::Vector2d xy = scene.pedestrians[k].position(scene.time_s);
-    pt.position_world = {xy.x(), xy.y(), 0.0};
-    std::vector<int> prims;
-    for (std::size_t i = scene.first_dynamic; i < scene.primitives.size(); ++i)
-      if (scene.primitives[i].owner == static_cast<int>(k)) prims.push_back(static_cast<int>(i));
-    pt.box_left = pixel_box(images.left.primitive, prims);
-    pt.box_right = pixel_box(images.right.primitive, prims);
-    t.pedestrians.push_back(pt);
-  }
+  for (std::size_t k = 0; k < scene.pedestrians.size(); ++k)
+    t.pedestrians.push_back(pedestrian_truth(scene, k, images));
   return t;
 }
 
