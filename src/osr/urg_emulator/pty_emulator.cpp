@@ -220,70 +220,104 @@ std::string PtyEmulator::inject(const SentScan& s, bool* faulted) {
   return bytes;
 }
 
-void PtyEmulator::run(const std::atomic<bool>& stop) {
+// One run(): the time since power-up and the fault counters, with a stage per step of the
+// serving loop.
+struct PtyEmulator::Server {
+  PtyEmulator& emulator;
+  const std::atomic<bool>& stop;
   const Clock::time_point t0 = Clock::now();
-  auto now_s = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  protocol_.power_on(now_s());
-  int since_hangup = 0, since_stall = 0;
-  double stalled_until = -1.0;
-  char buffer[1024];
-  while (!stop) {
-    if (master_ < 0) {  // unplugged: come back after hangup_s
-      sleep_s(options_.faults.hangup_s, stop);
-      if (stop) break;
-      open_pty();
-      protocol_.power_on(now_s());
-      continue;
-    }
-    const double wait = std::min(0.02, std::max(0.0, protocol_.next_due_s() - now_s()));
-    pollfd p{master_, POLLIN, 0};
+  int since_hangup = 0, since_stall = 0;  // frames sent since the last hangup / stall
+  double stalled_until = -1.0;            // frames due before this time are never sent
+
+  // Seconds since run() began.
+  double now_s() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+  // Unplugged: after hangup_s a fresh pty, powered on; false when stopped meanwhile.
+  bool replug() const {
+    sleep_s(emulator.options_.faults.hangup_s, stop);
+    if (stop) return false;
+    emulator.open_pty();
+    emulator.protocol_.power_on(now_s());
+    return true;
+  }
+
+  // Waits for input until the next frame is due (20 ms at most); what came goes to input_.
+  void read_input() const {
+    const double wait = std::min(0.02, std::max(0.0, emulator.protocol_.next_due_s() - now_s()));
+    pollfd p{emulator.master_, POLLIN, 0};
     const int n = ::poll(&p, 1, static_cast<int>(std::ceil(wait * 1000.0)));
     if (n > 0 && (p.revents & POLLIN)) {
-      const ssize_t r = ::read(master_, buffer, sizeof buffer);
-      if (r > 0) input_.append(buffer, static_cast<std::size_t>(r));
+      char buffer[1024];
+      const ssize_t r = ::read(emulator.master_, buffer, sizeof buffer);
+      if (r > 0) emulator.input_.append(buffer, static_cast<std::size_t>(r));
     }
+  }
+
+  // Answers each whole command line in input_ (slowly with the slow fault); garbage without a
+  // terminator is dropped past 4096 bytes.
+  void answer_commands() const {
+    std::string& input = emulator.input_;
     // Commands end with LF, CR or CR+LF; an empty line is ignored.
     std::size_t end;
-    while ((end = input_.find_first_of("\r\n")) != std::string::npos) {
-      const std::string line = input_.substr(0, end);
-      input_.erase(0, end + 1);
+    while ((end = input.find_first_of("\r\n")) != std::string::npos) {
+      const std::string line = input.substr(0, end);
+      input.erase(0, end + 1);
       if (line.empty()) continue;
       {
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++counters_.commands;
+        std::lock_guard<std::mutex> lock(emulator.mutex_);
+        ++emulator.counters_.commands;
       }
-      const std::string reply = protocol_.handle(line, now_s());
-      if (options_.faults.slow_reply_s > 0) sleep_s(options_.faults.slow_reply_s, stop);
-      write_bytes(reply);
+      const std::string reply = emulator.protocol_.handle(line, now_s());
+      if (emulator.options_.faults.slow_reply_s > 0)
+        sleep_s(emulator.options_.faults.slow_reply_s, stop);
+      emulator.write_bytes(reply);
     }
-    if (input_.size() > 4096) input_.clear();  // garbage without a terminator
-    for (const SentScan& s : protocol_.due_frames(now_s())) {
+    if (input.size() > 4096) input.clear();  // garbage without a terminator
+  }
+
+  // Sends the MD/MS frames due, with faults injected and logged; a stall silences the next
+  // stall_s, a hangup closes the pty (and ends this round).
+  void send_due_frames() {
+    const FaultOptions& faults = emulator.options_.faults;
+    for (const SentScan& s : emulator.protocol_.due_frames(now_s())) {
       if (now_s() < stalled_until) continue;  // hung: these scans are never sent
       bool faulted = false;
       std::string bytes;
       {
-        std::lock_guard<std::mutex> lock(mutex_);
-        bytes = inject(s, &faulted);
-        ++counters_.frames;
-        if (log_.size() < options_.max_log) log_.push_back({s, faulted});
+        std::lock_guard<std::mutex> lock(emulator.mutex_);
+        bytes = emulator.inject(s, &faulted);
+        ++emulator.counters_.frames;
+        if (emulator.log_.size() < emulator.options_.max_log) emulator.log_.push_back({s, faulted});
       }
-      write_bytes(bytes);
-      if (options_.faults.stall_after_scans > 0 &&
-          ++since_stall >= options_.faults.stall_after_scans) {
+      emulator.write_bytes(bytes);
+      if (faults.stall_after_scans > 0 && ++since_stall >= faults.stall_after_scans) {
         since_stall = 0;
-        stalled_until = now_s() + options_.faults.stall_s;
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++counters_.stalls;
+        stalled_until = now_s() + faults.stall_s;
+        std::lock_guard<std::mutex> lock(emulator.mutex_);
+        ++emulator.counters_.stalls;
       }
-      if (options_.faults.hangup_after_scans > 0 &&
-          ++since_hangup >= options_.faults.hangup_after_scans) {
+      if (faults.hangup_after_scans > 0 && ++since_hangup >= faults.hangup_after_scans) {
         since_hangup = 0;
-        close_pty();
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++counters_.hangups;
+        emulator.close_pty();
+        std::lock_guard<std::mutex> lock(emulator.mutex_);
+        ++emulator.counters_.hangups;
         break;
       }
     }
+  }
+};
+
+void PtyEmulator::run(const std::atomic<bool>& stop) {
+  Server server{*this, stop};
+  protocol_.power_on(server.now_s());
+  while (!stop) {
+    if (master_ < 0) {  // unplugged: come back after hangup_s
+      if (!server.replug()) break;
+      continue;
+    }
+    server.read_input();
+    server.answer_commands();
+    server.send_due_frames();
   }
 }
 

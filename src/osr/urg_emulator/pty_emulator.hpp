@@ -76,6 +76,8 @@ class PtyEmulator {
   EmulatorCounters counters() const;
 
  private:
+  struct Server;  // one run()'s serving loop, stage by stage (pty_emulator.cpp)
+
   void open_pty();
   void close_pty();
   void write_bytes(std::string_view bytes);
