@@ -80,6 +80,82 @@ void parallel_rows(int rows, int threads, F&& body) {
   for (auto& th : pool) th.join();
 }
 
+constexpr int kLut = 4096;  // steps of the linear signal in the gamma table
+
+// The exposure of a frame: options.exposure, or (0) auto_exposure of the lighting × the bias.
+double frame_exposure(const CameraOptions& options, const Lighting& lighting) {
+  return options.exposure > 0 ? options.exposure : auto_exposure(lighting) * options.exposure_bias;
+}
+
+// Casts each pixel's ray (`rays`: camera frame, NaN where the pixel has none) into the scene
+// and writes its linear radiance × exposure (BGR, into the CV_32FC3 `linear`) and the primitive
+// it hit (into the CV_32S `primitive`, kNoPrimitive without a ray); `lists` are tile_lists'.
+void trace_pixels(const Scene& scene, const std::vector<Eigen::Vector3f>& rays,
+                  const geometry::Transform& world_from_camera,
+                  const std::vector<std::vector<int>>& lists, int tiles_x, double exposure,
+                  const CameraOptions& options, cv::Mat& linear, cv::Mat& primitive) {
+  const int w = linear.cols;
+  const detail::ShadowGrid grid(scene);
+  const Eigen::Matrix3d rot = world_from_camera.linear();
+  const Eigen::Vector3d origin = world_from_camera.translation();
+  parallel_rows(linear.rows, options.threads, [&](int v) {
+    auto* lin = linear.ptr<cv::Vec3f>(v);
+    auto* ids = primitive.ptr<int>(v);
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector3f& rc = rays[static_cast<std::size_t>(v) * w + u];
+      if (!rc.allFinite()) {
+        lin[u] = {0, 0, 0};
+        ids[u] = kNoPrimitive;
+        continue;
+      }
+      const Ray ray{origin, (rot * rc.cast<double>()).normalized()};
+      const auto& cands = lists[static_cast<std::size_t>(v / kTile) * tiles_x + u / kTile];
+      const Hit hit = cast_ray(scene, ray, 1e3, cands, true);
+      ids[u] = hit.primitive;
+      const Eigen::Vector3f c =
+          detail::shade(scene, ray, hit, &grid, options.shadows) * static_cast<float>(exposure);
+      lin[u] = {c.z(), c.y(), c.x()};  // BGR
+    }
+  });
+}
+
+// 8-bit values of the linear signal i/kLut, i = 0 … kLut, after the gamma curve.
+std::vector<std::uint8_t> gamma_table(double gamma) {
+  std::vector<std::uint8_t> lut(kLut + 1);
+  for (int i = 0; i <= kLut; ++i)
+    lut[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(
+        std::lround(255.0 * std::pow(static_cast<double>(i) / kLut, 1.0 / gamma)));
+  return lut;
+}
+
+// The sensor's 8-bit BGR image of the linear signal: shot + read noise (hashed from
+// `noise_seed` and the pixel, so any thread order gives the same image), clipping
+// (saturation), gamma.
+cv::Mat sensor_readout(const cv::Mat& linear, const CameraOptions& options,
+                       std::uint64_t noise_seed) {
+  const int w = linear.cols, h = linear.rows;
+  const std::vector<std::uint8_t> lut = gamma_table(options.gamma);
+  cv::Mat bgr(h, w, CV_8UC3);
+  const float read = static_cast<float>(options.read_noise),
+              shot = static_cast<float>(options.shot_noise);
+  const std::uint64_t frame_key = detail::mix64(noise_seed);
+  parallel_rows(h, options.threads, [&](int v) {
+    const auto* lin = linear.ptr<cv::Vec3f>(v);
+    auto* dst = bgr.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < w; ++u) {
+      for (int ch = 0; ch < 3; ++ch) {
+        const float s = std::max(lin[u][ch], 0.0f);
+        const std::uint64_t key = frame_key ^ (static_cast<std::uint64_t>(v * w + u) * 3 + ch);
+        const float sigma = std::sqrt(read * read + shot * shot * std::min(s, 1.0f));
+        const float x =
+            std::clamp(s + sigma * detail::hash_gaussian(detail::mix64(key)), 0.0f, 1.0f);
+        dst[u][ch] = lut[static_cast<std::size_t>(x * kLut + 0.5f)];
+      }
+    }
+  });
+  return bgr;
+}
+
 }  // namespace
 
 std::string CameraOptions::validate() const {
@@ -143,60 +219,16 @@ RenderedImage CameraRenderer::render(const Scene& scene,
   const int tiles_x = (w + kTile - 1) / kTile, tiles_y = (h + kTile - 1) / kTile;
   const auto lists =
       tile_lists(scene, camera, world_from_camera.inverse(), tiles_x, tiles_y, side_planes_);
-  const detail::ShadowGrid grid(scene);
-  const double exposure = options_.exposure > 0
-                              ? options_.exposure
-                              : auto_exposure(scene.lighting) * options_.exposure_bias;
+  const double exposure = frame_exposure(options_, scene.lighting);
   cv::Mat linear(h, w, CV_32FC3);
   RenderedImage out;
   out.primitive.create(h, w, CV_32S);
-  const Eigen::Matrix3d rot = world_from_camera.linear();
-  const Eigen::Vector3d origin = world_from_camera.translation();
-  parallel_rows(h, options_.threads, [&](int v) {
-    auto* lin = linear.ptr<cv::Vec3f>(v);
-    auto* ids = out.primitive.ptr<int>(v);
-    for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3f& rc = rays_[static_cast<std::size_t>(v) * w + u];
-      if (!rc.allFinite()) {
-        lin[u] = {0, 0, 0};
-        ids[u] = kNoPrimitive;
-        continue;
-      }
-      const Ray ray{origin, (rot * rc.cast<double>()).normalized()};
-      const auto& cands = lists[static_cast<std::size_t>(v / kTile) * tiles_x + u / kTile];
-      const Hit hit = cast_ray(scene, ray, 1e3, cands, true);
-      ids[u] = hit.primitive;
-      const Eigen::Vector3f c =
-          detail::shade(scene, ray, hit, &grid, options_.shadows) * static_cast<float>(exposure);
-      lin[u] = {c.z(), c.y(), c.x()};  // BGR
-    }
-  });
+  trace_pixels(scene, rays_, world_from_camera, lists, tiles_x, exposure, options_, linear,
+               out.primitive);
   if (options_.blur_sigma > 0)
     cv::GaussianBlur(linear, linear, cv::Size(3, 3), options_.blur_sigma);
   // Sensor: shot + read noise on the linear signal, clipping (saturation), gamma, 8 bits.
-  constexpr int kLut = 4096;
-  std::vector<std::uint8_t> lut(kLut + 1);
-  for (int i = 0; i <= kLut; ++i)
-    lut[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(
-        std::lround(255.0 * std::pow(static_cast<double>(i) / kLut, 1.0 / options_.gamma)));
-  out.bgr.create(h, w, CV_8UC3);
-  const float read = static_cast<float>(options_.read_noise),
-              shot = static_cast<float>(options_.shot_noise);
-  const std::uint64_t frame_key = detail::mix64(noise_seed);
-  parallel_rows(h, options_.threads, [&](int v) {
-    const auto* lin = linear.ptr<cv::Vec3f>(v);
-    auto* dst = out.bgr.ptr<cv::Vec3b>(v);
-    for (int u = 0; u < w; ++u) {
-      for (int ch = 0; ch < 3; ++ch) {
-        const float s = std::max(lin[u][ch], 0.0f);
-        const std::uint64_t key = frame_key ^ (static_cast<std::uint64_t>(v * w + u) * 3 + ch);
-        const float sigma = std::sqrt(read * read + shot * shot * std::min(s, 1.0f));
-        const float x =
-            std::clamp(s + sigma * detail::hash_gaussian(detail::mix64(key)), 0.0f, 1.0f);
-        dst[u][ch] = lut[static_cast<std::size_t>(x * kLut + 0.5f)];
-      }
-    }
-  });
+  out.bgr = sensor_readout(linear, options_, noise_seed);
   return out;
 }
 
