@@ -47,10 +47,18 @@ void print_summary(const char* name, const vision::ScoreSummary& s, double th) {
       name, s.min, s.p10, s.median, s.mean, s.p90, s.max, th, 100 * s.fraction_at_or_above);
 }
 
-void run(const TrainOptions& o) {
+// The templates to train on, their object boxes and where they came from.
+struct TrainingSet {
   std::vector<cv::Mat> templates;
   std::vector<cv::Rect2f> object_boxes;  // empty: found by brightness
   std::string source;
+};
+
+TrainingSet training_set(const TrainOptions& o) {
+  TrainingSet set;
+  std::vector<cv::Mat>& templates = set.templates;
+  std::vector<cv::Rect2f>& object_boxes = set.object_boxes;
+  std::string& source = set.source;
   if (!o.templates_dirs.empty()) {
     for (const std::string& dir : o.templates_dirs) {
       const io::TemplateFolder folder = io::read_template_folder(dir);
@@ -69,46 +77,46 @@ void run(const TrainOptions& o) {
     templates = synthetic::synthetic_template_set(12, 36, cv::Size(o.size[0], o.size[1]));
     source = "built-in synthetic bottles (12 kinds × 36 rotations)";
   }
-  vision::TrainingOptions t;
-  t.width = o.size[0];
-  t.height = o.size[1];
-  t.k = o.k;
-  t.cumulative = o.cumulative;
-  const vision::TrainingResult r = vision::train_eigen_model(templates, t, object_boxes);
-  if (!r.model) throw io::InputError(source, "", r.error);
-  const vision::EigenModel& m = *r.model;
-  io::write_eigen_model(m, o.out);
-  if (!o.montage.empty()) io::write_image(draw::eigen_montage(m, templates, 8), o.montage);
+  return set;
+}
 
-  const auto with_u0 = vision::summarise_scores(vision::template_self_scores(m, true), o.threshold);
-  const auto without_u0 =
-      vision::summarise_scores(vision::template_self_scores(m, false), o.threshold);
-  const double mu_d = m.k > 0 ? m.cumulative_d[m.k - 1] : 0.0;
-  const double mu_e = m.k > 0 ? m.cumulative_energy[m.k - 1] : 0.0;
-  if (o.json) {
-    nlohmann::json j = {
-        {"model", o.out},
-        {"source", source},
-        {"templates", m.templates},
-        {"width", m.width},
-        {"height", m.height},
-        {"k", m.k},
-        {"k_clamped_to_rank", r.k_clamped},
-        {"rank", m.rank()},
-        {"normalisation", "zero_mean_unit_norm"},
-        {"mu_d", mu_d},
-        {"mu_energy", mu_e},
-        {"cumulative_d", m.cumulative_d},
-        {"cumulative_energy", m.cumulative_energy},
-        {"self_score",
-         {{"threshold", o.threshold},
-          {"with_u0", summary_json(with_u0)},
-          {"without_u0", summary_json(without_u0)}}},
-    };
-    if (!o.montage.empty()) j["montage"] = o.montage;
-    std::printf("%s\n", j.dump(2).c_str());
-    return;
-  }
+// What the self-score check (ALGORITHMS.md §3.2) and Eq. 15 give for the trained model.
+struct SelfScores {
+  vision::ScoreSummary with_u0, without_u0;
+  double mu_d = 0, mu_e = 0;  // μ(K), d and d² forms
+};
+
+void print_json(const TrainOptions& o, const std::string& source, const vision::TrainingResult& r,
+                const SelfScores& s) {
+  const vision::EigenModel& m = *r.model;
+  const auto& [with_u0, without_u0, mu_d, mu_e] = s;
+  nlohmann::json j = {
+      {"model", o.out},
+      {"source", source},
+      {"templates", m.templates},
+      {"width", m.width},
+      {"height", m.height},
+      {"k", m.k},
+      {"k_clamped_to_rank", r.k_clamped},
+      {"rank", m.rank()},
+      {"normalisation", "zero_mean_unit_norm"},
+      {"mu_d", mu_d},
+      {"mu_energy", mu_e},
+      {"cumulative_d", m.cumulative_d},
+      {"cumulative_energy", m.cumulative_energy},
+      {"self_score",
+       {{"threshold", o.threshold},
+        {"with_u0", summary_json(with_u0)},
+        {"without_u0", summary_json(without_u0)}}},
+  };
+  if (!o.montage.empty()) j["montage"] = o.montage;
+  std::printf("%s\n", j.dump(2).c_str());
+}
+
+void print_text(const TrainOptions& o, const std::string& source, const vision::TrainingResult& r,
+                const SelfScores& s) {
+  const vision::EigenModel& m = *r.model;
+  const auto& [with_u0, without_u0, mu_d, mu_e] = s;
   std::printf("trained %s: %d templates %d×%d from %s\n", o.out.c_str(), m.templates, m.width,
               m.height, source.c_str());
   std::printf("normalisation: zero mean, unit norm (templates and patches alike)\n");
@@ -126,6 +134,33 @@ void run(const TrainOptions& o) {
   print_summary("with u_0", with_u0, o.threshold);
   print_summary("without u_0", without_u0, o.threshold);
   if (!o.montage.empty()) std::printf("montage: %s\n", o.montage.c_str());
+}
+
+void run(const TrainOptions& o) {
+  const TrainingSet set = training_set(o);
+  const std::vector<cv::Mat>& templates = set.templates;
+  const std::string& source = set.source;
+  vision::TrainingOptions t;
+  t.width = o.size[0];
+  t.height = o.size[1];
+  t.k = o.k;
+  t.cumulative = o.cumulative;
+  const vision::TrainingResult r = vision::train_eigen_model(templates, t, set.object_boxes);
+  if (!r.model) throw io::InputError(source, "", r.error);
+  const vision::EigenModel& m = *r.model;
+  io::write_eigen_model(m, o.out);
+  if (!o.montage.empty()) io::write_image(draw::eigen_montage(m, templates, 8), o.montage);
+
+  const auto with_u0 = vision::summarise_scores(vision::template_self_scores(m, true), o.threshold);
+  const auto without_u0 =
+      vision::summarise_scores(vision::template_self_scores(m, false), o.threshold);
+  const double mu_d = m.k > 0 ? m.cumulative_d[m.k - 1] : 0.0;
+  const double mu_e = m.k > 0 ? m.cumulative_energy[m.k - 1] : 0.0;
+  const SelfScores scores{with_u0, without_u0, mu_d, mu_e};
+  if (o.json)
+    print_json(o, source, r, scores);
+  else
+    print_text(o, source, r, scores);
 }
 
 }  // namespace

@@ -171,38 +171,19 @@ ScoredObject scored_object(std::uint64_t seed, std::size_t index, const eval::Bo
 
 }  // namespace
 
-ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
-  require_valid(o, "evaluate_scans");
-  const bool sim = o.source == ScanSource::kSimulator;
-  cloud::ScanMeasurementOptions measure;
-  measure.method = o.method;
-  eval::ScoreOptions score = o.score;
-  if (!sim) {  // every object of the synthetic scenes is scored (they lie at 0.5–2 m)
-    score.min_distance = 0.0;
-    score.max_distance = 1e9;
-    score.min_points = 0;
-  }
-  std::mt19937_64 scene_rng(o.first_seed), noise_rng(o.first_seed ^ 0x9E3779B97F4A7C15ull);
+namespace {
+
+// The sums over the scenes, scene by scene.
+struct Tally {
   std::size_t tp = 0, inliers = 0, floor_truth = 0, extra = 0, out_of_range = 0, too_few = 0;
   int floors_found = 0;
   std::vector<double> angle, ms;
-  Group all;
+  Group all, near, far;
   std::map<std::string, Group> by_class;
-  Group near, far;
   std::vector<ScoredObject> per_object;
-  for (int s = 0; s < o.scenes; ++s) {
-    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
-    SimulatedScanCase c =
-        sim ? simulated_scan_case(seed, head, o.sweep) : synthetic_scan_case(scene_rng, noise_rng);
-    const PointGrid& grid = c.grid;
-    const eval::ScanTruth& truth = c.truth;
-    measure.psf.viewpoint = measure.rht.viewpoint = c.viewpoint;
-    measure.seed = seed;
-    const auto t0 = std::chrono::steady_clock::now();
-    const cloud::ScanMeasurement m = cloud::measure_scan(grid, measure);
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    const eval::SceneScore sc = eval::score_scan(truth, grid, m, score);
+
+  void add(std::uint64_t seed, const eval::SceneScore& sc, const eval::ScoreOptions& score,
+           bool list_objects) {
     tp += sc.floor_true_positive;
     inliers += sc.floor_inliers;
     floor_truth += sc.floor_truth;
@@ -216,13 +197,18 @@ ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
         continue;
       }
       all.add(b);
-      if (o.list_objects)
+      if (list_objects)
         per_object.push_back(
             scored_object(seed, static_cast<std::size_t>(&b - sc.bottles.data()), b));
       by_class[sim::to_string(b.cls)].add(b);
       (b.distance < kBandSplit ? near : far).add(b);
     }
   }
+};
+
+// The report of the tally: figures, the scoring rule and the distance bands in words.
+ScanEvalReport report_of(Tally& t, const ScanEvalOptions& o, const eval::ScoreOptions& score) {
+  const bool sim = o.source == ScanSource::kSimulator;
   char near_name[64], far_name[64], rule[256];
   std::snprintf(near_name, sizeof near_name, "%.2g-%.3gm", score.min_distance, kBandSplit);
   std::snprintf(far_name, sizeof far_name, "%.3g-%.2gm", kBandSplit, score.max_distance);
@@ -238,21 +224,51 @@ ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeom
                  "simulated head's URG-04LX tilt sweep"
                : "synthetic URG-04LX tilt scans (synthetic::random_scene, geometric URG model)";
   r.should_detect = sim ? std::string(rule) : std::string("every cylinder of the scene");
-  r.floor_found = floors_found;
-  r.floor_precision = ratio(tp, inliers);
-  r.floor_recall = ratio(tp, floor_truth);
-  r.plane_angle_error_deg = finite(median(angle));
-  r.all = all.figures();
-  r.unmatched_objects = extra;
+  r.floor_found = t.floors_found;
+  r.floor_precision = ratio(t.tp, t.inliers);
+  r.floor_recall = ratio(t.tp, t.floor_truth);
+  r.plane_angle_error_deg = finite(median(t.angle));
+  r.all = t.all.figures();
+  r.unmatched_objects = t.extra;
   if (sim) {
-    r.not_scored_out_of_range = out_of_range;
-    r.not_scored_too_few_points = too_few;
+    r.not_scored_out_of_range = t.out_of_range;
+    r.not_scored_too_few_points = t.too_few;
   }
-  for (const auto& [cls, g] : by_class) r.by_class.emplace_back(cls, g.figures());
-  r.by_distance = {{near_name, near.figures()}, {far_name, far.figures()}};
-  r.ms_median = finite(median(ms));
-  if (o.list_objects) r.per_object = std::move(per_object);
+  for (const auto& [cls, g] : t.by_class) r.by_class.emplace_back(cls, g.figures());
+  r.by_distance = {{near_name, t.near.figures()}, {far_name, t.far.figures()}};
+  r.ms_median = finite(median(t.ms));
+  if (o.list_objects) r.per_object = std::move(t.per_object);
   return r;
+}
+
+}  // namespace
+
+ScanEvalReport evaluate_scans(const ScanEvalOptions& o, const geometry::HeadGeometry& head) {
+  require_valid(o, "evaluate_scans");
+  const bool sim = o.source == ScanSource::kSimulator;
+  cloud::ScanMeasurementOptions measure;
+  measure.method = o.method;
+  eval::ScoreOptions score = o.score;
+  if (!sim) {  // every object of the synthetic scenes is scored (they lie at 0.5–2 m)
+    score.min_distance = 0.0;
+    score.max_distance = 1e9;
+    score.min_points = 0;
+  }
+  std::mt19937_64 scene_rng(o.first_seed), noise_rng(o.first_seed ^ 0x9E3779B97F4A7C15ull);
+  Tally tally;
+  for (int s = 0; s < o.scenes; ++s) {
+    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
+    const SimulatedScanCase c =
+        sim ? simulated_scan_case(seed, head, o.sweep) : synthetic_scan_case(scene_rng, noise_rng);
+    measure.psf.viewpoint = measure.rht.viewpoint = c.viewpoint;
+    measure.seed = seed;
+    const auto t0 = std::chrono::steady_clock::now();
+    const cloud::ScanMeasurement m = cloud::measure_scan(c.grid, measure);
+    tally.ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    tally.add(seed, eval::score_scan(c.truth, c.grid, m, score), score, o.list_objects);
+  }
+  return report_of(tally, o, score);
 }
 
 nlohmann::json to_json(const ScanEvalReport& r) {
