@@ -1,6 +1,5 @@
 #include "head_options.hpp"
 
-#include <numbers>
 
 #include "osr/core/units.hpp"
 #include "osr/io/config_error.hpp"

@@ -16,6 +16,7 @@
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/cloud/segmentation.hpp"
 #include "osr/core/error.hpp"
+#include "osr/core/error_test_util.hpp"
 #include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::cloud {
@@ -30,17 +31,6 @@ PointGrid floor_patch() {
     for (int i = 0; i < grid.width; ++i)
       grid.at(i, j) = Eigen::Vector3f(0.5f + 0.01f * j, 0.01f * i - 0.2f, 0.0f);
   return grid;
-}
-
-// The message of the InvalidOptions `call` throws, "" when it throws none.
-template <typename Call>
-std::string invalid_options_message(Call call) {
-  try {
-    call();
-  } catch (const InvalidOptions& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(CloudBadOptionsTest, PsfWithZeroRhoBinIsInvalidOptionsNotADivisionByZero) {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "osr/core/error.hpp"
+#include "osr/core/error_test_util.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/head/sensor_head.hpp"
 #include "osr/sim/camera_renderer.hpp"
@@ -22,17 +23,6 @@ namespace osr::sim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The message of the InvalidOptions `call` throws, "" when it throws none.
-template <typename Call>
-std::string invalid_options_message(Call call) {
-  try {
-    call();
-  } catch (const InvalidOptions& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(SimBadOptionsTest, CameraRendererWithBadOptionsIsInvalidOptions) {
   const geometry::HeadGeometry head;
