@@ -37,3 +37,8 @@ if(OSR_BUILD_PCL_BENCH)
   target_link_libraries(osr_cli PRIVATE osr_pcl_baseline)
   target_compile_definitions(osr_cli PRIVATE OSR_HAVE_PCL=1)
 endif()
+
+# Every subcommand includes CLI11 (header-only: each translation unit compiles the whole
+# library) and nlohmann-json; building the subcommands in batches compiles them once per
+# batch instead of once per file, which halves the tool's share of a fresh build.
+set_target_properties(osr_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
