@@ -1,0 +1,44 @@
+#pragma once
+// Birchfield–Tomasi's dynamic-programming scanline matcher (ALGORITHMS.md §8.3): the match
+// sequence of one row minimising γ = N_occ·κ_occ − N_m·κ_r + Σ d, pixels paired in order, each
+// at most once, one κ_occ per run of occluded pixels (not per pixel), and an occlusion allowed
+// only beside an intensity variation: a run occluded in the left scanline ends just left of a
+// variation in the left image, one in the right scanline starts just right of a variation in
+// the right image. O(W·D) per row: running minima along the diagonals and the columns of the
+// (x, d) grid stand in for the per-occlusion-length search.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace osr::stereo {
+
+struct ScanlineOptions {
+  double occlusion_penalty = 25.0;  // κ_occ, grey levels per occlusion
+  double match_reward = 5.0;        // κ_r, grey levels per match
+  int intensity_variation = 5;      // grey levels: max − min over 3 pixels marking a variation
+  std::string validate() const;
+};
+
+// Scratch memory of match_scanline, reused between rows of one thread.
+struct ScanlineWorkspace {
+  std::vector<std::int32_t> m_prev, m_prev2, m_cur, diag_prev, diag_cur;
+  std::vector<std::int16_t> diag_src_prev, diag_src_cur;
+  std::vector<std::uint8_t> move, right_src, var_left, var_right;
+  std::vector<std::int16_t> diag_src;
+};
+
+// True where the 3 pixels around x vary by at least `threshold` grey levels.
+void intensity_variations(const std::uint8_t* row, int width, int threshold, std::uint8_t* out);
+
+// Matches one row. `cost` is [x·disparities + d] of the left view (the dissimilarity of left
+// pixel x and right pixel x − d, summed over `window_area` pixels); disparities ≤ 256.
+// Writes each left pixel's disparity to `disparity` and whether it was matched (1) or occluded
+// (0) to `matched`. Occluded pixels get the smaller disparity of their matched neighbours (the
+// background), the pixels before the first match the first match's. Options must be valid.
+void match_scanline(const std::uint16_t* cost, int width, int disparities, int window_area,
+                    const std::uint8_t* left_row, const std::uint8_t* right_row,
+                    const ScanlineOptions& options, ScanlineWorkspace& ws, std::int16_t* disparity,
+                    std::uint8_t* matched);
+
+}  // namespace osr::stereo
