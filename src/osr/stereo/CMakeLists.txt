@@ -6,10 +6,13 @@ osr_add_library(stereo
   SOURCES
     bt_cost.cpp
     bt_matcher.cpp
+    depth.cpp
     disparity_metrics.cpp
+    rectification.cpp
     reliability_filter.cpp
     scanline_dp.cpp
     subpixel.cpp
+    target_position.cpp
   DEPS osr_core osr_geometry Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
   PRIVATE_DEPS Threads::Threads)
 
@@ -18,4 +21,5 @@ osr_add_test(stereo_test
     bt_cost_test.cpp
     bt_matcher_test.cpp
     stereo_test_util.cpp
-  DEPS osr_stereo opencv_imgcodecs)
+    target_position_test.cpp
+  DEPS osr_stereo osr_sim osr_io)

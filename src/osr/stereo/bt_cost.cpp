@@ -68,6 +68,64 @@ int bt_dissimilarity(const std::uint8_t* left, const std::uint8_t* right, int wi
   return std::min(bt_outside(left[xl], lo_r, hi_r), bt_outside(right[xr], lo_l, hi_l));
 }
 
+CostRowStream::CostRowStream(const cv::Mat& left, const cv::Mat& right, const CostOptions& options)
+    : left_(left),
+      right_(right),
+      w_(left.cols),
+      h_(left.rows),
+      d1_(options.max_disparity + 1),
+      r_(options.radius),
+      raw_(static_cast<std::size_t>(2 * options.radius + 1) * left.cols * d1_),
+      slot_row_(static_cast<std::size_t>(2 * options.radius + 1), -1),
+      lo_l_(left.cols),
+      hi_l_(left.cols),
+      lo_r_(left.cols),
+      hi_r_(left.cols),
+      column_sum_(static_cast<std::size_t>(left.cols) * d1_),
+      out_(static_cast<std::size_t>(left.cols) * d1_) {}
+
+const std::uint8_t* CostRowStream::raw_row(int y) {
+  const int slot = y % (2 * r_ + 1);
+  std::uint8_t* dst = raw_.data() + static_cast<std::size_t>(slot) * w_ * d1_;
+  if (slot_row_[static_cast<std::size_t>(slot)] != y) {
+    row_costs(left_.ptr<std::uint8_t>(y), right_.ptr<std::uint8_t>(y), w_, d1_, lo_l_, hi_l_, lo_r_,
+              hi_r_, dst);
+    slot_row_[static_cast<std::size_t>(slot)] = y;
+  }
+  return dst;
+}
+
+const std::uint16_t* CostRowStream::row(int y) {
+  const std::size_t n = column_sum_.size();
+  // Vertical sum of 2r+1 rows (clamped at the borders), then horizontal.
+  std::fill(column_sum_.begin(), column_sum_.end(), 0);
+  for (int k = -r_; k <= r_; ++k) {
+    const std::uint8_t* src = raw_row(std::clamp(y + k, 0, h_ - 1));
+    for (std::size_t i = 0; i < n; ++i)
+      column_sum_[i] = static_cast<std::uint16_t>(column_sum_[i] + src[i]);
+  }
+  if (r_ == 0) return column_sum_.data();
+  for (int x = 0; x < w_; ++x) {
+    std::uint16_t* o = out_.data() + static_cast<std::size_t>(x) * d1_;
+    std::fill(o, o + d1_, 0);
+    for (int j = -r_; j <= r_; ++j) {
+      const std::uint16_t* s =
+          column_sum_.data() + static_cast<std::size_t>(std::clamp(x + j, 0, w_ - 1)) * d1_;
+      for (int d = 0; d < d1_; ++d) o[d] = static_cast<std::uint16_t>(o[d] + s[d]);
+    }
+  }
+  return out_.data();
+}
+
+void mirror_cost_row(const std::uint16_t* src, int w, int d1, std::uint16_t* dst) {
+  for (int xm = 0; xm < w; ++xm)
+    for (int d = 0; d < d1; ++d) {
+      // Right pixel xr = W−1−xm matched with left pixel xr + d; beyond the image: clamp.
+      const int xl = std::min(w - 1, w - 1 - xm + d);
+      dst[static_cast<std::size_t>(xm) * d1 + d] = src[static_cast<std::size_t>(xl) * d1 + d];
+    }
+}
+
 CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostOptions& options) {
   require_valid(options, "bt_cost_volume");
   OSR_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1,
@@ -75,44 +133,19 @@ CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostO
   OSR_CHECK(left.size() == right.size(), "bt_cost_volume: images must be of one size");
   OSR_CHECK(options.max_disparity < left.cols,
             "bt_cost_volume: max_disparity must be less than the image width");
-  const int w = left.cols, h = left.rows, d1 = options.max_disparity + 1, r = options.radius;
+  const int w = left.cols, h = left.rows, d1 = options.max_disparity + 1;
   const std::size_t row_size = static_cast<std::size_t>(w) * d1;
   CostVolume v;
   v.width = w;
   v.height = h;
   v.disparities = d1;
-  v.window_area = (2 * r + 1) * (2 * r + 1);
+  v.window_area = (2 * options.radius + 1) * (2 * options.radius + 1);
   v.cost.resize(row_size * h);
-  std::vector<std::uint8_t> raw(row_size * h);
   detail::parallel_bands(h, options.threads, [&](int y0, int y1) {
-    std::vector<std::uint8_t> lo_l(w), hi_l(w), lo_r(w), hi_r(w);
-    for (int y = y0; y < y1; ++y)
-      row_costs(left.ptr<std::uint8_t>(y), right.ptr<std::uint8_t>(y), w, d1, lo_l, hi_l, lo_r,
-                hi_r, raw.data() + row_size * y);
-  });
-  detail::parallel_bands(h, options.threads, [&](int y0, int y1) {
-    std::vector<std::uint16_t> column_sum(row_size);
+    CostRowStream stream(left, right, options);
     for (int y = y0; y < y1; ++y) {
-      // Vertical sum of 2r+1 rows (clamped at the borders), then horizontal.
-      std::fill(column_sum.begin(), column_sum.end(), 0);
-      for (int k = -r; k <= r; ++k) {
-        const std::uint8_t* src = raw.data() + row_size * std::clamp(y + k, 0, h - 1);
-        for (std::size_t i = 0; i < row_size; ++i) column_sum[i] += src[i];
-      }
-      std::uint16_t* out = v.cost.data() + row_size * y;
-      if (r == 0) {
-        std::copy(column_sum.begin(), column_sum.end(), out);
-        continue;
-      }
-      for (int x = 0; x < w; ++x) {
-        std::uint16_t* o = out + static_cast<std::size_t>(x) * d1;
-        std::fill(o, o + d1, 0);
-        for (int j = -r; j <= r; ++j) {
-          const std::uint16_t* s =
-              column_sum.data() + static_cast<std::size_t>(std::clamp(x + j, 0, w - 1)) * d1;
-          for (int d = 0; d < d1; ++d) o[d] = static_cast<std::uint16_t>(o[d] + s[d]);
-        }
-      }
+      const std::uint16_t* row = stream.row(y);
+      std::copy(row, row + row_size, v.cost.begin() + static_cast<std::ptrdiff_t>(row_size * y));
     }
   });
   return v;
@@ -122,16 +155,9 @@ CostVolume mirrored_right_view(const CostVolume& left_view, int threads) {
   CostVolume m = left_view;
   const int w = left_view.width, d1 = left_view.disparities;
   detail::parallel_bands(left_view.height, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const std::uint16_t* src = left_view.row(y);
-      std::uint16_t* dst = m.cost.data() + static_cast<std::size_t>(y) * w * d1;
-      for (int xm = 0; xm < w; ++xm)
-        for (int d = 0; d < d1; ++d) {
-          // Right pixel xr = W−1−xm matched with left pixel xr + d; beyond the image: clamp.
-          const int xl = std::min(w - 1, w - 1 - xm + d);
-          dst[static_cast<std::size_t>(xm) * d1 + d] = src[static_cast<std::size_t>(xl) * d1 + d];
-        }
-    }
+    for (int y = y0; y < y1; ++y)
+      mirror_cost_row(left_view.row(y), w, d1,
+                      m.cost.data() + static_cast<std::size_t>(y) * w * d1);
   });
   return m;
 }

@@ -48,6 +48,31 @@ struct CostVolume {
   }
 };
 
+// The rows of that volume one at a time, for rows in increasing order (a band of a thread):
+// only 2r+1 raw rows are kept, so the matcher never holds the whole volume.
+class CostRowStream {
+ public:
+  // Options and images as bt_cost_volume's (checked there; here they must be valid).
+  CostRowStream(const cv::Mat& left, const cv::Mat& right, const CostOptions& options);
+  // Row y of the volume ([x·disparities + d]); valid until the next call.
+  const std::uint16_t* row(int y);
+  int disparities() const { return d1_; }
+  int window_area() const { return (2 * r_ + 1) * (2 * r_ + 1); }
+
+ private:
+  const std::uint8_t* raw_row(int y);
+  cv::Mat left_, right_;
+  int w_, h_, d1_, r_;
+  std::vector<std::uint8_t> raw_;  // 2r+1 slots of w·d1
+  std::vector<int> slot_row_;      // which image row each slot holds (−1: none)
+  std::vector<std::uint8_t> lo_l_, hi_l_, lo_r_, hi_r_;
+  std::vector<std::uint16_t> column_sum_, out_;
+};
+
+// One row of mirrored_right_view from the same row of the left view.
+void mirror_cost_row(const std::uint16_t* left_view_row, int width, int disparities,
+                     std::uint16_t* out);
+
 // The volume of a rectified CV_8UC1 pair of equal size. Throws osr::InvalidOptions on bad
 // options, osr::ContractViolation when the images are not CV_8UC1 of one size or D ≥ width.
 CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostOptions& options);

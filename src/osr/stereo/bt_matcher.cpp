@@ -20,20 +20,46 @@ cv::Mat to_gray(const cv::Mat& image) {
   return gray;
 }
 
-// Scanlines of a volume, then the post-processing.
-cv::Mat disparities_of(const CostVolume& volume, const cv::Mat& left, const cv::Mat& right,
-                       const MatcherOptions& o) {
-  cv::Mat disparity(left.rows, left.cols, CV_16SC1);
-  cv::Mat matched(left.rows, left.cols, CV_8UC1);
-  detail::parallel_bands(left.rows, o.threads, [&](int y0, int y1) {
+struct Views {
+  cv::Mat left, right;  // CV_16SC1 whole-pixel disparities; `right` only with the check
+};
+
+// Streams the cost rows of each thread's band and matches every row in the left view and, for
+// the left–right check, in the mirrored right view; then the post-processing of each.
+Views match_views(const cv::Mat& l, const cv::Mat& r, const MatcherOptions& o) {
+  const int w = l.cols, h = l.rows;
+  const CostOptions co{.max_disparity = o.max_disparity, .radius = o.cost_radius, .threads = 1};
+  cv::Mat lf, rf;  // the mirrored pair: flip(right) as the left image, flip(left) as the right
+  if (o.left_right_check) {
+    cv::flip(r, lf, 1);
+    cv::flip(l, rf, 1);
+  }
+  Views v;
+  v.left.create(h, w, CV_16SC1);
+  cv::Mat right_mirrored(h, w, CV_16SC1);
+  cv::Mat matched(h, w, CV_8UC1), matched_right(h, w, CV_8UC1);
+  detail::parallel_bands(h, o.threads, [&](int y0, int y1) {
+    CostRowStream stream(l, r, co);
     ScanlineWorkspace ws;
-    for (int y = y0; y < y1; ++y)
-      match_scanline(volume.row(y), volume.width, volume.disparities, volume.window_area,
-                     left.ptr<std::uint8_t>(y), right.ptr<std::uint8_t>(y), o.scanline, ws,
-                     disparity.ptr<std::int16_t>(y), matched.ptr<std::uint8_t>(y));
+    std::vector<std::uint16_t> mirrored(static_cast<std::size_t>(w) * stream.disparities());
+    for (int y = y0; y < y1; ++y) {
+      const std::uint16_t* row = stream.row(y);
+      match_scanline(row, w, stream.disparities(), stream.window_area(), l.ptr<std::uint8_t>(y),
+                     r.ptr<std::uint8_t>(y), o.scanline, ws, v.left.ptr<std::int16_t>(y),
+                     matched.ptr<std::uint8_t>(y));
+      if (!o.left_right_check) continue;
+      mirror_cost_row(row, w, stream.disparities(), mirrored.data());
+      match_scanline(mirrored.data(), w, stream.disparities(), stream.window_area(),
+                     lf.ptr<std::uint8_t>(y), rf.ptr<std::uint8_t>(y), o.scanline, ws,
+                     right_mirrored.ptr<std::int16_t>(y), matched_right.ptr<std::uint8_t>(y));
+    }
   });
-  if (o.postprocess) propagate_reliable_disparities(disparity, left, o.reliability);
-  return disparity;
+  if (o.postprocess) propagate_reliable_disparities(v.left, l, o.reliability);
+  if (o.left_right_check) {
+    if (o.postprocess) propagate_reliable_disparities(right_mirrored, lf, o.reliability);
+    cv::flip(right_mirrored, v.right, 1);
+  }
+  return v;
 }
 
 CostOptions cost_options(const MatcherOptions& o) {
@@ -54,8 +80,14 @@ std::string MatcherOptions::validate() const {
 cv::Mat match_view(const cv::Mat& left_gray, const cv::Mat& right_gray,
                    const MatcherOptions& options) {
   require_valid(options, "match_view");
-  const CostVolume volume = bt_cost_volume(left_gray, right_gray, cost_options(options));
-  return disparities_of(volume, left_gray, right_gray, options);
+  OSR_CHECK(left_gray.type() == CV_8UC1 && right_gray.type() == CV_8UC1 &&
+                left_gray.size() == right_gray.size(),
+            "match_view: CV_8UC1 images of one size");
+  OSR_CHECK(options.max_disparity < left_gray.cols,
+            "match_view: max_disparity must be less than the image width");
+  MatcherOptions one_view = options;
+  one_view.left_right_check = false;
+  return match_views(left_gray, right_gray, one_view).left;
 }
 
 cv::Mat match_stereo(const cv::Mat& left, const cv::Mat& right, const MatcherOptions& options) {
@@ -64,18 +96,12 @@ cv::Mat match_stereo(const cv::Mat& left, const cv::Mat& right, const MatcherOpt
   OSR_CHECK(options.max_disparity < left.cols,
             "match_stereo: max_disparity must be less than the image width");
   const cv::Mat l = to_gray(left), r = to_gray(right);
-  const CostVolume volume = bt_cost_volume(l, r, cost_options(options));
-  cv::Mat disparity = disparities_of(volume, l, r, options);
+  Views views = match_views(l, r, options);
+  cv::Mat& disparity = views.left;
   if (options.left_right_check) {
-    cv::Mat lf, rf;
-    cv::flip(r, lf, 1);
-    cv::flip(l, rf, 1);
-    cv::Mat right_view;
-    cv::flip(disparities_of(mirrored_right_view(volume, options.threads), lf, rf, options),
-             right_view, 1);
     for (int y = 0; y < disparity.rows; ++y) {
       auto* dl = disparity.ptr<std::int16_t>(y);
-      const auto* dr = right_view.ptr<std::int16_t>(y);
+      const auto* dr = views.right.ptr<std::int16_t>(y);
       for (int x = 0; x < disparity.cols; ++x) {
         const int xr = x - dl[x];
         if (xr < 0 || std::abs(dr[xr] - dl[x]) > options.left_right_tolerance) dl[x] = 0;
