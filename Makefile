@@ -7,6 +7,7 @@ BENCHES :=
 BENCHES += lrf
 BENCHES += sim
 BENCHES += detect
+BENCHES += stereo
 
 all: build
 

@@ -37,3 +37,7 @@ if(OSR_BUILD_PCL_BENCH)
   target_link_libraries(osr_cli PRIVATE osr_pcl_baseline)
   target_compile_definitions(osr_cli PRIVATE OSR_HAVE_PCL=1)
 endif()
+
+# Birchfield–Tomasi stereo (issue 13).
+target_sources(osr_cli PRIVATE cmd_stereo.cpp cmd_eval_stereo.cpp cmd_bench_stereo.cpp)
+target_link_libraries(osr_cli PRIVATE osr_stereo)

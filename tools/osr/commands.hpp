@@ -27,4 +27,9 @@ void add_bench_detect_command(CLI::App& bench);
 void add_sim_command(CLI::App& app);
 void add_bench_sim_command(CLI::App& bench);
 
+// osr stereo (cmd_stereo.cpp); osr eval stereo; osr bench stereo (issue 13).
+void add_stereo_command(CLI::App& app);
+void add_eval_stereo_command(CLI::App& eval);
+void add_bench_stereo_command(CLI::App& bench);
+
 }  // namespace osr::tools

@@ -13,8 +13,12 @@ osr_add_library(eval
     scan_eval.cpp
     scan_evaluation.cpp
     simulator_templates.cpp
+    sim_stereo_pair.cpp
+    stereo_baselines.cpp
+    stereo_bench.cpp
+    stereo_eval.cpp
   DEPS osr_core osr_geometry osr_lrf osr_cloud osr_vision osr_head osr_sim osr_io
-       osr_synthetic nlohmann_json::nlohmann_json ${OSR_FFTW3F_LIBRARY} Threads::Threads)
+       osr_synthetic osr_stereo nlohmann_json::nlohmann_json ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_eval PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
 
 osr_add_test(eval_test
