@@ -20,6 +20,8 @@ osr_add_test(stereo_test
   SOURCES
     bt_cost_test.cpp
     bt_matcher_test.cpp
+    rectification_test.cpp
+    stereo_bad_options_test.cpp
     stereo_test_util.cpp
     target_position_test.cpp
   DEPS osr_stereo osr_sim osr_io)

@@ -72,61 +72,84 @@ void match_scanline(const std::uint16_t* cost, int width, int disparities, int w
 
   std::int32_t best = kInf;
   int best_x = 0, best_d = 0;
+  std::vector<std::int32_t>& suffix = ws.suffix;
+  std::vector<std::int32_t>& suffix_d = ws.suffix_d;
+  suffix.resize(d1);
+  suffix_d.resize(d1);
   for (int x = 0; x < w; ++x) {
-    const std::uint16_t* c = cost + static_cast<std::size_t>(x) * d1;
-    std::uint8_t* mv = ws.move.data() + static_cast<std::size_t>(x) * d1;
-    std::uint8_t* rsrc = ws.right_src.data() + static_cast<std::size_t>(x) * d1;
-    std::int16_t* dsrc = ws.diag_src.data() + static_cast<std::size_t>(x) * d1;
+    // Distinct arrays: __restrict lets the compiler keep values in registers and vectorise.
+    const std::uint16_t* __restrict c = cost + static_cast<std::size_t>(x) * d1;
+    std::uint8_t* __restrict mv = ws.move.data() + static_cast<std::size_t>(x) * d1;
+    std::uint8_t* __restrict rsrc = ws.right_src.data() + static_cast<std::size_t>(x) * d1;
+    std::int16_t* __restrict dsrc = ws.diag_src.data() + static_cast<std::size_t>(x) * d1;
     const int dmax = std::min(d1 - 1, x);  // x − d ≥ 0
+    const std::int32_t* __restrict mp = ws.m_prev.data();
+    const std::int32_t* __restrict mp2 = ws.m_prev2.data();
+    const std::int32_t* __restrict dp = ws.diag_prev.data();
+    const std::int32_t* __restrict dsp = ws.diag_src_prev.data();
+    std::int32_t* __restrict dc = ws.diag_cur.data();
+    std::int32_t* __restrict dsc = ws.diag_src_cur.data();
+    std::int32_t* __restrict mc = ws.m_cur.data();
+    const std::int32_t* __restrict sfx = suffix.data();
+    const std::int32_t* __restrict sfx_d = suffix_d.data();
     // Left occlusions: the running minimum of M along the diagonal ending at (x−2, d−1).
-    ws.diag_cur[0] = kInf;
-    ws.diag_src_cur[0] = -1;
+    dc[0] = kInf;
+    dsc[0] = -1;
     for (int d = 1; d < d1; ++d) {
-      const std::int32_t from_m = ws.m_prev2[d - 1], from_run = ws.diag_prev[d - 1];
-      const bool take_m = from_m <= from_run;
-      ws.diag_cur[d] = take_m ? from_m : from_run;
-      ws.diag_src_cur[d] = take_m ? static_cast<std::int16_t>(x - 2) : ws.diag_src_prev[d - 1];
+      const bool take_m = mp2[d - 1] <= dp[d - 1];
+      dc[d] = take_m ? mp2[d - 1] : dp[d - 1];
+      dsc[d] = take_m ? x - 2 : dsp[d - 1];
     }
     // Right occlusions: suffix minimum over d' > d of M(x−1, d'), where the right image varies
     // at the last matched right pixel x−1−d'.
-    std::int32_t suffix = kInf;
-    int suffix_d = 0;
-    const bool left_var = ws.var_left[x] != 0;
-    const std::int32_t start_base = occ * (x > 0 ? 1 : 0);
+    std::int32_t run = kInf, run_d = 0;
     for (int d = d1 - 1; d >= 0; --d) {
-      std::int32_t m = kInf;
-      if (d <= dmax) {
-        std::int32_t cand = start_base + (x - d > 0 ? occ : 0);
-        std::uint8_t how = kStart;
-        if (ws.m_prev[d] < cand) {
-          cand = ws.m_prev[d];
-          how = kMatch;
-        }
-        if (left_var && ws.diag_cur[d] + occ < cand) {
-          cand = ws.diag_cur[d] + occ;
-          how = kLeftOcclusion;
-          dsrc[d] = ws.diag_src_cur[d];
-        }
-        if (suffix + occ < cand) {
-          cand = suffix + occ;
-          how = kRightOcclusion;
-          rsrc[d] = static_cast<std::uint8_t>(suffix_d);
-        }
-        mv[d] = how;
-        m = cand + c[d] - reward;
-        const std::int32_t end = m + occ * ((x < w - 1 ? 1 : 0) + (x - d < w - 1 ? 1 : 0));
-        if (end < best) {
-          best = end;
+      suffix[d] = run;
+      suffix_d[d] = run_d;
+      const bool joins = d <= x - 1 && ws.var_right[std::max(0, x - 1 - d)] && mp[d] < run;
+      run = joins ? mp[d] : run;
+      run_d = joins ? d : run_d;
+    }
+    const std::int32_t left_gate = ws.var_left[x] ? 0 : kInf;
+    const std::int32_t start_x = occ * (x > 0 ? 1 : 0);
+    std::int32_t column_best = kInf;
+    int column_best_d = 0;
+    for (int d = 0; d <= dmax; ++d) {
+      std::int32_t cand = start_x + (x - d > 0 ? occ : 0);
+      std::uint8_t how = kStart;
+      const bool match = mp[d] < cand;
+      cand = match ? mp[d] : cand;
+      how = match ? std::uint8_t{kMatch} : how;
+      const std::int32_t left_occ = dc[d] + occ + left_gate;
+      const bool left = left_occ < cand;
+      cand = left ? left_occ : cand;
+      how = left ? std::uint8_t{kLeftOcclusion} : how;
+      const std::int32_t right_occ = sfx[d] + occ;
+      const bool right = right_occ < cand;
+      cand = right ? right_occ : cand;
+      how = right ? std::uint8_t{kRightOcclusion} : how;
+      mv[d] = how;
+      dsrc[d] = static_cast<std::int16_t>(dsc[d]);
+      rsrc[d] = static_cast<std::uint8_t>(sfx_d[d]);
+      mc[d] = cand + c[d] - reward;
+    }
+    for (int d = dmax + 1; d < d1; ++d) mc[d] = kInf;
+    for (int d = 0; d <= dmax; ++d) column_best = std::min(column_best, mc[d]);
+    while (mc[column_best_d] != column_best) ++column_best_d;
+    // Ending here leaves left pixels x+1 … (one run) and right pixels x−d+1 … (another).
+    if (x < w - 1) {
+      if (column_best + 2 * occ < best) {
+        best = column_best + 2 * occ;
+        best_x = x;
+        best_d = column_best_d;
+      }
+    } else {
+      for (int d = 0; d <= dmax; ++d)
+        if (mc[d] + (d > 0 ? occ : 0) < best) {
+          best = mc[d] + (d > 0 ? occ : 0);
           best_x = x;
           best_d = d;
         }
-      }
-      ws.m_cur[d] = m;
-      // M(x−1, d) joins the suffix for the next smaller d.
-      if (x >= 1 && d <= x - 1 && ws.var_right[x - 1 - d] && ws.m_prev[d] < suffix) {
-        suffix = ws.m_prev[d];
-        suffix_d = d;
-      }
     }
     std::swap(ws.m_prev2, ws.m_prev);
     std::swap(ws.m_prev, ws.m_cur);

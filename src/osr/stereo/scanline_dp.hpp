@@ -23,7 +23,7 @@ struct ScanlineOptions {
 // Scratch memory of match_scanline, reused between rows of one thread.
 struct ScanlineWorkspace {
   std::vector<std::int32_t> m_prev, m_prev2, m_cur, diag_prev, diag_cur;
-  std::vector<std::int16_t> diag_src_prev, diag_src_cur;
+  std::vector<std::int32_t> diag_src_prev, diag_src_cur, suffix, suffix_d;
   std::vector<std::uint8_t> move, right_src, var_left, var_right;
   std::vector<std::int16_t> diag_src;
 };
