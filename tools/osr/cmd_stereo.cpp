@@ -41,13 +41,13 @@ void run(const StereoCmd& o) {
                          "is " + std::to_string(right.cols) + "x" + std::to_string(right.rows) +
                              " but " + o.left + " is " + std::to_string(left.cols) + "x" +
                              std::to_string(left.rows));
-  if (o.max_disparity > 255)
-    throw io::InputError("--max-disparity", "",
-                         std::to_string(o.max_disparity) + " is more than the matcher's 255");
   if (o.max_disparity >= left.cols)
     throw io::InputError("--max-disparity", "",
                          std::to_string(o.max_disparity) + " must be less than the image width " +
                              std::to_string(left.cols));
+  if (o.max_disparity > 255)
+    throw io::InputError("--max-disparity", "",
+                         std::to_string(o.max_disparity) + " is more than the matcher's 255");
   const geometry::HeadGeometry head = o.head.load_head();
   const auto t0 = std::chrono::steady_clock::now();
   cv::Mat l = left, r = right;
@@ -134,7 +134,7 @@ void add_stereo_command(CLI::App& app) {
   if (auto* config = cmd->get_option_no_throw("--config")) rect->excludes(config);
   cmd->add_option("--max-disparity", o->max_disparity,
                   "largest disparity searched, px (at most 255, less than the image width)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "disparity PNG (16-bit, disparity x scale, 0 = unknown)");
   cmd->add_option("--scale", o->scale, "disparity scale of the PNG")
