@@ -1,6 +1,6 @@
 # Tests that cross modules or run the osr program.
 osr_add_test(cli_test
-  SOURCES cli_test.cpp
+  SOURCES cli_test.cpp stereo_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(cli_test osr_cli)
