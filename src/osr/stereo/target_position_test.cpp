@@ -39,7 +39,8 @@ TEST(TargetPositionTest, BottleCentreWithinTenMillimetresFromHalfAMetreToTwo) {
   const struct {
     std::uint64_t seed;
     double near, far;
-  } cases[] = {{3, 0.5, 0.8}, {5, 1.7, 2.0}};
+    int max_disparity;  // the bottle's and its floor ring's: f·B/Z ≈ 65 px·m / Z
+  } cases[] = {{3, 0.5, 0.8, 127}, {5, 1.7, 2.0, 63}};
   for (const auto& c : cases) {
     const sim::Scene scene = one_bottle(c.seed, c.near, c.far);
     sim::CameraOptions camera;
@@ -51,7 +52,7 @@ TEST(TargetPositionTest, BottleCentreWithinTenMillimetresFromHalfAMetreToTwo) {
     ASSERT_TRUE(truth.objects[0].box_left.has_value());
     const RectifiedPair pair = rectifier.rectify(images.left.bgr, images.right.bgr);
     MatcherOptions o;
-    o.max_disparity = 127;
+    o.max_disparity = c.max_disparity;
     const cv::Mat disparity = match_stereo(pair.left, pair.right, o);
 
     const auto m = measure_target(disparity, rectifier.geometry(),
