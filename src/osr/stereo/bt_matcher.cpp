@@ -83,6 +83,7 @@ cv::Mat match_view(const cv::Mat& left_gray, const cv::Mat& right_gray,
   OSR_CHECK(left_gray.type() == CV_8UC1 && right_gray.type() == CV_8UC1 &&
                 left_gray.size() == right_gray.size(),
             "match_view: CV_8UC1 images of one size");
+  OSR_CHECK(left_gray.cols <= 32767, "match_view: images at most 32767 pixels wide");
   OSR_CHECK(options.max_disparity < left_gray.cols,
             "match_view: max_disparity must be less than the image width");
   MatcherOptions one_view = options;
@@ -93,6 +94,7 @@ cv::Mat match_view(const cv::Mat& left_gray, const cv::Mat& right_gray,
 cv::Mat match_stereo(const cv::Mat& left, const cv::Mat& right, const MatcherOptions& options) {
   require_valid(options, "match_stereo");
   OSR_CHECK(left.size() == right.size(), "match_stereo: images must be of one size");
+  OSR_CHECK(left.cols <= 32767, "match_stereo: images at most 32767 pixels wide");
   OSR_CHECK(options.max_disparity < left.cols,
             "match_stereo: max_disparity must be less than the image width");
   const cv::Mat l = to_gray(left), r = to_gray(right);
