@@ -38,6 +38,10 @@ if(OSR_BUILD_PCL_BENCH)
   target_compile_definitions(osr_cli PRIVATE OSR_HAVE_PCL=1)
 endif()
 
+# Birchfield–Tomasi stereo (issue 13).
+target_sources(osr_cli PRIVATE cmd_stereo.cpp cmd_eval_stereo.cpp cmd_bench_stereo.cpp)
+target_link_libraries(osr_cli PRIVATE osr_stereo)
+
 # Every subcommand includes CLI11 (header-only: each translation unit compiles the whole
 # library) and nlohmann-json; building the subcommands in batches compiles them once per
 # batch instead of once per file, which halves the tool's share of a fresh build.

@@ -1,0 +1,165 @@
+#include "osr/stereo/bt_cost.hpp"
+
+#include <algorithm>
+
+#include "osr/core/error.hpp"
+#include "osr/stereo/detail/parallel_rows.hpp"
+
+namespace osr::stereo {
+namespace {
+
+// Raw (window 1) costs of one row into out[x·D1 + d].
+void row_costs(const std::uint8_t* left, const std::uint8_t* right, int width, int d1,
+               std::vector<std::uint8_t>& lo_l, std::vector<std::uint8_t>& hi_l,
+               std::vector<std::uint8_t>& lo_r, std::vector<std::uint8_t>& hi_r,
+               std::uint8_t* out) {
+  half_pixel_ranges(left, width, lo_l.data(), hi_l.data());
+  half_pixel_ranges(right, width, lo_r.data(), hi_r.data());
+  for (int x = 0; x < width; ++x) {
+    const int il = left[x], ll = lo_l[x], hl = hi_l[x];
+    std::uint8_t* c = out + static_cast<std::size_t>(x) * d1;
+    for (int d = 0; d < d1; ++d) {
+      const int xr = std::max(0, x - d);
+      const int a = bt_outside(il, lo_r[xr], hi_r[xr]);
+      const int b = bt_outside(right[xr], ll, hl);
+      c[d] = static_cast<std::uint8_t>(std::min(a, b));
+    }
+  }
+}
+
+}  // namespace
+
+std::string CostOptions::validate() const {
+  if (max_disparity < 1 || max_disparity > 255) return "max_disparity must be in [1, 255]";
+  if (radius < 0 || radius > 7) return "radius must be in [0, 7]";
+  if (threads < 1) return "threads must be >= 1";
+  return "";
+}
+
+void half_pixel_ranges(const std::uint8_t* row, int width, std::uint8_t* lo, std::uint8_t* hi) {
+  for (int x = 0; x < width; ++x) {
+    const int c = row[x];
+    const int left = x > 0 ? row[x - 1] : c, right = x + 1 < width ? row[x + 1] : c;
+    // I⁻ and I⁺ are the half-way values; with integer grey levels, round outward so the
+    // interval never shrinks.
+    const int minus_lo = (c + left) >> 1, minus_hi = (c + left + 1) >> 1;
+    const int plus_lo = (c + right) >> 1, plus_hi = (c + right + 1) >> 1;
+    lo[x] = static_cast<std::uint8_t>(std::min({c, minus_lo, plus_lo}));
+    hi[x] = static_cast<std::uint8_t>(std::max({c, minus_hi, plus_hi}));
+  }
+}
+
+int bt_dissimilarity(const std::uint8_t* left, const std::uint8_t* right, int width, int xl,
+                     int xr) {
+  OSR_CHECK(xl >= 0 && xl < width && xr >= 0 && xr < width,
+            "bt_dissimilarity: pixels must lie on the scanline");
+  // The range of the interpolated line within half a pixel of x, from its three pixels.
+  auto range = [width](const std::uint8_t* row, int x, int& lo, int& hi) {
+    const std::uint8_t three[3] = {row[std::max(0, x - 1)], row[x],
+                                   row[std::min(width - 1, x + 1)]};
+    std::uint8_t lo3[3], hi3[3];
+    half_pixel_ranges(three, 3, lo3, hi3);
+    lo = lo3[1];
+    hi = hi3[1];
+  };
+  int lo_r, hi_r, lo_l, hi_l;
+  range(right, xr, lo_r, hi_r);
+  range(left, xl, lo_l, hi_l);
+  return std::min(bt_outside(left[xl], lo_r, hi_r), bt_outside(right[xr], lo_l, hi_l));
+}
+
+CostRowStream::CostRowStream(const cv::Mat& left, const cv::Mat& right, const CostOptions& options)
+    : left_(left),
+      right_(right),
+      w_(left.cols),
+      h_(left.rows),
+      d1_(options.max_disparity + 1),
+      r_(options.radius),
+      raw_(static_cast<std::size_t>(2 * options.radius + 1) * left.cols * d1_),
+      slot_row_(static_cast<std::size_t>(2 * options.radius + 1), -1),
+      lo_l_(left.cols),
+      hi_l_(left.cols),
+      lo_r_(left.cols),
+      hi_r_(left.cols),
+      column_sum_(static_cast<std::size_t>(left.cols) * d1_),
+      out_(static_cast<std::size_t>(left.cols) * d1_) {}
+
+const std::uint8_t* CostRowStream::raw_row(int y) {
+  const int slot = y % (2 * r_ + 1);
+  std::uint8_t* dst = raw_.data() + static_cast<std::size_t>(slot) * w_ * d1_;
+  if (slot_row_[static_cast<std::size_t>(slot)] != y) {
+    row_costs(left_.ptr<std::uint8_t>(y), right_.ptr<std::uint8_t>(y), w_, d1_, lo_l_, hi_l_, lo_r_,
+              hi_r_, dst);
+    slot_row_[static_cast<std::size_t>(slot)] = y;
+  }
+  return dst;
+}
+
+const std::uint16_t* CostRowStream::row(int y) {
+  const std::size_t n = column_sum_.size();
+  // Vertical sum of 2r+1 rows (clamped at the borders), then horizontal.
+  std::fill(column_sum_.begin(), column_sum_.end(), 0);
+  for (int k = -r_; k <= r_; ++k) {
+    const std::uint8_t* src = raw_row(std::clamp(y + k, 0, h_ - 1));
+    for (std::size_t i = 0; i < n; ++i)
+      column_sum_[i] = static_cast<std::uint16_t>(column_sum_[i] + src[i]);
+  }
+  if (r_ == 0) return column_sum_.data();
+  for (int x = 0; x < w_; ++x) {
+    std::uint16_t* o = out_.data() + static_cast<std::size_t>(x) * d1_;
+    std::fill(o, o + d1_, 0);
+    for (int j = -r_; j <= r_; ++j) {
+      const std::uint16_t* s =
+          column_sum_.data() + static_cast<std::size_t>(std::clamp(x + j, 0, w_ - 1)) * d1_;
+      for (int d = 0; d < d1_; ++d) o[d] = static_cast<std::uint16_t>(o[d] + s[d]);
+    }
+  }
+  return out_.data();
+}
+
+void mirror_cost_row(const std::uint16_t* src, int w, int d1, std::uint16_t* dst) {
+  for (int xm = 0; xm < w; ++xm)
+    for (int d = 0; d < d1; ++d) {
+      // Right pixel xr = W−1−xm matched with left pixel xr + d; beyond the image: clamp.
+      const int xl = std::min(w - 1, w - 1 - xm + d);
+      dst[static_cast<std::size_t>(xm) * d1 + d] = src[static_cast<std::size_t>(xl) * d1 + d];
+    }
+}
+
+CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostOptions& options) {
+  require_valid(options, "bt_cost_volume");
+  OSR_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1,
+            "bt_cost_volume: images must be CV_8UC1");
+  OSR_CHECK(left.size() == right.size(), "bt_cost_volume: images must be of one size");
+  OSR_CHECK(options.max_disparity < left.cols,
+            "bt_cost_volume: max_disparity must be less than the image width");
+  const int w = left.cols, h = left.rows, d1 = options.max_disparity + 1;
+  const std::size_t row_size = static_cast<std::size_t>(w) * d1;
+  CostVolume v;
+  v.width = w;
+  v.height = h;
+  v.disparities = d1;
+  v.window_area = (2 * options.radius + 1) * (2 * options.radius + 1);
+  v.cost.resize(row_size * h);
+  detail::parallel_bands(h, options.threads, [&](int y0, int y1) {
+    CostRowStream stream(left, right, options);
+    for (int y = y0; y < y1; ++y) {
+      const std::uint16_t* row = stream.row(y);
+      std::copy(row, row + row_size, v.cost.begin() + static_cast<std::ptrdiff_t>(row_size * y));
+    }
+  });
+  return v;
+}
+
+CostVolume mirrored_right_view(const CostVolume& left_view, int threads) {
+  CostVolume m = left_view;
+  const int w = left_view.width, d1 = left_view.disparities;
+  detail::parallel_bands(left_view.height, threads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      mirror_cost_row(left_view.row(y), w, d1,
+                      m.cost.data() + static_cast<std::size_t>(y) * w * d1);
+  });
+  return m;
+}
+
+}  // namespace osr::stereo
