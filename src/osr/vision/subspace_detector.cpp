@@ -120,12 +120,22 @@ TemplateMatch nearest_template(const EigenModel& model, const cv::Mat& gray, int
     for (int j = 0; j < n; ++j) c += static_cast<double>(u[j]) * p[j];
     a[i] = c / std::sqrt(pp);
   }
+  // Rank by the cosine of a and c_l, not by aᵀc_l: the raw product favours templates that lie
+  // well inside the subspace (large ‖c_l‖), so a training template itself could lose to another.
   TemplateMatch best;
+  double best_cosine = -2;
   for (int l = 0; l < model.templates; ++l) {
     const float* c = model.template_coefficients.data() + static_cast<size_t>(l) * kk;
-    double ncc = 0;
-    for (int i = 0; i < kk; ++i) ncc += a[i] * c[i];
-    if (best.index < 0 || ncc > best.ncc) best = {l, ncc};
+    double ncc = 0, cc = 0;
+    for (int i = 0; i < kk; ++i) {
+      ncc += a[i] * c[i];
+      cc += static_cast<double>(c[i]) * c[i];
+    }
+    const double cosine = cc > 0 ? ncc / std::sqrt(cc) : -1;  // ‖a‖ is common to every l
+    if (best.index < 0 || cosine > best_cosine) {
+      best = {l, ncc};
+      best_cosine = cosine;
+    }
   }
   return best;
 }

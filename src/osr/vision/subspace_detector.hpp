@@ -96,9 +96,11 @@ size_t detector_memory_bytes(const EigenModel& model, cv::Size frame_size,
                              const DetectorOptions& options);
 
 // The training template most like the patch whose top-left pixel is (x, y) in a CV_8UC1 image,
-// by normalised correlation approximated in the subspace: the patch normalised as the templates
-// were (p̂), a = Uᵀp̂, NCC(p̂, t_l) ≈ aᵀc_l with c_l = Uᵀt_l the stored coefficients (exact when
-// t_l lies in the subspace). index −1 for a flat patch.
+// in the subspace: the patch normalised as the templates were (p̂), a = Uᵀp̂, c_l = Uᵀt_l the
+// stored coefficients; templates ranked by the cosine aᵀc_l / (‖a‖‖c_l‖) of the two projections
+// (a template pasted as it is returns itself), and ncc = aᵀc_l of the best, the normalised
+// correlation NCC(p̂, t_l) approximated in the subspace (exact when t_l lies in it).
+// index −1 for a flat patch.
 struct TemplateMatch {
   int index = -1;
   double ncc = 0;  // aᵀc_l of the best template

@@ -105,6 +105,46 @@ TEST(SubspaceDetectorTest, FindsPastedTemplateAtKnownPlaceAndScale) {
   }
 }
 
+// A training template pasted as it is (background 0 included) on plain noise: the patch's
+// projection is the template's own coefficients, so the nearest template must be itself, and
+// the detection's box its object box. Ranked by the raw aᵀc_l, a template well inside the
+// subspace (large ‖c_m‖) wins instead and reports its own, different object box.
+cv::Mat noise_frame(cv::Size size, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(110, 25);
+  cv::Mat frame(size, CV_8UC1);
+  for (int r = 0; r < frame.rows; ++r)
+    for (int c = 0; c < frame.cols; ++c)
+      frame.at<unsigned char>(r, c) = cv::saturate_cast<unsigned char>(noise(rng));
+  return frame;
+}
+
+TEST(SubspaceDetectorTest, PastedTemplateOnNoiseReturnsItsOwnIndexAndBox) {
+  const cv::Point at(61, 47);
+  for (int k : {3, 5, 8, 12, 20}) {
+    const auto set = testing::trained_set(4, 12, k);
+    const cv::Mat frame = noise_frame({320, 240}, 23);
+    for (int l = 0; l < set.model.templates; ++l) {
+      cv::Mat pasted = frame.clone();
+      synthetic::paste_template(pasted, set.templates[l], at, 1.0, true);
+      EXPECT_EQ(nearest_template(set.model, pasted, at.x, at.y).index, l)
+          << "K " << k << ", template " << l;
+    }
+  }
+  // Through the detector, boxes included.
+  const auto set = testing::trained_set(4, 12, 5);
+  const int l = 7;
+  cv::Mat frame = noise_frame({320, 240}, 29);
+  synthetic::paste_template(frame, set.templates[l], at, 1.0, true);
+  SubspaceDetector det(set.model, frame.size(), single_scale());
+  const auto found = det.detect(frame);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.front().template_index, l);
+  const float* b = set.model.template_boxes.data() + 4 * l;
+  const cv::Rect2d object(at.x + b[0], at.y + b[1], b[2], b[3]);
+  EXPECT_GT(intersection_over_union(found.front().box, object), 0.95);
+}
+
 TEST(SubspaceDetectorTest, SecondTestKeepsTheTemplateAndDropsWeakerMatches) {
   const auto set = testing::trained_set(3, 12, 20);
   std::mt19937_64 rng(17);
