@@ -16,7 +16,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(tinyxml2 REQUIRED)  # io: the Pascal-VOC reader
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml objdetect)
 find_package(Threads REQUIRED)
 if(OSR_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -29,3 +29,8 @@ target_link_libraries(osr_io PUBLIC osr_vision opencv_core PRIVATE opencv_imgcod
 osr_add_test(io_vision_test
   SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp
   DEPS osr_io osr_synthetic)
+
+# The litter cascade's model file (issue 11).
+target_sources(osr_io PRIVATE cascade_model_file.cpp)
+target_link_libraries(osr_io PRIVATE nlohmann_json::nlohmann_json)
+target_sources(io_vision_test PRIVATE cascade_model_file_test.cpp)

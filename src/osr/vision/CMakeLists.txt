@@ -8,7 +8,10 @@ osr_add_library(vision
     eigen_model.cpp
     subspace_detector.cpp
     template_cutting.cpp
-  DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc
+    litter_proposals.cpp
+    litter_verifier.cpp
+    litter_cascade.cpp
+  DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc opencv_ml opencv_objdetect
   PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_vision PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
 
@@ -19,4 +22,5 @@ osr_add_test(vision_test
     eigen_model_test.cpp
     subspace_detector_test.cpp
     template_cutting_test.cpp
+    litter_cascade_test.cpp
   DEPS osr_vision osr_synthetic)

@@ -1,0 +1,90 @@
+#include "osr/io/cascade_model_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "osr/io/config_error.hpp"
+#include "osr/io/eigen_model_file.hpp"
+#include "osr/synthetic/synthetic_bottles.hpp"
+
+namespace osr::io {
+namespace {
+
+// A verifier trained on random rows: enough to test the file, not detection.
+vision::LitterCascadeModel tiny_model() {
+  vision::VerifierOptions o;
+  o.trees = 5;
+  o.max_depth = 4;
+  const int n = 40, len = vision::LitterVerifier::feature_length(o);
+  cv::Mat rows(n, len, CV_32F);
+  cv::randu(rows, 0, 1);
+  std::vector<int> labels(n);
+  for (int i = 0; i < n; ++i) {
+    labels[i] = i % 4;
+    rows.at<float>(i, 0) = static_cast<float>(labels[i]);
+  }
+  vision::LitterCascadeModel m;
+  m.verifier = vision::LitterVerifier::train(rows, labels, o);
+  m.trained_on = "random rows";
+  m.options.min_confidence = 0.4;
+  m.options.proposals.ground_windows = {40, 120};
+  return m;
+}
+
+std::string expect_input_error(const std::string& bytes) {
+  try {
+    decode_cascade_model(bytes, "m.osr");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return {};
+}
+
+TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
+  const vision::LitterCascadeModel m = tiny_model();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("osr_cascade_" + std::to_string(getpid())))
+          .string();
+  write_cascade_model(m, path);
+  EXPECT_EQ(model_file_method(path), "cascade");
+  const vision::LitterCascadeModel back = read_cascade_model(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.trained_on, m.trained_on);
+  EXPECT_EQ(back.options.min_confidence, 0.4);
+  EXPECT_EQ(back.options.proposals.ground_windows, (std::vector<int>{40, 120}));
+  EXPECT_EQ(back.verifier.options().trees, 5);
+  cv::Mat row(1, vision::LitterVerifier::feature_length(m.verifier.options()), CV_32F);
+  cv::randu(row, 0, 1);
+  row.at<float>(0, 0) = 2;
+  EXPECT_DOUBLE_EQ(back.verifier.classify_features(row).confidence,
+                   m.verifier.classify_features(row).confidence);
+}
+
+TEST(CascadeModelFileTest, CorruptTruncatedAndWrongMethodFilesGiveOneClearError) {
+  const std::string bytes = encode_cascade_model(tiny_model());
+  EXPECT_NE(expect_input_error(bytes.substr(0, bytes.size() / 2)).find("truncated"),
+            std::string::npos);
+  EXPECT_NE(expect_input_error(bytes.substr(0, 10)).find("truncated"), std::string::npos);
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x20;
+  EXPECT_NE(expect_input_error(flipped).find("hash"), std::string::npos);
+  EXPECT_NE(expect_input_error("not a model at all").find("OSRCASCD"), std::string::npos);
+  std::string version = bytes;
+  version[8] = 9;
+  EXPECT_NE(expect_input_error(version).find("version"), std::string::npos);
+  // An eigenspace model handed to the cascade reader says so.
+  vision::TrainingOptions t;
+  t.k = 3;
+  const auto r = vision::train_eigen_model(synthetic::synthetic_template_set(2, 4), t);
+  ASSERT_TRUE(r.model);
+  EXPECT_NE(expect_input_error(encode_eigen_model(*r.model)).find("eigenspace"), std::string::npos);
+  EXPECT_THROW(read_cascade_model("/nonexistent/model.osr"), InputError);
+}
+
+}  // namespace
+}  // namespace osr::io

@@ -1,0 +1,40 @@
+#pragma once
+// The default litter detector (issue 11): cheap proposals (litter_proposals.hpp), each scored by
+// the trained verifier (litter_verifier.hpp), then non-maximum suppression. Every detection
+// carries its kind, its box (the proposal's, tight around the blob) and a confidence.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "osr/vision/litter_proposals.hpp"
+#include "osr/vision/litter_verifier.hpp"
+
+namespace osr::vision {
+
+struct CascadeOptions {
+  ProposalOptions proposals;
+  double min_confidence = 0.5;  // verifier's litter vote share to keep a detection
+  double nms_iou = 0.3;         // a detection overlapping a more confident one by more: dropped
+  int max_detections = 50;
+  std::string validate() const;
+};
+
+struct LitterDetection {
+  cv::Rect2d box;
+  LitterKind kind = LitterKind::kBottleLying;
+  double confidence = 0;
+};
+
+// Everything the cascade needs, as `osr train --method cascade` writes it (io/cascade_model_file).
+struct LitterCascadeModel {
+  CascadeOptions options;
+  LitterVerifier verifier;  // trained, with its VerifierOptions
+  std::string trained_on;   // for a person: which data made it
+};
+
+// Detections in a CV_8UC3 BGR frame, most confident first. The verifier must be trained.
+std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                           const CascadeOptions& options);
+
+}  // namespace osr::vision

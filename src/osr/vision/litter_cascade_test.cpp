@@ -1,0 +1,130 @@
+#include "osr/vision/litter_cascade.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "osr/vision/subspace_detector.hpp"
+
+namespace osr::vision {
+namespace {
+
+// A grey, grainy ground with one bright elongated "bottle", one red "can" and a dark
+// "shadow" band beside the bottle; fixed by the seed.
+struct ToyScene {
+  cv::Mat bgr;
+  cv::Rect bottle, can, shadow;
+};
+
+ToyScene toy_scene(std::uint64_t seed, cv::Point shift = {0, 0}) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> grain(0, 6);
+  ToyScene s;
+  s.bgr.create(240, 320, CV_8UC3);
+  for (int r = 0; r < s.bgr.rows; ++r)
+    for (int c = 0; c < s.bgr.cols; ++c) {
+      const double g = 100 + 0.1 * r + grain(rng);
+      s.bgr.at<cv::Vec3b>(r, c) =
+          cv::Vec3b(cv::saturate_cast<uchar>(g + 5), cv::saturate_cast<uchar>(g),
+                    cv::saturate_cast<uchar>(g - 5));
+    }
+  s.bottle = cv::Rect(40 + shift.x, 60 + shift.y, 70, 22);
+  s.shadow = cv::Rect(40 + shift.x, 84 + shift.y, 70, 14);
+  s.can = cv::Rect(200 - shift.x, 150 - shift.y, 20, 30);
+  cv::ellipse(
+      s.bgr,
+      cv::RotatedRect(cv::Point2f(s.bottle.x + 35.f, s.bottle.y + 11.f), cv::Size2f(69, 21), 0),
+      cv::Scalar(225, 230, 235), cv::FILLED);
+  cv::rectangle(s.bgr, s.shadow, cv::Scalar(55, 55, 55), cv::FILLED);
+  cv::rectangle(s.bgr, s.can, cv::Scalar(40, 40, 200), cv::FILLED);
+  return s;
+}
+
+double best_iou(const std::vector<cv::Rect>& boxes, const cv::Rect& truth) {
+  double best = 0;
+  for (const cv::Rect& b : boxes) best = std::max(best, intersection_over_union(b, truth));
+  return best;
+}
+
+TEST(LitterProposalsTest, EveryObjectOfAFixedSceneGetsATightBox) {
+  const ToyScene s = toy_scene(1);
+  const auto boxes = litter_proposals(s.bgr);
+  EXPECT_GT(best_iou(boxes, s.bottle), 0.7);  // the bright bottle without its dark shadow
+  EXPECT_GT(best_iou(boxes, s.can), 0.7);     // the colourful can
+  EXPECT_LT(boxes.size(), 60u);               // proposals, not a sliding window
+}
+
+TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
+  ToyScene s = toy_scene(2);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> grain(0, 6);
+  for (int r = 0; r < s.bgr.rows; ++r)
+    for (int c = 0; c < s.bgr.cols; ++c)
+      s.bgr.at<cv::Vec3b>(r, c) =
+          cv::Vec3b::all(cv::saturate_cast<uchar>(100 + 0.1 * r + grain(rng)));
+  EXPECT_LE(litter_proposals(s.bgr).size(), 1u);
+}
+
+// Features of the toy objects (labelled) and of ground and shadow boxes (background).
+void add_samples(const ToyScene& s, const VerifierOptions& o, cv::Mat& rows,
+                 std::vector<int>& labels) {
+  rows.push_back(LitterVerifier::features(s.bgr, s.bottle, o));
+  labels.push_back(static_cast<int>(LitterKind::kBottleLying));
+  rows.push_back(LitterVerifier::features(s.bgr, s.can, o));
+  labels.push_back(static_cast<int>(LitterKind::kCan));
+  rows.push_back(LitterVerifier::features(s.bgr, s.shadow, o));
+  labels.push_back(0);
+  for (const cv::Rect& g :
+       {cv::Rect(150, 20, 50, 20), cv::Rect(250, 60, 30, 40), cv::Rect(20, 180, 60, 30)}) {
+    rows.push_back(LitterVerifier::features(s.bgr, g, o));
+    labels.push_back(0);
+  }
+}
+
+TEST(LitterVerifierTest, RejectsTheHardNegativesOfAFixedSceneAndKeepsTheLitter) {
+  VerifierOptions o;
+  o.trees = 30;
+  cv::Mat rows;
+  std::vector<int> labels;
+  for (int i = 0; i < 8; ++i) add_samples(toy_scene(10 + i, {3 * i, 2 * i}), o, rows, labels);
+  const LitterVerifier v = LitterVerifier::train(rows, labels, o);
+  const ToyScene test = toy_scene(99, {5, 3});
+  const Verdict bottle = v.classify(test.bgr, test.bottle);
+  EXPECT_EQ(bottle.kind, LitterKind::kBottleLying);
+  EXPECT_GT(bottle.confidence, 0.5);
+  EXPECT_EQ(v.classify(test.bgr, test.can).kind, LitterKind::kCan);
+  EXPECT_LT(v.classify(test.bgr, test.shadow).confidence, 0.5);  // the shadow is not litter
+  EXPECT_LT(v.classify(test.bgr, cv::Rect(150, 20, 50, 20)).confidence, 0.5);
+  // The serialised forest gives the same verdicts.
+  const LitterVerifier back = LitterVerifier::deserialise(v.serialise(), o);
+  EXPECT_DOUBLE_EQ(back.classify(test.bgr, test.bottle).confidence, bottle.confidence);
+  // The cascade finds the two objects, with their kinds, and nothing on the shadow.
+  CascadeOptions co;
+  const auto found = detect_litter(test.bgr, v, co);
+  int bottles = 0, cans = 0;
+  for (const LitterDetection& d : found) {
+    EXPECT_LT(intersection_over_union(d.box, test.shadow), 0.5);
+    if (intersection_over_union(d.box, test.bottle) > 0.5 && d.kind == LitterKind::kBottleLying)
+      ++bottles;
+    if (intersection_over_union(d.box, test.can) > 0.5 && d.kind == LitterKind::kCan) ++cans;
+  }
+  EXPECT_EQ(bottles, 1);
+  EXPECT_EQ(cans, 1);
+}
+
+TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
+  EXPECT_THROW(LitterVerifier::deserialise("%YAML:1.0\nnothing: 1\n", {}), std::runtime_error);
+  VerifierOptions bad;
+  bad.crop_size = 30;
+  EXPECT_FALSE(bad.validate().empty());
+  CascadeOptions c;
+  c.min_confidence = 2;
+  EXPECT_FALSE(c.validate().empty());
+  ProposalOptions p;
+  p.ground_windows.clear();
+  EXPECT_FALSE(p.validate().empty());
+}
+
+}  // namespace
+}  // namespace osr::vision

@@ -1,0 +1,109 @@
+#include "osr/vision/litter_proposals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "osr/core/error.hpp"
+#include "osr/vision/subspace_detector.hpp"
+
+namespace osr::vision {
+
+std::string ProposalOptions::validate() const {
+  if (ground_windows.empty()) return "ground_windows must not be empty";
+  for (int w : ground_windows)
+    if (w < 3) return "every ground window must be >= 3 pixels";
+  if (!(lightness_contrast > 0) || !(colour_contrast > 0))
+    return "lightness_contrast and colour_contrast must be > 0";
+  if (work_width < 16) return "work_width must be >= 16";
+  if (min_side < 1) return "min_side must be >= 1";
+  if (!(max_side_fraction > 0 && max_side_fraction <= 1))
+    return "max_side_fraction must lie in (0, 1]";
+  if (!(dedupe_iou > 0 && dedupe_iou <= 1)) return "dedupe_iou must lie in (0, 1]";
+  return {};
+}
+
+namespace {
+
+// Boxes of the 8-connected regions of `mask` (work pixels), scaled to frame pixels.
+void add_regions(const cv::Mat& mask, double to_frame, cv::Size frame, const ProposalOptions& o,
+                 std::vector<cv::Rect>& out) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const int max_w = static_cast<int>(o.max_side_fraction * frame.width);
+  const int max_h = static_cast<int>(o.max_side_fraction * frame.height);
+  for (int i = 1; i < n; ++i) {
+    const cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect f(static_cast<int>(std::floor(r.x * to_frame)),
+                     static_cast<int>(std::floor(r.y * to_frame)),
+                     static_cast<int>(std::ceil(r.width * to_frame)),
+                     static_cast<int>(std::ceil(r.height * to_frame)));
+    const cv::Rect clipped = f & cv::Rect(0, 0, frame.width, frame.height);
+    if (clipped.width < o.min_side || clipped.height < o.min_side) continue;
+    if (clipped.width > max_w || clipped.height > max_h) continue;
+    out.push_back(clipped);
+  }
+}
+
+}  // namespace
+
+std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions& o) {
+  require_valid(o, "litter_proposals");
+  OSR_CHECK(bgr.type() == CV_8UC3 && !bgr.empty(), "litter_proposals: a BGR 8-bit frame");
+  const double to_work = std::min(1.0, static_cast<double>(o.work_width) / bgr.cols);
+  cv::Mat small, lab;
+  if (to_work < 1)
+    cv::resize(bgr, small, cv::Size(), to_work, to_work, cv::INTER_AREA);
+  else
+    small = bgr;
+  cv::cvtColor(small, lab, cv::COLOR_BGR2Lab);
+  std::vector<cv::Mat> ch;
+  cv::split(lab, ch);
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
+  std::vector<cv::Rect> boxes;
+  for (int window : o.ground_windows) {
+    // Median of a coarser image (a large median kernel on 8-bit data would be slow).
+    const int coarse_step = std::max(1, static_cast<int>(std::lround(window * to_work / 12.0)));
+    std::vector<cv::Mat> ground(3);
+    for (int c = 0; c < 3; ++c) {
+      cv::Mat coarse;
+      cv::resize(
+          ch[c], coarse,
+          cv::Size(std::max(1, small.cols / coarse_step), std::max(1, small.rows / coarse_step)), 0,
+          0, cv::INTER_AREA);
+      cv::medianBlur(coarse, coarse, 13);
+      cv::resize(coarse, ground[c], small.size(), 0, 0, cv::INTER_LINEAR);
+    }
+    cv::Mat dl, da, db;
+    cv::subtract(ch[0], ground[0], dl, cv::noArray(), CV_16S);
+    cv::subtract(ch[1], ground[1], da, cv::noArray(), CV_16S);
+    cv::subtract(ch[2], ground[2], db, cv::noArray(), CV_16S);
+    cv::Mat da_f, db_f, chroma;
+    da.convertTo(da_f, CV_32F);
+    db.convertTo(db_f, CV_32F);
+    cv::magnitude(da_f, db_f, chroma);
+    const double l_th = o.lightness_contrast * 255.0 / 100.0;
+    std::vector<cv::Mat> masks = {dl >= l_th, dl <= -l_th, chroma >= o.colour_contrast};
+    cv::Mat any = masks[0] | masks[2];  // object-like: brighter or more colourful
+    masks.push_back(any);
+    for (cv::Mat& m : masks) {
+      cv::morphologyEx(m, m, cv::MORPH_CLOSE, kernel);
+      add_regions(m, 1.0 / to_work, bgr.size(), o, boxes);
+    }
+  }
+  // Drop repeats (the same blob seen by several masks or windows).
+  std::vector<cv::Rect> unique;
+  for (const cv::Rect& b : boxes) {
+    bool repeat = false;
+    for (const cv::Rect& u : unique)
+      if (intersection_over_union(b, u) >= o.dedupe_iou) {
+        repeat = true;
+        break;
+      }
+    if (!repeat) unique.push_back(b);
+  }
+  return unique;
+}
+
+}  // namespace osr::vision

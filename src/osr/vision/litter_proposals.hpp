@@ -1,0 +1,32 @@
+#pragma once
+// Cheap, recall-first proposals for the litter cascade (issue 11): blobs that stand out from the
+// ground around them in lightness or in colour. The ground is estimated by a median filter far
+// larger than the litter, at two scales; a pixel whose CIELAB colour lies far from that
+// estimate is "not ground". Connected regions of such pixels, found separately for brighter,
+// darker and more colourful pixels (a cast shadow is darker but not more colourful, so a sunlit
+// bottle's box need not swallow its shadow), give the boxes. The trained verifier
+// (litter_verifier.hpp) decides which of them are litter.
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace osr::vision {
+
+struct ProposalOptions {
+  // Ground estimate: median over windows of about these sizes, in frame pixels (one set of
+  // blobs per size; a blob larger than the window would fade into its own ground estimate).
+  std::vector<int> ground_windows = {48, 144};
+  double lightness_contrast = 14;  // |ΔL*| ≥ this (L* 0 … 100 scaled to 0 … 255) marks a pixel
+  double colour_contrast = 12;     // ‖Δ(a*, b*)‖ ≥ this (8-bit Lab units) marks a pixel
+  int work_width = 320;            // the frame is searched at this width (aspect kept)
+  int min_side = 6;                // frame pixels: smaller boxes are dropped
+  double max_side_fraction = 0.6;  // boxes wider or taller than this share of the frame: dropped
+  double dedupe_iou = 0.85;        // a box overlapping an earlier one this much is a repeat
+  std::string validate() const;
+};
+
+// Boxes (frame pixels, x y w h) in a CV_8UC3 BGR frame, in no particular order.
+std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions& options = {});
+
+}  // namespace osr::vision

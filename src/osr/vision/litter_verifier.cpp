@@ -1,0 +1,178 @@
+#include "osr/vision/litter_verifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ml.hpp>
+#include <opencv2/objdetect.hpp>
+#include <stdexcept>
+
+#include "osr/core/error.hpp"
+
+namespace osr::vision {
+
+const char* to_string(LitterKind k) {
+  switch (k) {
+    case LitterKind::kBottleLying:
+      return "bottle_lying";
+    case LitterKind::kBottleStanding:
+      return "bottle_standing";
+    case LitterKind::kCan:
+      return "can";
+    default:
+      return "background";
+  }
+}
+
+std::string VerifierOptions::validate() const {
+  if (crop_size < 16 || crop_size % 8 != 0) return "crop_size must be a multiple of 8, >= 16";
+  if (!(context >= 0 && context <= 2)) return "context must lie in [0, 2]";
+  if (trees < 1) return "trees must be >= 1";
+  if (max_depth < 1) return "max_depth must be >= 1";
+  if (min_sample_count < 1) return "min_sample_count must be >= 1";
+  return {};
+}
+
+namespace {
+
+constexpr int kExtraFeatures = 9;  // Lab contrast (3), Lab spread (3), log aspect, log size, row
+
+cv::HOGDescriptor hog_for(int size) {
+  return cv::HOGDescriptor(cv::Size(size, size), cv::Size(16, 16), cv::Size(8, 8), cv::Size(8, 8),
+                           9);
+}
+
+}  // namespace
+
+struct LitterVerifier::Impl {
+  VerifierOptions options;
+  cv::Ptr<cv::ml::RTrees> forest;
+};
+
+LitterVerifier::LitterVerifier() : impl_(std::make_unique<Impl>()) {}
+LitterVerifier::~LitterVerifier() = default;
+LitterVerifier::LitterVerifier(LitterVerifier&&) noexcept = default;
+LitterVerifier& LitterVerifier::operator=(LitterVerifier&&) noexcept = default;
+
+int LitterVerifier::feature_length(const VerifierOptions& o) {
+  return static_cast<int>(hog_for(o.crop_size).getDescriptorSize()) + kExtraFeatures;
+}
+
+cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
+                                 const VerifierOptions& o) {
+  OSR_CHECK(bgr.type() == CV_8UC3, "LitterVerifier::features: a BGR 8-bit frame");
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect inner = box & frame;
+  OSR_CHECK(inner.area() > 0, "LitterVerifier::features: the box must overlap the frame");
+  const int px = static_cast<int>(std::lround(o.context * box.width));
+  const int py = static_cast<int>(std::lround(o.context * box.height));
+  const cv::Rect outer =
+      cv::Rect(box.x - px, box.y - py, box.width + 2 * px, box.height + 2 * py) & frame;
+  cv::Mat crop, gray;
+  cv::resize(bgr(outer), crop, cv::Size(o.crop_size, o.crop_size), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(crop, gray, cv::COLOR_BGR2GRAY);
+  std::vector<float> hog;
+  hog_for(o.crop_size).compute(gray, hog);
+  // Colour of the box against the ring of context around it.
+  cv::Mat lab;
+  cv::cvtColor(bgr(outer), lab, cv::COLOR_BGR2Lab);
+  cv::Mat ring(outer.size(), CV_8UC1, cv::Scalar(255));
+  ring(cv::Rect(inner.x - outer.x, inner.y - outer.y, inner.width, inner.height)).setTo(0);
+  cv::Scalar in_mean, in_std;
+  cv::meanStdDev(lab(cv::Rect(inner.x - outer.x, inner.y - outer.y, inner.width, inner.height)),
+                 in_mean, in_std);
+  const cv::Scalar ring_mean = cv::countNonZero(ring) > 0 ? cv::mean(lab, ring) : in_mean;
+  cv::Mat row(1, static_cast<int>(hog.size()) + kExtraFeatures, CV_32F);
+  std::copy(hog.begin(), hog.end(), row.ptr<float>());
+  float* extra = row.ptr<float>() + hog.size();
+  for (int c = 0; c < 3; ++c) {
+    extra[c] = static_cast<float>((in_mean[c] - ring_mean[c]) / 255.0);
+    extra[3 + c] = static_cast<float>(in_std[c] / 255.0);
+  }
+  extra[6] = static_cast<float>(std::log(static_cast<double>(box.width) / box.height));
+  extra[7] = static_cast<float>(std::log(std::sqrt(static_cast<double>(box.area())) / bgr.cols));
+  extra[8] = static_cast<float>((box.y + box.height) / static_cast<double>(bgr.rows));
+  return row;
+}
+
+LitterVerifier LitterVerifier::train(const cv::Mat& features, const std::vector<int>& labels,
+                                     const VerifierOptions& o) {
+  require_valid(o, "LitterVerifier::train");
+  OSR_CHECK(features.type() == CV_32F && features.rows == static_cast<int>(labels.size()) &&
+                features.cols == feature_length(o),
+            "LitterVerifier::train: one feature row of the options' length per label");
+  OSR_CHECK(std::count(labels.begin(), labels.end(), 0) > 0 &&
+                std::count(labels.begin(), labels.end(), 0) < static_cast<long>(labels.size()),
+            "LitterVerifier::train: needs background and litter samples");
+  LitterVerifier v;
+  v.impl_->options = o;
+  auto forest = cv::ml::RTrees::create();
+  forest->setMaxDepth(o.max_depth);
+  forest->setMinSampleCount(o.min_sample_count);
+  forest->setCalculateVarImportance(false);
+  forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, o.trees, 0));
+  cv::Mat response(static_cast<int>(labels.size()), 1, CV_32S);
+  for (size_t i = 0; i < labels.size(); ++i) response.at<int>(static_cast<int>(i)) = labels[i];
+  forest->train(cv::ml::TrainData::create(features, cv::ml::ROW_SAMPLE, response));
+  v.impl_->forest = forest;
+  return v;
+}
+
+bool LitterVerifier::trained() const { return impl_->forest && impl_->forest->isTrained(); }
+const VerifierOptions& LitterVerifier::options() const { return impl_->options; }
+
+Verdict LitterVerifier::classify_features(const cv::Mat& row) const {
+  OSR_CHECK(trained(), "LitterVerifier::classify: the verifier is not trained");
+  cv::Mat votes;
+  impl_->forest->getVotes(row, votes, 0);
+  // Row 0 holds the class labels, row 1 the votes for each.
+  Verdict v;
+  double total = 0, litter = 0, best = -1;
+  for (int c = 0; c < votes.cols; ++c) {
+    const int label = votes.at<int>(0, c);
+    const double n = votes.at<int>(1, c);
+    total += n;
+    if (label == 0) continue;
+    litter += n;
+    if (n > best) {
+      best = n;
+      v.kind = static_cast<LitterKind>(label);
+    }
+  }
+  v.confidence = total > 0 ? litter / total : 0;
+  return v;
+}
+
+Verdict LitterVerifier::classify(const cv::Mat& bgr, const cv::Rect& box) const {
+  return classify_features(features(bgr, box, impl_->options));
+}
+
+std::string LitterVerifier::serialise() const {
+  OSR_CHECK(trained(), "LitterVerifier::serialise: the verifier is not trained");
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs << "forest"
+     << "{";
+  impl_->forest->write(fs);
+  fs << "}";
+  return fs.releaseAndGetString();
+}
+
+LitterVerifier LitterVerifier::deserialise(const std::string& text, const VerifierOptions& o) {
+  require_valid(o, "LitterVerifier::deserialise");
+  LitterVerifier v;
+  v.impl_->options = o;
+  try {
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    const cv::FileNode node = fs["forest"];
+    if (node.empty()) throw std::runtime_error("no forest in the verifier text");
+    auto forest = cv::ml::RTrees::create();
+    forest->read(node);
+    if (!forest->isTrained()) throw std::runtime_error("the forest is not trained");
+    v.impl_->forest = forest;
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(std::string("unreadable forest: ") + e.what());
+  }
+  return v;
+}
+
+}  // namespace osr::vision

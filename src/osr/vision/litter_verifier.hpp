@@ -1,0 +1,70 @@
+#pragma once
+// The trained verifier of the litter cascade (issue 11): a box proposed in a BGR frame is
+// described by a HOG descriptor of its crop with some context (OpenCV objdetect), its colour
+// contrast against the ring around it, its shape and where it lies in the frame; a random
+// forest (OpenCV ml RTrees) trained on simulator street scenes says background, lying bottle,
+// standing bottle or can, and its vote share is the confidence.
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace osr::vision {
+
+// What the robot picks up, and "nothing" (label 0 in training).
+enum class LitterKind : int { kBackground = 0, kBottleLying = 1, kBottleStanding = 2, kCan = 3 };
+inline constexpr int kLitterLabels = 4;
+const char* to_string(LitterKind k);  // "background", "bottle_lying", "bottle_standing", "can"
+
+struct VerifierOptions {
+  int crop_size = 32;        // the crop (box + context) is resized to crop_size² for HOG
+  double context = 0.25;     // the crop extends the box by this share of its size on each side
+  int trees = 120;           // RTrees: trees in the forest
+  int max_depth = 14;        // RTrees: depth of each tree
+  int min_sample_count = 3;  // RTrees: fewest samples in a split node
+  std::string validate() const;
+};
+
+// One labelled box of a frame, for training.
+struct VerifierSample {
+  cv::Rect box;
+  LitterKind label = LitterKind::kBackground;
+};
+
+struct Verdict {
+  LitterKind kind = LitterKind::kBackground;  // the most voted litter kind (never background)
+  double confidence = 0;                      // share of trees voting for any litter kind
+};
+
+class LitterVerifier {
+ public:
+  LitterVerifier();  // untrained
+  ~LitterVerifier();
+  LitterVerifier(LitterVerifier&&) noexcept;
+  LitterVerifier& operator=(LitterVerifier&&) noexcept;
+
+  // The feature row of a box of a CV_8UC3 BGR frame (CV_32F, 1 × feature_length()).
+  static cv::Mat features(const cv::Mat& bgr, const cv::Rect& box, const VerifierOptions& o);
+  static int feature_length(const VerifierOptions& o);
+
+  // Trains on feature rows (CV_32F, n × feature_length) with labels (LitterKind, n of them).
+  // Throws InvalidOptions on bad options; OSR_CHECK on mismatched sizes or a single class.
+  static LitterVerifier train(const cv::Mat& features, const std::vector<int>& labels,
+                              const VerifierOptions& options);
+
+  bool trained() const;
+  const VerifierOptions& options() const;
+  Verdict classify(const cv::Mat& bgr, const cv::Rect& box) const;
+  Verdict classify_features(const cv::Mat& row) const;
+
+  // The forest as OpenCV's YAML text, and back (throws std::runtime_error on bad text).
+  std::string serialise() const;
+  static LitterVerifier deserialise(const std::string& text, const VerifierOptions& options);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace osr::vision
