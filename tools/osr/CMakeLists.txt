@@ -37,3 +37,6 @@ if(OSR_BUILD_PCL_BENCH)
   target_link_libraries(osr_cli PRIVATE osr_pcl_baseline)
   target_compile_definitions(osr_cli PRIVATE OSR_HAVE_PCL=1)
 endif()
+
+# The litter cascade: proposals and a trained verifier (issue 11).
+target_sources(osr_cli PRIVATE cascade_commands.cpp)

@@ -8,9 +8,11 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "cascade_commands.hpp"
 #include "commands.hpp"
 #include "osr/draw/detections_view.hpp"
 #include "osr/eval/peak_memory.hpp"
+#include "osr/io/cascade_model_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
@@ -115,7 +117,13 @@ void add_detect_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "annotated PNG to write (target in red)");
   cmd->add_flag("--json", o->json, "print JSON");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o] {
+    if (io::model_file_method(o->model) == "cascade") {  // the model file says which method
+      run_detect_cascade({o->model, o->image, o->out, o->json});
+      return;
+    }
+    run(*o);
+  });
 }
 
 }  // namespace osr::tools

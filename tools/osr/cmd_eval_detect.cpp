@@ -7,10 +7,12 @@
 #include <optional>
 #include <string>
 
+#include "cascade_commands.hpp"
 #include "commands.hpp"
 #include "osr/eval/detect_photos.hpp"
 #include "osr/eval/detect_scenes.hpp"
 #include "osr/eval/simulator_templates.hpp"
+#include "osr/io/cascade_model_file.hpp"
 #include "osr/io/eigen_model_file.hpp"
 
 namespace osr::tools {
@@ -30,6 +32,9 @@ struct EvalOptions {
   double upscale = 2.0;
   int k = 20;
   bool json = false;
+  std::string method = "eigenspace";
+  int train_scenes = 80;  // cascade without --model: trained on seeds 1 … this
+  std::string cache;
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -78,6 +83,13 @@ void print_photos(const eval::PhotoDetectionReport& r) {
 }
 
 void run(const EvalOptions& o) {
+  const bool cascade =
+      o.method == "cascade" || (!o.model.empty() && io::model_file_method(o.model) == "cascade");
+  if (cascade) {
+    if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
+    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json});
+    return;
+  }
   const bool given = !o.model.empty();
   std::optional<vision::EigenModel> model;
   if (given) model = io::read_eigen_model(o.model);
@@ -161,6 +173,16 @@ void add_eval_detect_command(CLI::App& eval) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_option("--method", o->method,
+                  "eigenspace (the chapter's R test) or cascade (proposals + trained verifier; "
+                  "taken from --model's file when it holds one)")
+      ->check(CLI::IsMember({"eigenspace", "cascade"}))
+      ->capture_default_str();
+  cmd->add_option("--train-scenes", o->train_scenes,
+                  "cascade without --model: train on seeds 1 … this first")
+      ->check(CLI::Range(1, 999))
+      ->capture_default_str();
+  cmd->add_option("--cache", o->cache, "cascade: folder to keep rendered scenes in");
   cmd->callback([o] { run(*o); });
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cascade_commands.hpp"
 #include "commands.hpp"
 #include "osr/draw/eigen_montage.hpp"
 #include "osr/io/config_error.hpp"
@@ -29,6 +30,8 @@ struct TrainOptions {
   std::vector<int> size = {150, 110};
   double threshold = 0.7;
   bool json = false;
+  std::string method = "eigenspace";
+  CascadeTrainArgs cascade;  // --method cascade
 };
 
 nlohmann::json summary_json(const vision::ScoreSummary& s) {
@@ -196,7 +199,28 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--montage", o->montage, "PNG of eigen-images and reconstructions to write");
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_option("--method", o->method,
+                  "eigenspace (the chapter's KL model) or cascade (proposals + a verifier "
+                  "trained on simulated street scenes)")
+      ->check(CLI::IsMember({"eigenspace", "cascade"}))
+      ->capture_default_str();
+  cmd->add_option("--scenes", o->cascade.scenes, "cascade: training street scenes")
+      ->check(CLI::Range(1, 999))
+      ->capture_default_str();
+  cmd->add_option("--first-seed", o->cascade.first_seed,
+                  "cascade: seed of the first training scene (keep scenes below 1000)")
+      ->capture_default_str();
+  cmd->add_option("--cache", o->cascade.cache, "cascade: folder to keep rendered scenes in");
   cmd->callback([o, cmd] {
+    if (o->method == "cascade") {
+      if (!o->templates_dirs.empty() || !o->voc_dir.empty() || o->synthetic)
+        throw CLI::ValidationError("--method cascade",
+                                   "trains on simulated street scenes (--scenes), not templates");
+      o->cascade.out = o->out;
+      o->cascade.json = o->json;
+      run_train_cascade(o->cascade);
+      return;
+    }
     if (o->templates_dirs.empty() && o->voc_dir.empty() && !o->synthetic)
       throw CLI::RequiredError("one of --templates, --from-voc, --synthetic");
     (void)cmd;

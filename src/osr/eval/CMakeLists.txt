@@ -4,6 +4,7 @@ osr_add_library(eval
   SOURCES
     bench_report.cpp
     detect_bench.cpp
+    detect_cascade.cpp
     detect_photos.cpp
     detect_scenes.cpp
     fft_lower_bound.cpp

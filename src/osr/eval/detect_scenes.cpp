@@ -53,16 +53,7 @@ std::string SceneEvalOptions::validate() const {
   return {};
 }
 
-namespace {
-
-struct SceneCapture {
-  cv::Mat gray;  // the left image, luminance
-  sim::SceneTruth truth;
-};
-
-// The left image of street scene `seed` (odd seeds sunny, even overcast) with the head at its
-// standard pose, as `osr sim scene` looks, and the scene's truth.
-SceneCapture capture_scene(std::uint64_t seed, const geometry::HeadGeometry& geo) {
+StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo) {
   sim::SceneOptions so;
   so.light = seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast;
   sim::SimulatedHeadOptions ho;
@@ -70,12 +61,15 @@ SceneCapture capture_scene(std::uint64_t seed, const geometry::HeadGeometry& geo
   sim::SimulatedHead head(sim::make_street_scene(seed, so), geo, {}, ho);
   head.move_to(geometry::kStandardHeadAngles);
   const head::StereoFrame frame = head.grab_stereo();
-  SceneCapture c;
+  StreetCapture c;
   c.truth = sim::compute_truth(head.scene(), geo, frame.angles, head.world_from_robot(),
                                head.last_render());
+  c.bgr = frame.left;
   cv::cvtColor(frame.left, c.gray, cv::COLOR_BGR2GRAY);
   return c;
 }
+
+namespace {
 
 // The truth boxes to find and the don't-care boxes (other litter, pedestrians).
 std::pair<std::vector<cv::Rect2d>, std::vector<cv::Rect2d>> boxes_to_score(
@@ -110,7 +104,7 @@ SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
   double total_ms = 0;
   for (int s = 0; s < o.scenes; ++s) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(s);
-    const SceneCapture capture = capture_scene(seed, geo);
+    const StreetCapture capture = capture_street_scene(seed, geo);
     const cv::Mat& gray = capture.gray;
     const sim::SceneTruth& truth = capture.truth;
     if (!detector) detector.emplace(model, gray.size(), d);

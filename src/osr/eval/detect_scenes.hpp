@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "osr/geometry/head_geometry.hpp"
+#include "osr/sim/truth.hpp"
 #include "osr/vision/detection_metrics.hpp"
 #include "osr/vision/eigen_model.hpp"
 
@@ -56,6 +58,14 @@ struct SceneDetectionReport {
 SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
                                         const std::string& model_name,
                                         const SceneEvalOptions& options);
+
+// The left image (BGR and luminance) of street scene `seed` (odd seeds sunny, even overcast)
+// with the head at its standard pose, as `osr sim scene` looks, and the scene's truth.
+struct StreetCapture {
+  cv::Mat bgr, gray;
+  sim::SceneTruth truth;
+};
+StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo);
 
 // The report's JSON (`osr eval detect --scenes N --json`).
 nlohmann::json to_json(const SceneDetectionReport& report);

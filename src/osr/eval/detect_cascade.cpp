@@ -1,0 +1,322 @@
+#include "osr/eval/detect_cascade.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <sstream>
+
+#include "osr/core/error.hpp"
+#include "osr/eval/detect_scenes.hpp"
+#include "osr/io/atomic_file.hpp"
+#include "osr/io/head_config.hpp"
+#include "osr/io/image_files.hpp"
+#include "osr/vision/subspace_detector.hpp"
+
+namespace osr::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+vision::LitterKind kind_of(const sim::ObjectTruth& ob) {
+  if (ob.cls == sim::LitterClass::kCan) return vision::LitterKind::kCan;
+  return ob.standing ? vision::LitterKind::kBottleStanding : vision::LitterKind::kBottleLying;
+}
+
+LabelledScene from_capture(std::uint64_t seed, const StreetCapture& c) {
+  LabelledScene s;
+  s.seed = seed;
+  s.light = c.truth.lighting;
+  s.bgr = c.bgr;
+  const cv::Size image = c.bgr.size();
+  for (const sim::ObjectTruth& ob : c.truth.objects) {
+    if (!ob.box_left) continue;
+    const sim::Box& b = *ob.box_left;
+    LitterTruth t;
+    t.box = cv::Rect2d(b[0], b[1], b[2], b[3]);
+    t.kind = kind_of(ob);
+    t.distance_m = std::hypot(ob.centre_robot.x(), ob.centre_robot.y());
+    t.visible_pixels = ob.visible_pixels_left;
+    t.inside =
+        b[0] >= 1 && b[1] >= 1 && b[0] + b[2] <= image.width - 1 && b[1] + b[3] <= image.height - 1;
+    s.litter.push_back(t);
+  }
+  for (const auto& p : c.truth.pedestrians)
+    if (p.box_left) {
+      const sim::Box& b = *p.box_left;
+      s.pedestrians.emplace_back(b[0], b[1], b[2], b[3]);
+    }
+  return s;
+}
+
+nlohmann::json scene_json(const LabelledScene& s) {
+  nlohmann::json litter = nlohmann::json::array(), people = nlohmann::json::array();
+  for (const LitterTruth& t : s.litter)
+    litter.push_back({{"box", {t.box.x, t.box.y, t.box.width, t.box.height}},
+                      {"kind", static_cast<int>(t.kind)},
+                      {"distance_m", t.distance_m},
+                      {"visible_pixels", t.visible_pixels},
+                      {"inside", t.inside}});
+  for (const cv::Rect2d& p : s.pedestrians) people.push_back({p.x, p.y, p.width, p.height});
+  return {{"seed", s.seed}, {"light", s.light}, {"litter", litter}, {"pedestrians", people}};
+}
+
+// The cached scene, or nullopt when the cache lacks it or holds something unreadable.
+std::optional<LabelledScene> read_cached(std::uint64_t seed, const std::string& stem) {
+  std::ifstream f(stem + ".json");
+  if (!f) return std::nullopt;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(f);
+    LabelledScene s;
+    s.seed = seed;
+    s.light = j.at("light").get<std::string>();
+    for (const auto& t : j.at("litter")) {
+      LitterTruth lt;
+      const auto b = t.at("box").get<std::vector<double>>();
+      if (b.size() != 4) return std::nullopt;
+      lt.box = cv::Rect2d(b[0], b[1], b[2], b[3]);
+      lt.kind = static_cast<vision::LitterKind>(t.at("kind").get<int>());
+      lt.distance_m = t.at("distance_m").get<double>();
+      lt.visible_pixels = t.at("visible_pixels").get<int>();
+      lt.inside = t.at("inside").get<bool>();
+      s.litter.push_back(lt);
+    }
+    for (const auto& p : j.at("pedestrians")) {
+      const auto b = p.get<std::vector<double>>();
+      if (b.size() != 4) return std::nullopt;
+      s.pedestrians.emplace_back(b[0], b[1], b[2], b[3]);
+    }
+    s.bgr = cv::imread(stem + ".png", cv::IMREAD_COLOR);
+    if (s.bgr.empty()) return std::nullopt;
+    return s;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir) {
+  const std::string stem =
+      cache_dir.empty()
+          ? ""
+          : (std::filesystem::path(cache_dir) / ("street_" + std::to_string(seed))).string();
+  if (!stem.empty())
+    if (auto cached = read_cached(seed, stem)) return std::move(*cached);
+  static const geometry::HeadGeometry geo = io::default_head_geometry();
+  LabelledScene s = from_capture(seed, capture_street_scene(seed, geo));
+  if (!stem.empty()) {
+    std::filesystem::create_directories(cache_dir);
+    io::write_image(s.bgr, stem + ".png");
+    io::write_file_atomically(stem + ".json", scene_json(s).dump());
+  }
+  return s;
+}
+
+std::string CascadeTrainingOptions::validate() const {
+  if (scenes < 1) return "scenes must be >= 1";
+  if (std::string bad = verifier.validate(); !bad.empty()) return "verifier: " + bad;
+  if (std::string bad = cascade.validate(); !bad.empty()) return "cascade: " + bad;
+  if (negatives_per_scene < 1) return "negatives_per_scene must be >= 1";
+  if (!(max_distance_m > 0)) return "max_distance_m must be > 0";
+  return {};
+}
+
+CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
+  require_valid(o, "train_cascade_on_scenes");
+  CascadeTrainingReport report;
+  cv::Mat rows;
+  std::vector<int> labels;
+  auto add = [&](const cv::Mat& bgr, const cv::Rect& box, vision::LitterKind k) {
+    rows.push_back(vision::LitterVerifier::features(bgr, box, o.verifier));
+    labels.push_back(static_cast<int>(k));
+    ++report.samples[vision::to_string(k)];
+  };
+  const cv::Rect2d none;
+  double render_s = 0;
+  for (int i = 0; i < o.scenes; ++i) {
+    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
+    const auto t0 = Clock::now();
+    const LabelledScene s = labelled_street_scene(seed, o.cache_dir);
+    render_s += seconds_since(t0);
+    const cv::Rect frame(0, 0, s.bgr.cols, s.bgr.rows);
+    std::mt19937_64 rng(seed);
+    // Positives: the truth boxes of litter seen well enough, and two jittered copies.
+    std::uniform_real_distribution<double> jitter(-0.06, 0.06);
+    for (const LitterTruth& t : s.litter) {
+      if (!t.inside || t.distance_m > o.max_distance_m) continue;
+      if (t.visible_pixels < 40 || t.visible_pixels < 0.3 * t.box.area()) continue;
+      for (int j = 0; j < 3; ++j) {
+        const double dx = j ? jitter(rng) * t.box.width : 0,
+                     dy = j ? jitter(rng) * t.box.height : 0;
+        const double sc = j ? 1 + jitter(rng) : 1;
+        const cv::Rect box =
+            cv::Rect(cv::Rect2d(t.box.x + dx, t.box.y + dy, t.box.width * sc, t.box.height * sc)) &
+            frame;
+        if (box.width >= 4 && box.height >= 4) add(s.bgr, box, t.kind);
+      }
+    }
+    // Proposals: those on litter are positives, the rest hard negatives (legs, leaves, paper,
+    // kerbs, shadows, loose boxes around litter and its shadow).
+    std::vector<cv::Rect> negatives;
+    for (const cv::Rect& p : vision::litter_proposals(s.bgr, o.cascade.proposals)) {
+      double best = 0;
+      const LitterTruth* hit = nullptr;
+      for (const LitterTruth& t : s.litter) {
+        const double iou = vision::intersection_over_union(p, t.box);
+        if (iou > best) best = iou, hit = &t;
+      }
+      if (best >= 0.6 && hit->inside && hit->distance_m <= o.max_distance_m)
+        add(s.bgr, p, hit->kind);
+      else if (best < 0.4)
+        negatives.push_back(p);
+    }
+    std::shuffle(negatives.begin(), negatives.end(), rng);
+    if (static_cast<int>(negatives.size()) > o.negatives_per_scene)
+      negatives.resize(o.negatives_per_scene);
+    for (const cv::Rect& n : negatives) add(s.bgr, n, vision::LitterKind::kBackground);
+  }
+  (void)none;
+  const auto t1 = Clock::now();
+  report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
+  report.train_s = seconds_since(t1);
+  report.render_s = render_s;
+  report.model.options = o.cascade;
+  report.model.trained_on = "simulated street scenes, seeds " + std::to_string(o.first_seed) + "–" +
+                            std::to_string(o.first_seed + o.scenes - 1) + " (" +
+                            std::to_string(labels.size()) + " samples)";
+  return report;
+}
+
+std::string CascadeEvalOptions::validate() const {
+  if (scenes < 1) return "scenes must be >= 1";
+  if (min_visible_pixels < 0) return "min_visible_pixels must be >= 0";
+  return {};
+}
+
+namespace {
+
+struct Band {
+  const char* name;
+  double lo, hi;
+};
+constexpr Band kBands[] = {{"0.5-1", 0.5, 1.0}, {"1-2", 1.0, 2.0}, {"2-4", 2.0, 4.0}};
+
+// Scores detections against the truth boxes chosen by `wanted` (the rest don't care).
+template <typename Wanted>
+void score(CascadeSlice& slice, const LabelledScene& s, const std::vector<vision::Detection>& dets,
+           const std::vector<cv::Rect>& proposals, const CascadeEvalOptions& o, Wanted wanted) {
+  std::vector<cv::Rect2d> find, dont_care = s.pedestrians;
+  for (const LitterTruth& t : s.litter) {
+    const bool seen = t.inside && t.visible_pixels >= o.min_visible_pixels;
+    (seen && wanted(t) ? find : dont_care).push_back(t.box);
+  }
+  slice.counts += vision::match_detections(dets, find, 0.5, dont_care);
+  for (const cv::Rect2d& f : find) {
+    ++slice.to_find;
+    for (const cv::Rect& p : proposals)
+      if (vision::intersection_over_union(p, f) >= 0.5) {
+        slice.proposal_recall += 1;
+        break;
+      }
+  }
+}
+
+std::vector<vision::Detection> as_detections(const std::vector<vision::LitterDetection>& in,
+                                             std::optional<vision::LitterKind> only) {
+  std::vector<vision::Detection> out;
+  for (const auto& d : in) {
+    if (only && d.kind != *only) continue;
+    vision::Detection det;
+    det.box = det.window = d.box;
+    det.score = d.confidence;
+    out.push_back(det);
+  }
+  return out;
+}
+
+}  // namespace
+
+CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& model,
+                                              const std::string& model_name,
+                                              const CascadeEvalOptions& o) {
+  require_valid(o, "evaluate_cascade_on_scenes");
+  CascadeSceneReport r;
+  r.scenes = o.scenes;
+  r.first_seed = o.first_seed;
+  r.model = model_name;
+  r.to_find = "litter (bottles lying and standing, cans) wholly in the image, >= " +
+              std::to_string(o.min_visible_pixels) +
+              " visible pixels; headline 0.5-2 m; everything else and pedestrians don't care";
+  auto near = [](const LitterTruth& t) { return t.distance_m >= 0.5 && t.distance_m <= 2.0; };
+  double ms = 0, proposals_total = 0;
+  for (int i = 0; i < o.scenes; ++i) {
+    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
+    const auto t0 = Clock::now();
+    const auto found = vision::detect_litter(s.bgr, model.verifier, model.options);
+    ms += 1000 * seconds_since(t0);
+    const auto proposals = vision::litter_proposals(s.bgr, model.options.proposals);
+    proposals_total += proposals.size();
+    const auto all = as_detections(found, std::nullopt);
+    score(r.headline, s, all, proposals, o, near);
+    score(r.by_light[s.light], s, all, proposals, o, near);
+    for (const vision::LitterKind k :
+         {vision::LitterKind::kBottleLying, vision::LitterKind::kBottleStanding,
+          vision::LitterKind::kCan})
+      score(r.by_class[vision::to_string(k)], s, as_detections(found, k), proposals, o,
+            [&](const LitterTruth& t) { return near(t) && t.kind == k; });
+    for (const Band& b : kBands)
+      score(r.by_distance[b.name], s, all, proposals, o,
+            [&](const LitterTruth& t) { return t.distance_m >= b.lo && t.distance_m < b.hi; });
+  }
+  auto finish = [](CascadeSlice& c) {
+    c.proposal_recall = c.to_find ? c.proposal_recall / c.to_find : 1.0;
+  };
+  finish(r.headline);
+  for (auto* m : {&r.by_class, &r.by_light, &r.by_distance})
+    for (auto& [name, c] : *m) finish(c);
+  r.mean_ms_per_frame = ms / o.scenes;
+  r.mean_proposals = proposals_total / o.scenes;
+  return r;
+}
+
+nlohmann::json to_json(const CascadeSceneReport& r) {
+  auto slice = [](const CascadeSlice& c) {
+    nlohmann::json j = counts_json(c.counts);
+    j["to_find"] = c.to_find;
+    j["proposal_recall"] = c.proposal_recall;
+    return j;
+  };
+  auto group = [&](const std::map<std::string, CascadeSlice>& m) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [name, c] : m) j[name] = slice(c);
+    return j;
+  };
+  return {{"what", "detect"},
+          {"method", "cascade"},
+          {"data",
+           "simulated street scenes (odd seeds sunny, even overcast), left camera, head "
+           "tilted 25°"},
+          {"scenes", r.scenes},
+          {"first_seed", r.first_seed},
+          {"model", r.model},
+          {"to_find", r.to_find},
+          {"iou", 0.5},
+          {"precision", r.headline.counts.precision()},
+          {"recall", r.headline.counts.recall()},
+          {"proposal_recall", r.headline.proposal_recall},
+          {"headline", slice(r.headline)},
+          {"by_class", group(r.by_class)},
+          {"by_light", group(r.by_light)},
+          {"by_distance", group(r.by_distance)},
+          {"mean_ms_per_frame", r.mean_ms_per_frame},
+          {"mean_proposals", r.mean_proposals}};
+}
+
+}  // namespace osr::eval

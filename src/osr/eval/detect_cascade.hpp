@@ -1,0 +1,89 @@
+#pragma once
+// The litter cascade (issue 11) on simulated street scenes: rendering and caching labelled
+// scenes, training the verifier on them (positives from the truth boxes and the proposals that
+// hit them, hard negatives from every other proposal), and scoring the cascade per class, per
+// light and per distance band (`osr train --method cascade`, `osr eval detect --method cascade`).
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "osr/vision/detection_metrics.hpp"
+#include "osr/vision/litter_cascade.hpp"
+
+namespace osr::eval {
+
+struct LitterTruth {
+  cv::Rect2d box;  // box_left of the truth: the projection of the whole object
+  vision::LitterKind kind = vision::LitterKind::kBottleLying;
+  double distance_m = 0;  // from the robot's origin, on the ground
+  int visible_pixels = 0;
+  bool inside = false;  // wholly inside the image
+};
+
+struct LabelledScene {
+  std::uint64_t seed = 0;
+  std::string light;  // "sunny" or "overcast"
+  cv::Mat bgr;        // the left image
+  std::vector<LitterTruth> litter;
+  std::vector<cv::Rect2d> pedestrians;
+};
+
+// Street scene `seed` as `osr eval detect --scenes` renders it; with a cache folder, read from
+// it when it holds the scene (street_<seed>.png and .json) and written to it otherwise.
+LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir = "");
+
+struct CascadeTrainingOptions {
+  int scenes = 80;  // training scenes, seeds first_seed … (keep below 1000: tuning seeds)
+  std::uint64_t first_seed = 1;
+  std::string cache_dir;  // rendered scenes kept here ("" = none)
+  vision::VerifierOptions verifier;
+  vision::CascadeOptions cascade;
+  int negatives_per_scene = 80;  // hard negatives kept per scene (random among the proposals)
+  double max_distance_m = 4.5;   // litter farther away is not a positive
+  std::string validate() const;
+};
+
+struct CascadeTrainingReport {
+  vision::LitterCascadeModel model;
+  std::map<std::string, int> samples;  // per label name
+  double render_s = 0, train_s = 0;
+};
+
+CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& options);
+
+struct CascadeEvalOptions {
+  int scenes = 50;
+  std::uint64_t first_seed = 1000;
+  std::string cache_dir;
+  int min_visible_pixels = 100;  // fewer: don't care
+  std::string validate() const;
+};
+
+// Precision and recall of one slice of the truth (a class, a light, a distance band).
+struct CascadeSlice {
+  vision::MatchCounts counts;
+  int to_find = 0;
+  double proposal_recall = 0;  // share of the slice's objects some proposal covers at IoU ≥ 0.5
+};
+
+struct CascadeSceneReport {
+  int scenes = 0;
+  std::uint64_t first_seed = 0;
+  std::string model;
+  std::string to_find;
+  CascadeSlice headline;  // every class, 0.5–2 m, wholly in view
+  std::map<std::string, CascadeSlice> by_class, by_light, by_distance;
+  double mean_ms_per_frame = 0, mean_proposals = 0;
+};
+
+CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& model,
+                                              const std::string& model_name,
+                                              const CascadeEvalOptions& options);
+
+nlohmann::json to_json(const CascadeSceneReport& report);
+
+}  // namespace osr::eval

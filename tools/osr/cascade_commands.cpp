@@ -1,0 +1,132 @@
+#include "cascade_commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "osr/eval/detect_cascade.hpp"
+#include "osr/eval/peak_memory.hpp"
+#include "osr/io/cascade_model_file.hpp"
+#include "osr/io/config_error.hpp"
+#include "osr/io/image_files.hpp"
+
+namespace osr::tools {
+
+void run_train_cascade(const CascadeTrainArgs& a) {
+  eval::CascadeTrainingOptions o;
+  o.scenes = a.scenes;
+  o.first_seed = a.first_seed;
+  o.cache_dir = a.cache;
+  const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
+  io::write_cascade_model(r.model, a.out);
+  const auto bytes = std::filesystem::file_size(a.out);
+  if (a.json) {
+    nlohmann::json j = {{"model", a.out},
+                        {"method", "cascade"},
+                        {"trained_on", r.model.trained_on},
+                        {"samples", r.samples},
+                        {"render_s", r.render_s},
+                        {"train_s", r.train_s},
+                        {"model_bytes", bytes},
+                        {"peak_memory_mib", eval::peak_memory_mib()}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("trained %s (cascade): %s\n", a.out.c_str(), r.model.trained_on.c_str());
+  for (const auto& [name, n] : r.samples) std::printf("  %-16s %6d samples\n", name.c_str(), n);
+  std::printf("rendering %.1f s, training %.1f s, model %.1f KiB, peak memory %.0f MiB\n",
+              r.render_s, r.train_s, bytes / 1024.0, eval::peak_memory_mib());
+}
+
+void run_detect_cascade(const CascadeDetectArgs& a) {
+  const vision::LitterCascadeModel model = io::read_cascade_model(a.model);
+  const cv::Mat bgr = cv::imread(a.image, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw io::InputError(a.image, "", "cannot read the image");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto dets = vision::detect_litter(bgr, model.verifier, model.options);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.out.empty()) {
+    cv::Mat view = bgr.clone();
+    for (const auto& d : dets) {
+      cv::rectangle(view, d.box, cv::Scalar(0, 255, 0), 2);
+      cv::putText(
+          view,
+          std::string(vision::to_string(d.kind)) + " " + std::to_string(d.confidence).substr(0, 4),
+          d.box.tl() + cv::Point2d(0, -3), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 255, 0));
+    }
+    io::write_image(view, a.out);
+  }
+  if (a.json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& d : dets)
+      list.push_back({{"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
+                      {"class", vision::to_string(d.kind)},
+                      {"confidence", d.confidence}});
+    nlohmann::json j = {{"method", "cascade"},
+                        {"detections", list},
+                        {"ms", ms},
+                        {"image", {bgr.cols, bgr.rows}},
+                        {"peak_memory_mib", eval::peak_memory_mib()}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("%s: %zu detection(s) (cascade), %.1f ms\n", a.image.c_str(), dets.size(), ms);
+  for (size_t i = 0; i < dets.size(); ++i) {
+    const auto& d = dets[i];
+    std::printf("  [%zu] %-16s box (%.0f, %.0f, %.0f×%.0f)  confidence %.2f\n", i,
+                vision::to_string(d.kind), d.box.x, d.box.y, d.box.width, d.box.height,
+                d.confidence);
+  }
+  if (!a.out.empty()) std::printf("annotated: %s\n", a.out.c_str());
+}
+
+namespace {
+
+void print_slice(const char* name, const eval::CascadeSlice& c) {
+  std::printf(
+      "  %-16s P %.3f  R %.3f  (tp %d fp %d fn %d ignored %d; %d to find, proposals "
+      "cover %.3f)\n",
+      name, c.counts.precision(), c.counts.recall(), c.counts.true_positives,
+      c.counts.false_positives, c.counts.false_negatives, c.counts.ignored, c.to_find,
+      c.proposal_recall);
+}
+
+}  // namespace
+
+void run_eval_cascade(const CascadeEvalArgs& a) {
+  vision::LitterCascadeModel model;
+  std::string name = a.model;
+  if (!a.model.empty()) {
+    model = io::read_cascade_model(a.model);
+  } else {
+    eval::CascadeTrainingOptions t;
+    t.scenes = a.train_scenes;
+    t.cache_dir = a.cache;
+    model = eval::train_cascade_on_scenes(t).model;
+    name = "trained here: " + model.trained_on;
+  }
+  eval::CascadeEvalOptions o;
+  o.scenes = a.scenes;
+  o.first_seed = a.first_seed;
+  o.cache_dir = a.cache;
+  const eval::CascadeSceneReport r = eval::evaluate_cascade_on_scenes(model, name, o);
+  if (a.json) {
+    std::printf("%s\n", eval::to_json(r).dump(2).c_str());
+    return;
+  }
+  std::printf("osr eval detect (cascade): %d simulated street scenes from seed %llu, model %s\n",
+              r.scenes, static_cast<unsigned long long>(r.first_seed), r.model.c_str());
+  std::printf("  to find: %s\n  IoU >= 0.5, %.0f ms per frame, %.0f proposals per frame\n",
+              r.to_find.c_str(), r.mean_ms_per_frame, r.mean_proposals);
+  print_slice("0.5-2 m, all", r.headline);
+  for (const auto* group : {&r.by_class, &r.by_light, &r.by_distance})
+    for (const auto& [n, c] : *group) print_slice(n.c_str(), c);
+  std::printf("\nprecision %.3f recall %.3f (cascade, 0.5-2 m, all classes)\n",
+              r.headline.counts.precision(), r.headline.counts.recall());
+}
+
+}  // namespace osr::tools

@@ -1,0 +1,35 @@
+#pragma once
+// The litter cascade's halves of osr train, osr detect and osr eval detect (issue 11): each
+// parses nothing, calls one function and prints from its typed result.
+
+#include <cstdint>
+#include <string>
+
+namespace osr::tools {
+
+struct CascadeTrainArgs {
+  std::string out;
+  int scenes = 80;
+  std::uint64_t first_seed = 1;
+  std::string cache;  // rendered scenes kept here
+  bool json = false;
+};
+void run_train_cascade(const CascadeTrainArgs& a);
+
+struct CascadeDetectArgs {
+  std::string model, image, out;
+  bool json = false;
+};
+void run_detect_cascade(const CascadeDetectArgs& a);
+
+struct CascadeEvalArgs {
+  std::string model;  // "" = train one on seeds 1 … train_scenes
+  int scenes = 50;
+  std::uint64_t first_seed = 1000;
+  int train_scenes = 80;
+  std::string cache;
+  bool json = false;
+};
+void run_eval_cascade(const CascadeEvalArgs& a);
+
+}  // namespace osr::tools
