@@ -125,6 +125,27 @@ TEST_F(CliVisionTest, BadInputsGiveOneLineAndExitOne) {
   EXPECT_NE(r.err.find("a.png"), std::string::npos) << r.err;
 }
 
+TEST_F(CliVisionTest, BadCascadeModelsGiveOneLineAndExitOne) {
+  // A cascade magic with a truncated header, one with a body that does not match its length,
+  // and an eigenspace model where a cascade model is asked for.
+  std::ofstream(dir_ + "/trunc_cascade.osr", std::ios::binary) << "OSRCASCD\x01\x00";
+  std::ofstream(dir_ + "/bad_cascade.osr", std::ios::binary)
+      << std::string("OSRCASCD\x01\x00\x00\x00\x05\x00\x00\x00\x00\x00\x00\x00", 20)
+      << "{}garbage-that-is-longer-than-five";
+  for (const std::string& args :
+       {"detect --model " + dir_ + "/trunc_cascade.osr --image " + dir_ + "/frame.png",
+        "detect --model " + dir_ + "/bad_cascade.osr --image " + dir_ + "/frame.png",
+        "eval detect --scenes 1 --model " + dir_ + "/bad_cascade.osr",
+        "eval detect --scenes 1 --method cascade --model " + dir_ + "/model.osr"}) {
+    const auto r = run_osr(args);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  const auto wrong =
+      run_osr("eval detect --scenes 1 --method cascade --model " + dir_ + "/model.osr");
+  EXPECT_NE(wrong.err.find("eigenspace"), std::string::npos) << wrong.err;
+}
+
 TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   EXPECT_EQ(run_osr("train --out x.osr").exit_code, 2);  // no template source
   EXPECT_EQ(run_osr("train --synthetic --templates d --out x.osr").exit_code, 2);

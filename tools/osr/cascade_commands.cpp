@@ -20,6 +20,12 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;
   o.cache_dir = a.cache;
+  o.cascade.proposals.lightness_contrast = a.lightness_contrast;
+  o.cascade.proposals.colour_contrast = a.colour_contrast;
+  o.cascade.proposals.ground_windows = a.ground_windows;
+  o.cascade.min_confidence = a.min_confidence;
+  o.verifier.trees = a.trees;
+  o.verifier.max_depth = a.max_depth;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
   io::write_cascade_model(r.model, a.out);
   const auto bytes = std::filesystem::file_size(a.out);
@@ -125,6 +131,10 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   print_slice("0.5-2 m, all", r.headline);
   for (const auto* group : {&r.by_class, &r.by_light, &r.by_distance})
     for (const auto& [n, c] : *group) print_slice(n.c_str(), c);
+  std::printf("  headline at other confidence thresholds:\n");
+  for (const auto& [th, c] : r.sweep)
+    std::printf("    %.1f: P %.3f R %.3f%s\n", th, c.precision(), c.recall(),
+                th == r.min_confidence ? "  <- the model's" : "");
   std::printf("\nprecision %.3f recall %.3f (cascade, 0.5-2 m, all classes)\n",
               r.headline.counts.precision(), r.headline.counts.recall());
 }

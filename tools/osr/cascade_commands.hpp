@@ -4,6 +4,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "osr/vision/litter_cascade.hpp"
 
 namespace osr::tools {
 
@@ -13,6 +16,12 @@ struct CascadeTrainArgs {
   std::uint64_t first_seed = 1;
   std::string cache;  // rendered scenes kept here
   bool json = false;
+  double lightness_contrast = vision::ProposalOptions{}.lightness_contrast;
+  double colour_contrast = vision::ProposalOptions{}.colour_contrast;
+  std::vector<int> ground_windows = vision::ProposalOptions{}.ground_windows;
+  double min_confidence = vision::CascadeOptions{}.min_confidence;
+  int trees = vision::VerifierOptions{}.trees;
+  int max_depth = vision::VerifierOptions{}.max_depth;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 

@@ -211,6 +211,28 @@ void add_train_command(CLI::App& app) {
                   "cascade: seed of the first training scene (keep scenes below 1000)")
       ->capture_default_str();
   cmd->add_option("--cache", o->cascade.cache, "cascade: folder to keep rendered scenes in");
+  cmd->add_option("--lightness-contrast", o->cascade.lightness_contrast,
+                  "cascade proposals: |ΔL*| against the ground that marks a pixel")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--colour-contrast", o->cascade.colour_contrast,
+                  "cascade proposals: ‖Δ(a*, b*)‖ against the ground that marks a pixel")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--ground-windows", o->cascade.ground_windows,
+                  "cascade proposals: median windows (pixels) of the ground estimates")
+      ->delimiter(',')
+      ->check(CLI::Range(3, 4096));
+  cmd->add_option("--min-confidence", o->cascade.min_confidence,
+                  "cascade: the verifier's litter vote share to keep a detection")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--trees", o->cascade.trees, "cascade verifier: trees in the forest")
+      ->check(CLI::Range(1, 2000))
+      ->capture_default_str();
+  cmd->add_option("--max-depth", o->cascade.max_depth, "cascade verifier: depth of each tree")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->callback([o, cmd] {
     if (o->method == "cascade") {
       if (!o->templates_dirs.empty() || !o->voc_dir.empty() || o->synthetic)

@@ -251,6 +251,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   r.scenes = o.scenes;
   r.first_seed = o.first_seed;
   r.model = model_name;
+  r.min_confidence = model.options.min_confidence;
   r.to_find = "litter (bottles lying and standing, cans) wholly in the image, >= " +
               std::to_string(o.min_visible_pixels) +
               " visible pixels; headline 0.5-2 m; everything else and pedestrians don't care";
@@ -261,6 +262,19 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
     const auto t0 = Clock::now();
     const auto found = vision::detect_litter(s.bgr, model.verifier, model.options);
     ms += 1000 * seconds_since(t0);
+    {
+      vision::CascadeOptions low = model.options;
+      low.min_confidence = 0.2;
+      const auto loose = vision::detect_litter(s.bgr, model.verifier, low);
+      for (double th : {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
+        std::vector<vision::LitterDetection> kept;
+        for (const auto& d : loose)
+          if (d.confidence >= th) kept.push_back(d);
+        CascadeSlice slice;
+        score(slice, s, as_detections(kept, std::nullopt), {}, o, near);
+        r.sweep[th] += slice.counts;
+      }
+    }
     const auto proposals = vision::litter_proposals(s.bgr, model.options.proposals);
     proposals_total += proposals.size();
     const auto all = as_detections(found, std::nullopt);
@@ -315,6 +329,17 @@ nlohmann::json to_json(const CascadeSceneReport& r) {
           {"by_class", group(r.by_class)},
           {"by_light", group(r.by_light)},
           {"by_distance", group(r.by_distance)},
+          {"confidence_sweep",
+           [&] {
+             nlohmann::json j = nlohmann::json::array();
+             for (const auto& [th, c] : r.sweep) {
+               nlohmann::json row = counts_json(c);
+               row["min_confidence"] = th;
+               j.push_back(row);
+             }
+             return j;
+           }()},
+          {"min_confidence", r.min_confidence},
           {"mean_ms_per_frame", r.mean_ms_per_frame},
           {"mean_proposals", r.mean_proposals}};
 }

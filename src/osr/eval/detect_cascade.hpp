@@ -74,8 +74,10 @@ struct CascadeSceneReport {
   int scenes = 0;
   std::uint64_t first_seed = 0;
   std::string model;
+  double min_confidence = 0;
   std::string to_find;
-  CascadeSlice headline;  // every class, 0.5–2 m, wholly in view
+  CascadeSlice headline;                        // every class, 0.5–2 m, wholly in view
+  std::map<double, vision::MatchCounts> sweep;  // headline at other confidence thresholds
   std::map<std::string, CascadeSlice> by_class, by_light, by_distance;
   double mean_ms_per_frame = 0, mean_proposals = 0;
 };
