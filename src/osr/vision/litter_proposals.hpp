@@ -16,11 +16,12 @@ namespace osr::vision {
 struct ProposalOptions {
   // Ground estimate: median over windows of about these sizes, in frame pixels (one set of
   // blobs per size; a blob larger than the window would fade into its own ground estimate).
+  // Thresholds chosen on tuning seeds 500–539 (docs/vision.md): 9 / 8 beat 14 / 12 and 6 / 6.
   std::vector<int> ground_windows = {48, 144};
-  double lightness_contrast = 14;  // |ΔL*| ≥ this (L* 0 … 100 scaled to 0 … 255) marks a pixel
-  double colour_contrast = 12;     // ‖Δ(a*, b*)‖ ≥ this (8-bit Lab units) marks a pixel
-  int work_width = 320;            // the frame is searched at this width (aspect kept)
-  int min_side = 6;                // frame pixels: smaller boxes are dropped
+  double lightness_contrast = 9;  // |ΔL*| ≥ this (L* 0 … 100 scaled to 0 … 255) marks a pixel
+  double colour_contrast = 8;     // ‖Δ(a*, b*)‖ ≥ this (8-bit Lab units) marks a pixel
+  int work_width = 320;           // the frame is searched at this width (aspect kept)
+  int min_side = 6;               // frame pixels: smaller boxes are dropped
   double max_side_fraction = 0.6;  // boxes wider or taller than this share of the frame: dropped
   double dedupe_iou = 0.85;        // a box overlapping an earlier one this much is a repeat
   std::string validate() const;
