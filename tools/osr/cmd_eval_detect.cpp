@@ -32,7 +32,7 @@ struct EvalOptions {
   double upscale = 2.0;
   int k = 20;
   bool json = false;
-  std::string method = "eigenspace";
+  std::string method;     // "" : the model file's, else cascade for --scenes, eigenspace for --voc
   int train_scenes = 80;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
 };
@@ -83,8 +83,12 @@ void print_photos(const eval::PhotoDetectionReport& r) {
 }
 
 void run(const EvalOptions& o) {
+  // The method: as asked; else the model file's; else the default, the cascade, on scenes (the
+  // photos have the eigenspace method only so far).
   const bool cascade =
-      o.method == "cascade" || (!o.model.empty() && io::model_file_method(o.model) == "cascade");
+      o.method.empty()
+          ? (!o.model.empty() ? io::model_file_method(o.model) == "cascade" : o.scenes > 0)
+          : o.method == "cascade";
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json});
@@ -128,7 +132,7 @@ void run(const EvalOptions& o) {
 void add_eval_detect_command(CLI::App& eval) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = eval.add_subcommand(
-      "detect", "Precision/recall of bottle detection on annotated photos (Pascal-VOC)");
+      "detect", "Precision/recall of litter detection on simulated scenes or annotated photos");
   cmd->add_option("--voc", o->voc_dir, "folder of photos with Pascal-VOC .xml boxes");
   cmd->add_option("--model", o->model,
                   "model to test (default: one trained on the simulator's templates and one on "
@@ -174,10 +178,9 @@ void add_eval_detect_command(CLI::App& eval) {
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_option("--method", o->method,
-                  "eigenspace (the chapter's R test) or cascade (proposals + trained verifier; "
-                  "taken from --model's file when it holds one)")
-      ->check(CLI::IsMember({"eigenspace", "cascade"}))
-      ->capture_default_str();
+                  "eigenspace (the chapter's R test) or cascade (proposals + trained verifier); "
+                  "default: --model's, else cascade with --scenes, eigenspace with --voc")
+      ->check(CLI::IsMember({"eigenspace", "cascade"}));
   cmd->add_option("--train-scenes", o->train_scenes,
                   "cascade without --model: train on seeds 1 … this first")
       ->check(CLI::Range(1, 999))
