@@ -14,8 +14,10 @@ namespace osr::vision {
 
 struct CascadeOptions {
   ProposalOptions proposals;
-  double min_confidence = 0.5;  // verifier's litter vote share to keep a detection
-  double nms_iou = 0.3;         // a detection overlapping a more confident one by more: dropped
+  // The verifier's litter vote share to keep a detection; 0.6 had the best F1 on tuning seeds
+  // 500–539 (0.5: P 0.743 R 0.722; 0.6: P 0.887 R 0.632).
+  double min_confidence = 0.6;
+  double nms_iou = 0.3;  // a detection overlapping a more confident one by more: dropped
   int max_detections = 50;
   std::string validate() const;
 };

@@ -101,6 +101,7 @@ TEST(LitterVerifierTest, RejectsTheHardNegativesOfAFixedSceneAndKeepsTheLitter) 
   EXPECT_DOUBLE_EQ(back.classify(test.bgr, test.bottle).confidence, bottle.confidence);
   // The cascade finds the two objects, with their kinds, and nothing on the shadow.
   CascadeOptions co;
+  co.min_confidence = 0.5;
   const auto found = detect_litter(test.bgr, v, co);
   int bottles = 0, cans = 0;
   for (const LitterDetection& d : found) {
