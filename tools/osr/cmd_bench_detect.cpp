@@ -7,7 +7,10 @@
 #include <string>
 
 #include "commands.hpp"
+#include "osr/eval/cascade_bench.hpp"
 #include "osr/eval/detect_bench.hpp"
+#include "osr/eval/detect_cascade.hpp"
+#include "osr/io/cascade_model_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/template_folder.hpp"
@@ -25,9 +28,23 @@ struct BenchDetectOptions {
   int threads = 2;
   int runs = 7;
   bool json = false;
+  std::string cascade_model;  // time the cascade instead (issue 11)
 };
 
+// The cascade's cases on street frames of held-out seeds 1000 … (rendered here).
+void run_cascade(const BenchDetectOptions& o) {
+  const vision::LitterCascadeModel model = io::read_cascade_model(o.cascade_model);
+  std::vector<cv::Mat> frames;
+  for (int i = 0; i < o.frames; ++i) frames.push_back(eval::labelled_street_scene(1000 + i).bgr);
+  const eval::BenchReport report = eval::bench_cascade(model, frames, o.runs);
+  if (o.json)
+    std::printf("%s\n", report.to_json().dump(2).c_str());
+  else
+    std::printf("%s", report.to_text().c_str());
+}
+
 void run(const BenchDetectOptions& o) {
+  if (!o.cascade_model.empty()) return run_cascade(o);
   const std::vector<cv::Mat> templates = o.templates_dir.empty()
                                              ? synthetic::synthetic_template_set(12, 36)
                                              : io::templates_from_folder(o.templates_dir);
@@ -75,6 +92,9 @@ void add_bench_detect_command(CLI::App& bench) {
       ->check(CLI::Range(3, 1000))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_option("--cascade-model", o->cascade_model,
+                  "time the litter cascade of this model (cascade_640x480, verifier_full_frame) "
+                  "on simulated street frames instead");
   cmd->callback([o] { run(*o); });
 }
 

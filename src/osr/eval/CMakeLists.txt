@@ -5,6 +5,7 @@ osr_add_library(eval
     bench_report.cpp
     detect_bench.cpp
     detect_cascade.cpp
+    cascade_bench.cpp
     detect_photos.cpp
     detect_scenes.cpp
     fft_lower_bound.cpp
