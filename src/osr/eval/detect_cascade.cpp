@@ -314,9 +314,7 @@ nlohmann::json to_json(const CascadeSceneReport& r) {
   };
   return {{"what", "detect"},
           {"method", "cascade"},
-          {"data",
-           "simulated street scenes (odd seeds sunny, even overcast), left camera, head "
-           "tilted 25°"},
+          {"data", kStreetSceneData},
           {"scenes", r.scenes},
           {"first_seed", r.first_seed},
           {"model", r.model},

@@ -169,9 +169,7 @@ nlohmann::json to_json(const SceneDetectionReport& r) {
     by_light[e.lighting] = entry;
   }
   return {{"what", "detect"},
-          {"data",
-           "simulated street scenes (odd seeds sunny, even overcast), left camera, head "
-           "tilted 25°"},
+          {"data", kStreetSceneData},
           {"scenes", r.scenes},
           {"first_seed", r.first_seed},
           {"model", r.model},

@@ -61,6 +61,8 @@ SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
 
 // The left image (BGR and luminance) of street scene `seed` (odd seeds sunny, even overcast)
 // with the head at its standard pose, as `osr sim scene` looks, and the scene's truth.
+inline constexpr const char* kStreetSceneData =
+    "simulated street scenes (odd seeds sunny, even overcast), left camera, head tilted 25°";
 struct StreetCapture {
   cv::Mat bgr, gray;
   sim::SceneTruth truth;
