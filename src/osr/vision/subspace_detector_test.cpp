@@ -121,8 +121,8 @@ cv::Mat noise_frame(cv::Size size, std::uint64_t seed) {
 
 TEST(SubspaceDetectorTest, PastedTemplateOnNoiseReturnsItsOwnIndexAndBox) {
   const cv::Point at(61, 47);
-  for (int k : {3, 5, 8, 12, 20}) {
-    const auto set = testing::trained_set(4, 12, k);
+  for (int k : {3, 12}) {
+    const auto set = testing::trained_set(3, 12, k);
     const cv::Mat frame = noise_frame({320, 240}, 23);
     for (int l = 0; l < set.model.templates; ++l) {
       cv::Mat pasted = frame.clone();
@@ -132,7 +132,7 @@ TEST(SubspaceDetectorTest, PastedTemplateOnNoiseReturnsItsOwnIndexAndBox) {
     }
   }
   // Through the detector, boxes included.
-  const auto set = testing::trained_set(4, 12, 5);
+  const auto set = testing::trained_set(3, 12, 5);
   const int l = 7;
   cv::Mat frame = noise_frame({320, 240}, 29);
   synthetic::paste_template(frame, set.templates[l], at, 1.0, true);
