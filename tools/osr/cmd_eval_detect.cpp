@@ -7,10 +7,12 @@
 #include <optional>
 #include <string>
 
+#include "cascade_commands.hpp"
 #include "commands.hpp"
 #include "osr/eval/detect_photos.hpp"
 #include "osr/eval/detect_scenes.hpp"
 #include "osr/eval/simulator_templates.hpp"
+#include "osr/io/cascade_model_file.hpp"
 #include "osr/io/eigen_model_file.hpp"
 
 namespace osr::tools {
@@ -30,6 +32,9 @@ struct EvalOptions {
   double upscale = 2.0;
   int k = 20;
   bool json = false;
+  std::string method;     // "" : the model file's, else cascade for --scenes, eigenspace for --voc
+  int train_scenes = 80;  // cascade without --model: trained on seeds 1 … this
+  std::string cache;
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -78,6 +83,17 @@ void print_photos(const eval::PhotoDetectionReport& r) {
 }
 
 void run(const EvalOptions& o) {
+  // The method: as asked; else the model file's; else the default, the cascade, on scenes (the
+  // photos have the eigenspace method only so far).
+  const bool cascade =
+      o.method.empty()
+          ? (!o.model.empty() ? io::model_file_method(o.model) == "cascade" : o.scenes > 0)
+          : o.method == "cascade";
+  if (cascade) {
+    if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
+    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json});
+    return;
+  }
   const bool given = !o.model.empty();
   std::optional<vision::EigenModel> model;
   if (given) model = io::read_eigen_model(o.model);
@@ -116,7 +132,7 @@ void run(const EvalOptions& o) {
 void add_eval_detect_command(CLI::App& eval) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = eval.add_subcommand(
-      "detect", "Precision/recall of bottle detection on annotated photos (Pascal-VOC)");
+      "detect", "Precision/recall of litter detection on simulated scenes or annotated photos");
   cmd->add_option("--voc", o->voc_dir, "folder of photos with Pascal-VOC .xml boxes");
   cmd->add_option("--model", o->model,
                   "model to test (default: one trained on the simulator's templates and one on "
@@ -161,6 +177,15 @@ void add_eval_detect_command(CLI::App& eval) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_option("--method", o->method,
+                  "eigenspace (the chapter's R test) or cascade (proposals + trained verifier); "
+                  "default: --model's, else cascade with --scenes, eigenspace with --voc")
+      ->check(CLI::IsMember({"eigenspace", "cascade"}));
+  cmd->add_option("--train-scenes", o->train_scenes,
+                  "cascade without --model: train on seeds 1 … this first")
+      ->check(CLI::Range(1, 999))
+      ->capture_default_str();
+  cmd->add_option("--cache", o->cache, "cascade: folder to keep rendered scenes in");
   cmd->callback([o] { run(*o); });
 }
 
