@@ -53,3 +53,6 @@ bench-pcl: build
 	@scripts/install-pcl
 	@cmake --preset release -DOSR_BUILD_PCL_BENCH=ON >/dev/null
 	@cmake --build --preset release -j $(JOBS)
+
+# osr bench track: CAMSHIFT and the detect → track loop beside OpenCV's CamShift, CSRT and KCF.
+BENCHES += track

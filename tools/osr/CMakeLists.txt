@@ -37,3 +37,7 @@ if(OSR_BUILD_PCL_BENCH)
   target_link_libraries(osr_cli PRIVATE osr_pcl_baseline)
   target_compile_definitions(osr_cli PRIVATE OSR_HAVE_PCL=1)
 endif()
+
+# CAMSHIFT tracking and the detect → track loop (issue 12).
+target_sources(osr_cli PRIVATE cmd_track.cpp cmd_eval_track.cpp cmd_bench_track.cpp)
+target_link_libraries(osr_cli PRIVATE opencv_videoio)

@@ -27,4 +27,9 @@ void add_bench_detect_command(CLI::App& bench);
 void add_sim_command(CLI::App& app);
 void add_bench_sim_command(CLI::App& bench);
 
+// osr track, osr eval track, osr bench track (issue 12).
+void add_track_command(CLI::App& app);
+void add_eval_track_command(CLI::App& eval);
+void add_bench_track_command(CLI::App& bench);
+
 }  // namespace osr::tools

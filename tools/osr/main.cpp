@@ -20,16 +20,19 @@ int main(int argc, char** argv) {
   osr::tools::add_train_command(app);
   osr::tools::add_detect_command(app);
   osr::tools::add_scan_command(app);
+  osr::tools::add_track_command(app);
   CLI::App* eval = app.add_subcommand("eval", "Measure a method against ground truth");
   eval->require_subcommand(1);
   osr::tools::add_eval_detect_command(*eval);
   osr::tools::add_eval_scan_command(*eval);
+  osr::tools::add_eval_track_command(*eval);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
   osr::tools::add_bench_lrf_command(*bench);
   osr::tools::add_bench_sim_command(*bench);
   osr::tools::add_bench_detect_command(*bench);
   osr::tools::add_bench_scan_command(*bench);
+  osr::tools::add_bench_track_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

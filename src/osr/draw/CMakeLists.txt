@@ -14,3 +14,6 @@ osr_add_test(draw_test
     eigen_montage_test.cpp
     geometry_demo_view_test.cpp
   DEPS osr_draw osr_synthetic)
+
+# The track loop's frames (issue 12).
+target_sources(osr_draw PRIVATE track_view.cpp)

@@ -25,3 +25,9 @@ osr_add_test(eval_test
     scan_eval_test.cpp
     scan_evaluation_test.cpp
   DEPS osr_eval)
+
+# The track loop's detector adapter, its JSON, and the tracking evaluation (issue 12).
+target_sources(osr_eval PRIVATE subspace_box_detector.cpp track_json.cpp track_scoring.cpp
+               peer_trackers.cpp track_eval.cpp track_bench.cpp)
+# OpenCV contrib's CSRT and KCF, the loop's peers: evaluation and benchmark only.
+target_link_libraries(osr_eval PRIVATE opencv_tracking opencv_video)

@@ -29,3 +29,8 @@ target_link_libraries(osr_io PUBLIC osr_vision opencv_core PRIVATE opencv_imgcod
 osr_add_test(io_vision_test
   SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp
   DEPS osr_io osr_synthetic)
+
+# Frames of a video or an image folder and OTB ground truth (issue 12, tracking).
+target_sources(osr_io PRIVATE frame_reader.cpp)
+target_link_libraries(osr_io PRIVATE opencv_videoio opencv_imgproc)
+target_sources(io_vision_test PRIVATE otb_groundtruth_test.cpp)

@@ -8,7 +8,12 @@ osr_add_library(vision
     eigen_model.cpp
     subspace_detector.cpp
     template_cutting.cpp
-  DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc
+    hue_model.cpp
+    camshift_tracker.cpp
+    track_loss.cpp
+    object_identities.cpp
+    track_loop.cpp
+  DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc opencv_video
   PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_vision PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
 
@@ -19,4 +24,7 @@ osr_add_test(vision_test
     eigen_model_test.cpp
     subspace_detector_test.cpp
     template_cutting_test.cpp
+    hue_model_test.cpp
+    camshift_tracker_test.cpp
+    track_loop_test.cpp
   DEPS osr_vision osr_synthetic)

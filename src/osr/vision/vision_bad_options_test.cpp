@@ -12,6 +12,7 @@
 #include "osr/vision/eigen_model.hpp"
 #include "osr/vision/subspace_detector.hpp"
 #include "osr/vision/template_cutting.hpp"
+#include "osr/vision/track_loop.hpp"
 #include "vision_test_util.hpp"
 
 namespace osr::vision {
@@ -79,6 +80,41 @@ TEST(VisionBadOptionsTest, CuttingTemplatesWithBadOptionsIsInvalidOptions) {
   o.rotations_deg = {kNaN};
   EXPECT_THROW(cut_templates(gray, boxes, o), InvalidOptions);
   EXPECT_THROW(cut_templates(cv::Mat(240, 320, CV_8UC3), boxes), ContractViolation);
+}
+
+TEST(VisionBadOptionsTest, TrackingWithBadOptionsIsInvalidOptions) {
+  CamShiftOptions c;
+  c.hue.bins = 0;
+  EXPECT_THROW(CamShiftTracker{c}, InvalidOptions);
+  c = {};
+  c.loss.min_mass_fraction = kNaN;
+  EXPECT_THROW(CamShiftTracker{c}, InvalidOptions);
+  c = {};
+  c.scale_smoothing = 0;
+  EXPECT_THROW(CamShiftTracker{c}, InvalidOptions);
+  HueModelOptions h;
+  h.max_value = 5;  // below min_value
+  const cv::Mat hsv(20, 20, CV_8UC3, cv::Scalar(0, 255, 255));
+  EXPECT_THROW(make_hue_model(hsv, {0, 0, 10, 10}, h), InvalidOptions);
+  TrackLoopOptions l;
+  l.confirm_frames = 0;
+  EXPECT_THROW(TrackLoop(nullptr, l), InvalidOptions);
+  l = {};
+  l.identities.gate = kNaN;
+  EXPECT_THROW(TrackLoop(nullptr, l), InvalidOptions);
+  IdentityOptions i;
+  i.forget_after_frames = 0;
+  EXPECT_THROW(ObjectIdentities{i}, InvalidOptions);
+}
+
+TEST(VisionBadOptionsTest, TrackingTheWrongImageIsAContractViolation) {
+  CamShiftTracker tracker;
+  const cv::Mat bgr(240, 320, CV_8UC3, cv::Scalar(0, 0, 255));
+  EXPECT_THROW(tracker.init(cv::Mat(240, 320, CV_8UC1), {10, 10, 20, 20}), ContractViolation);
+  EXPECT_THROW(tracker.init(bgr, {400, 10, 20, 20}), ContractViolation);  // outside the frame
+  tracker.init(bgr, {10, 10, 20, 20});
+  EXPECT_THROW(tracker.update(cv::Mat(100, 100, CV_8UC3)), ContractViolation);
+  EXPECT_THROW(make_hue_model(cv::Mat(20, 20, CV_8UC1), {0, 0, 5, 5}), ContractViolation);
 }
 
 }  // namespace
