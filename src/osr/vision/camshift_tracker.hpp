@@ -6,6 +6,7 @@
 // §4.3 (track_loss.hpp). No I/O; one tracker per target, not thread-safe.
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
 #include "osr/vision/hue_model.hpp"
@@ -23,6 +24,8 @@ struct CamShiftOptions {
   // The reported box's scale follows √(mass / initial mass), smoothed with this weight of the
   // new value per frame (partial views and noise should not make it pump).
   double scale_smoothing = 0.2;
+  double search_margin = 1.0;       // find_again's region: the expected box grown by this × size
+  double reacquire_fraction = 0.5;  // find_again's acceptance, of the initial mass and mean
   LossOptions loss;
   std::string validate() const;
 };
@@ -59,7 +62,17 @@ class CamShiftTracker {
   // offset), so the next update starts there.
   void recentre(const cv::Rect2d& box);
 
+  // After a loss: looks for the target again with its own hue model near `expected` (its
+  // predicted box): mean shift from there inside a region grown by search_margin; the box
+  // where the colour blob is found again with at least reacquire_fraction of the initial mass
+  // and mean probability, else nullopt. Does not resume tracking (resume() does).
+  std::optional<cv::Rect2d> find_again(const cv::Mat& bgr, const cv::Rect2d& expected);
+  // Resumes tracking at `box` with the hue model it had (no relearning: after an occlusion the
+  // box may still hold part of the occluder).
+  TrackStep resume(const cv::Mat& bgr, const cv::Rect2d& box);
+
   bool tracking() const { return tracking_; }
+  bool has_model() const { return !model_.empty() && initial_mass_px_ > 0; }
   const HueModel& model() const { return model_; }
   const CamShiftOptions& options() const { return options_; }
   // The last probability image (CV_8UC1; zero outside the last calculation region).

@@ -1,5 +1,6 @@
 #include "osr/vision/track_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,6 +28,7 @@ std::string TrackLoopOptions::validate() const {
   if (detect_every < 1) return "detect_every must be >= 1";
   if (!(agree_iou >= 0 && agree_iou <= 1)) return "agree_iou must lie in [0, 1]";
   if (max_disagreements < 1) return "max_disagreements must be >= 1";
+  if (max_misses < 0) return "max_misses must be >= 0";
   if (lost_patience_frames < 0) return "lost_patience_frames must be >= 0";
   if (const std::string e = tracker.validate(); !e.empty()) return "tracker: " + e;
   if (const std::string e = identities.validate(); !e.empty()) return "identities: " + e;
@@ -74,7 +76,9 @@ LoopFrame TrackLoop::step(const cv::Mat& bgr) {
 
 LoopFrame TrackLoop::begin_tracking(const cv::Mat& bgr, const cv::Rect2d& box, int id,
                                     LoopFrame f) {
-  const TrackStep s = tracker_.init(bgr, box);
+  // The lost target found again keeps its hue model; a new target brings its own.
+  const TrackStep s = id == lost_id_ && tracker_.has_model() ? tracker_.resume(bgr, box)
+                                                             : tracker_.init(bgr, box);
   if (s.lost()) {
     state_ = lost_id_ >= 0 ? LoopState::kLost : LoopState::kSearch;
     f.state = state_;
@@ -86,6 +90,7 @@ LoopFrame TrackLoop::begin_tracking(const cv::Mat& bgr, const cv::Rect2d& box, i
   lost_id_ = -1;
   since_detection_ = 0;
   disagreements_ = 0;
+  misses_ = 0;
   identities_.update(id, s.box, frame_);
   f.state = state_;
   f.id = id;
@@ -112,12 +117,21 @@ LoopFrame TrackLoop::track(const cv::Mat& bgr, LoopFrame f) {
     std::vector<cv::Rect2d> others;
     for (size_t k = 0; k < found.size(); ++k)
       if (static_cast<int>(k) != best) others.push_back(found[k]);
+    const double gate = options_.identities.gate * std::max(box.width, box.height);
+    bool near = false;
+    for (const cv::Rect2d& d : found)
+      near |= cv::norm((d.tl() + d.br()) * 0.5 - (box.tl() + box.br()) * 0.5) <= gate;
     if (best >= 0) {
-      disagreements_ = 0;
+      disagreements_ = misses_ = 0;
       box = found[static_cast<size_t>(best)];
       tracker_.recentre(box);
-    } else if (++disagreements_ >= options_.max_disagreements) {
-      loss = LossReason::kDetectorDisagrees;
+    } else if (near) {
+      misses_ = 0;
+      if (++disagreements_ >= options_.max_disagreements) loss = LossReason::kDetectorDisagrees;
+    } else {
+      disagreements_ = 0;
+      if (++misses_ >= options_.max_misses && options_.max_misses > 0)
+        loss = LossReason::kDetectorDisagrees;
     }
     identities_.update(target_id_, box, frame_);
     identities_.associate(others, frame_, target_id_);
@@ -173,12 +187,34 @@ LoopFrame TrackLoop::choose(const std::vector<cv::Rect2d>& boxes, const std::vec
   return f;
 }
 
+void TrackLoop::candidates(const cv::Mat& bgr, std::vector<cv::Rect2d>& boxes,
+                           std::vector<int>& ids, LoopFrame& f) {
+  boxes.clear();
+  ids.clear();
+  if (detector_) {
+    f.detector_ran = true;
+    boxes = detector_(bgr);
+    ids = identities_.associate(boxes, frame_);
+  }
+  // The lost target, when no detection took its identity: its colour found again where it is
+  // expected.
+  if (lost_id_ < 0) return;
+  const KnownObject* lost = identities_.find(lost_id_);
+  if (!lost) return;
+  if (std::find(ids.begin(), ids.end(), lost_id_) != ids.end() || !options_.colour_reacquire)
+    return;
+  if (const auto again = tracker_.find_again(bgr, identities_.predicted_box(*lost, frame_))) {
+    boxes.push_back(*again);
+    ids.push_back(lost_id_);
+    identities_.update(lost_id_, *again, frame_);
+  }
+}
+
 LoopFrame TrackLoop::search(const cv::Mat& bgr, LoopFrame f) {
   f.state = state_;
-  if (!detector_) return f;
-  f.detector_ran = true;
-  const std::vector<cv::Rect2d> found = detector_(bgr);
-  const std::vector<int> ids = identities_.associate(found, frame_);
+  std::vector<cv::Rect2d> found;
+  std::vector<int> ids;
+  candidates(bgr, found, ids, f);
   f = choose(found, ids, bgr.size(), f);
   if (state_ == LoopState::kConfirm && confirmations_ >= options_.confirm_frames)
     return begin_tracking(bgr, candidate_, target_id_, f);
@@ -186,9 +222,9 @@ LoopFrame TrackLoop::search(const cv::Mat& bgr, LoopFrame f) {
 }
 
 LoopFrame TrackLoop::confirm(const cv::Mat& bgr, LoopFrame f) {
-  f.detector_ran = true;
-  const std::vector<cv::Rect2d> found = detector_(bgr);
-  const std::vector<int> ids = identities_.associate(found, frame_);
+  std::vector<cv::Rect2d> found;
+  std::vector<int> ids;
+  candidates(bgr, found, ids, f);
   for (size_t k = 0; k < found.size(); ++k) {
     if (ids[k] != target_id_ || iou(found[k], candidate_) < options_.confirm_iou) continue;
     candidate_ = found[k];

@@ -38,7 +38,15 @@ struct TrackLoopOptions {
   double confirm_iou = 0.3;       // consecutive detections of a candidate overlap at least this
   int detect_every = 5;           // while tracking, the detector runs every this many frames
   double agree_iou = 0.3;         // a detection overlapping the track this much confirms it
-  int max_disagreements = 2;      // consecutive detector runs that miss the track: lost
+  // The detector disagrees when it finds something near the track (within the identity gate)
+  // but nothing overlapping it by agree_iou: lost after this many runs in a row.
+  int max_disagreements = 2;
+  // The detector finds nothing near the track: lost after this many runs in a row (a detector
+  // of low recall should not end good tracks; 0: never).
+  int max_misses = 6;
+  // After a loss, also look for the lost target with its own hue model where it is expected
+  // (CamShiftTracker::find_again); a find counts as a detection of it.
+  bool colour_reacquire = true;
   int lost_patience_frames = 15;  // after a loss, only the lost target is looked for this long
   CamShiftOptions tracker;
   IdentityOptions identities;
@@ -94,6 +102,11 @@ class TrackLoop {
   int confirmations_ = 0;
   int since_detection_ = 0;
   int disagreements_ = 0;
+  int misses_ = 0;
+  // This frame's candidates: the detector's boxes and their ids, plus the lost target found
+  // again by colour.
+  void candidates(const cv::Mat& bgr, std::vector<cv::Rect2d>& boxes, std::vector<int>& ids,
+                  LoopFrame& f);
 };
 
 }  // namespace osr::vision

@@ -118,12 +118,12 @@ TEST(TrackLoopTest, ATargetLeavingTheImageIsLostNotTrackedOnTheBackground) {
 }
 
 TEST(TrackLoopTest, DetectorDisagreementEndsATrackThatDriftedAway) {
-  // CAMSHIFT holds an orange blob but the detector keeps seeing the object elsewhere.
+  // CAMSHIFT holds an orange blob but the detector keeps seeing the object beside it.
   const cv::Rect2d blob(100, 100, 30, 40);
   TrackLoopOptions o;
   o.detect_every = 1;
   o.max_disagreements = 2;
-  TrackLoop loop([](const cv::Mat&) { return std::vector<cv::Rect2d>{{250, 20, 30, 40}}; }, o);
+  TrackLoop loop([](const cv::Mat&) { return std::vector<cv::Rect2d>{{128, 100, 30, 40}}; }, o);
   const cv::Mat frame = blob_frame({{blob, kOrange}}, {}, 0);
   loop.start(frame, blob);
   EXPECT_EQ(loop.step(frame).state, LoopState::kTrack);

@@ -40,6 +40,8 @@ std::string LossOptions::validate() const {
   if (!(max_jump_px >= 0)) return "max_jump_px must be >= 0";
   if (!(max_jump_sizes >= 0)) return "max_jump_sizes must be >= 0";
   if (max_border_frames < 0) return "max_border_frames must be >= 0";
+  if (!(border_fraction >= 0 && border_fraction <= 0.5))
+    return "border_fraction must lie in [0, 0.5]";
   return {};
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // When a CAMSHIFT track is lost (ALGORITHMS.md §4.3): too little probability mass in the window,
 // too low a mean probability, a window that collapses or explodes, a jump beyond the motion the
-// target can make between frames, or a window held against the image border (the target leaving
+// target can make between frames, or a blob centre held at the image border (the target leaving
 // the image). A lost track goes back to detection; it never drifts on over the background.
 
 #include <opencv2/core.hpp>
@@ -16,7 +16,7 @@ enum class LossReason {
   kCollapsed,          // window side below min_side_px
   kExploded,           // window area above max_growth × its initial area
   kJumped,             // centre moved more than the plausible motion between two frames
-  kAtBorder,           // window touching the border for more than max_border_frames
+  kAtBorder,           // blob centre at the border for more than max_border_frames
   kDetectorDisagrees,  // the detector ran and found nothing where the track is (the loop's)
 };
 
@@ -38,7 +38,11 @@ struct LossOptions {
   // side (a near target moves more pixels for the same robot motion).
   double max_jump_px = 20;
   double max_jump_sizes = 0.75;
-  int max_border_frames = 1;  // frames the window may touch the border before it is lost
+  // The blob's centre nearer the image border than border_fraction × the box's size (the
+  // target half out of the image, leaving) for more than max_border_frames frames: lost. A
+  // target merely touching the border (the robot close to it) is still tracked.
+  double border_fraction = 0.3;
+  int max_border_frames = 1;
   std::string validate() const;
 };
 
@@ -48,7 +52,7 @@ struct TrackEvidence {
   double mean_probability = 0;          // mean P/255 in the converged window
   cv::Rect window;                      // converged window
   cv::Point2d shift;                    // centre now − centre on the previous frame, px
-  int border_frames = 0;                // consecutive frames the window touched the image border
+  int border_frames = 0;  // consecutive frames the blob centre lay at the image border
   double initial_mass_px = 0;           // at initialisation
   double initial_area_px = 0;           // window area at initialisation
   double initial_mean_probability = 0;  // mean P/255 at initialisation
