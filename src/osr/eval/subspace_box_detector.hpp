@@ -11,8 +11,9 @@
 
 namespace osr::eval {
 
-// A detector for BGR frames of `frame_size`, holding its own SubspaceDetector. Throws
-// InvalidOptions on invalid detector options or model.
+// A detector for BGR frames of `frame_size` (and, made on first use, for any other image size
+// the loop hands it: the regions it searches while tracking). Images smaller than the model's
+// template give no boxes. Throws InvalidOptions on invalid detector options or model.
 vision::BoxDetector subspace_box_detector(const vision::EigenModel& model, cv::Size frame_size,
                                           const vision::DetectorOptions& options = {});
 

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "osr/io/config_error.hpp"
 #include "osr/io/frame_reader.hpp"
@@ -46,6 +48,29 @@ TEST(FrameReaderTest, MissingOrEmptyInputIsAnInputError) {
   fs::create_directories(empty);
   EXPECT_THROW(FrameReader(empty.string()), InputError);
   EXPECT_THROW(FrameReader(write_temp("not_a_video.avi", "garbage")), InputError);
+}
+
+TEST(FrameReaderTest, ReadsAnOtbFolderInNameOrderInColour) {
+  const fs::path dir = fs::temp_directory_path() / "osr_otb_seq";
+  fs::create_directories(dir / "img");
+  for (int i = 1; i <= 3; ++i) {
+    const cv::Mat frame(24, 32, CV_8UC3, cv::Scalar(10.0 * i, 0, 0));
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.png", i);
+    ASSERT_TRUE(cv::imwrite((dir / "img" / name).string(), frame));
+  }
+  std::ofstream(dir / "groundtruth_rect.txt") << "1,2,3,4\n";
+  ASSERT_TRUE(otb_groundtruth_path(dir.string()));
+  FrameReader reader(dir.string());
+  EXPECT_TRUE(reader.is_folder());
+  EXPECT_EQ(reader.frame_size(), cv::Size(32, 24));
+  cv::Mat bgr;
+  for (int i = 1; i <= 3; ++i) {
+    ASSERT_TRUE(reader.next(bgr));
+    EXPECT_EQ(bgr.type(), CV_8UC3);
+    EXPECT_EQ(bgr.at<cv::Vec3b>(0, 0)[0], 10 * i);
+  }
+  EXPECT_FALSE(reader.next(bgr));
 }
 
 }  // namespace

@@ -9,11 +9,7 @@
 namespace osr::vision {
 namespace {
 
-using testing::Blob;
-using testing::blob_frame;
-using testing::centre_of;
-
-const cv::Scalar kOrange(0, 120, 255);
+using namespace testing;  // the blob frames of tracking_test_util.hpp
 
 // The blob's box on frame t of a known path: 4 px/frame right, a sine up and down.
 cv::Rect2d path_box(int t) { return {40 + 4.0 * t, 100 + 25 * std::sin(t / 6.0), 30, 44}; }

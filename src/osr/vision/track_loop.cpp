@@ -30,6 +30,7 @@ std::string TrackLoopOptions::validate() const {
   if (max_disagreements < 1) return "max_disagreements must be >= 1";
   if (max_misses < 0) return "max_misses must be >= 0";
   if (lost_patience_frames < 0) return "lost_patience_frames must be >= 0";
+  if (!(detect_margin >= 0)) return "detect_margin must be >= 0";
   if (const std::string e = tracker.validate(); !e.empty()) return "tracker: " + e;
   if (const std::string e = identities.validate(); !e.empty()) return "identities: " + e;
   return {};
@@ -44,6 +45,22 @@ double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
 }
 
 }  // namespace
+
+cv::Rect detection_region(const cv::Rect2d& box, cv::Size frame, double margin) {
+  const double need_w = box.width * (1 + 2 * margin), need_h = box.height * (1 + 2 * margin);
+  cv::Size size = frame;
+  for (const int d : {4, 2}) {
+    const cv::Size s(frame.width / d, frame.height / d);
+    if (s.width >= need_w && s.height >= need_h) {
+      size = s;
+      break;
+    }
+  }
+  const int x = static_cast<int>(std::lround(box.x + box.width / 2 - size.width / 2.0));
+  const int y = static_cast<int>(std::lround(box.y + box.height / 2 - size.height / 2.0));
+  return {std::clamp(x, 0, frame.width - size.width), std::clamp(y, 0, frame.height - size.height),
+          size.width, size.height};
+}
 
 TrackLoop::TrackLoop(BoxDetector detector, const TrackLoopOptions& options)
     : detector_(std::move(detector)),
@@ -77,8 +94,8 @@ LoopFrame TrackLoop::step(const cv::Mat& bgr) {
 LoopFrame TrackLoop::begin_tracking(const cv::Mat& bgr, const cv::Rect2d& box, int id,
                                     LoopFrame f) {
   // The lost target found again keeps its hue model; a new target brings its own.
-  const TrackStep s = id == lost_id_ && tracker_.has_model() ? tracker_.resume(bgr, box)
-                                                             : tracker_.init(bgr, box);
+  const TrackStep s =
+      id == lost_id_ && tracker_.has_model() ? tracker_.resume(bgr, box) : tracker_.init(bgr, box);
   if (s.lost()) {
     state_ = lost_id_ >= 0 ? LoopState::kLost : LoopState::kSearch;
     f.state = state_;
@@ -105,7 +122,11 @@ LoopFrame TrackLoop::track(const cv::Mat& bgr, LoopFrame f) {
   if (!s.lost() && detector_ && ++since_detection_ >= options_.detect_every) {
     since_detection_ = 0;
     f.detector_ran = true;
-    const std::vector<cv::Rect2d> found = detector_(bgr);
+    const cv::Rect region = options_.detect_near_track
+                                ? detection_region(box, bgr.size(), options_.detect_margin)
+                                : cv::Rect({0, 0}, bgr.size());
+    std::vector<cv::Rect2d> found = detector_(bgr(region));
+    for (cv::Rect2d& d : found) d += cv::Point2d(region.tl());
     // The detection that best overlaps the track confirms it; the rest keep their own ids.
     int best = -1;
     double best_iou = options_.agree_iou;
@@ -191,22 +212,21 @@ void TrackLoop::candidates(const cv::Mat& bgr, std::vector<cv::Rect2d>& boxes,
                            std::vector<int>& ids, LoopFrame& f) {
   boxes.clear();
   ids.clear();
+  // The lost target first, by its own colour where it is expected: a mean-shift search costs
+  // a fraction of a millisecond, the detector tens of them.
+  if (const KnownObject* lost = lost_id_ >= 0 ? identities_.find(lost_id_) : nullptr;
+      lost && options_.colour_reacquire) {
+    if (const auto again = tracker_.find_again(bgr, identities_.predicted_box(*lost, frame_))) {
+      boxes.push_back(*again);
+      ids.push_back(lost_id_);
+      identities_.update(lost_id_, *again, frame_);
+      return;
+    }
+  }
   if (detector_) {
     f.detector_ran = true;
     boxes = detector_(bgr);
     ids = identities_.associate(boxes, frame_);
-  }
-  // The lost target, when no detection took its identity: its colour found again where it is
-  // expected.
-  if (lost_id_ < 0) return;
-  const KnownObject* lost = identities_.find(lost_id_);
-  if (!lost) return;
-  if (std::find(ids.begin(), ids.end(), lost_id_) != ids.end() || !options_.colour_reacquire)
-    return;
-  if (const auto again = tracker_.find_again(bgr, identities_.predicted_box(*lost, frame_))) {
-    boxes.push_back(*again);
-    ids.push_back(lost_id_);
-    identities_.update(lost_id_, *again, frame_);
   }
 }
 

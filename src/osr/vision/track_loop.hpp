@@ -20,7 +20,8 @@
 
 namespace osr::vision {
 
-// Boxes (x, y, w, h in frame pixels) of the objects found in a CV_8UC3 BGR frame.
+// Boxes (x, y, w, h in the given image's pixels) of the objects found in a CV_8UC3 BGR image:
+// the whole frame, or (while tracking, detect_near_track) a region of it of one of three sizes.
 using BoxDetector = std::function<std::vector<cv::Rect2d>(const cv::Mat& bgr)>;
 
 enum class LoopState {
@@ -33,11 +34,14 @@ enum class LoopState {
 // "search", "confirm", "track", "lost".
 const char* to_string(LoopState state);
 
+// The region the detector sees while tracking `box` (see TrackLoopOptions::detect_near_track).
+cv::Rect detection_region(const cv::Rect2d& box, cv::Size frame, double margin);
+
 struct TrackLoopOptions {
-  int confirm_frames = 3;         // consecutive detections at a consistent place to confirm
-  double confirm_iou = 0.3;       // consecutive detections of a candidate overlap at least this
-  int detect_every = 5;           // while tracking, the detector runs every this many frames
-  double agree_iou = 0.3;         // a detection overlapping the track this much confirms it
+  int confirm_frames = 3;    // consecutive detections at a consistent place to confirm
+  double confirm_iou = 0.3;  // consecutive detections of a candidate overlap at least this
+  int detect_every = 5;      // while tracking, the detector runs every this many frames
+  double agree_iou = 0.3;    // a detection overlapping the track this much confirms it
   // The detector disagrees when it finds something near the track (within the identity gate)
   // but nothing overlapping it by agree_iou: lost after this many runs in a row.
   int max_disagreements = 2;
@@ -47,6 +51,11 @@ struct TrackLoopOptions {
   // After a loss, also look for the lost target with its own hue model where it is expected
   // (CamShiftTracker::find_again); a find counts as a detection of it.
   bool colour_reacquire = true;
+  // While tracking, the detector sees only a region around the track (the loop's speed): the
+  // smallest of W/4×H/4, W/2×H/2 and W×H that holds the box grown by detect_margin × its size
+  // on every side, centred on it and shifted inside the frame. false: the whole frame.
+  bool detect_near_track = true;
+  double detect_margin = 0.5;
   int lost_patience_frames = 15;  // after a loss, only the lost target is looked for this long
   CamShiftOptions tracker;
   IdentityOptions identities;

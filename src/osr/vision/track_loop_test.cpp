@@ -7,25 +7,33 @@
 namespace osr::vision {
 namespace {
 
-using testing::Blob;
-using testing::blob_frame;
-using testing::centre_of;
+using namespace testing;  // the blob frames of tracking_test_util.hpp
 
-const cv::Scalar kOrange(0, 120, 255);
-const cv::Scalar kGreen(60, 200, 40);
+// Frame boxes as a detector handed `image` (the frame or, while tracking, a region of it)
+// reports them: in the image's own pixels, only those wholly inside it.
+std::vector<cv::Rect2d> as_seen_in(const cv::Mat& image, const std::vector<cv::Rect2d>& boxes) {
+  cv::Size whole;
+  cv::Point offset;
+  image.locateROI(whole, offset);
+  const cv::Rect2d inside(offset.x, offset.y, image.cols, image.rows);
+  std::vector<cv::Rect2d> seen;
+  for (const cv::Rect2d& b : boxes)
+    if ((b & inside) == b) seen.push_back(b - cv::Point2d(offset));
+  return seen;
+}
 
 // A detector that sees what the test placed: every blob less than half hidden.
 struct FakeDetector {
   std::vector<Blob> blobs;
   std::vector<cv::Rect> occluders;
-  std::vector<cv::Rect2d> operator()(const cv::Mat&) const {
+  std::vector<cv::Rect2d> operator()(const cv::Mat& image) const {
     std::vector<cv::Rect2d> seen;
     for (const Blob& b : blobs) {
       double hidden = 0;
       for (const cv::Rect& o : occluders) hidden += (b.box & cv::Rect2d(o)).area();
       if (hidden < 0.5 * b.box.area()) seen.push_back(b.box);
     }
-    return seen;
+    return as_seen_in(image, seen);
   }
 };
 
@@ -123,13 +131,23 @@ TEST(TrackLoopTest, DetectorDisagreementEndsATrackThatDriftedAway) {
   TrackLoopOptions o;
   o.detect_every = 1;
   o.max_disagreements = 2;
-  TrackLoop loop([](const cv::Mat&) { return std::vector<cv::Rect2d>{{128, 100, 30, 40}}; }, o);
+  TrackLoop loop([](const cv::Mat& image) { return as_seen_in(image, {{128, 100, 30, 40}}); }, o);
   const cv::Mat frame = blob_frame({{blob, kOrange}}, {}, 0);
   loop.start(frame, blob);
   EXPECT_EQ(loop.step(frame).state, LoopState::kTrack);
   const LoopFrame f = loop.step(frame);
   EXPECT_EQ(f.state, LoopState::kLost);
   EXPECT_EQ(f.loss, LossReason::kDetectorDisagrees);
+}
+
+TEST(TrackLoopTest, DetectionRegionIsTheSmallestQuarterOrHalfFrameHoldingTheGrownBox) {
+  const cv::Size frame(640, 480);
+  // 40×30 grown by half its size on each side: 80×60, held by 160×120, centred on the box.
+  EXPECT_EQ(detection_region({300, 200, 40, 30}, frame, 0.5), cv::Rect(240, 155, 160, 120));
+  // 120×90 grown: 240×180, a half frame, shifted inside at the corner.
+  EXPECT_EQ(detection_region({0, 0, 120, 90}, frame, 0.5), cv::Rect(0, 0, 320, 240));
+  // Too large for a half frame: the whole frame.
+  EXPECT_EQ(detection_region({100, 100, 300, 100}, frame, 0.5), cv::Rect(0, 0, 640, 480));
 }
 
 }  // namespace

@@ -8,6 +8,9 @@
 
 namespace osr::vision::testing {
 
+inline const cv::Scalar kOrange(0, 120, 255);  // BGR, saturated: a label or cap
+inline const cv::Scalar kGreen(60, 200, 40);
+
 struct Blob {
   cv::Rect2d box;  // where it is (may reach outside the frame)
   cv::Scalar bgr;  // its colour
