@@ -70,6 +70,10 @@ void add_eval_track_command(CLI::App& eval) {
   cmd->add_option("--frames", o->eval.frames, "frames per simulated sequence")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
+  cmd->add_option("--detect-every", o->eval.loop.detect_every,
+                  "the loop's detector runs every this many frames while tracking")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_flag("--no-detector", o->no_detector,
                 "the loop without re-detection (colour only) on simulated sequences");
   cmd->add_flag(
