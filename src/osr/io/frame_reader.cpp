@@ -60,7 +60,9 @@ FrameReader::FrameReader(const std::string& path) : impl_(std::make_unique<Impl>
     if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such video file or folder");
     bool opened = false;
     try {
-      opened = m.video.open(path);
+      // FFmpeg only: letting OpenCV probe every backend wakes the camera ones (libdc1394,
+      // libusb), which leak and fail the sanitizer build.
+      opened = m.video.open(path, cv::CAP_FFMPEG);
     } catch (const cv::Exception&) {
       opened = false;
     }
