@@ -45,6 +45,10 @@ target_link_libraries(osr_cli PRIVATE osr_stereo)
 # The litter cascade: proposals and a trained verifier (issue 11).
 target_sources(osr_cli PRIVATE cascade_commands.cpp)
 
+# CAMSHIFT tracking and the detect → track loop (issue 12).
+target_sources(osr_cli PRIVATE cmd_track.cpp cmd_eval_track.cpp cmd_bench_track.cpp)
+target_link_libraries(osr_cli PRIVATE opencv_videoio)
+
 # Every subcommand includes CLI11 (header-only: each translation unit compiles the whole
 # library) and nlohmann-json; building the subcommands in batches compiles them once per
 # batch instead of once per file, which halves the tool's share of a fresh build.

@@ -34,3 +34,8 @@ osr_add_test(io_vision_test
 target_sources(osr_io PRIVATE cascade_model_file.cpp)
 target_link_libraries(osr_io PRIVATE nlohmann_json::nlohmann_json)
 target_sources(io_vision_test PRIVATE cascade_model_file_test.cpp)
+
+# Frames of a video or an image folder and OTB ground truth (issue 12, tracking).
+target_sources(osr_io PRIVATE frame_reader.cpp)
+target_link_libraries(osr_io PRIVATE opencv_videoio opencv_imgproc)
+target_sources(io_vision_test PRIVATE otb_groundtruth_test.cpp)
