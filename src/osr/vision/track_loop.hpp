@@ -40,7 +40,7 @@ cv::Rect detection_region(const cv::Rect2d& box, cv::Size frame, double margin);
 struct TrackLoopOptions {
   int confirm_frames = 3;    // consecutive detections at a consistent place to confirm
   double confirm_iou = 0.3;  // consecutive detections of a candidate overlap at least this
-  int detect_every = 5;      // while tracking, the detector runs every this many frames
+  int detect_every = 20;     // while tracking, the detector runs every this many frames
   double agree_iou = 0.3;    // a detection overlapping the track this much confirms it
   // The detector disagrees when it finds something near the track (within the identity gate)
   // but nothing overlapping it by agree_iou: lost after this many runs in a row.
