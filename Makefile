@@ -25,7 +25,7 @@ build: deps build/release/build.ninja
 	@cmake --build --preset release -j $(JOBS)
 
 demo: build
-	build/release/tools/osr/osr demo
+	build/release/tools/osr/osr demo --force
 
 test-release: build
 	ctest --preset release -j $(JOBS)

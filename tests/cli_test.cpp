@@ -80,12 +80,12 @@ TEST(CliTest, BadConfigGivesOneLineNamingFileAndKey) {
 TEST(CliTest, MissingConfigIsAUserError) {
   const auto r = run_osr("project --config /nonexistent/head.yaml --point 1,0,0");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "osr: /nonexistent/head.yaml: cannot open file\n");
+  EXPECT_EQ(r.err, "osr: /nonexistent/head.yaml: no such YAML file\n");
 }
 
 TEST(CliTest, DemoWritesItsPicture) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "osr_demo_test";
-  const auto r = run_osr("demo --out " + dir.string());
+  const auto r = run_osr("demo --force --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "geometry.png"));
   EXPECT_NE(r.out.find("485 beams"), std::string::npos) << r.out;

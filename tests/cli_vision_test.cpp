@@ -229,8 +229,45 @@ TEST_F(CliVisionTest, TrainTakesObjectBoxesFromTemplatesJson) {
   std::ofstream(d + "/templates.json") << index.dump();
   const auto bad = run_osr("train --templates " + d + " --out " + d + "/bad.osr");
   EXPECT_EQ(bad.exit_code, 1);
-  EXPECT_NE(bad.err.find("templates.json: key 'object_box'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("templates.json: key 'templates[0].object_box'"), std::string::npos)
+      << bad.err;
   EXPECT_FALSE(fs::exists(d + "/bad.osr"));
+  // A box far outside its template is refused, not replaced by the whole window (issue 18).
+  index["templates"][1]["object_box"] = {1, 2, 3, 4};
+  index["templates"][0]["object_box"] = {500, 2, 30, 40};
+  std::ofstream(d + "/templates.json") << index.dump();
+  const auto outside = run_osr("train --templates " + d + " --out " + d + "/bad.osr");
+  EXPECT_EQ(outside.exit_code, 1);
+  EXPECT_NE(outside.err.find("key 'templates[0].object_box': box lies outside 100.png"),
+            std::string::npos)
+      << outside.err;
+  EXPECT_FALSE(fs::exists(d + "/bad.osr"));
+}
+
+// Issue 18: outputs are checked before anything is written; nothing is replaced without
+// --force.
+TEST_F(CliVisionTest, TrainReplacesNothingWithoutForceAndChecksEveryOutputFirst) {
+  const std::string model = dir_ + "/force.osr";
+  const std::string train = "train --templates " + dir_ + "/templates --k 4 --out " + model;
+  fs::remove(model);
+  ASSERT_EQ(run_osr(train).exit_code, 0);
+  const auto size = fs::file_size(model);
+  std::ofstream(model, std::ios::app) << "x";  // marks the old file
+  const auto again = run_osr(train);
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_EQ(again.err,
+            "osr: " + model + ": key '--out': already exists; pass --force to replace it\n");
+  EXPECT_EQ(fs::file_size(model), size + 1);
+  ASSERT_EQ(run_osr(train + " --force").exit_code, 0);
+  EXPECT_EQ(fs::file_size(model), size);
+  // A montage into a missing folder fails before the model is written.
+  fs::remove(model);
+  const auto montage = run_osr(train + " --montage " + dir_ + "/no/such/dir/m.png");
+  EXPECT_EQ(montage.exit_code, 1);
+  EXPECT_NE(montage.err.find("key '--montage': folder " + dir_ + "/no/such/dir does not exist"),
+            std::string::npos)
+      << montage.err;
+  EXPECT_FALSE(fs::exists(model));
 }
 
 }  // namespace

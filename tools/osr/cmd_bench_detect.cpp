@@ -10,6 +10,7 @@
 #include "osr/eval/detect_bench.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/io/template_folder.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
 
@@ -25,6 +26,7 @@ struct BenchDetectOptions {
   int threads = 2;
   int runs = 7;
   bool json = false;
+  bool force = false;
 };
 
 void run(const BenchDetectOptions& o) {
@@ -42,9 +44,14 @@ void run(const BenchDetectOptions& o) {
       if (static_cast<int>(frames.size()) == o.frames) break;
     }
   }
-  if (!o.save_frames.empty())
+  const auto frame_path = [&](std::size_t i) {
+    return o.save_frames + "/frame" + std::to_string(i) + ".png";
+  };
+  if (!o.save_frames.empty()) {
     for (std::size_t i = 0; i < frames.size(); ++i)
-      io::write_image(frames[i], o.save_frames + "/frame" + std::to_string(i) + ".png");
+      io::check_output_file(frame_path(i), o.force, "--save-frames");
+    for (std::size_t i = 0; i < frames.size(); ++i) io::write_image(frames[i], frame_path(i));
+  }
   const eval::BenchReport report = eval::bench_detect(
       templates, frames,
       {.k = o.k, .threads = o.threads, .runs = o.runs, .synthetic_frames = o.photos_dir.empty()});
@@ -75,6 +82,7 @@ void add_bench_detect_command(CLI::App& bench) {
       ->check(CLI::Range(3, 1000))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--force", o->force, "replace frames already in --save-frames");
   cmd->callback([o] { run(*o); });
 }
 

@@ -12,6 +12,7 @@
 #include "osr/geometry/forward_scan.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 
 namespace osr::tools {
 namespace {
@@ -20,6 +21,7 @@ struct DemoOptions {
   HeadOptions head;
   double range_m = 1.0;
   std::string out_dir = "out/demo";
+  bool force = false;
 };
 
 constexpr double kRadToDeg = 180.0 / M_PI;
@@ -52,6 +54,10 @@ std::string pixel_text(const geometry::Projection& p) {
 }
 
 void run(const DemoOptions& o) {
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  const std::string png = (std::filesystem::path(o.out_dir) / "geometry.png").string();
+  io::check_output_file(png, o.force, "--out");
   const geometry::HeadGeometry head = o.head.load_head();
   geometry::GeometryDemoOptions options;
   options.range_m = o.range_m;
@@ -78,8 +84,6 @@ void run(const DemoOptions& o) {
                 p.y(), p.z(), pixel_text(beam.point.left).c_str(),
                 pixel_text(beam.point.right).c_str());
   }
-  std::filesystem::create_directories(o.out_dir);
-  const std::string png = (std::filesystem::path(o.out_dir) / "geometry.png").string();
   io::write_image(draw::render_geometry_demo(head, r, options), png);
   std::printf("\nwrote %s (left | right | top view)\n", png.c_str());
 }
@@ -94,6 +98,7 @@ void add_demo_command(CLI::App& app) {
       ->check(CLI::Range(0.02, 5.6))
       ->capture_default_str();
   cmd->add_option("--out", o->out_dir, "folder for the pictures")->capture_default_str();
+  cmd->add_flag("--force", o->force, "replace the pictures when they exist");
   cmd->callback([o] { run(*o); });
 }
 

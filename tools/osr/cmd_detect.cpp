@@ -14,6 +14,7 @@
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/vision/subspace_detector.hpp"
 
 namespace osr::tools {
@@ -26,9 +27,11 @@ struct DetectOptions {
   vision::DetectorOptions detector;
   bool single_scale = false;
   bool json = false;
+  bool force = false;
 };
 
 void run(DetectOptions o) {
+  if (!o.out.empty()) io::check_output_file(o.out, o.force, "--out");
   if (o.single_scale) o.detector.scales = {1.0};
   if (const std::string bad = o.detector.validate(); !bad.empty())
     throw CLI::ValidationError("detector options", bad);
@@ -115,6 +118,7 @@ void add_detect_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "annotated PNG to write (target in red)");
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--force", o->force, "replace --out when it exists");
   cmd->callback([o] { run(*o); });
 }
 

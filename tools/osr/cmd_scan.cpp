@@ -14,6 +14,7 @@
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/io/pcd.hpp"
 #include "osr/io/ply.hpp"
 #include "osr/io/scan_raw.hpp"
@@ -33,12 +34,12 @@ struct ScanCommandOptions {
   std::vector<double> floor_normal{0.0, 0.0, 1.0};
   std::uint64_t seed = 1;
   bool json = false;
+  bool force = false;
 };
 
 // A PCD file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled into Σr
 // with the head's kinematics (--config, else the embedded default head).
 PointGrid load_grid(const std::string& path, const std::string& config) {
-  if (!std::filesystem::is_regular_file(path)) throw io::InputError(path, "", "no such file");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd") return io::read_pcd(path);
   if (ext == ".txt") {
@@ -49,8 +50,24 @@ PointGrid load_grid(const std::string& path, const std::string& config) {
   throw io::InputError(path, "", "expected a .pcd file or a scan_raw .txt file");
 }
 
+// Fewer valid (finite) points than this is no scan of a scene: an all-NaN, all-inf or nearly
+// empty cloud is an error, not an empty street.
+constexpr std::size_t kMinValidPoints = 100;
+
+void check_valid_points(const PointGrid& grid, const std::string& path) {
+  const std::size_t valid = grid.count_valid();
+  if (valid < kMinValidPoints)
+    throw io::InputError(path, "",
+                         "only " + std::to_string(valid) + " of " + std::to_string(grid.size()) +
+                             " points are valid (finite x, y, z); a scan needs at least " +
+                             std::to_string(kMinValidPoints));
+}
+
 void run(const ScanCommandOptions& o) {
+  if (!o.ply.empty()) io::check_output_file(o.ply, o.force, "--ply");
+  if (!o.png.empty()) io::check_output_file(o.png, o.force, "--png");
   const PointGrid grid = load_grid(o.input, o.config);
+  check_valid_points(grid, o.input);
   cloud::ScanMeasurementOptions options;
   options.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
   const Eigen::Vector3d viewpoint(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2]);
@@ -63,10 +80,14 @@ void run(const ScanCommandOptions& o) {
   const cloud::ScanMeasurement m = cloud::measure_scan(grid, options);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const cv::Mat views = o.png.empty() ? cv::Mat() : draw::draw_scan_views(grid, m);
   if (!o.ply.empty()) io::write_ply(o.ply, grid, m.labels);
-  if (!o.png.empty()) io::write_image(draw::draw_scan_views(grid, m), o.png);
+  if (!o.png.empty()) io::write_image(views, o.png);
   if (o.json) {
-    std::printf("%s\n", scan_json(m, ms).dump(2).c_str());
+    nlohmann::json j = scan_json(m, ms);
+    j["valid_points"] = grid.count_valid();
+    j["grid"] = {grid.width, grid.height};
+    std::printf("%s\n", j.dump(2).c_str());
     return;
   }
   std::printf("%s: %d×%d grid, %zu valid points, method %s, %.1f ms\n", o.input.c_str(), grid.width,
@@ -115,7 +136,8 @@ void add_scan_command(CLI::App& app) {
       ->expected(3)
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "RHT's random seed")->capture_default_str();
-  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--json", o->json, "print JSON (with valid_points, the finite points read)");
+  cmd->add_flag("--force", o->force, "replace --ply and --png when they exist");
   cmd->callback([o] { run(*o); });
 }
 

@@ -11,6 +11,7 @@
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/io/template_folder.hpp"
 #include "osr/io/voc_annotation.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
@@ -29,6 +30,7 @@ struct TrainOptions {
   std::vector<int> size = {150, 110};
   double threshold = 0.7;
   bool json = false;
+  bool force = false;
 };
 
 nlohmann::json summary_json(const vision::ScoreSummary& s) {
@@ -137,6 +139,9 @@ void print_text(const TrainOptions& o, const std::string& source, const vision::
 }
 
 void run(const TrainOptions& o) {
+  // Every output is checked before the (long) training, and before anything is written.
+  io::check_output_file(o.out, o.force, "--out");
+  if (!o.montage.empty()) io::check_output_file(o.montage, o.force, "--montage");
   const TrainingSet set = training_set(o);
   const std::vector<cv::Mat>& templates = set.templates;
   const std::string& source = set.source;
@@ -148,8 +153,10 @@ void run(const TrainOptions& o) {
   const vision::TrainingResult r = vision::train_eigen_model(templates, t, set.object_boxes);
   if (!r.model) throw io::InputError(source, "", r.error);
   const vision::EigenModel& m = *r.model;
+  // The montage is drawn first: when it cannot be made, no model is written either.
+  const cv::Mat montage = o.montage.empty() ? cv::Mat() : draw::eigen_montage(m, templates, 8);
   io::write_eigen_model(m, o.out);
-  if (!o.montage.empty()) io::write_image(draw::eigen_montage(m, templates, 8), o.montage);
+  if (!o.montage.empty()) io::write_image(montage, o.montage);
 
   const auto with_u0 = vision::summarise_scores(vision::template_self_scores(m, true), o.threshold);
   const auto without_u0 =
@@ -196,6 +203,7 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--montage", o->montage, "PNG of eigen-images and reconstructions to write");
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
     if (o->templates_dirs.empty() && o->voc_dir.empty() && !o->synthetic)
       throw CLI::RequiredError("one of --templates, --from-voc, --synthetic");

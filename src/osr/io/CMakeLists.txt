@@ -13,12 +13,14 @@ osr_add_library(io
     pcd.cpp
     ply.cpp
     scan_raw.cpp
+    output_path.cpp
+    read_file.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_head_config.cpp"
   DEPS osr_geometry osr_cloud osr_lrf
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 osr_add_test(io_test
-  SOURCES atomic_file_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
+  SOURCES atomic_file_test.cpp read_file_test.cpp output_path_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
   DEPS osr_io)
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).

@@ -10,6 +10,7 @@
 
 #include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
@@ -21,8 +22,13 @@ constexpr char kMagic[8] = {'O', 'S', 'R', 'E', 'I', 'G', 'E', 'N'};
 constexpr std::uint32_t kMaxSide = 4096;
 constexpr std::uint32_t kMaxTemplates = 1u << 20;
 
-std::uint64_t fnv1a(const char* data, size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
+// FNV-1a 64: offset basis 14695981039346656037, prime 1099511628211. Files written before
+// issue 18 used a basis one digit short (1469598103934665603); they are still read.
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+constexpr std::uint64_t kOldFnvOffsetBasis = 1469598103934665603ull;
+
+std::uint64_t fnv1a(const char* data, size_t n, std::uint64_t basis = kFnvOffsetBasis) {
+  std::uint64_t h = basis;
   for (size_t i = 0; i < n; ++i) {
     h ^= static_cast<unsigned char>(data[i]);
     h *= 1099511628211ull;
@@ -69,6 +75,29 @@ class Reader {
   const std::string& file_;
   size_t pos_ = 0;
 };
+
+// A checksum guards against corruption, not against a writer that stored NaN: every number
+// must be finite, the singular values ≥ 0 and the cumulative proportions in [0, 1].
+void check_values(const vision::EigenModel& m, const std::string& file) {
+  const auto finite = [&](const auto& values, const char* key) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!std::isfinite(values[i]))
+        throw InputError(file, key, "value " + std::to_string(i) + " is not a finite number");
+  };
+  finite(m.singular_values, "singular_values");
+  finite(m.cumulative_d, "cumulative_d");
+  finite(m.cumulative_energy, "cumulative_energy");
+  finite(m.basis, "basis");
+  finite(m.template_coefficients, "coefficients");
+  finite(m.template_boxes, "template_boxes");
+  for (double d : m.singular_values)
+    if (d < 0) throw InputError(file, "singular_values", "expected values ≥ 0");
+  for (const auto* c : {&m.cumulative_d, &m.cumulative_energy})
+    for (double v : *c)
+      if (v < 0 || v > 1 + 1e-6)
+        throw InputError(file, c == &m.cumulative_d ? "cumulative_d" : "cumulative_energy",
+                         "expected proportions in [0, 1]");
+}
 
 }  // namespace
 
@@ -142,8 +171,9 @@ vision::EigenModel decode_eigen_model(const std::string& bytes, const std::strin
   }
   const size_t body = r.pos();
   const auto hash = r.get<std::uint64_t>("checksum");
-  if (hash != fnv1a(bytes.data(), body))
+  if (hash != fnv1a(bytes.data(), body) && hash != fnv1a(bytes.data(), body, kOldFnvOffsetBasis))
     throw InputError(file, "checksum", "model file is corrupt (checksum mismatch)");
+  check_values(m, file);
   if (const std::string bad = m.validate(); !bad.empty()) throw InputError(file, "", bad);
   return m;
 }
@@ -155,16 +185,7 @@ void write_eigen_model(const vision::EigenModel& model, const std::string& path)
 }
 
 vision::EigenModel read_eigen_model(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "no such model file");
-  // The largest model the header allows is far below this; refuse before reading a huge file.
-  if (std::filesystem::file_size(path, ec) > (std::uintmax_t{1} << 31))
-    throw InputError(path, "", "not an osr eigenspace model (file too large)");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "", "cannot open");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return decode_eigen_model(ss.str(), path);
+  return decode_eigen_model(read_regular_file(path, kMaxModelBytes, "model"), path);
 }
 
 }  // namespace osr::io

@@ -14,7 +14,11 @@
 //           4·(K+1)·r·s  f32 eigen-images u_0 … u_K, scan-line order
 //           4·L·(K+1)    f32 training templates' coefficients
 //           4·L·4        f32 each template's object box x, y, w, h (version ≥ 2)
-//   end−8   8      u64 FNV-1a hash of every byte before it
+//   end−8   8      u64 FNV-1a 64 hash of every byte before it (offset basis
+//                  14695981039346656037, prime 1099511628211)
+//
+// Files written before issue 18 carry the hash with a wrong offset basis (1469598103934665603,
+// one digit short); they are still read. Every value is checked finite on load.
 //
 // A truncated, foreign or corrupt file gives io::InputError, never a crash.
 

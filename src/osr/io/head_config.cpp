@@ -9,6 +9,7 @@
 #include "osr/geometry/transform.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/detail/yaml_reader.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 namespace {
@@ -16,12 +17,11 @@ namespace {
 using detail::YamlNode;
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_regular_file(path, kMaxConfigBytes, "YAML");
 }
+
+// An image side: far beyond any camera, small enough that width × height fits an int.
+constexpr long long kMaxImageSide = 100000;
 
 geometry::MotorAxis read_motor(const YamlNode& m) {
   geometry::MotorAxis axis;
@@ -43,10 +43,13 @@ geometry::MotorAxis read_motor(const YamlNode& m) {
 // splits f_x into the chapter's f and s_x (Eq. 10).
 geometry::CameraIntrinsics read_intrinsics(const YamlNode& c, double focal_length) {
   geometry::CameraIntrinsics in;
+  for (const char* key : {"image_width", "image_height"}) {
+    const long long side = c.integer(key);
+    if (side < 1 || side > kMaxImageSide)
+      c.fail(key, "expected an integer in 1 … 100000, got " + std::to_string(side));
+  }
   in.width = static_cast<int>(c.integer("image_width"));
   in.height = static_cast<int>(c.integer("image_height"));
-  if (in.width <= 0) c.fail("image_width", "expected a positive integer");
-  if (in.height <= 0) c.fail("image_height", "expected a positive integer");
   const auto k = c.matrix("camera_matrix", 3, 3);
   if (!(k[0] > 0)) c.fail("camera_matrix.data", "expected fx = data[0] > 0");
   if (!(k[4] > 0)) c.fail("camera_matrix.data", "expected fy = data[4] > 0");

@@ -7,16 +7,30 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/detail/checked_math.hpp"
 #include "osr/io/detail/lzf.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
 namespace {
+
+using detail::checked_add;
+using detail::checked_mul;
+
+// Bounds of a header's numbers, checked before any of them sizes a product or an allocation.
+constexpr long long kMaxPoints = 200'000'000;
+constexpr long long kMaxCount = 1 << 20;  // values of one field (PCL's largest: VFH, 308)
+// |x|, |y|, |z| beyond this is no coordinate of a scene (a random or corrupt body).
+constexpr double kMaxCoordinate = 1e6;
+// LZF writes at most 264 bytes from a 3-byte back reference: no stream expands further.
+constexpr std::uint64_t kMaxLzfExpansion = 88;
 
 struct Field {
   std::string name;
@@ -28,12 +42,12 @@ struct Field {
 
 struct Header {
   std::vector<Field> fields;
-  int width = -1;
-  int height = -1;
-  long long points = -1;
+  std::optional<long long> width, height, points;  // as the header gives them
   std::string data;
   std::size_t data_start = 0;  // byte offset of the data after the DATA line
-  std::size_t record_size = 0;
+  std::uint64_t record_size = 0;
+  std::uint64_t values_per_point = 0;  // the sum of COUNT, for DATA ascii
+  std::size_t n = 0;                   // WIDTH × HEIGHT, checked
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -89,9 +103,9 @@ HeaderLines read_header_lines(const std::string& bytes, const std::string& file)
     } else if (key == "COUNT") {
       r.counts = values;
     } else if (key == "WIDTH" && values.size() == 1) {
-      h.width = static_cast<int>(to_integer(values[0], file, key));
+      h.width = to_integer(values[0], file, key);
     } else if (key == "HEIGHT" && values.size() == 1) {
-      h.height = static_cast<int>(to_integer(values[0], file, key));
+      h.height = to_integer(values[0], file, key);
     } else if (key == "POINTS" && values.size() == 1) {
       h.points = to_integer(values[0], file, key);
     } else if (key == "DATA" && values.size() == 1) {
@@ -132,10 +146,11 @@ void check_field_lists(const HeaderLines& r, const std::string& file) {
 // record, and the record's size; throws on an entry that is not one.
 void lay_out_fields(HeaderLines& r, const std::string& file) {
   Header& h = r.h;
-  std::size_t offset = 0;
+  std::uint64_t offset = 0, values = 0;
   for (std::size_t k = 0; k < h.fields.size(); ++k) {
     Field& f = h.fields[k];
-    f.size = static_cast<int>(to_integer(r.sizes[k], file, "SIZE"));
+    const long long size = to_integer(r.sizes[k], file, "SIZE");
+    f.size = size >= 1 && size <= 8 ? static_cast<int>(size) : 0;
     if (r.types[k].size() != 1 || std::string("IUF").find(r.types[k][0]) == std::string::npos) {
       throw InputError(
           file, "TYPE",
@@ -147,28 +162,50 @@ void lay_out_fields(HeaderLines& r, const std::string& file) {
     if (!size_ok) {
       throw InputError(file, "SIZE",
                        "field '" + f.name + "' of type " + std::string(1, f.type) +
-                           " cannot have size " + std::to_string(f.size));
+                           " cannot have size " + r.sizes[k] + " (expected 1, 2, 4 or 8)");
     }
-    f.count = r.counts.empty() ? 1 : static_cast<int>(to_integer(r.counts[k], file, "COUNT"));
-    if (f.count < 1) throw InputError(file, "COUNT", "field '" + f.name + "' has count < 1");
+    const long long count = r.counts.empty() ? 1 : to_integer(r.counts[k], file, "COUNT");
+    if (count < 1 || count > kMaxCount)
+      throw InputError(file, "COUNT",
+                       "field '" + f.name + "' has count " + r.counts[k] + " (expected 1 … " +
+                           std::to_string(kMaxCount) + ")");
+    f.count = static_cast<int>(count);
     f.offset = offset;
-    offset += static_cast<std::size_t>(f.size) * f.count;
+    // size ≤ 8 and count ≤ 2^20 a field: the sums wrap only for absurdly many fields.
+    const auto next = checked_add(offset, static_cast<std::uint64_t>(f.size) * f.count);
+    const auto next_values = checked_add(values, static_cast<std::uint64_t>(f.count));
+    if (!next || !next_values) throw InputError(file, "COUNT", "record size overflows");
+    offset = *next;
+    values = *next_values;
   }
   h.record_size = offset;
+  h.values_per_point = values;
 }
 
 // HEIGHT (default 1) and POINTS (default WIDTH × HEIGHT) filled in; throws unless WIDTH,
 // POINTS and the DATA encoding are sound.
 void check_dimensions(Header& h, const std::string& file) {
-  if (h.width < 0) throw InputError(file, "WIDTH", "missing or negative");
-  if (h.height < 0) h.height = 1;
-  if (h.points < 0) h.points = static_cast<long long>(h.width) * h.height;
-  if (h.points != static_cast<long long>(h.width) * h.height) {
+  const std::string range = " (expected 0 … " + std::to_string(kMaxPoints) + ")";
+  if (!h.width) throw InputError(file, "WIDTH", "missing");
+  if (*h.width < 0 || *h.width > kMaxPoints)
+    throw InputError(file, "WIDTH", std::to_string(*h.width) + " is out of range" + range);
+  if (!h.height) h.height = 1;
+  if (*h.height < 0 || *h.height > kMaxPoints)
+    throw InputError(file, "HEIGHT", std::to_string(*h.height) + " is out of range" + range);
+  if (h.points && (*h.points < 0 || *h.points > kMaxPoints))
+    throw InputError(file, "POINTS", std::to_string(*h.points) + " is out of range" + range);
+  // Both factors ≤ 2·10^8: the product fits a long long.
+  const long long product = *h.width * *h.height;
+  if (product > kMaxPoints)
+    throw InputError(file, "WIDTH",
+                     "WIDTH×HEIGHT = " + std::to_string(product) + " is too many points" + range);
+  if (h.points && *h.points != product) {
     throw InputError(file, "POINTS",
-                     std::to_string(h.points) + " disagrees with WIDTH×HEIGHT = " +
-                         std::to_string(h.width) + "×" + std::to_string(h.height));
+                     std::to_string(*h.points) + " disagrees with WIDTH×HEIGHT = " +
+                         std::to_string(*h.width) + "×" + std::to_string(*h.height));
   }
-  if (h.points > 200'000'000) throw InputError(file, "POINTS", "too many points");
+  h.points = product;
+  h.n = static_cast<std::size_t>(product);
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed") {
     throw InputError(file, "DATA", "unknown encoding '" + h.data + "'");
   }
@@ -254,8 +291,7 @@ void read_ascii_points(const std::string& bytes, const Header& h, const GridFiel
                        PointGrid& grid, const std::string& file) {
   const std::size_t n = grid.size();
   std::size_t pos = h.data_start;
-  std::size_t values_per_point = 0;
-  for (const Field& f : h.fields) values_per_point += f.count;
+  const std::uint64_t values_per_point = h.values_per_point;
   for (std::size_t p = 0; p < n; ++p) {
     std::size_t eol;
     std::string line;
@@ -294,16 +330,50 @@ void read_ascii_points(const std::string& bytes, const Header& h, const GridFiel
   }
 }
 
-// DATA binary: one record of record_size bytes a point. Throws when the data are short.
-void read_binary_points(const std::string& bytes, const Header& h, const GridFields& g,
-                        PointGrid& grid, const std::string& file) {
-  const std::size_t n = grid.size();
-  const std::size_t need = n * h.record_size;
-  if (bytes.size() - h.data_start < need) {
-    throw InputError(file, "DATA",
-                     "truncated binary data: " + std::to_string(bytes.size() - h.data_start) +
-                         " bytes for " + std::to_string(need));
+// The bytes the points need after the DATA line, checked (with checked products) before
+// the grid is made, so that a short file declaring many points allocates nothing: binary,
+// n records; ascii, at least two characters a value; binary_compressed, the sizes, the
+// compressed bytes and an uncompressed size that n records need and LZF can reach.
+void check_data_length(const std::string& bytes, const Header& h, const std::string& file) {
+  const std::uint64_t have = bytes.size() - h.data_start;
+  const auto records = checked_mul(h.n, h.record_size);
+  if (!records) throw InputError(file, "COUNT", "COUNT×SIZE×POINTS overflows");
+  if (h.data == "binary") {
+    if (have < *records)
+      throw InputError(file, "DATA",
+                       "truncated binary data: " + std::to_string(have) + " bytes for " +
+                           std::to_string(*records));
+  } else if (h.data == "ascii") {
+    const auto least = checked_mul(h.n, checked_mul(h.values_per_point, 2).value_or(~0ull));
+    if (!least || have + 1 < *least)
+      throw InputError(file, "DATA",
+                       "truncated: " + std::to_string(have) + " bytes cannot hold " +
+                           std::to_string(h.n) + " points of " +
+                           std::to_string(h.values_per_point) + " values");
+  } else {
+    if (have < 8) throw InputError(file, "DATA", "truncated: no compressed sizes");
+    std::uint32_t compressed = 0, uncompressed = 0;
+    std::memcpy(&compressed, bytes.data() + h.data_start, 4);
+    std::memcpy(&uncompressed, bytes.data() + h.data_start + 4, 4);
+    if (uncompressed != *records)
+      throw InputError(file, "DATA",
+                       "uncompressed size " + std::to_string(uncompressed) +
+                           " disagrees with the header's " + std::to_string(*records) + " bytes");
+    if (have - 8 < compressed)
+      throw InputError(file, "DATA",
+                       "truncated compressed data: " + std::to_string(have - 8) + " bytes for " +
+                           std::to_string(compressed));
+    if (uncompressed > kMaxLzfExpansion * std::uint64_t{compressed} + 8)
+      throw InputError(file, "DATA",
+                       std::to_string(compressed) + " compressed bytes cannot hold " +
+                           std::to_string(uncompressed) + " (corrupt LZF sizes)");
   }
+}
+
+// DATA binary: one record of record_size bytes a point (length checked by check_data_length).
+void read_binary_points(const std::string& bytes, const Header& h, const GridFields& g,
+                        PointGrid& grid) {
+  const std::size_t n = grid.size();
   const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
   const auto value = [&](const std::uint8_t* rec, int k) {
     return read_binary_value(rec + h.fields[k].offset, h.fields[k]);
@@ -323,25 +393,10 @@ void read_binary_points(const std::string& bytes, const Header& h, const GridFie
 void read_compressed_points(const std::string& bytes, const Header& h, const GridFields& g,
                             PointGrid& grid, const std::string& file) {
   const std::size_t n = grid.size();
-  if (bytes.size() - h.data_start < 8) {
-    throw InputError(file, "DATA", "truncated: no compressed sizes");
-  }
   const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
-  std::uint32_t compressed = 0, uncompressed = 0;
+  std::uint32_t compressed = 0, uncompressed = 0;  // checked by check_data_length
   std::memcpy(&compressed, base, 4);
   std::memcpy(&uncompressed, base + 4, 4);
-  if (uncompressed != n * h.record_size) {
-    throw InputError(file, "DATA",
-                     "uncompressed size " + std::to_string(uncompressed) +
-                         " disagrees with the header's " + std::to_string(n * h.record_size) +
-                         " bytes");
-  }
-  if (bytes.size() - h.data_start - 8 < compressed) {
-    throw InputError(
-        file, "DATA",
-        "truncated compressed data: " + std::to_string(bytes.size() - h.data_start - 8) +
-            " bytes for " + std::to_string(compressed));
-  }
   const auto data = detail::lzf_decompress(base + 8, compressed, uncompressed);
   if (!data) throw InputError(file, "DATA", "corrupt LZF data");
   std::vector<std::size_t> field_start(h.fields.size());
@@ -362,33 +417,47 @@ void read_compressed_points(const std::string& bytes, const Header& h, const Gri
   }
 }
 
+// Infinite coordinates become holes; a finite one beyond ±kMaxCoordinate is an error (no
+// scene is that large: the body is random or corrupt).
+void check_coordinates(PointGrid& grid, const std::string& file) {
+  for (std::size_t p = 0; p < grid.points.size(); ++p) {
+    Eigen::Vector3f& v = grid.points[p];
+    if (!v.allFinite()) {
+      v = PointGrid::hole();
+      continue;
+    }
+    const float m = v.cwiseAbs().maxCoeff();
+    if (m > kMaxCoordinate) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", static_cast<double>(m));
+      throw InputError(file, "DATA",
+                       "point " + std::to_string(p) + " has a coordinate of magnitude " + value +
+                           " (expected at most 1e6; a corrupt or random body?)");
+    }
+  }
+}
+
 }  // namespace
 
 PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
   const Header h = parse_header(bytes, file);
   const GridFields g = grid_fields(h, file);
-  PointGrid grid(h.width, h.height);
+  check_data_length(bytes, h, file);
+  PointGrid grid(static_cast<int>(*h.width), static_cast<int>(*h.height));
   if (g.label >= 0) grid.labels.assign(grid.size(), kLabelNone);
   if (h.data == "ascii") {
     read_ascii_points(bytes, h, g, grid, file);
   } else if (h.data == "binary") {
-    read_binary_points(bytes, h, g, grid, file);
+    read_binary_points(bytes, h, g, grid);
   } else {
     read_compressed_points(bytes, h, g, grid, file);
   }
-  // Infinite coordinates are holes as well.
-  for (auto& p : grid.points) {
-    if (!p.allFinite()) p = PointGrid::hole();
-  }
+  check_coordinates(grid, file);
   return grid;
 }
 
 PointGrid read_pcd(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_pcd(text.str(), path);
+  return parse_pcd(read_regular_file(path, kMaxCloudBytes, "PCD"), path);
 }
 
 std::string format_pcd(const PointGrid& grid, PcdEncoding encoding) {

@@ -1,8 +1,10 @@
 #include "osr/io/pcd.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <random>
 
@@ -175,7 +177,7 @@ TEST(PcdTest, MalformedFilesGiveOneClearError) {
       std::string::npos);
   EXPECT_NE(error_of(with("WIDTH 2\nHEIGHT 1\nDATA ascii\n", "1 2 3\n")).find("truncated"),
             std::string::npos);
-  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2\n")).find("2 values"),
+  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2    \n")).find("2 values"),
             std::string::npos);
   EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2 x\n")).find("not a number"),
             std::string::npos);
@@ -201,6 +203,96 @@ TEST(PcdTest, MalformedFilesGiveOneClearError) {
   const std::size_t sizes_at = packed.find("DATA binary_compressed\n") + 23;
   wrong_size[sizes_at + 4] = static_cast<char>(wrong_size[sizes_at + 4] + 1);
   EXPECT_NE(error_of(wrong_size).find("uncompressed size"), std::string::npos);
+}
+
+// Issue 18: a COUNT × SIZE × WIDTH that wraps 64 bits made the data-size check pass on the
+// wrapped product and read out of bounds, binary and binary_compressed alike.
+TEST(PcdTest, OverflowingHeadersAreRefusedBeforeAnyRead) {
+  // 2^20 values of 8 bytes a field, 3·2^20 bytes a record: × WIDTH·HEIGHT ≈ 2^63 wraps.
+  const std::string fields = "FIELDS x y z pad\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 1048576\n";
+  const std::string big = "WIDTH 200000000\nHEIGHT 1\n";
+  for (const char* data : {"binary", "binary_compressed", "ascii"}) {
+    const std::string e = error_of(fields + big + "DATA " + data + "\n" + std::string(64, '\x01'));
+    EXPECT_EQ(e.rfind("bad.pcd: key '", 0), 0u) << e;
+    EXPECT_TRUE(e.find("overflows") != std::string::npos ||
+                e.find("truncated") != std::string::npos ||
+                e.find("disagrees") != std::string::npos)
+        << data << ": " << e;
+  }
+  // 12 000 fields of 2^20 doubles: 10^11 bytes a record, × 2·10^8 points wraps 64 bits.
+  std::string names = "FIELDS x y z", sizes = "SIZE 4 4 4", types = "TYPE F F F",
+              counts = "COUNT 1 1 1";
+  for (int k = 0; k < 12000; ++k) {
+    names += " p" + std::to_string(k);
+    sizes += " 8";
+    types += " F";
+    counts += " 1048576";
+  }
+  for (const char* data : {"binary", "binary_compressed", "ascii"}) {
+    EXPECT_EQ(error_of(names + "\n" + sizes + "\n" + types + "\n" + counts + "\n" + big + "DATA " +
+                       data + "\n" + std::string(64, '\x01')),
+              "bad.pcd: key 'COUNT': COUNT×SIZE×POINTS overflows")
+        << data;
+  }
+  // COUNT beyond 2^20, a SIZE that wraps an int to 4, many fields of the largest count.
+  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 4294967297\nWIDTH 1\n"
+                     "DATA binary\n")
+                .find("key 'COUNT'"),
+            std::string::npos);
+  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4294967300\nTYPE F F F\nWIDTH 1\nDATA binary\n")
+                .find("cannot have size 4294967300"),
+            std::string::npos);
+}
+
+TEST(PcdTest, WrappedOrNegativeDimensionsAreRefused) {
+  const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  const auto e = [&](const std::string& dims) {
+    return error_of(fields + dims + "DATA ascii\n1 2 3\n");
+  };
+  // 4294967978 read through an int cast was 682.
+  EXPECT_EQ(e("WIDTH 4294967978\nHEIGHT 1\n"),
+            "bad.pcd: key 'WIDTH': 4294967978 is out of range (expected 0 … 200000000)");
+  EXPECT_EQ(e("WIDTH 1\nHEIGHT -1\n"),
+            "bad.pcd: key 'HEIGHT': -1 is out of range (expected 0 … 200000000)");
+  EXPECT_EQ(e("WIDTH 1\nHEIGHT 1\nPOINTS -1\n"),
+            "bad.pcd: key 'POINTS': -1 is out of range (expected 0 … 200000000)");
+  EXPECT_EQ(e("WIDTH -5\n"), "bad.pcd: key 'WIDTH': -5 is out of range (expected 0 … 200000000)");
+  EXPECT_NE(e("WIDTH 100000\nHEIGHT 100000\n").find("too many points"), std::string::npos);
+  EXPECT_NE(e("WIDTH 99999999999999999999\n").find("expected an integer"), std::string::npos);
+}
+
+// A 1 KB file that declares 2·10^8 points is refused from its length, before the grid (2.4 GB)
+// is made.
+TEST(PcdTest, ShortDataIsRefusedBeforeTheGridIsAllocated) {
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 200000000\nDATA ";
+  EXPECT_NE(error_of(header + "binary\n" + std::string(1000, '\0')).find("truncated binary"),
+            std::string::npos);
+  EXPECT_NE(error_of(header + "ascii\n" + std::string(1000, '1')).find("truncated"),
+            std::string::npos);
+  std::string sizes(8, '\0');
+  const std::uint32_t packed[2] = {100, 2'400'000'000u};
+  std::memcpy(sizes.data(), packed, 8);
+  EXPECT_NE(
+      error_of(header + "binary_compressed\n" + sizes + std::string(100, '\0')).find("cannot hold"),
+      std::string::npos);
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024);  // KiB
+}
+
+// A random or corrupt body is no scene: coordinates beyond ±1e6 are refused.
+TEST(PcdTest, RandomBodyIsRefused) {
+  std::mt19937 rng(18);
+  std::string body(12 * 400, '\0');
+  for (char& c : body) c = static_cast<char>(rng());
+  const std::string e =
+      error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 20\nHEIGHT 20\nDATA binary\n" + body);
+  EXPECT_NE(e.find("key 'DATA': point "), std::string::npos) << e;
+  EXPECT_NE(e.find("(expected at most 1e6"), std::string::npos) << e;
+  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 2e7 0\n"),
+            "no error");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
@@ -49,6 +50,11 @@ bool parse_long(const std::string& s, long& value) {
   value = std::strtol(s.c_str(), &end, 10);
   return end == s.c_str() + s.size() && !s.empty() && errno == 0;
 }
+
+// |angle| beyond a turn is no head angle: a corrupt line (1e300 rad would still give planes).
+constexpr double kMaxAngleRad = 2 * 3.14159265358979323846;
+// Beyond ~300 years from the epoch: no clock of the head's.
+constexpr double kMaxTimeS = 1e10;
 
 bool blank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
 
@@ -98,6 +104,12 @@ lrf::RawTiltScan parse_scan_raw(const std::string& text, const std::string& file
     for (int k = 0; k < 5; ++k)
       if (!parse_double(t[k], *numbers[k]))
         fail_at(file, line_no, std::string(names[k]) + " is not a finite number: '" + t[k] + "'");
+    if (!(std::abs(out.time_s) <= kMaxTimeS))
+      fail_at(file, line_no, "time_s " + t[0] + " is out of range (expected |t| ≤ 1e10 s)");
+    for (int k = 1; k < 5; ++k)
+      if (!(std::abs(*numbers[k]) <= kMaxAngleRad))
+        fail_at(file, line_no,
+                std::string(names[k]) + " " + t[k] + " is out of range (expected |angle| ≤ 2π)");
     out.ranges_mm.reserve(scan.steps());
     for (std::size_t k = 5; k < t.size(); ++k) {
       long r = 0;
@@ -109,16 +121,12 @@ lrf::RawTiltScan parse_scan_raw(const std::string& text, const std::string& file
     }
     scan.lines.push_back(std::move(out));
   }
+  if (scan.lines.empty()) throw InputError(file, "", "no scan lines after the header");
   return scan;
 }
 
 lrf::RawTiltScan read_scan_raw(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  return parse_scan_raw(text.str(), path);
+  return parse_scan_raw(read_regular_file(path, kMaxScanRawBytes, "scan_raw"), path);
 }
 
 std::string format_scan_raw(const lrf::RawTiltScan& scan) {

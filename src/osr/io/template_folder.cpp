@@ -1,6 +1,7 @@
 #include "osr/io/template_folder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/read_file.hpp"
 #include "osr/vision/eigen_model.hpp"
 
 namespace osr::io {
@@ -21,46 +23,70 @@ std::vector<cv::Mat> templates_from_folder(const std::string& dir) {
 
 namespace {
 
-// templates.json's object boxes by file name; empty without the file or its boxes.
-std::map<std::string, cv::Rect2f> index_boxes(const std::string& dir) {
-  namespace fs = std::filesystem;
-  const fs::path index_path = fs::path(dir) / "templates.json";
-  if (!fs::exists(index_path)) return {};
-  const std::string where = index_path.string();
-  nlohmann::json index;
-  try {
-    std::ifstream in(index_path);
-    index = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(where, "", "not valid JSON");
-  }
-  if (!index.contains("templates")) return {};
-  if (!index["templates"].is_array()) throw InputError(where, "templates", "expected a list");
-  std::map<std::string, cv::Rect2f> by_file;
-  for (const auto& e : index["templates"]) {
-    if (!e.is_object() || !e.contains("file") || !e.contains("object_box")) continue;
-    const auto& b = e["object_box"];
-    if (!e["file"].is_string() || !b.is_array() || b.size() != 4 ||
-        !std::all_of(b.begin(), b.end(), [](const auto& v) { return v.is_number(); }) ||
-        !(b[2].get<double>() > 0 && b[3].get<double>() > 0))
-      throw InputError(where, "object_box", "expected [x, y, w, h] with w, h > 0 and a file name");
-    by_file[e["file"].get<std::string>()] =
-        cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>());
-  }
-  return by_file;
+// Half a pixel of slack: boxes are written from float pixel edges.
+constexpr double kBoxSlack = 0.5;
+// No template side is larger (vision::TrainingOptions: 4096); a box must fit an image.
+constexpr double kMaxBoxEdge = 1e5;
+
+std::string templates_json_path(const std::string& dir) {
+  return (std::filesystem::path(dir) / "templates.json").string();
 }
 
 }  // namespace
 
+std::map<std::string, TemplateIndexBox> parse_templates_index(const std::string& text,
+                                                              const std::string& where) {
+  const nlohmann::json index = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (index.is_discarded()) throw InputError(where, "", "not valid JSON");
+  if (!index.is_object()) throw InputError(where, "", "expected a JSON object");
+  if (!index.contains("templates")) return {};
+  const nlohmann::json& list = index["templates"];
+  if (!list.is_array()) throw InputError(where, "templates", "expected a list");
+  std::map<std::string, TemplateIndexBox> by_file;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& e = list[i];
+    const std::string key = "templates[" + std::to_string(i) + "]";
+    if (!e.is_object() || !e.contains("file") || !e["file"].is_string())
+      throw InputError(where, key, "expected an object with a \"file\" name");
+    if (!e.contains("object_box")) continue;  // found by brightness, as without the index
+    const nlohmann::json& b = e["object_box"];
+    const bool numbers =
+        b.is_array() && b.size() == 4 && std::all_of(b.begin(), b.end(), [](const auto& v) {
+          return v.is_number() && std::abs(v.template get<double>()) <= kMaxBoxEdge;
+        });
+    if (!numbers || !(b[2].get<double>() > 0 && b[3].get<double>() > 0))
+      throw InputError(where, key + ".object_box",
+                       "expected [x, y, w, h] with w, h > 0 (pixels of the template)");
+    by_file[e["file"].get<std::string>()] = TemplateIndexBox{
+        cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>()),
+        key + ".object_box"};
+  }
+  return by_file;
+}
+
 TemplateFolder read_template_folder(const std::string& dir) {
-  const std::map<std::string, cv::Rect2f> boxes = index_boxes(dir);
+  const std::string where = templates_json_path(dir);
+  std::error_code ec;
+  const std::map<std::string, TemplateIndexBox> boxes =
+      std::filesystem::symlink_status(where, ec).type() == std::filesystem::file_type::not_found
+          ? std::map<std::string, TemplateIndexBox>{}
+          : parse_templates_index(read_regular_file(where, kMaxAnnotationBytes, "templates.json"),
+                                  where);
   TemplateFolder folder;
   for (const std::string& f : list_image_files(dir)) {
     cv::Mat image = read_gray_image(f);
     const auto it = boxes.find(std::filesystem::path(f).filename().string());
-    folder.object_boxes.push_back(it != boxes.end()
-                                      ? it->second
-                                      : vision::template_object_box(image, image.cols, image.rows));
+    if (it == boxes.end()) {
+      folder.object_boxes.push_back(vision::template_object_box(image, image.cols, image.rows));
+    } else {
+      const cv::Rect2f& b = it->second.box;
+      if (!(b.x >= -kBoxSlack && b.y >= -kBoxSlack && b.x + b.width <= image.cols + kBoxSlack &&
+            b.y + b.height <= image.rows + kBoxSlack))
+        throw InputError(where, it->second.key,
+                         "box lies outside " + it->first + " (" + std::to_string(image.cols) + "×" +
+                             std::to_string(image.rows) + " pixels)");
+      folder.object_boxes.push_back(b);
+    }
     folder.images.push_back(std::move(image));
   }
   return folder;

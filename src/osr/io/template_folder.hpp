@@ -2,6 +2,7 @@
 // Where `osr train`, `osr eval detect` and `osr bench detect` get their templates: a folder of
 // images, templates cut from Pascal-VOC annotated photos, or the built-in synthetic set.
 
+#include <map>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -25,6 +26,17 @@ struct TemplateFolder {
   std::vector<cv::Rect2f> object_boxes;  // one per image
 };
 TemplateFolder read_template_folder(const std::string& dir);
+
+// templates.json's object boxes by image file name, each with its key for messages
+// ("templates[3].object_box"). Throws InputError (`where` names the file) on text that is not
+// JSON, an entry without a file name, or a box that is not [x, y, w, h] with w, h > 0.
+// read_template_folder also refuses a box outside its image.
+struct TemplateIndexBox {
+  cv::Rect2f box;
+  std::string key;
+};
+std::map<std::string, TemplateIndexBox> parse_templates_index(const std::string& text,
+                                                              const std::string& where);
 
 // Templates cut, aligned and augmented from the boxes of the given annotated photos.
 std::vector<cv::Mat> templates_from_voc(const std::vector<VocAnnotation>& photos,

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
@@ -80,12 +81,11 @@ std::string line_of(const std::string& text, int n) {
 }
 
 std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "", "cannot open");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return read_regular_file(path, kMaxAnnotationBytes, "Pascal-VOC annotation");
 }
+
+// An image side in pixels: positive and far below what would overflow an int.
+constexpr double kMaxImageSide = 100000;
 
 }  // namespace
 
@@ -107,10 +107,12 @@ VocAnnotation parse_voc_annotation(const std::string& xml, const std::string& fi
     throw InputError(file, "filename", "expected a plain file name beside the annotation");
   a.image_path = (fs::path(file).parent_path() / filename).string();
   const XMLElement& size = child(*root, "size", file, "size");
-  a.width = static_cast<int>(number_of(size, "width", file, "size.width"));
-  a.height = static_cast<int>(number_of(size, "height", file, "size.height"));
-  if (a.width < 1 || a.height < 1 || a.width > 100000 || a.height > 100000)
-    throw InputError(file, "size", "image size must be positive" + at_line(size));
+  const double width = number_of(size, "width", file, "size.width");
+  const double height = number_of(size, "height", file, "size.height");
+  if (!(width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide))
+    throw InputError(file, "size", "expected width and height in 1 … 100000" + at_line(size));
+  a.width = static_cast<int>(width);
+  a.height = static_cast<int>(height);
   int index = 0;
   for (const XMLElement* obj = root->FirstChildElement("object"); obj;
        obj = obj->NextSiblingElement("object"), ++index) {
