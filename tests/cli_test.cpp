@@ -1,6 +1,7 @@
 // The command-line contract of DESIGN.md: exit codes, one-line errors, JSON keys.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,20 @@ TEST(CliTest, DemoWritesItsPicture) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "geometry.png"));
   EXPECT_NE(r.out.find("485 beams"), std::string::npos) << r.out;
+}
+
+// Issue 18: a FIFO as --config waited forever, /dev/zero grew past 2 GB.
+TEST(CliTest, SpecialFilesAsConfigAreRefusedAtOnce) {
+  const std::string fifo = std::string(::testing::TempDir()) + "osr_cli_config.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  auto r = run_osr("project --config " + fifo + " --point 1,0,0");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osr: " + fifo + ": is a FIFO (named pipe), expected a regular YAML file\n");
+  r = run_osr("project --config /dev/zero --point 1,0,0");
+  EXPECT_EQ(r.err, "osr: /dev/zero: is a device, expected a regular YAML file\n");
+  EXPECT_EQ(r.exit_code, 1);
+  std::filesystem::remove(fifo);
 }
 
 }  // namespace

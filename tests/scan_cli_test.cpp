@@ -1,7 +1,9 @@
 // `osr scan`, `osr eval scan`, `osr bench scan --help`: exit codes and JSON shapes.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -93,6 +95,7 @@ TEST(ScanCliTest, SimulatedCaptureFromPcdAndFromRawScanAgree) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     ASSERT_GE(j["planes"].size(), 1u) << input;
+    EXPECT_GT(j["valid_points"].get<int>(), 10000) << input;  // of the 682-step lines
     EXPECT_TRUE(j["planes"][0]["floor"].get<bool>()) << input;
     EXPECT_GT(j["planes"][0]["normal"][2].get<double>(), std::cos(0.5 * M_PI / 180)) << input;
     ASSERT_EQ(j["objects"].size(), 1u) << input;
@@ -119,6 +122,62 @@ TEST(ScanCliTest, EvalScanReportsTheIssuesFigures) {
   EXPECT_GT(j["floor_precision"].get<double>(), 0.95);
   EXPECT_GT(j["detection_rate"].get<double>(), 0.5);
   EXPECT_EQ(run_osr("bench scan --help").exit_code, 0);
+}
+
+// Issue 18: a broken file is an error naming it (exit 1), never an empty street (exit 0), and
+// a FIFO or a device is refused at once (a hang would fail on the test's ctest TIMEOUT).
+TEST(ScanCliTest, GarbageCloudsAndSpecialFilesAreRefused) {
+  const std::string dir = std::string(::testing::TempDir()) + "osr_scan_garbage";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto expect_refused = [&](const std::string& args, const std::string& message,
+                                  const std::string& tag) {
+    const auto r = run_osr_own_stderr("scan " + args, tag);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_EQ(r.err.find("osr: "), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  };
+  const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 20\nHEIGHT 20\n";
+  std::ofstream(dir + "/nan.pcd") << header << "DATA ascii\n"
+                                  << [] {
+                                       std::string s;
+                                       for (int i = 0; i < 400; ++i) s += "nan inf -inf\n";
+                                       return s;
+                                     }();
+  expect_refused("--input " + dir + "/nan.pcd", "only 0 of 400 points are valid", "nan");
+  std::string body(12 * 400, '\0');
+  unsigned state = 18;
+  for (char& c : body) c = static_cast<char>((state = state * 1103515245u + 12345u) >> 24);
+  std::ofstream(dir + "/random.pcd", std::ios::binary) << header << "DATA binary\n" << body;
+  expect_refused("--input " + dir + "/random.pcd", "key 'DATA': point ", "random");
+  std::ofstream(dir + "/tilt.txt") << "# osr scan_raw 1\n# steps 44 46\n0 0 1e300 0 0 1 2 3\n";
+  expect_refused("--input " + dir + "/tilt.txt", "line 3: tilt_start_rad 1e300 is out of range",
+                 "tilt");
+  ASSERT_EQ(mkfifo((dir + "/fifo.pcd").c_str(), 0600), 0);
+  expect_refused("--input " + dir + "/fifo.pcd", "is a FIFO (named pipe)", "fifo");
+  expect_refused("--input " + dir + "/tilt.txt --config /dev/zero", "/dev/zero: is a device",
+                 "zero");
+  expect_refused("--input " + dir + "/tilt.txt --config " + dir + "/fifo.pcd",
+                 "is a FIFO (named pipe), expected a regular YAML file", "fifo_config");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScanCliTest, OutputsAreNotReplacedWithoutForce) {
+  if (!std::filesystem::exists(kTable)) GTEST_SKIP() << "shared data missing: " << kTable;
+  const std::string ply = std::string(::testing::TempDir()) + "osr_scan_force.ply";
+  std::ofstream(ply) << "old";
+  const std::string scan = "scan --input " + kTable + " --ply " + ply;
+  const auto r = run_osr_own_stderr(scan, "force");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osr: " + ply + ": key '--ply': already exists; pass --force to replace it\n");
+  EXPECT_EQ(std::filesystem::file_size(ply), 3u);
+  // A --png into a missing folder fails before the PLY is written.
+  std::filesystem::remove(ply);
+  const auto png = run_osr_own_stderr(scan + " --png /nonexistent/v.png", "png");
+  EXPECT_EQ(png.exit_code, 1);
+  EXPECT_NE(png.err.find("key '--png': folder /nonexistent does not exist"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(ply));
 }
 
 }  // namespace

@@ -124,6 +124,9 @@ void add_scan_command(CLI::App& app) {
   cmd->add_option("--method", o->method, "plane finder")
       ->check(CLI::IsMember({"psf", "rht"}))
       ->capture_default_str();
+  cmd->add_option("--config", o->config,
+                  "head configuration YAML a scan_raw .txt is assembled with (default: the "
+                  "embedded head)");
   cmd->add_option("--ply", o->ply, "write the points coloured by label to this PLY file");
   cmd->add_option("--png", o->png, "write a top and side view coloured by label to this PNG");
   cmd->add_option("--viewpoint", o->viewpoint, "sensor position X,Y,Z in the cloud's frame, m")

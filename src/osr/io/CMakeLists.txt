@@ -28,6 +28,11 @@ target_sources(osr_io PRIVATE eigen_model_file.cpp image_files.cpp template_fold
                voc_annotation.cpp)
 target_link_libraries(osr_io PUBLIC osr_vision opencv_core PRIVATE opencv_imgcodecs
                       tinyxml2::tinyxml2)
+# JPEG and PNG checked by their decoders before OpenCV reads them (issue 18): warnings are ours.
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+target_sources(osr_io PRIVATE detail/image_check.cpp)
+target_link_libraries(osr_io PRIVATE PNG::PNG JPEG::JPEG)
 osr_add_test(io_vision_test
-  SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp
+  SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp image_files_test.cpp
   DEPS osr_io osr_synthetic)

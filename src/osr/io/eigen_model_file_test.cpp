@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "osr/io/config_error.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
@@ -102,6 +104,58 @@ TEST(EigenModelFileTest, WritesAtomicallyAndReadsBack) {
   EXPECT_THROW(read_eigen_model(dir + "/missing.osr"), InputError);
   EXPECT_THROW(write_eigen_model(m, dir + "/no/such/dir/model.osr"), InputError);
   EXPECT_EQ(read_eigen_model(path).k, m.k);  // the failed write left the good file alone
+}
+
+// FNV-1a 64 with the standard offset basis: the published test vectors.
+std::uint64_t trailing_hash(const std::string& bytes) {
+  std::uint64_t h = 0;
+  std::memcpy(&h, bytes.data() + bytes.size() - 8, 8);
+  return h;
+}
+
+std::uint64_t fnv1a_64(const std::string& bytes, std::uint64_t basis) {
+  std::uint64_t h = basis;
+  for (char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+TEST(EigenModelFileTest, ChecksumIsStandardFnv1a64AndOldFilesAreStillRead) {
+  EXPECT_EQ(fnv1a_64("a", 14695981039346656037ull), 0xaf63dc4c8601ec8cull);  // published vector
+  const vision::EigenModel m = small_model();
+  const std::string bytes = encode_eigen_model(m);
+  const std::string body = bytes.substr(0, bytes.size() - 8);
+  EXPECT_EQ(trailing_hash(bytes), fnv1a_64(body, 14695981039346656037ull));
+  // A file written before issue 18 (the basis one digit short) still loads.
+  std::string old = body;
+  const std::uint64_t h = fnv1a_64(body, 1469598103934665603ull);
+  old.append(reinterpret_cast<const char*>(&h), 8);
+  EXPECT_EQ(decode_eigen_model(old, "old.osr").basis, m.basis);
+}
+
+// Issue 18: a model with NaN coefficients and a valid checksum loaded.
+TEST(EigenModelFileTest, NonFiniteValuesWithAValidChecksumAreRefused) {
+  const vision::EigenModel m = small_model();
+  const auto with_hash = [](std::string body) {
+    const std::uint64_t h = fnv1a_64(body, 14695981039346656037ull);
+    body.append(reinterpret_cast<const char*>(&h), 8);
+    return body;
+  };
+  const std::string bytes = encode_eigen_model(m);
+  const std::size_t coefficients = bytes.size() - 8 - 16 * static_cast<std::size_t>(m.templates) -
+                                   4 * static_cast<std::size_t>(m.templates) * (m.k + 1);
+  std::string nan = bytes.substr(0, bytes.size() - 8);
+  const float q = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(nan.data() + coefficients + 4, &q, 4);
+  EXPECT_EQ(expect_input_error(with_hash(nan)),
+            "m.osr: key 'coefficients': value 1 is not a finite number");
+  std::string inf = bytes.substr(0, bytes.size() - 8);
+  const double i = std::numeric_limits<double>::infinity();
+  std::memcpy(inf.data() + 36, &i, 8);  // d_1
+  EXPECT_EQ(expect_input_error(with_hash(inf)),
+            "m.osr: key 'singular_values': value 0 is not a finite number");
 }
 
 }  // namespace

@@ -118,5 +118,36 @@ TEST(HeadConfigTest, IntrinsicsFileFromCalibrationToolsIsRead) {
   std::filesystem::remove_all(dir);
 }
 
+// Issue 18: image_width: 99999999999 projected points "inside" a 1.2-gigapixel image, and a
+// folder as the config read "expected a YAML mapping at the top level".
+TEST(HeadConfigTest, ImageSizesAreRangeCheckedAndFoldersNamed) {
+  EXPECT_EQ(error_after("image_width: 640", "image_width: 99999999999"),
+            "head.yaml: key 'cameras.left.image_width': expected an integer in 1 … 100000, got "
+            "99999999999");
+  EXPECT_EQ(error_after("image_height: 480", "image_height: -480"),
+            "head.yaml: key 'cameras.left.image_height': expected an integer in 1 … 100000, got "
+            "-480");
+  EXPECT_EQ(error_after("image_width: 640", "image_width: 1e3"),
+            "head.yaml: key 'cameras.left.image_width': expected an integer");
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  try {
+    load_head_config(dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a folder, expected a regular YAML file");
+  }
+  // An intrinsics_file that names a folder is named the same way, relative to the config.
+  std::string text = replace_first(default_head_config_yaml(), "    camera_name: left\n",
+                                   "    intrinsics_file: .\n");
+  try {
+    parse_head_config(text, dir + "/head.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(": is a folder, expected a regular YAML file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace osr::io

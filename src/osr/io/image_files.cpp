@@ -7,6 +7,8 @@
 
 #include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/detail/image_check.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
@@ -35,8 +37,9 @@ std::vector<std::string> list_image_files(const std::string& dir) {
 }
 
 cv::Mat read_gray_image(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such image file");
+  const std::string bytes = read_regular_file(path, kMaxImageBytes, "image");
+  if (detail::looks_like_jpeg(bytes)) detail::check_jpeg(bytes, path);
+  if (detail::looks_like_png(bytes)) detail::check_png(bytes, path);
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_GRAYSCALE);

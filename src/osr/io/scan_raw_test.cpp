@@ -147,5 +147,26 @@ TEST(ScanRawTest, AFloorSweepThroughTheFileAssemblesFlat) {
     }
 }
 
+// Issue 18: angles of 1e300 rad gave planes and objects; a header alone gave an empty scan.
+TEST(ScanRawTest, OutOfRangeAnglesAndTimesAndEmptyScansAreRefused) {
+  const std::string h = kHeader;
+  EXPECT_EQ(error_of(h + "0 0 1e300 0 0 1 2 3\n"),
+            "scan_raw.txt: line 4: tilt_start_rad 1e300 is out of range (expected |angle| ≤ 2π)");
+  EXPECT_EQ(error_of(h + "0 -7 0 0 0 1 2 3\n"),
+            "scan_raw.txt: line 4: pan_rad -7 is out of range (expected |angle| ≤ 2π)");
+  EXPECT_EQ(error_of(h + "0 0 0 6.5 0 1 2 3\n"),
+            "scan_raw.txt: line 4: tilt_end_rad 6.5 is out of range (expected |angle| ≤ 2π)");
+  EXPECT_EQ(error_of(h + "1e20 0 0 0 0 1 2 3\n"),
+            "scan_raw.txt: line 4: time_s 1e20 is out of range (expected |t| ≤ 1e10 s)");
+  EXPECT_EQ(error_of(h + "0 0 1e999 0 0 1 2 3\n"),
+            "scan_raw.txt: line 4: tilt_start_rad is not a finite number: '1e999'");
+  EXPECT_EQ(error_of(h), "scan_raw.txt: no scan lines after the header");
+  EXPECT_EQ(error_of(h + "0 0 0 0 0 99999999999999999999 2 3\n"),
+            "scan_raw.txt: line 4: range 0 is not an integer in 0..65535: "
+            "'99999999999999999999'");
+  EXPECT_EQ(error_of("# osr scan_raw 1\n# steps 0 99999999999999999999\n"),
+            "scan_raw.txt: line 2: expected '# steps FIRST LAST'");
+}
+
 }  // namespace
 }  // namespace osr::io

@@ -202,5 +202,25 @@ TEST(ImageFilesTest, EmptyFolderMissingFileAndNonImageAreClearErrors) {
   EXPECT_FALSE(has_image_extension("x.xml"));
 }
 
+// Issue 18: a <size> beyond an int was cast (undefined behaviour) before its range check.
+TEST(VocAnnotationTest, HugeOrNegativeSizesAreRefused) {
+  const std::string s = kTwoBottles;
+  for (const char* width : {"1e20", "-320", "0", "100001", "nan"}) {
+    const std::string e = error_of(std::string(s).replace(s.find("320"), 3, width));
+    EXPECT_TRUE(e.starts_with("f.xml: key 'size")) << width << ": " << e;
+  }
+}
+
+TEST(VocAnnotationTest, FolderOrFifoAsAnnotationIsRefused) {
+  try {
+    read_voc_annotation(::testing::TempDir());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, expected a regular Pascal-VOC annotation"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace osr::io
