@@ -36,3 +36,24 @@ target_link_libraries(osr_io PRIVATE PNG::PNG JPEG::JPEG)
 osr_add_test(io_vision_test
   SOURCES eigen_model_file_test.cpp voc_annotation_test.cpp image_files_test.cpp
   DEPS osr_io osr_synthetic)
+
+# Fuzz targets of every reader (issue 18): their entry points in the library build, replayed
+# with mutations by io_test (the smoke mode `make test` runs); libFuzzer executables with the
+# `fuzz` preset (docs/fuzzing.md).
+if(OSR_BUILD_TESTS)
+  target_sources(io_test PRIVATE fuzz/fuzz_targets.cpp fuzz/fuzz_smoke_test.cpp)
+endif()
+if(OSR_BUILD_FUZZERS)
+  foreach(reader pcd scan_raw head_config eigen_model voc_annotation templates_json)
+    add_executable(${reader}_fuzzer fuzz/${reader}_fuzzer.cpp fuzz/fuzz_targets.cpp)
+    target_link_libraries(${reader}_fuzzer PRIVATE osr_io)
+    target_compile_options(${reader}_fuzzer PRIVATE -fsanitize=fuzzer,address)
+    target_link_options(${reader}_fuzzer PRIVATE -fsanitize=fuzzer,address)
+    osr_set_target_options(${reader}_fuzzer)
+    # Smoke mode: the seeds, then 2 s of fuzzing from them (a copy: the seeds stay as committed).
+    add_test(NAME ${reader}_fuzzer_smoke
+             COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$3\" -max_total_time=2 -timeout=5 -rss_limit_mb=1024 \"$1\""
+                     sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus_${reader}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${reader} $<TARGET_FILE:${reader}_fuzzer>)
+  endforeach()
+endif()

@@ -54,12 +54,14 @@ std::map<std::string, TemplateIndexBox> parse_templates_index(const std::string&
         b.is_array() && b.size() == 4 && std::all_of(b.begin(), b.end(), [](const auto& v) {
           return v.is_number() && std::abs(v.template get<double>()) <= kMaxBoxEdge;
         });
-    if (!numbers || !(b[2].get<double>() > 0 && b[3].get<double>() > 0))
+    // Checked as the floats they are kept as (1e-320 > 0, but not as a float).
+    const cv::Rect2f box = numbers ? cv::Rect2f(b[0].get<float>(), b[1].get<float>(),
+                                                b[2].get<float>(), b[3].get<float>())
+                                   : cv::Rect2f();
+    if (!numbers || !(box.width > 0 && box.height > 0))
       throw InputError(where, key + ".object_box",
                        "expected [x, y, w, h] with w, h > 0 (pixels of the template)");
-    by_file[e["file"].get<std::string>()] = TemplateIndexBox{
-        cv::Rect2f(b[0].get<float>(), b[1].get<float>(), b[2].get<float>(), b[3].get<float>()),
-        key + ".object_box"};
+    by_file[e["file"].get<std::string>()] = TemplateIndexBox{box, key + ".object_box"};
   }
   return by_file;
 }
