@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/template_folder.hpp"
 
 namespace osr::io {
 namespace {
@@ -70,6 +71,35 @@ TEST_F(ImageCheckTest, TruncatedOrCorruptPngIsOneLine) {
 TEST_F(ImageCheckTest, FolderAndFifoAreNotImages) {
   EXPECT_EQ(error_of(dir_), dir_ + ": is a folder, expected a regular image file");
   EXPECT_EQ(error_of(dir_ + "/missing.png"), dir_ + "/missing.png: no such image file");
+}
+
+// Issue 18: a folder as templates.json printed "basic_filebuf::underflow error", naming no file.
+TEST_F(ImageCheckTest, TemplatesJsonThatIsAFolderOrBrokenIsNamed) {
+  write("t0.png", png_);
+  fs::create_directories(dir_ + "/templates.json");
+  try {
+    read_template_folder(dir_);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir_ + "/templates.json: is a folder, expected a regular templates.json file");
+  }
+  fs::remove(dir_ + "/templates.json");
+  write("templates.json",
+        R"({"templates": [{"file": "t0.png", "object_box": [0, 0, 1e-320, 5]}]})");
+  try {
+    read_template_folder(dir_);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir_ +
+                                         "/templates.json: key 'templates[0].object_box': "
+                                         "expected [x, y, w, h] with w, h > 0 (pixels of the "
+                                         "template)");
+  }
+  write("templates.json", R"({"templates": [{"file": "t0.png", "object_box": [2, 3, 40, 50]}]})");
+  const TemplateFolder ok = read_template_folder(dir_);
+  ASSERT_EQ(ok.object_boxes.size(), 1u);
+  EXPECT_EQ(ok.object_boxes[0], cv::Rect2f(2, 3, 40, 50));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/read_file.hpp"
 
@@ -165,11 +166,7 @@ void write_scan_raw(const std::string& path, const lrf::RawTiltScan& scan) {
   } catch (const InputError& e) {
     throw InputError(path, "", std::string(e.what()).substr(std::string("<scan_raw>: ").size()));
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path, "", "cannot open for writing");
-  out << text;
-  out.flush();
-  if (!out) throw InputError(path, "", "write error");
+  write_file_atomically(path, text);
 }
 
 }  // namespace osr::io

@@ -128,8 +128,9 @@ VocAnnotation parse_voc_annotation(const std::string& xml, const std::string& fi
       throw InputError(file, key + ".bndbox", "expected xmin < xmax and ymin < ymax" + at_line(bb));
     if (xmin < -1 || ymin < -1 || xmax > a.width + 1 || ymax > a.height + 1)
       throw InputError(file, key + ".bndbox", "box lies outside the image size" + at_line(bb));
-    const int x0 = std::max(0, static_cast<int>(std::lround(xmin)));
-    const int y0 = std::max(0, static_cast<int>(std::lround(ymin)));
+    // Clamped into the image: a box given up to a pixel beyond an edge keeps one pixel inside.
+    const int x0 = std::clamp(static_cast<int>(std::lround(xmin)), 0, a.width - 1);
+    const int y0 = std::clamp(static_cast<int>(std::lround(ymin)), 0, a.height - 1);
     const int x1 = std::min(a.width, static_cast<int>(std::lround(xmax)));
     const int y1 = std::min(a.height, static_cast<int>(std::lround(ymax)));
     o.box = cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));

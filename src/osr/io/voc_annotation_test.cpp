@@ -222,5 +222,19 @@ TEST(VocAnnotationTest, FolderOrFifoAsAnnotationIsRefused) {
   }
 }
 
+// Found by the fuzz smoke run: a box starting within a pixel beyond the right edge lay
+// outside the image, and a value with a newline broke the one-line message.
+TEST(VocAnnotationTest, BoxesAtTheEdgeStayInsideAndMessagesStayOneLine) {
+  const std::string s = kTwoBottles;
+  std::string edge = s;
+  edge.replace(edge.find("<xmin>20</xmin><xmax>295</xmax>"), 31,
+               "<xmin>320.7</xmin><xmax>320.9</xmax>");
+  const VocAnnotation a = parse_voc_annotation(edge, "f.xml");
+  EXPECT_EQ(a.objects[0].box, cv::Rect(319, 87, 1, 70));
+  const std::string e = error_of(std::string(s).replace(s.find("295"), 3, "29\n5"));
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_NE(e.find("got '29?5'"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace osr::io

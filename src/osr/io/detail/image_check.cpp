@@ -1,14 +1,15 @@
 #include "osr/io/detail/image_check.hpp"
 
-#include <png.h>
-// jpeglib.h needs size_t and FILE declared first.
-#include <jpeglib.h>
-
 #include <csetjmp>
 #include <cstddef>
-#include <cstdio>
+#include <cstdio>  // before jpeglib.h, which needs size_t and FILE
 #include <cstring>
 #include <vector>
+
+// clang-format off
+#include <jpeglib.h>
+#include <png.h>
+// clang-format on
 
 #include "osr/io/config_error.hpp"
 
