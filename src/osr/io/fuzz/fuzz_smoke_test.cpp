@@ -1,11 +1,13 @@
 // The fuzz targets' smoke mode in every build (release and ASan+UBSan, `make test`): each
-// target's seeds, then a fixed number of deterministic mutations of them (bit flips, cuts,
-// copies and the numbers that broke readers before: wrapped, negative, huge, NaN). The
-// coverage-guided long runs are libFuzzer's (preset `fuzz`, docs/fuzzing.md).
+// target's seeds, then a fixed number of deterministic mutations of them (about a second a
+// target under ASan): bit flips, cuts, copies and the numbers that broke readers before
+// (wrapped, negative, huge, NaN). The coverage-guided long runs are libFuzzer's (preset
+// `fuzz`, docs/fuzzing.md).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -73,7 +75,14 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
   return s;
 }
 
-void smoke(const std::string& name, Target target, int mutations) {
+// OSR_FUZZ_SMOKE_SCALE=N runs N times as many mutations (a longer run without clang).
+long long scaled(int mutations) {
+  const char* scale = std::getenv("OSR_FUZZ_SMOKE_SCALE");
+  return scale ? mutations * std::max(1LL, std::atoll(scale)) : mutations;
+}
+
+void smoke(const std::string& name, Target target, int base_mutations) {
+  const long long mutations = scaled(base_mutations);
   const std::vector<std::string> corpus = seeds(name);
   ASSERT_FALSE(corpus.empty()) << name;
   const auto run = [&](const std::string& s) {
@@ -81,15 +90,15 @@ void smoke(const std::string& name, Target target, int mutations) {
   };
   for (const std::string& s : corpus) run(s);
   std::mt19937_64 rng(18);
-  for (int i = 0; i < mutations; ++i) run(mutate(corpus[i % corpus.size()], rng));
+  for (long long i = 0; i < mutations; ++i) run(mutate(corpus[i % corpus.size()], rng));
 }
 
-TEST(FuzzSmokeTest, Pcd) { smoke("pcd", pcd, 20000); }
-TEST(FuzzSmokeTest, ScanRaw) { smoke("scan_raw", scan_raw, 20000); }
-TEST(FuzzSmokeTest, HeadConfig) { smoke("head_config", head_config, 2000); }
-TEST(FuzzSmokeTest, EigenModel) { smoke("eigen_model", eigen_model, 20000); }
-TEST(FuzzSmokeTest, VocAnnotation) { smoke("voc_annotation", voc_annotation, 15000); }
-TEST(FuzzSmokeTest, TemplatesJson) { smoke("templates_json", templates_json, 20000); }
+TEST(FuzzSmokeTest, Pcd) { smoke("pcd", pcd, 8000); }
+TEST(FuzzSmokeTest, ScanRaw) { smoke("scan_raw", scan_raw, 10000); }
+TEST(FuzzSmokeTest, HeadConfig) { smoke("head_config", head_config, 500); }
+TEST(FuzzSmokeTest, EigenModel) { smoke("eigen_model", eigen_model, 8000); }
+TEST(FuzzSmokeTest, VocAnnotation) { smoke("voc_annotation", voc_annotation, 6000); }
+TEST(FuzzSmokeTest, TemplatesJson) { smoke("templates_json", templates_json, 10000); }
 
 }  // namespace
 }  // namespace osr::io::fuzz
