@@ -1,6 +1,7 @@
 // The command-line contract of DESIGN.md: exit codes, one-line errors, JSON keys.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -80,15 +81,29 @@ TEST(CliTest, BadConfigGivesOneLineNamingFileAndKey) {
 TEST(CliTest, MissingConfigIsAUserError) {
   const auto r = run_osr("project --config /nonexistent/head.yaml --point 1,0,0");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "osr: /nonexistent/head.yaml: cannot open file\n");
+  EXPECT_EQ(r.err, "osr: /nonexistent/head.yaml: no such YAML file\n");
 }
 
 TEST(CliTest, DemoWritesItsPicture) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "osr_demo_test";
-  const auto r = run_osr("demo --out " + dir.string());
+  const auto r = run_osr("demo --force --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "geometry.png"));
   EXPECT_NE(r.out.find("485 beams"), std::string::npos) << r.out;
+}
+
+// Issue 18: a FIFO as --config waited forever, /dev/zero grew past 2 GB.
+TEST(CliTest, SpecialFilesAsConfigAreRefusedAtOnce) {
+  const std::string fifo = std::string(::testing::TempDir()) + "osr_cli_config.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  auto r = run_osr("project --config " + fifo + " --point 1,0,0");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osr: " + fifo + ": is a FIFO (named pipe), expected a regular YAML file\n");
+  r = run_osr("project --config /dev/zero --point 1,0,0");
+  EXPECT_EQ(r.err, "osr: /dev/zero: is a device, expected a regular YAML file\n");
+  EXPECT_EQ(r.exit_code, 1);
+  std::filesystem::remove(fifo);
 }
 
 }  // namespace

@@ -12,10 +12,12 @@
 #include "osr/io/cascade_model_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 
 namespace osr::tools {
 
 void run_train_cascade(const CascadeTrainArgs& a) {
+  io::check_output_file(a.out, a.force, "--out");
   eval::CascadeTrainingOptions o;
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;
@@ -48,9 +50,9 @@ void run_train_cascade(const CascadeTrainArgs& a) {
 }
 
 void run_detect_cascade(const CascadeDetectArgs& a) {
+  if (!a.out.empty()) io::check_output_file(a.out, a.force, "--out");
   const vision::LitterCascadeModel model = io::read_cascade_model(a.model);
-  const cv::Mat bgr = cv::imread(a.image, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw io::InputError(a.image, "", "cannot read the image");
+  const cv::Mat bgr = io::read_colour_image(a.image);
   const auto t0 = std::chrono::steady_clock::now();
   const auto dets = vision::detect_litter(bgr, model.verifier, model.options);
   const double ms =

@@ -16,6 +16,7 @@ struct CascadeTrainArgs {
   std::uint64_t first_seed = 1;
   std::string cache;  // rendered scenes kept here
   bool json = false;
+  bool force = false;  // replace --out
   double lightness_contrast = vision::ProposalOptions{}.lightness_contrast;
   double colour_contrast = vision::ProposalOptions{}.colour_contrast;
   std::vector<int> ground_windows = vision::ProposalOptions{}.ground_windows;
@@ -28,6 +29,7 @@ void run_train_cascade(const CascadeTrainArgs& a);
 struct CascadeDetectArgs {
   std::string model, image, out;
   bool json = false;
+  bool force = false;  // replace --out
 };
 void run_detect_cascade(const CascadeDetectArgs& a);
 

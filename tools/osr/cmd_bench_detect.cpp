@@ -13,6 +13,7 @@
 #include "osr/io/cascade_model_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/io/template_folder.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
 
@@ -29,6 +30,7 @@ struct BenchDetectOptions {
   int runs = 7;
   bool json = false;
   std::string cascade_model;  // time the cascade instead (issue 11)
+  bool force = false;
 };
 
 // The cascade's cases on street frames of held-out seeds 1000 … (rendered here).
@@ -59,9 +61,14 @@ void run(const BenchDetectOptions& o) {
       if (static_cast<int>(frames.size()) == o.frames) break;
     }
   }
-  if (!o.save_frames.empty())
+  const auto frame_path = [&](std::size_t i) {
+    return o.save_frames + "/frame" + std::to_string(i) + ".png";
+  };
+  if (!o.save_frames.empty()) {
     for (std::size_t i = 0; i < frames.size(); ++i)
-      io::write_image(frames[i], o.save_frames + "/frame" + std::to_string(i) + ".png");
+      io::check_output_file(frame_path(i), o.force, "--save-frames");
+    for (std::size_t i = 0; i < frames.size(); ++i) io::write_image(frames[i], frame_path(i));
+  }
   const eval::BenchReport report = eval::bench_detect(
       templates, frames,
       {.k = o.k, .threads = o.threads, .runs = o.runs, .synthetic_frames = o.photos_dir.empty()});
@@ -95,6 +102,7 @@ void add_bench_detect_command(CLI::App& bench) {
   cmd->add_option("--cascade-model", o->cascade_model,
                   "time the litter cascade of this model (cascade_640x480, verifier_full_frame) "
                   "on simulated street frames instead");
+  cmd->add_flag("--force", o->force, "replace frames already in --save-frames");
   cmd->callback([o] { run(*o); });
 }
 

@@ -16,6 +16,7 @@
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/vision/subspace_detector.hpp"
 
 namespace osr::tools {
@@ -28,9 +29,11 @@ struct DetectOptions {
   vision::DetectorOptions detector;
   bool single_scale = false;
   bool json = false;
+  bool force = false;
 };
 
 void run(DetectOptions o) {
+  if (!o.out.empty()) io::check_output_file(o.out, o.force, "--out");
   if (o.single_scale) o.detector.scales = {1.0};
   if (const std::string bad = o.detector.validate(); !bad.empty())
     throw CLI::ValidationError("detector options", bad);
@@ -117,9 +120,10 @@ void add_detect_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "annotated PNG to write (target in red)");
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--force", o->force, "replace --out when it exists");
   cmd->callback([o] {
     if (io::model_file_method(o->model) == "cascade") {  // the model file says which method
-      run_detect_cascade({o->model, o->image, o->out, o->json});
+      run_detect_cascade({o->model, o->image, o->out, o->json, o->force});
       return;
     }
     run(*o);

@@ -12,6 +12,7 @@
 #include "osr/io/config_error.hpp"
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
 #include "osr/io/template_folder.hpp"
 #include "osr/io/voc_annotation.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
@@ -32,6 +33,7 @@ struct TrainOptions {
   bool json = false;
   std::string method = "eigenspace";
   CascadeTrainArgs cascade;  // --method cascade
+  bool force = false;
 };
 
 nlohmann::json summary_json(const vision::ScoreSummary& s) {
@@ -140,6 +142,9 @@ void print_text(const TrainOptions& o, const std::string& source, const vision::
 }
 
 void run(const TrainOptions& o) {
+  // Every output is checked before the (long) training, and before anything is written.
+  io::check_output_file(o.out, o.force, "--out");
+  if (!o.montage.empty()) io::check_output_file(o.montage, o.force, "--montage");
   const TrainingSet set = training_set(o);
   const std::vector<cv::Mat>& templates = set.templates;
   const std::string& source = set.source;
@@ -151,8 +156,10 @@ void run(const TrainOptions& o) {
   const vision::TrainingResult r = vision::train_eigen_model(templates, t, set.object_boxes);
   if (!r.model) throw io::InputError(source, "", r.error);
   const vision::EigenModel& m = *r.model;
+  // The montage is drawn first: when it cannot be made, no model is written either.
+  const cv::Mat montage = o.montage.empty() ? cv::Mat() : draw::eigen_montage(m, templates, 8);
   io::write_eigen_model(m, o.out);
-  if (!o.montage.empty()) io::write_image(draw::eigen_montage(m, templates, 8), o.montage);
+  if (!o.montage.empty()) io::write_image(montage, o.montage);
 
   const auto with_u0 = vision::summarise_scores(vision::template_self_scores(m, true), o.threshold);
   const auto without_u0 =
@@ -233,6 +240,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--max-depth", o->cascade.max_depth, "cascade verifier: depth of each tree")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
     if (o->method == "cascade") {
       if (!o->templates_dirs.empty() || !o->voc_dir.empty() || o->synthetic)
@@ -240,6 +248,7 @@ void add_train_command(CLI::App& app) {
                                    "trains on simulated street scenes (--scenes), not templates");
       o->cascade.out = o->out;
       o->cascade.json = o->json;
+      o->cascade.force = o->force;
       run_train_cascade(o->cascade);
       return;
     }

@@ -23,21 +23,10 @@ struct FrameReader::Impl {
   cv::Mat pending;  // the frame read ahead (the first, read at opening)
   cv::Size size;
 
-  cv::Mat read_image(const std::string& file) const {
-    cv::Mat image;
-    try {
-      image = cv::imread(file, cv::IMREAD_COLOR);
-    } catch (const cv::Exception&) {
-      image.release();
-    }
-    if (image.empty()) throw InputError(file, "", "not an image OpenCV can read");
-    return image;
-  }
-
   bool read(cv::Mat& bgr) {
     if (folder) {
       if (next_file >= files.size()) return false;
-      bgr = read_image(files[next_file++]);
+      bgr = read_colour_image(files[next_file++]);
       return true;
     }
     try {

@@ -7,6 +7,8 @@
 
 #include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/detail/image_check.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
@@ -34,18 +36,29 @@ std::vector<std::string> list_image_files(const std::string& dir) {
   return files;
 }
 
-cv::Mat read_gray_image(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "no such image file");
+namespace {
+
+// The file checked as a regular file of bounded size, JPEG and PNG through their own decoders
+// (so their warnings are our error), then decoded by OpenCV with `flags`.
+cv::Mat read_image(const std::string& path, int flags) {
+  const std::string bytes = read_regular_file(path, kMaxImageBytes, "image");
+  if (detail::looks_like_jpeg(bytes)) detail::check_jpeg(bytes, path);
+  if (detail::looks_like_png(bytes)) detail::check_png(bytes, path);
   cv::Mat image;
   try {
-    image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    image = cv::imread(path, flags);
   } catch (const cv::Exception&) {
     image.release();
   }
   if (image.empty()) throw InputError(path, "", "not an image OpenCV can read");
   return image;
 }
+
+}  // namespace
+
+cv::Mat read_gray_image(const std::string& path) { return read_image(path, cv::IMREAD_GRAYSCALE); }
+
+cv::Mat read_colour_image(const std::string& path) { return read_image(path, cv::IMREAD_COLOR); }
 
 void write_image(const cv::Mat& image, const std::string& path) {
   const std::string extension = fs::path(path).extension().string();

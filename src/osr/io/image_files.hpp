@@ -19,6 +19,9 @@ std::vector<std::string> list_image_files(const std::string& dir);
 // an image OpenCV can decode.
 cv::Mat read_gray_image(const std::string& path);
 
+// A colour image (BGR, CV_8UC3), read with the same checks as read_gray_image.
+cv::Mat read_colour_image(const std::string& path);
+
 // Writes a PNG (or whatever the extension says) through a temporary and a rename, so the old
 // file stays whole when writing fails. Throws InputError on failure.
 void write_image(const cv::Mat& image, const std::string& path);

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/read_file.hpp"
 
 namespace osr::io {
 
@@ -80,12 +81,11 @@ std::string line_of(const std::string& text, int n) {
 }
 
 std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "", "cannot open");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return read_regular_file(path, kMaxAnnotationBytes, "Pascal-VOC annotation");
 }
+
+// An image side in pixels: positive and far below what would overflow an int.
+constexpr double kMaxImageSide = 100000;
 
 }  // namespace
 
@@ -107,10 +107,12 @@ VocAnnotation parse_voc_annotation(const std::string& xml, const std::string& fi
     throw InputError(file, "filename", "expected a plain file name beside the annotation");
   a.image_path = (fs::path(file).parent_path() / filename).string();
   const XMLElement& size = child(*root, "size", file, "size");
-  a.width = static_cast<int>(number_of(size, "width", file, "size.width"));
-  a.height = static_cast<int>(number_of(size, "height", file, "size.height"));
-  if (a.width < 1 || a.height < 1 || a.width > 100000 || a.height > 100000)
-    throw InputError(file, "size", "image size must be positive" + at_line(size));
+  const double width = number_of(size, "width", file, "size.width");
+  const double height = number_of(size, "height", file, "size.height");
+  if (!(width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide))
+    throw InputError(file, "size", "expected width and height in 1 … 100000" + at_line(size));
+  a.width = static_cast<int>(width);
+  a.height = static_cast<int>(height);
   int index = 0;
   for (const XMLElement* obj = root->FirstChildElement("object"); obj;
        obj = obj->NextSiblingElement("object"), ++index) {
@@ -126,8 +128,9 @@ VocAnnotation parse_voc_annotation(const std::string& xml, const std::string& fi
       throw InputError(file, key + ".bndbox", "expected xmin < xmax and ymin < ymax" + at_line(bb));
     if (xmin < -1 || ymin < -1 || xmax > a.width + 1 || ymax > a.height + 1)
       throw InputError(file, key + ".bndbox", "box lies outside the image size" + at_line(bb));
-    const int x0 = std::max(0, static_cast<int>(std::lround(xmin)));
-    const int y0 = std::max(0, static_cast<int>(std::lround(ymin)));
+    // Clamped into the image: a box given up to a pixel beyond an edge keeps one pixel inside.
+    const int x0 = std::clamp(static_cast<int>(std::lround(xmin)), 0, a.width - 1);
+    const int y0 = std::clamp(static_cast<int>(std::lround(ymin)), 0, a.height - 1);
     const int x1 = std::min(a.width, static_cast<int>(std::lround(xmax)));
     const int y1 = std::min(a.height, static_cast<int>(std::lround(ymax)));
     o.box = cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));

@@ -202,5 +202,39 @@ TEST(ImageFilesTest, EmptyFolderMissingFileAndNonImageAreClearErrors) {
   EXPECT_FALSE(has_image_extension("x.xml"));
 }
 
+// Issue 18: a <size> beyond an int was cast (undefined behaviour) before its range check.
+TEST(VocAnnotationTest, HugeOrNegativeSizesAreRefused) {
+  const std::string s = kTwoBottles;
+  for (const char* width : {"1e20", "-320", "0", "100001", "nan"}) {
+    const std::string e = error_of(std::string(s).replace(s.find("320"), 3, width));
+    EXPECT_TRUE(e.starts_with("f.xml: key 'size")) << width << ": " << e;
+  }
+}
+
+TEST(VocAnnotationTest, FolderOrFifoAsAnnotationIsRefused) {
+  try {
+    read_voc_annotation(::testing::TempDir());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, expected a regular Pascal-VOC annotation"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Found by the fuzz smoke run: a box starting within a pixel beyond the right edge lay
+// outside the image, and a value with a newline broke the one-line message.
+TEST(VocAnnotationTest, BoxesAtTheEdgeStayInsideAndMessagesStayOneLine) {
+  const std::string s = kTwoBottles;
+  std::string edge = s;
+  edge.replace(edge.find("<xmin>20</xmin><xmax>295</xmax>"), 31,
+               "<xmin>320.7</xmin><xmax>320.9</xmax>");
+  const VocAnnotation a = parse_voc_annotation(edge, "f.xml");
+  EXPECT_EQ(a.objects[0].box, cv::Rect(319, 87, 1, 70));
+  const std::string e = error_of(std::string(s).replace(s.find("295"), 3, "29\n5"));
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_NE(e.find("got '29?5'"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace osr::io
