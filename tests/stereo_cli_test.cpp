@@ -19,7 +19,13 @@ const std::string kPhoto =
 const std::string kPair =
     "--left " + kTsukuba + "tsukuba_l.png --right " + kTsukuba + "tsukuba_r.png";
 
+// The pair and photo live in ../shared/data beside the project; a checkout without it skips.
+bool have_shared_data() {
+  return std::filesystem::exists(kTsukuba + "tsukuba_l.png") && std::filesystem::exists(kPhoto);
+}
+
 TEST(StereoCliTest, TsukubaGivesADisparityPngAndACloud) {
+  if (!have_shared_data()) GTEST_SKIP() << "shared data missing: " << kTsukuba;
   const std::string dir = ::testing::TempDir() + "osr_stereo_cli/";
   std::filesystem::create_directories(dir);
   const auto r = run_osr("stereo " + kPair + " --rectified --max-disparity 15 --out " + dir +
@@ -33,6 +39,7 @@ TEST(StereoCliTest, TsukubaGivesADisparityPngAndACloud) {
 }
 
 TEST(StereoCliTest, BadInputIsOneLineAndExitOne) {
+  if (!have_shared_data()) GTEST_SKIP() << "shared data missing: " << kTsukuba;
   const std::string out = ::testing::TempDir() + "osr_stereo_never.png";
   std::filesystem::remove(out);
   const std::string other = " --right " + std::string(OSR_SOURCE_DIR) + "/README.md";
