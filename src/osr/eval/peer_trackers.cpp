@@ -3,6 +3,8 @@
 #include <chrono>
 #include <opencv2/tracking.hpp>
 
+#include "osr/vision/subspace_detector.hpp"
+
 namespace osr::eval {
 namespace {
 
@@ -57,7 +59,8 @@ class PeerRunner : public SequenceRunner {
     } else {
       cv::Rect b;
       const bool ok = tracker_->update(in.bgr, b);
-      const bool off = in.visible && in.truth && iou(cv::Rect2d(b), *in.truth) <= 0;
+      const bool off =
+          in.visible && in.truth && vision::intersection_over_union(cv::Rect2d(b), *in.truth) <= 0;
       if (!ok || off) {
         f.lost = true;
         need_init = true;

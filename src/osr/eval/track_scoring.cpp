@@ -3,13 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace osr::eval {
+#include "osr/vision/subspace_detector.hpp"
 
-double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
-  const double i = (a & b).area();
-  const double u = a.area() + b.area() - i;
-  return u > 0 ? i / u : 0.0;
-}
+namespace osr::eval {
 
 namespace {
 
@@ -41,7 +37,8 @@ void TrackScorer::begin_sequence() {
 void TrackScorer::add(const ScoredFrame& s) {
   ++f_.frames;
   total_ms_ += s.ms;
-  const bool hit = s.truth && s.box && iou(*s.truth, *s.box) >= min_iou_;
+  const bool hit =
+      s.truth && s.box && vision::intersection_over_union(*s.truth, *s.box) >= min_iou_;
   if (s.visible) {
     ++f_.visible_frames;
     success_ += hit;

@@ -38,8 +38,6 @@ struct TrackFigures {
   double ms_per_frame = 0;  // mean
 };
 
-double iou(const cv::Rect2d& a, const cv::Rect2d& b);
-
 class TrackScorer {
  public:
   TrackScorer(std::string tracker, std::string protocol, double min_iou = 0.5);

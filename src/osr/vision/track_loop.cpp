@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "osr/core/error.hpp"
+#include "osr/vision/subspace_detector.hpp"
 
 namespace osr::vision {
 
@@ -36,15 +37,7 @@ std::string TrackLoopOptions::validate() const {
   return {};
 }
 
-namespace {
-
-double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
-  const double i = (a & b).area();
-  const double u = a.area() + b.area() - i;
-  return u > 0 ? i / u : 0.0;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 cv::Rect detection_region(const cv::Rect2d& box, cv::Size frame, double margin) {
   const double need_w = box.width * (1 + 2 * margin), need_h = box.height * (1 + 2 * margin);
@@ -131,7 +124,7 @@ LoopFrame TrackLoop::track(const cv::Mat& bgr, LoopFrame f) {
     int best = -1;
     double best_iou = options_.agree_iou;
     for (size_t k = 0; k < found.size(); ++k)
-      if (const double v = iou(found[k], box); v >= best_iou) {
+      if (const double v = intersection_over_union(found[k], box); v >= best_iou) {
         best_iou = v;
         best = static_cast<int>(k);
       }
@@ -246,7 +239,9 @@ LoopFrame TrackLoop::confirm(const cv::Mat& bgr, LoopFrame f) {
   std::vector<int> ids;
   candidates(bgr, found, ids, f);
   for (size_t k = 0; k < found.size(); ++k) {
-    if (ids[k] != target_id_ || iou(found[k], candidate_) < options_.confirm_iou) continue;
+    if (ids[k] != target_id_ ||
+        intersection_over_union(found[k], candidate_) < options_.confirm_iou)
+      continue;
     candidate_ = found[k];
     if (++confirmations_ >= options_.confirm_frames)
       return begin_tracking(bgr, candidate_, target_id_, f);
