@@ -26,17 +26,10 @@ std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerif
   }
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
+  std::vector<cv::Rect2d> boxes;
+  for (const LitterDetection& d : scored) boxes.push_back(d.box);
   std::vector<LitterDetection> kept;
-  for (const LitterDetection& d : scored) {
-    if (static_cast<int>(kept.size()) >= o.max_detections) break;
-    bool suppressed = false;
-    for (const LitterDetection& k : kept)
-      if (intersection_over_union(d.box, k.box) > o.nms_iou) {
-        suppressed = true;
-        break;
-      }
-    if (!suppressed) kept.push_back(d);
-  }
+  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) kept.push_back(scored[i]);
   return kept;
 }
 

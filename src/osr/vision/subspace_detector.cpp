@@ -469,21 +469,27 @@ double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b) {
   return uni > 0 ? inter / uni : 0.0;
 }
 
+std::vector<size_t> greedy_suppression(const std::vector<cv::Rect2d>& boxes_strongest_first,
+                                       double iou, int max_keep) {
+  std::vector<size_t> kept;
+  for (size_t i = 0; i < boxes_strongest_first.size(); ++i) {
+    if (static_cast<int>(kept.size()) >= max_keep) break;
+    const bool suppressed = std::any_of(kept.begin(), kept.end(), [&](size_t k) {
+      return intersection_over_union(boxes_strongest_first[i], boxes_strongest_first[k]) > iou;
+    });
+    if (!suppressed) kept.push_back(i);
+  }
+  return kept;
+}
+
 std::vector<Detection> non_maximum_suppression(std::vector<Detection> detections, double iou,
                                                int max_keep) {
   std::stable_sort(detections.begin(), detections.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  std::vector<cv::Rect2d> boxes;
+  for (const Detection& d : detections) boxes.push_back(d.box);
   std::vector<Detection> kept;
-  for (const Detection& d : detections) {
-    if (static_cast<int>(kept.size()) >= max_keep) break;
-    bool suppressed = false;
-    for (const Detection& k : kept)
-      if (intersection_over_union(d.box, k.box) > iou) {
-        suppressed = true;
-        break;
-      }
-    if (!suppressed) kept.push_back(d);
-  }
+  for (size_t i : greedy_suppression(boxes, iou, max_keep)) kept.push_back(detections[i]);
   return kept;
 }
 

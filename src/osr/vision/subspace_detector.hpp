@@ -111,6 +111,10 @@ TemplateMatch nearest_template(const EigenModel& model, const cv::Mat& gray, int
 // one exceeds `iou`; at most max_keep kept.
 std::vector<Detection> non_maximum_suppression(std::vector<Detection> detections, double iou,
                                                int max_keep);
+// The same rule on boxes already sorted strongest first: the indices of those kept, in order
+// (every detector's suppression goes through it).
+std::vector<size_t> greedy_suppression(const std::vector<cv::Rect2d>& boxes_strongest_first,
+                                       double iou, int max_keep);
 
 double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b);
 
