@@ -155,7 +155,7 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
 }
 
 TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
-  // Two annotated photos; the odd one (b) is the test half.
+  // Two annotated photos; a given model is scored on both (nothing to train).
   const std::string voc = dir_ + "/voc";
   fs::create_directories(voc);
   std::mt19937_64 rng(8);
@@ -177,8 +177,11 @@ TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
   const auto r = run_osr("eval detect --voc " + voc + " --model " + dir_ + "/model.osr --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["test_photos"], 1);
-  EXPECT_EQ(j["test_boxes"], 1);
+  EXPECT_EQ(j["protocol"], "all_photos");
+  EXPECT_EQ(j["photos_in_folder"], 2);
+  EXPECT_EQ(j["test_photos"], 2);
+  EXPECT_EQ(j["test_boxes"], 2);
+  EXPECT_EQ(j["scored_photos"], nlohmann::json({"a.png", "b.png"}));
   EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 1.0);
   EXPECT_GT(j["precision"].get<double>(), 0.0);
   EXPECT_TRUE(j["models"].contains("given_model"));

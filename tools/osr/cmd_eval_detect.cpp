@@ -64,9 +64,11 @@ void print_scenes(const eval::SceneDetectionReport& r) {
 
 void print_photos(const eval::PhotoDetectionReport& r) {
   std::printf(
-      "osr eval detect on %s: %zu test photos (odd-numbered), %zu boxes, IoU ≥ 0.5, "
+      "osr eval detect on %s: %zu of %zu photos scored (%s), %zu boxes, IoU ≥ 0.5, "
       "photos ×%.1f, both axes searched\n",
-      r.data.c_str(), r.test_photos, r.test_boxes, r.upscale);
+      r.data.c_str(), r.test_photos, r.photos_in_folder,
+      r.protocol == "all_photos" ? "all: the model is given" : "odd-numbered; even ones train",
+      r.test_boxes, r.upscale);
   for (const auto& m : r.models) {
     std::printf("\n%s (%d templates: %s), %.0f ms per photo\n", m.name.c_str(), m.templates,
                 m.trained_on.c_str(), m.mean_ms);
@@ -135,8 +137,8 @@ void add_eval_detect_command(CLI::App& eval) {
       "detect", "Precision/recall of litter detection on simulated scenes or annotated photos");
   cmd->add_option("--voc", o->voc_dir, "folder of photos with Pascal-VOC .xml boxes");
   cmd->add_option("--model", o->model,
-                  "model to test (default: one trained on the simulator's templates and one on "
-                  "the other half's crops)");
+                  "model to test, on every photo of --voc (default: one trained on the "
+                  "simulator's templates and one on the even photos' crops, scored on the odd)");
   auto* voc = cmd->get_option("--voc");
   cmd->add_option("--scenes", o->scenes,
                   "evaluate on this many simulated street scenes with truth instead (by lighting)")

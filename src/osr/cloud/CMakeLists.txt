@@ -1,6 +1,8 @@
 osr_add_library(cloud
   SOURCES
     normals.cpp
+    knn_normals.cpp
+    point_neighbours.cpp
     plane.cpp
     psf.cpp
     rht.cpp
@@ -19,4 +21,5 @@ osr_add_test(cloud_test
     bottle_posture_test.cpp
     scan_measurement_test.cpp
     segmentation_test.cpp
+    unorganised_test.cpp
   DEPS osr_cloud osr_synthetic)

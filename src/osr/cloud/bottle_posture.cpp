@@ -112,11 +112,30 @@ Eigen::Vector3d fit_circle(const std::vector<Eigen::Vector2d>& q, const Eigen::V
   return p.head<3>();
 }
 
+// Without a grid there are no sampling lines: half the median distance from a point to its
+// nearest neighbour in the object (of at most 256 points, evenly taken).
+double half_spacing_unorganised(const PointGrid& grid, const std::vector<std::size_t>& indices) {
+  if (indices.size() < 2) return 0.0;
+  const std::size_t stride = (indices.size() + 255) / 256;
+  std::vector<double> nearest;
+  for (std::size_t a = 0; a < indices.size(); a += stride) {
+    float best = std::numeric_limits<float>::max();
+    for (std::size_t b = 0; b < indices.size(); ++b) {
+      if (b != a)
+        best = std::min(best, (grid.points[indices[a]] - grid.points[indices[b]]).squaredNorm());
+    }
+    nearest.push_back(std::sqrt(static_cast<double>(best)));
+  }
+  std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+  return 0.5 * nearest[nearest.size() / 2];
+}
+
 // Half the sampling interval along `d`: the median projection on d of the steps to the grid
 // neighbours (i+1, j) and (i, j+1) inside the object, the coarser of the two. The extreme
 // samples lie on average that far inside the true ends.
 double half_spacing_along(const PointGrid& grid, const std::vector<std::size_t>& indices,
                           const Eigen::Vector3d& d) {
+  if (grid.height == 1) return half_spacing_unorganised(grid, indices);
   std::vector<char> in(grid.size(), 0);
   for (std::size_t k : indices) in[k] = 1;
   std::vector<double> along_i, along_j;

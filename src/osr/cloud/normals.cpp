@@ -112,6 +112,7 @@ SampledNormals compute_normals_sampled(const PointGrid& grid, const NormalOption
   require_valid(o, "compute_normals_sampled");
   SampledNormals out;
   out.step = std::max(1, step);
+  out.points_per_normal = grid.height > 1 ? static_cast<double>(out.step) * out.step : out.step;
   const int s = out.step;
   const std::size_t expected =
       static_cast<std::size_t>((grid.width + s - 1) / s) * ((grid.height + s - 1) / s);
@@ -137,6 +138,7 @@ SampledNormals sample_normals(const PointGrid& grid, const std::vector<Eigen::Ve
   SampledNormals out;
   OSR_CHECK(normals.size() == grid.size(), "sample_normals: one normal per grid point");
   out.step = std::max(1, step);
+  out.points_per_normal = grid.height > 1 ? static_cast<double>(out.step) * out.step : out.step;
   for (int j = 0; j < grid.height; j += out.step) {
     for (int i = 0; i < grid.width; i += out.step) {
       const std::size_t k = grid.index(i, j);

@@ -51,7 +51,10 @@ std::vector<Eigen::Vector3f> compute_normals(const PointGrid& grid, const Normal
 // still the grid's own). The points without a normal are left out. A histogram peak needs a
 // few thousand votes, not one per grid point: this is how PSF and RHT keep the normals cheap.
 struct SampledNormals {
-  int step = 1;                         // the lattice's step, grid steps
+  int step = 1;  // the lattice's step, grid steps
+  // Grid points each normal stands for: step² on a grid, step on a cloud without one
+  // (height 1). PSF's votes and stop rule count grid points through it.
+  double points_per_normal = 1.0;
   std::vector<std::uint32_t> index;     // grid index of each normal, ascending
   std::vector<Eigen::Vector3f> normal;  // unit, n^x ≥ 0
   std::size_t size() const { return index.size(); }

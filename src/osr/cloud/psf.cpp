@@ -329,8 +329,7 @@ PlaneSet psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptio
 
   const std::array<Eigen::Matrix3d, 2> work_from_grid = working_frames(o.expected_floor_normal);
   const int bins = std::max(2, static_cast<int>(std::lround(180.0 / o.angle_bin_deg)));
-  const double per_vote =
-      static_cast<double>(voters.step) * voters.step;  // points a vote stands for
+  const double per_vote = voters.points_per_normal;  // grid points a vote stands for
   const std::array<std::vector<std::int32_t>, 2> bin_of =
       angle_bins_in_frames(voters, work_from_grid, bins, o.polar_cap_deg * kDeg);
   std::array<AngleHistogram, 2> hist = {AngleHistogram(bins), AngleHistogram(bins)};
@@ -373,6 +372,13 @@ PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3
   OSR_CHECK(normals.size() == grid.size(), "find_planes_psf: one normal per grid point");
   const int step = lattice_step(grid, o.vote_stride, o.max_voters);
   return psf(grid, sample_normals(grid, normals, step), o);
+}
+
+PlaneSet find_planes_psf(const PointGrid& grid, const SampledNormals& voters, const PsfOptions& o) {
+  require_valid(o, "find_planes_psf");
+  for (std::uint32_t k : voters.index)
+    OSR_CHECK(k < grid.size(), "find_planes_psf: voter off the grid");
+  return psf(grid, voters, o);
 }
 
 }  // namespace osr::cloud

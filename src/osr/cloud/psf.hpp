@@ -67,5 +67,9 @@ PlaneSet find_planes_psf(const PointGrid& grid, const PsfOptions& options);
 // the voting lattice vote.
 PlaneSet find_planes_psf(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
                          const PsfOptions& options);
+// The same with the voting normals already taken (compute_knn_normals_sampled, for a cloud
+// without a grid); their points_per_normal weighs each vote.
+PlaneSet find_planes_psf(const PointGrid& grid, const SampledNormals& voters,
+                         const PsfOptions& options);
 
 }  // namespace osr::cloud

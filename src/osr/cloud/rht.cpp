@@ -20,6 +20,7 @@ std::string RhtOptions::validate() const {
     return "need 0 < min_distance < max_distance";
   }
   if (sample_window < 1) return "sample_window must be >= 1";
+  if (!(sample_cell > 0)) return "sample_cell must be > 0";
   if (!(tolerance > 0)) return "tolerance must be > 0";
   if (!(angle_bin_deg >= 0.1 && angle_bin_deg <= 30)) return "angle_bin_deg must lie in [0.1, 30]";
   if (!(rho_bin > 0 && rho_max > rho_bin)) return "need 0 < rho_bin < rho_max";
@@ -88,9 +89,11 @@ std::size_t scaled(std::uint64_t half, std::uint64_t n) {
 // local sampling).
 class FreePointSampler {
  public:
-  FreePointSampler(const PointGrid& grid, const std::vector<int>& plane_of, int window,
+  FreePointSampler(const PointGrid& grid, const std::vector<int>& plane_of, int window, double cell,
                    std::mt19937_64& rng)
-      : grid_(grid), plane_of_(plane_of), window_(window), rng_(rng) {}
+      : grid_(grid), plane_of_(plane_of), window_(window), rng_(rng) {
+    if (grid.height == 1) sort_into_cells(cell);
+  }
 
   bool free(std::size_t k) const { return plane_of_[k] < 0 && grid_.points[k].allFinite(); }
 
@@ -128,9 +131,55 @@ class FreePointSampler {
     return false;
   }
 
-  // A free point near p1 in the grid (the window clipped to the grid, uniform within it);
-  // false after a few misses.
+  // Without a grid: the valid points sorted by their cube of side `cell`, and each point's
+  // cube as a range of that order.
+  void sort_into_cells(double cell) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    for (std::size_t k = 0; k < grid_.size(); ++k) {
+      const Eigen::Vector3f& p = grid_.points[k];
+      if (!p.allFinite()) continue;
+      // 21 bits a coordinate: cubes of 0.5 m cover ±500 km (io refuses |x| > 1e6 m anyway).
+      std::uint64_t key = 0;
+      for (int d = 0; d < 3; ++d) {
+        const auto c = static_cast<std::int64_t>(std::floor(p[d] / cell)) + (1 << 20);
+        key = (key << 21) |
+              (static_cast<std::uint64_t>(std::clamp<std::int64_t>(c, 0, (1 << 21) - 1)));
+      }
+      keyed.emplace_back(key, static_cast<std::uint32_t>(k));
+    }
+    std::sort(keyed.begin(), keyed.end());
+    order_.resize(keyed.size());
+    cell_begin_.assign(grid_.size(), 0);
+    cell_end_.assign(grid_.size(), 0);
+    for (std::size_t a = 0; a < keyed.size();) {
+      std::size_t b = a;
+      while (b < keyed.size() && keyed[b].first == keyed[a].first) ++b;
+      for (std::size_t q = a; q < b; ++q) {
+        order_[q] = keyed[q].second;
+        cell_begin_[keyed[q].second] = static_cast<std::uint32_t>(a);
+        cell_end_[keyed[q].second] = static_cast<std::uint32_t>(b);
+      }
+      a = b;
+    }
+  }
+
+  // A free point of p1's cube (uniform within it); false after a few misses.
+  bool draw_in_cell(std::size_t p1, std::size_t& out_k) {
+    const std::uint32_t begin = cell_begin_[p1], count = cell_end_[p1] - begin;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const std::size_t k = order_[begin + scaled(rng_(), count)];
+      if (k != p1 && free(k)) {
+        out_k = k;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A free point near p1 in the grid (the window clipped to the grid, uniform within it), or
+  // in its cube without a grid; false after a few misses.
   bool draw_near(std::size_t p1, std::size_t& out_k) {
+    if (grid_.height == 1) return draw_in_cell(p1, out_k);
     const int i = static_cast<int>(p1 % grid_.width), j = static_cast<int>(p1 / grid_.width);
     const int i0 = std::max(0, i - window_), j0 = std::max(0, j - window_);
     const std::uint64_t ni_count = std::min(grid_.width - 1, i + window_) - i0 + 1;
@@ -154,6 +203,7 @@ class FreePointSampler {
   std::mt19937_64& rng_;
   bool from_list_ = false;
   std::vector<std::size_t> remaining_;
+  std::vector<std::uint32_t> order_, cell_begin_, cell_end_;  // without a grid
 };
 
 // A plane in Hesse form about the viewpoint: n·(p − viewpoint) = ρ.
@@ -248,7 +298,7 @@ PlaneSet rht(const PointGrid& grid, const SampledNormals& normals, const RhtOpti
   const detail::BallAccumulatorLayout layout(o.angle_bin_deg * M_PI / 180.0, o.rho_bin);
   const double cos_floor = std::cos(o.floor_angle_deg * M_PI / 180.0);
   const Eigen::Vector3d floor_dir = o.expected_floor_normal.normalized();
-  FreePointSampler sampler(grid, out.plane_of_point, o.sample_window, rng);
+  FreePointSampler sampler(grid, out.plane_of_point, o.sample_window, o.sample_cell, rng);
   Progress progress;
   progress.start = progress.left = grid.count_valid();
   sampler.update(progress.left);
@@ -295,6 +345,14 @@ PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3
   OSR_CHECK(normals.size() == grid.size(), "find_planes_rht: one normal per grid point");
   const int step = lattice_step(grid, o.support_normal_stride, o.max_support_normals);
   return rht(grid, sample_normals(grid, normals, step), o, rng);
+}
+
+PlaneSet find_planes_rht(const PointGrid& grid, const SampledNormals& support, const RhtOptions& o,
+                         std::mt19937_64& rng) {
+  require_valid(o, "find_planes_rht");
+  for (std::uint32_t k : support.index)
+    OSR_CHECK(k < grid.size(), "find_planes_rht: normal off the grid");
+  return rht(grid, support, o, rng);
 }
 
 }  // namespace osr::cloud

@@ -23,7 +23,10 @@ struct RhtOptions {
   // m: d_max, longest side of a triple. Wide triples tilt less under the URG's noise: with
   // 0.5 m the shop front 3–5 m away (σ 15–20 mm) never filled a cell.
   double max_distance = 1.0;
-  int sample_window = 60;      // grid steps: p2, p3 are drawn within this of p1 (local sampling)
+  int sample_window = 60;  // grid steps: p2, p3 are drawn within this of p1 (local sampling)
+  // m: a cloud without a grid (height 1): p2, p3 are drawn from p1's cube of this side in a
+  // lattice of cubes (local sampling without grid neighbours).
+  double sample_cell = 0.5;
   double tolerance = 0.02;     // m: ε, inlier distance (2σ of the URG at 2 m)
   double angle_bin_deg = 2.0;  // deg: φ ring width and θ cell width on the equator
   double rho_bin = 0.01;       // m: ρ cell width
@@ -57,6 +60,9 @@ struct RhtOptions {
 PlaneSet find_planes_rht(const PointGrid& grid, const RhtOptions& options, std::mt19937_64& rng);
 // The same with normals already computed (compute_normals); those of the support lattice count.
 PlaneSet find_planes_rht(const PointGrid& grid, const std::vector<Eigen::Vector3f>& normals,
+                         const RhtOptions& options, std::mt19937_64& rng);
+// The same with the support test's normals already taken (compute_knn_normals_sampled).
+PlaneSet find_planes_rht(const PointGrid& grid, const SampledNormals& support,
                          const RhtOptions& options, std::mt19937_64& rng);
 
 namespace detail {

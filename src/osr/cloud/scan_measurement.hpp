@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "osr/cloud/bottle_posture.hpp"
+#include "osr/cloud/knn_normals.hpp"
 #include "osr/cloud/plane.hpp"
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
@@ -17,6 +18,11 @@
 namespace osr::cloud {
 
 enum class PlaneMethod { kPsf, kRht };
+
+// Where the normals PSF and RHT use came from: grid neighbours (Eq. 19–23) of an organised
+// cloud; k-d-tree neighbours of a cloud without a usable grid; the file's own normals.
+enum class NormalSource { kGrid, kNearestNeighbours, kFile };
+const char* to_string(NormalSource source);  // "organised", "unorganised_knn", "file_normals"
 
 struct ScanMeasurementOptions {
   PlaneMethod method = PlaneMethod::kPsf;  // how planes are found
@@ -40,6 +46,14 @@ struct ScanMeasurementOptions {
   double max_rms = 0.02;
   double max_length = 0.4;
   std::uint64_t seed = 1;  // RHT's random draws
+  // A cloud without a grid (height 1), or an organised one whose grid neighbours give normals
+  // to fewer than this share of its valid points (a grid mostly holes), is measured as an
+  // unorganised cloud: k-d-tree normals (knn), neighbours and cubes instead of the grid's.
+  double min_grid_normal_fraction = 0.3;
+  KnnNormalOptions knn;  // its viewpoint is psf/rht's
+  // Of a cloud without a grid, the file's normals are used when at least this share of its
+  // valid points has one (finite, non-zero); else they are computed (knn).
+  double min_file_normal_fraction = 0.5;
   std::string validate() const;
 };
 
@@ -60,9 +74,28 @@ struct ScanMeasurement {
   PlaneSet planes;
   std::optional<int> floor;  // index into planes.planes; unset when no plane is floor-like
   std::vector<ScanObject> objects;
-  std::vector<std::uint32_t> labels;  // per grid point, MeasuredLabel
+  std::vector<std::uint32_t> labels;           // per grid point, MeasuredLabel
+  NormalSource normals = NormalSource::kGrid;  // the path taken
+  std::size_t points_with_normals = 0;         // of those computed (a lattice's, for speed)
+  std::size_t normals_computed = 0;            // the points whose normal was sought
 };
 
+// The planes of a cloud by options.method, on the path its layout allows (NormalSource):
+// `file_normals` (one per point, NaN where none; may be null) are used for a cloud without a
+// grid. Throws osr::Error when no point has a normal (a method cannot run: a line, a
+// handful of points), naming the path.
+struct ScanPlanes {
+  PlaneSet planes;
+  NormalSource normals = NormalSource::kGrid;
+  std::size_t points_with_normals = 0, normals_computed = 0;
+};
+ScanPlanes find_scan_planes(const PointGrid& grid, const std::vector<Eigen::Vector3f>* file_normals,
+                            const ScanMeasurementOptions& options);
+
+// Planes, floor, objects and their postures. `file_normals` as find_scan_planes.
 ScanMeasurement measure_scan(const PointGrid& grid, const ScanMeasurementOptions& options);
+ScanMeasurement measure_scan(const PointGrid& grid,
+                             const std::vector<Eigen::Vector3f>* file_normals,
+                             const ScanMeasurementOptions& options);
 
 }  // namespace osr::cloud

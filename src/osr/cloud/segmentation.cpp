@@ -7,6 +7,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "osr/cloud/point_neighbours.hpp"
 #include "osr/core/error.hpp"
 
 namespace osr::cloud {
@@ -63,6 +64,40 @@ std::vector<std::vector<std::size_t>> connected_pieces(const PointGrid& grid,
           seen[q] = 1;
           stack.push_back(q);
         }
+      }
+    }
+    pieces.push_back(std::move(component));
+  }
+  return pieces;
+}
+
+// The same for a cloud without a grid (height 1): neighbours are the used points within the
+// gap, found in a k-d tree over them.
+std::vector<std::vector<std::size_t>> connected_pieces_unorganised(const PointGrid& grid,
+                                                                   const std::vector<char>& use,
+                                                                   const Eigen::Vector3d& viewpoint,
+                                                                   const SegmentOptions& o) {
+  std::vector<std::vector<std::size_t>> pieces;
+  const PointNeighbours neighbours(grid, &use);
+  std::vector<char> seen(grid.size(), 0);
+  const Eigen::Vector3f view = viewpoint.cast<float>();
+  std::vector<std::size_t> stack, near;
+  for (std::size_t seed = 0; seed < grid.size(); ++seed) {
+    if (seen[seed] || !use[seed] || !grid.points[seed].allFinite()) continue;
+    std::vector<std::size_t> component;
+    stack.assign(1, seed);
+    seen[seed] = 1;
+    while (!stack.empty()) {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      component.push_back(k);
+      const float gap =
+          static_cast<float>(o.max_gap + o.gap_per_metre * (grid.points[k] - view).norm());
+      neighbours.within(grid.points[k], gap, near);
+      for (std::size_t q : near) {
+        if (seen[q]) continue;
+        seen[q] = 1;
+        stack.push_back(q);
       }
     }
     pieces.push_back(std::move(component));
@@ -203,7 +238,9 @@ std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const SegmentOptions& o) {
   require_valid(o, "segment_objects");
   OSR_CHECK(use.size() == grid.size(), "segment_objects: one use flag per grid point");
-  Pieces pieces = with_boxes(grid, connected_pieces(grid, use, viewpoint, o));
+  Pieces pieces =
+      with_boxes(grid, grid.height == 1 ? connected_pieces_unorganised(grid, use, viewpoint, o)
+                                        : connected_pieces(grid, use, viewpoint, o));
   std::vector<std::size_t> root = merge_near_pieces(grid, pieces, near_pairs(grid, pieces, o), o);
   return objects_of(pieces, root, o);
 }

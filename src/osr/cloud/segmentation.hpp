@@ -32,7 +32,8 @@ struct SegmentOptions {
   std::string validate() const;
 };
 
-// Components of the points with use[k] != 0, each a list of grid indices, largest first.
+// Components of the points with use[k] != 0, each a list of grid indices, largest first. A
+// cloud without a grid (height 1) joins the used points within the gap of each other instead.
 // `viewpoint` (the sensor, grid frame) sets the range for gap_per_metre.
 std::vector<std::vector<std::size_t>> segment_objects(const PointGrid& grid,
                                                       const std::vector<char>& use,

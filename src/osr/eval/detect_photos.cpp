@@ -1,6 +1,7 @@
 #include "osr/eval/detect_photos.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -76,8 +77,9 @@ PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
                                         const std::string& given_name, const PhotoEvalOptions& o) {
   require_valid(o, "evaluate_on_photos");
   const auto all = io::read_voc_folder(voc_dir);
-  const auto train = io::voc_half(all, 0);
-  const auto test = io::voc_half(all, 1);
+  // A given model needs no training photos: all are scored. Otherwise the even half trains.
+  const auto train = given ? std::vector<io::VocAnnotation>{} : io::voc_half(all, 0);
+  const auto test = given ? all : io::voc_half(all, 1);
   std::size_t test_boxes = 0;
   for (const auto& a : test) test_boxes += a.objects.size();
   std::vector<ModelResult> results;
@@ -101,7 +103,11 @@ PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
   }
   PhotoDetectionReport report;
   report.data = voc_dir;
+  report.protocol = given ? "all_photos" : "odd_half";
+  report.photos_in_folder = all.size();
   report.test_photos = test.size();
+  for (const auto& a : test)
+    report.scored_photos.push_back(std::filesystem::path(a.image_path).filename().string());
   report.test_boxes = test_boxes;
   report.threshold = o.threshold;
   report.upscale = o.upscale;
@@ -138,8 +144,11 @@ nlohmann::json to_json(const PhotoDetectionReport& r) {
           {"model", main.name},
           {"threshold", r.threshold},
           {"iou", r.iou},
+          {"protocol", r.protocol},
+          {"photos_in_folder", r.photos_in_folder},
           {"test_photos", r.test_photos},
           {"test_boxes", r.test_boxes},
+          {"scored_photos", r.scored_photos},
           {"upscale", r.upscale},
           {"data", r.data},
           {"models", models}};

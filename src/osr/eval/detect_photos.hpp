@@ -1,8 +1,9 @@
 #pragma once
 // `osr eval detect --voc DIR`: precision and recall (IoU ≥ 0.5) of the eigenspace detector on
-// annotated photos (Pascal-VOC): the odd-numbered photos are scored, for a model trained on the
-// simulator's templates and for one trained on crops of the even-numbered photos, or for a
-// given model.
+// annotated photos (Pascal-VOC). Without a model: the odd-numbered photos are scored, for a
+// model trained on the simulator's templates and for one trained on crops of the
+// even-numbered photos (two halves). With a given model there is nothing to train: every
+// photo is scored.
 
 #include <cstddef>
 #include <map>
@@ -35,9 +36,13 @@ struct ModelResult {
 };
 
 struct PhotoDetectionReport {
-  std::string data;             // the folder
-  std::size_t test_photos = 0;  // scored photos
-  std::size_t test_boxes = 0;   // their boxes
+  std::string data;  // the folder
+  // "all_photos" (a given model) or "odd_half" (trained on the even half here)
+  std::string protocol;
+  std::size_t photos_in_folder = 0;        // annotated photos read
+  std::size_t test_photos = 0;             // scored photos
+  std::size_t test_boxes = 0;              // their boxes
+  std::vector<std::string> scored_photos;  // their file names, in the order scored
   double threshold = 0.7, upscale = 2.0, iou = 0.5;
   std::vector<ModelResult> models;  // the headline model last
 };
