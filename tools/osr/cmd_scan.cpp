@@ -1,10 +1,12 @@
-// osr scan: planes, objects and bottle postures of one organised point cloud (chapter §3.2).
+// osr scan: planes, objects and bottle postures of one point cloud (chapter §3.2), organised
+// or not (issue 15).
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "osr/io/output_path.hpp"
 #include "osr/io/pcd.hpp"
 #include "osr/io/ply.hpp"
+#include "osr/io/point_cloud_file.hpp"
 #include "osr/io/scan_raw.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "scan_json.hpp"
@@ -32,22 +35,34 @@ struct ScanCommandOptions {
   std::string config;
   std::vector<double> viewpoint{0.0, 0.0, 0.4};
   std::vector<double> floor_normal{0.0, 0.0, 1.0};
+  bool viewpoint_given = false, floor_normal_given = false;  // on the command line
   std::uint64_t seed = 1;
   bool json = false;
   bool force = false;
 };
 
-// A PCD file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled into Σr
-// with the head's kinematics (--config, else the embedded default head).
-PointGrid load_grid(const std::string& path, const std::string& config) {
+// A PCD or PLY file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled
+// into Σr with the head's kinematics (--config, else the embedded default head).
+io::CloudFile load_cloud(const std::string& path, const std::string& config) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".pcd") return io::read_pcd(path);
+  if (ext == ".pcd" || ext == ".ply") return io::read_cloud_file(path);
   if (ext == ".txt") {
     const geometry::HeadGeometry head =
         config.empty() ? io::default_head_geometry() : io::load_head_config(config);
-    return lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, UrgParameters{});
+    io::CloudFile c;
+    c.grid = lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, UrgParameters{});
+    return c;
   }
-  throw io::InputError(path, "", "expected a .pcd file or a scan_raw .txt file");
+  throw io::InputError(path, "", "expected a .pcd or .ply file or a scan_raw .txt file");
+}
+
+// A vector from the command line when given there, else from the file when it says, else the
+// default (Σr's); `source` says which.
+Eigen::Vector3d choose(const std::vector<double>& option, bool given,
+                       const std::optional<Eigen::Vector3d>& from_file, std::string& source) {
+  source = given ? "option" : from_file ? "file" : "default";
+  if (!given && from_file) return *from_file;
+  return {option[0], option[1], option[2]};
 }
 
 // Fewer valid (finite) points than this is no scan of a scene: an all-NaN, all-inf or nearly
@@ -66,18 +81,23 @@ void check_valid_points(const PointGrid& grid, const std::string& path) {
 void run(const ScanCommandOptions& o) {
   if (!o.ply.empty()) io::check_output_file(o.ply, o.force, "--ply");
   if (!o.png.empty()) io::check_output_file(o.png, o.force, "--png");
-  const PointGrid grid = load_grid(o.input, o.config);
+  const io::CloudFile cloud_file = load_cloud(o.input, o.config);
+  const PointGrid& grid = cloud_file.grid;
   check_valid_points(grid, o.input);
   cloud::ScanMeasurementOptions options;
   options.method = o.method == "rht" ? cloud::PlaneMethod::kRht : cloud::PlaneMethod::kPsf;
-  const Eigen::Vector3d viewpoint(o.viewpoint[0], o.viewpoint[1], o.viewpoint[2]);
-  const Eigen::Vector3d floor(o.floor_normal[0], o.floor_normal[1], o.floor_normal[2]);
+  std::string viewpoint_source, floor_source;
+  const Eigen::Vector3d viewpoint =
+      choose(o.viewpoint, o.viewpoint_given, cloud_file.viewpoint, viewpoint_source);
+  const Eigen::Vector3d floor =
+      choose(o.floor_normal, o.floor_normal_given, cloud_file.floor_normal, floor_source);
   if (!(floor.norm() > 0)) throw CLI::ValidationError("--floor-normal", "must be non-zero");
   options.psf.viewpoint = options.rht.viewpoint = viewpoint;
   options.psf.expected_floor_normal = options.rht.expected_floor_normal = floor;
   options.seed = o.seed;
   const auto t0 = std::chrono::steady_clock::now();
-  const cloud::ScanMeasurement m = cloud::measure_scan(grid, options);
+  const cloud::ScanMeasurement m = cloud::measure_scan(
+      grid, cloud_file.normals.empty() ? nullptr : &cloud_file.normals, options);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const cv::Mat views = o.png.empty() ? cv::Mat() : draw::draw_scan_views(grid, m);
@@ -87,11 +107,18 @@ void run(const ScanCommandOptions& o) {
     nlohmann::json j = scan_json(m, ms);
     j["valid_points"] = grid.count_valid();
     j["grid"] = {grid.width, grid.height};
+    j["normals"] = cloud::to_string(m.normals);
+    j["points_with_normals"] = m.points_with_normals;
+    j["file_has_normals"] = !cloud_file.normals.empty();
+    j["viewpoint"] = {{"value", {viewpoint.x(), viewpoint.y(), viewpoint.z()}},
+                      {"source", viewpoint_source}};
+    j["floor_normal"] = {{"value", {floor.x(), floor.y(), floor.z()}}, {"source", floor_source}};
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("%s: %d×%d grid, %zu valid points, method %s, %.1f ms\n", o.input.c_str(), grid.width,
-              grid.height, grid.count_valid(), o.method.c_str(), ms);
+  std::printf("%s: %d×%d grid, %zu valid points, method %s, normals %s, %.1f ms\n", o.input.c_str(),
+              grid.width, grid.height, grid.count_valid(), o.method.c_str(),
+              cloud::to_string(m.normals), ms);
   for (std::size_t p = 0; p < m.planes.planes.size(); ++p) {
     const auto& pl = m.planes.planes[p];
     std::printf("plane %zu%s: normal (%.4f, %.4f, %.4f) offset %.4f m, %zu inliers, rms %.1f mm\n",
@@ -117,9 +144,10 @@ void run(const ScanCommandOptions& o) {
 void add_scan_command(CLI::App& app) {
   auto o = std::make_shared<ScanCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "scan", "Planes (PSF or RHT), objects and bottle postures of an organised point cloud");
+      "scan", "Planes (PSF or RHT), objects and bottle postures of a point cloud");
   cmd->add_option("--input", o->input,
-                  "organised cloud: FILE.pcd (ascii, binary, binary_compressed)")
+                  "cloud: FILE.pcd (ascii, binary, binary_compressed; organised or not), "
+                  "FILE.ply (ascii, binary little-endian) or a scan_raw FILE.txt")
       ->required();
   cmd->add_option("--method", o->method, "plane finder")
       ->check(CLI::IsMember({"psf", "rht"}))
@@ -129,19 +157,27 @@ void add_scan_command(CLI::App& app) {
                   "embedded head)");
   cmd->add_option("--ply", o->ply, "write the points coloured by label to this PLY file");
   cmd->add_option("--png", o->png, "write a top and side view coloured by label to this PNG");
-  cmd->add_option("--viewpoint", o->viewpoint, "sensor position X,Y,Z in the cloud's frame, m")
-      ->delimiter(',')
-      ->expected(3)
-      ->capture_default_str();
-  cmd->add_option("--floor-normal", o->floor_normal,
-                  "expected floor normal X,Y,Z in the cloud's frame")
-      ->delimiter(',')
-      ->expected(3)
-      ->capture_default_str();
+  auto* viewpoint = cmd->add_option("--viewpoint", o->viewpoint,
+                                    "sensor position X,Y,Z in the cloud's frame, m (default: "
+                                    "the file's VIEWPOINT or 'comment viewpoint', else Σr's)")
+                        ->delimiter(',')
+                        ->expected(3)
+                        ->capture_default_str();
+  auto* floor_normal =
+      cmd->add_option("--floor-normal", o->floor_normal,
+                      "expected floor normal X,Y,Z in the cloud's frame (default: the file's "
+                      "floor_normal comment, else Σr's)")
+          ->delimiter(',')
+          ->expected(3)
+          ->capture_default_str();
   cmd->add_option("--seed", o->seed, "RHT's random seed")->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON (with valid_points, the finite points read)");
   cmd->add_flag("--force", o->force, "replace --ply and --png when they exist");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, viewpoint, floor_normal] {
+    o->viewpoint_given = viewpoint->count() > 0;
+    o->floor_normal_given = floor_normal->count() > 0;
+    run(*o);
+  });
 }
 
 }  // namespace osr::tools

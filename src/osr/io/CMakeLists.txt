@@ -12,6 +12,7 @@ osr_add_library(io
     detail/lzf.cpp
     pcd.cpp
     ply.cpp
+    point_cloud_file.cpp
     scan_raw.cpp
     output_path.cpp
     read_file.cpp

@@ -46,8 +46,9 @@ struct Header {
   std::string data;
   std::size_t data_start = 0;  // byte offset of the data after the DATA line
   std::uint64_t record_size = 0;
-  std::uint64_t values_per_point = 0;  // the sum of COUNT, for DATA ascii
-  std::size_t n = 0;                   // WIDTH × HEIGHT, checked
+  std::uint64_t values_per_point = 0;                      // the sum of COUNT, for DATA ascii
+  std::size_t n = 0;                                       // WIDTH × HEIGHT, checked
+  std::optional<Eigen::Vector3d> viewpoint, floor_normal;  // VIEWPOINT, # floor_normal
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -86,13 +87,29 @@ HeaderLines read_header_lines(const std::string& bytes, const std::string& file)
     std::string line = bytes.substr(pos, eol - pos);
     pos = eol + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      const std::vector<std::string> words = split(line.substr(1));
+      if (!words.empty() && words[0] == "floor_normal") {
+        h.floor_normal = detail::parse_vector3(words, 1);
+        if (!h.floor_normal || !(h.floor_normal->norm() > 0))
+          throw InputError(file, "floor_normal", "expected three numbers, not all zero");
+      }
+      continue;
+    }
     const std::vector<std::string> words = split(line);
     if (words.empty()) continue;
     const std::string& key = words[0];
     const std::vector<std::string> values(words.begin() + 1, words.end());
-    if (key == "VERSION" || key == "VIEWPOINT") {
+    if (key == "VERSION") {
       continue;
+    } else if (key == "VIEWPOINT") {
+      // tx ty tz qw qx qy qz: the sensor's pose; its position is what a measurement needs.
+      // PCL's default (the origin) says nothing; a malformed line is ignored, as PCL does.
+      if (values.size() == 7) {
+        const auto t = detail::parse_vector3({words.begin(), words.begin() + 4}, 1);
+        if (t && t->norm() > 0) h.viewpoint = t;
+      }
     } else if (key == "FIELDS" || key == "COLUMNS") {
       for (const auto& v : values) h.fields.push_back(Field{v});
       r.have_fields = true;
@@ -267,9 +284,12 @@ std::uint32_t to_label(double v) {
              : 0u;
 }
 
-// The indices of the fields a grid is read from: x, y, z (type F) and label (-1 if none).
+// The indices of the fields a grid is read from: x, y, z (type F), label and the normals
+// (-1 if none).
 struct GridFields {
   int x = -1, y = -1, z = -1, label = -1;
+  int nx = -1, ny = -1, nz = -1;
+  bool normals() const { return nx >= 0 && ny >= 0 && nz >= 0; }
 };
 
 GridFields grid_fields(const Header& h, const std::string& file) {
@@ -281,14 +301,25 @@ GridFields grid_fields(const Header& h, const std::string& file) {
       throw InputError(file, "TYPE", "field '" + h.fields[k].name + "' must be of type F");
     }
   }
+  g.nx = field_index(h, "normal_x"), g.ny = field_index(h, "normal_y");
+  g.nz = field_index(h, "normal_z");
+  for (int k : {g.nx, g.ny, g.nz}) {
+    if (k >= 0 && h.fields[k].type != 'F') g.nx = g.ny = g.nz = -1;  // not normals we know
+  }
   return g;
+}
+
+// The point's normal from three values (NaN stays NaN: no normal there).
+Eigen::Vector3f to_normal(double x, double y, double z) {
+  return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
 }
 
 // DATA ascii: one point per non-empty line, its values in the fields' order (a field of count
 // c takes c values, the first is read). Throws on a missing line, a wrong count or a
 // non-number.
 void read_ascii_points(const std::string& bytes, const Header& h, const GridFields& g,
-                       PointGrid& grid, const std::string& file) {
+                       PointGrid& grid, std::vector<Eigen::Vector3f>& normals,
+                       const std::string& file) {
   const std::size_t n = grid.size();
   std::size_t pos = h.data_start;
   const std::uint64_t values_per_point = h.values_per_point;
@@ -327,6 +358,7 @@ void read_ascii_points(const std::string& bytes, const Header& h, const GridFiel
     grid.points[p] = Eigen::Vector3f(static_cast<float>(value(g.x)), static_cast<float>(value(g.y)),
                                      static_cast<float>(value(g.z)));
     if (g.label >= 0) grid.labels[p] = to_label(value(g.label));
+    if (g.normals()) normals[p] = to_normal(value(g.nx), value(g.ny), value(g.nz));
   }
 }
 
@@ -372,7 +404,7 @@ void check_data_length(const std::string& bytes, const Header& h, const std::str
 
 // DATA binary: one record of record_size bytes a point (length checked by check_data_length).
 void read_binary_points(const std::string& bytes, const Header& h, const GridFields& g,
-                        PointGrid& grid) {
+                        PointGrid& grid, std::vector<Eigen::Vector3f>& normals) {
   const std::size_t n = grid.size();
   const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
   const auto value = [&](const std::uint8_t* rec, int k) {
@@ -384,6 +416,7 @@ void read_binary_points(const std::string& bytes, const Header& h, const GridFie
         Eigen::Vector3f(static_cast<float>(value(rec, g.x)), static_cast<float>(value(rec, g.y)),
                         static_cast<float>(value(rec, g.z)));
     if (g.label >= 0) grid.labels[p] = to_label(value(rec, g.label));
+    if (g.normals()) normals[p] = to_normal(value(rec, g.nx), value(rec, g.ny), value(rec, g.nz));
   }
 }
 
@@ -391,7 +424,8 @@ void read_binary_points(const std::string& bytes, const Header& h, const GridFie
 // that decompress to the fields one after another (all points' values of field 0, then of
 // field 1, ...). Throws on short or corrupt data or sizes that disagree with the header.
 void read_compressed_points(const std::string& bytes, const Header& h, const GridFields& g,
-                            PointGrid& grid, const std::string& file) {
+                            PointGrid& grid, std::vector<Eigen::Vector3f>& normals,
+                            const std::string& file) {
   const std::size_t n = grid.size();
   const auto* base = reinterpret_cast<const std::uint8_t*>(bytes.data()) + h.data_start;
   std::uint32_t compressed = 0, uncompressed = 0;  // checked by check_data_length
@@ -414,6 +448,7 @@ void read_compressed_points(const std::string& bytes, const Header& h, const Gri
         Eigen::Vector3f(static_cast<float>(value(g.x, p)), static_cast<float>(value(g.y, p)),
                         static_cast<float>(value(g.z, p)));
     if (g.label >= 0) grid.labels[p] = to_label(value(g.label, p));
+    if (g.normals()) normals[p] = to_normal(value(g.nx, p), value(g.ny, p), value(g.nz, p));
   }
 }
 
@@ -439,21 +474,34 @@ void check_coordinates(PointGrid& grid, const std::string& file) {
 
 }  // namespace
 
-PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
+CloudFile parse_pcd_cloud(const std::string& bytes, const std::string& file) {
   const Header h = parse_header(bytes, file);
   const GridFields g = grid_fields(h, file);
   check_data_length(bytes, h, file);
-  PointGrid grid(static_cast<int>(*h.width), static_cast<int>(*h.height));
+  CloudFile out;
+  PointGrid& grid = out.grid;
+  grid = PointGrid(static_cast<int>(*h.width), static_cast<int>(*h.height));
   if (g.label >= 0) grid.labels.assign(grid.size(), kLabelNone);
+  if (g.normals()) out.normals.assign(grid.size(), PointGrid::hole());
   if (h.data == "ascii") {
-    read_ascii_points(bytes, h, g, grid, file);
+    read_ascii_points(bytes, h, g, grid, out.normals, file);
   } else if (h.data == "binary") {
-    read_binary_points(bytes, h, g, grid);
+    read_binary_points(bytes, h, g, grid, out.normals);
   } else {
-    read_compressed_points(bytes, h, g, grid, file);
+    read_compressed_points(bytes, h, g, grid, out.normals, file);
   }
   check_coordinates(grid, file);
-  return grid;
+  out.viewpoint = h.viewpoint;
+  out.floor_normal = h.floor_normal;
+  return out;
+}
+
+PointGrid parse_pcd(const std::string& bytes, const std::string& file) {
+  return parse_pcd_cloud(bytes, file).grid;
+}
+
+CloudFile read_pcd_cloud(const std::string& path) {
+  return parse_pcd_cloud(read_regular_file(path, kMaxCloudBytes, "PCD"), path);
 }
 
 PointGrid read_pcd(const std::string& path) {

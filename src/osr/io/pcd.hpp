@@ -6,6 +6,7 @@
 #include <string>
 
 #include "osr/core/point_grid.hpp"
+#include "osr/io/point_cloud_file.hpp"
 
 namespace osr::io {
 
@@ -20,6 +21,12 @@ PointGrid read_pcd(const std::string& path);
 
 // The same from the bytes of a file; `file` names it in errors.
 PointGrid parse_pcd(const std::string& bytes, const std::string& file);
+
+// The same, with the file's normals (fields normal_x, normal_y, normal_z, type F), its
+// VIEWPOINT's position (when not PCL's default, identity at the origin) and a
+// "# floor_normal X Y Z" comment line.
+CloudFile read_pcd_cloud(const std::string& path);
+CloudFile parse_pcd_cloud(const std::string& bytes, const std::string& file);
 
 // Writes x y z (F 4) and, when the grid has labels, `label` (U 4), organised WIDTH×HEIGHT,
 // readable by PCL. Writes to a temporary file beside `path` and renames it, so a failed
