@@ -71,7 +71,7 @@ TEST(ScanCliTest, BadInputIsAUserErrorAndBadOptionsAUsageError) {
   const auto wrong =
       run_osr_own_stderr("scan --input " + std::string(OSR_SOURCE_DIR) + "/README.md", "ext");
   EXPECT_EQ(wrong.exit_code, 1);
-  EXPECT_NE(wrong.err.find("expected a .pcd file"), std::string::npos);
+  EXPECT_NE(wrong.err.find("expected a .pcd or .ply file"), std::string::npos);
   const auto truncated = run_osr_own_stderr("scan --input " + bad, "truncated");
   EXPECT_EQ(truncated.exit_code, 1);
   EXPECT_NE(truncated.err.find("truncated"), std::string::npos);
@@ -90,7 +90,9 @@ TEST(ScanCliTest, SimulatedCaptureFromPcdAndFromRawScanAgree) {
   const auto truth = nlohmann::json::parse(std::ifstream(dir + "/truth.json"));
   ASSERT_EQ(truth["objects"].size(), 1u);
   const auto& can = truth["objects"][0];
-  for (const char* input : {"/scan.pcd", "/scan_raw.txt"}) {
+  // The same points without their grid (issue 15): osr scan's own PLY holds the valid points.
+  ASSERT_EQ(run_osr("scan --input " + dir + "/scan.pcd --ply " + dir + "/points.ply").exit_code, 0);
+  for (const char* input : {"/scan.pcd", "/scan_raw.txt", "/points.ply"}) {
     const auto r = run_osr("scan --json --input " + dir + input);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
@@ -106,6 +108,8 @@ TEST(ScanCliTest, SimulatedCaptureFromPcdAndFromRawScanAgree) {
     }
     EXPECT_LT(std::sqrt(e2), 0.015) << input;  // a can 1.7 m away, ~50 points
     EXPECT_EQ(o["pose"], can["pose"]) << input;
+    EXPECT_EQ(j["normals"], std::string(input) == "/points.ply" ? "unorganised_knn" : "organised");
+    EXPECT_EQ(j["viewpoint"]["source"], "default");
   }
   std::filesystem::remove_all(dir);
 }
@@ -154,6 +158,31 @@ TEST(ScanCliTest, GarbageCloudsAndSpecialFilesAreRefused) {
   std::ofstream(dir + "/tilt.txt") << "# osr scan_raw 1\n# steps 44 46\n0 0 1e300 0 0 1 2 3\n";
   expect_refused("--input " + dir + "/tilt.txt", "line 3: tilt_start_rad 1e300 is out of range",
                  "tilt");
+  // PLY (issue 15): NaN only, truncated, no x y z; an unorganised PCD without x y z.
+  std::string nan_ply =
+      "ply\nformat ascii 1.0\nelement vertex 400\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  for (int i = 0; i < 400; ++i) nan_ply += "nan nan nan\n";
+  std::ofstream(dir + "/nan.ply") << nan_ply;
+  expect_refused("--input " + dir + "/nan.ply", "only 0 of 400 points are valid", "nan_ply");
+  std::ofstream(dir + "/short.ply", std::ios::binary)
+      << "ply\nformat binary_little_endian 1.0\nelement vertex 400\nproperty float x\n"
+         "property float y\nproperty float z\nend_header\n"
+      << std::string(12 * 399, '\0');
+  expect_refused("--input " + dir + "/short.ply", "truncated binary data", "short_ply");
+  std::ofstream(dir + "/noxyz.ply") << "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                       "property float u\nproperty float v\nend_header\n1 2\n";
+  expect_refused("--input " + dir + "/noxyz.ply", "the vertices need x, y and z", "noxyz_ply");
+  std::ofstream(dir + "/noxyz.pcd") << "FIELDS u v\nSIZE 4 4\nTYPE F F\nWIDTH 1\nHEIGHT 1\n"
+                                       "POINTS 1\nDATA ascii\n1 2\n";
+  expect_refused("--input " + dir + "/noxyz.pcd", "needs x, y and z", "noxyz_pcd");
+  // Points enough, but all on one line: no normal, so no plane finder can run.
+  std::string line_ply =
+      "ply\nformat ascii 1.0\nelement vertex 1000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  for (int i = 0; i < 1000; ++i) line_ply += std::to_string(1 + 0.002 * i) + " 0.1 0\n";
+  std::ofstream(dir + "/line.ply") << line_ply;
+  expect_refused("--input " + dir + "/line.ply", "no point has a normal (unorganised_knn)", "line");
   ASSERT_EQ(mkfifo((dir + "/fifo.pcd").c_str(), 0600), 0);
   expect_refused("--input " + dir + "/fifo.pcd", "is a FIFO (named pipe)", "fifo");
   expect_refused("--input " + dir + "/tilt.txt --config /dev/zero", "/dev/zero: is a device",

@@ -22,7 +22,8 @@ osr_add_library(io
 
 osr_add_test(io_test
   SOURCES atomic_file_test.cpp read_file_test.cpp output_path_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
-  DEPS osr_io)
+    cloud_file_test.cpp
+  DEPS osr_io osr_synthetic)
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).
 target_sources(osr_io PRIVATE eigen_model_file.cpp image_files.cpp template_folder.cpp
