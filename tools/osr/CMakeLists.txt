@@ -28,7 +28,7 @@ target_link_libraries(osr_cli PRIVATE osr_vision)
 # Debian 12's PCL config fails on its VTK dependency unless VTK lookup is disabled.
 if(OSR_BUILD_PCL_BENCH)
   set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
-  find_package(PCL REQUIRED COMPONENTS common segmentation)
+  find_package(PCL REQUIRED COMPONENTS common segmentation features search kdtree)
   add_library(osr_pcl_baseline STATIC pcl_ransac.cpp)
   target_include_directories(osr_pcl_baseline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(osr_pcl_baseline PRIVATE ${PCL_DEFINITIONS})

@@ -22,15 +22,20 @@ struct BenchScanOptions {
 };
 
 void run(const BenchScanOptions& o) {
-  eval::FloorBaseline baseline;
+  eval::FloorBaseline baseline, normals_baseline;
 #ifdef OSR_HAVE_PCL
+  normals_baseline = [](const PointGrid& grid, double distance) {
+    auto ransac = std::make_shared<const PclRansacBaseline>(grid);
+    return std::function<std::vector<std::size_t>()>(
+        [ransac, distance] { return ransac->segment_with_normals(distance, 20); });
+  };
   baseline = [](const PointGrid& grid, double distance) {
     auto ransac = std::make_shared<const PclRansacBaseline>(grid);
     return std::function<std::vector<std::size_t>()>(
         [ransac, distance] { return ransac->segment(distance); });
   };
 #endif
-  const eval::BenchReport report = eval::bench_scan(o.runs, baseline);
+  const eval::BenchReport report = eval::bench_scan(o.runs, baseline, normals_baseline);
   if (o.json) {
     nlohmann::json j = report.to_json();
     j["note"] = eval::kScanBenchNote;

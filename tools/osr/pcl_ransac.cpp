@@ -1,8 +1,10 @@
 #include "pcl_ransac.hpp"
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/features/normal_3d.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
 namespace osr::tools {
@@ -30,6 +32,31 @@ std::vector<std::size_t> PclRansacBaseline::segment(double distance) const {
   seg.setMethodType(pcl::SAC_RANSAC);
   seg.setDistanceThreshold(distance);
   seg.setInputCloud(impl_->cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  std::vector<std::size_t> out;
+  out.reserve(inliers.indices.size());
+  for (int i : inliers.indices) out.push_back(impl_->grid_index[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+std::vector<std::size_t> PclRansacBaseline::segment_with_normals(double distance, int k) const {
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+  estimation.setInputCloud(impl_->cloud);
+  estimation.setSearchMethod(
+      pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  estimation.setKSearch(k);
+  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
+  estimation.compute(*normals);
+  pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_NORMAL_PLANE);
+  seg.setNormalDistanceWeight(0.1);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(distance);
+  seg.setInputCloud(impl_->cloud);
+  seg.setInputNormals(normals);
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
   seg.segment(inliers, coefficients);

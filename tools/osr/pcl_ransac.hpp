@@ -20,6 +20,10 @@ class PclRansacBaseline {
   // Grid indices of the inliers of the plane RANSAC finds at `distance` (m), with PCL's
   // default iteration count and optimised coefficients.
   std::vector<std::size_t> segment(double distance) const;
+  // PCL's pipeline for a cloud without a grid (issue 15): normals from the k nearest
+  // neighbours (pcl::NormalEstimation, k-d tree, one thread), then RANSAC on points and
+  // normals (SACMODEL_NORMAL_PLANE, normal distance weight 0.1) at `distance`.
+  std::vector<std::size_t> segment_with_normals(double distance, int k) const;
 
  private:
   struct Impl;

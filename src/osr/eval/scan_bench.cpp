@@ -1,5 +1,6 @@
 #include "osr/eval/scan_bench.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
+#include "osr/cloud/scan_measurement.hpp"
 #include "osr/core/error.hpp"
 #include "osr/core/units.hpp"
 #include "osr/synthetic/synthetic_scene.hpp"
@@ -51,7 +53,51 @@ std::vector<std::size_t> floor_inliers(const cloud::PlaneSet& planes) {
   return {};
 }
 
-BenchReport bench_scan(int runs, const FloorBaseline& baseline) {
+PointGrid shuffled_points(const PointGrid& grid, std::uint64_t seed) {
+  std::vector<std::size_t> valid;
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    if (grid.points[k].allFinite()) valid.push_back(k);
+  std::mt19937_64 rng(seed);
+  std::shuffle(valid.begin(), valid.end(), rng);
+  PointGrid row(static_cast<int>(valid.size()), 1);
+  if (grid.has_labels()) row.labels.resize(valid.size());
+  for (std::size_t q = 0; q < valid.size(); ++q) {
+    row.points[q] = grid.points[valid[q]];
+    if (grid.has_labels()) row.labels[q] = grid.labels[valid[q]];
+  }
+  return row;
+}
+
+namespace {
+
+// Issue 15: the 100k cloud without its grid, PSF (k-d tree, its normals and the planes, all
+// timed) beside PCL's normals + RANSAC.
+void bench_unorganised(BenchReport& report, const FloorBaseline& normals_baseline) {
+  const PointGrid row = shuffled_points(scan_bench_cloud(100000), 7);
+  cloud::ScanMeasurementOptions o;
+  o.method = cloud::PlaneMethod::kPsf;
+  o.psf.max_planes = 1;
+  o.psf.tolerance = kInlierDistance;
+  o.psf.viewpoint = synthetic::SyntheticScanOptions{}.kinematics.pivot_in_robot;
+  cloud::ScanPlanes planes;
+  const double ms = report.time_case("psf_unorganised_100k",
+                                     [&] { planes = cloud::find_scan_planes(row, nullptr, o); });
+  report.add_figure("psf_unorganised_100k_ns_per_point", ms * 1e6 / row.size());
+  report.add_figure("psf_unorganised_100k_floor_f1", floor_f1(row, floor_inliers(planes.planes)));
+  report.add_figure("psf_unorganised_100k_normals",
+                    static_cast<double>(planes.points_with_normals));
+  if (!normals_baseline) return;
+  const std::function<std::vector<std::size_t>()> segment = normals_baseline(row, kInlierDistance);
+  std::vector<std::size_t> inliers;
+  report.time_case("ransac_pcl_unorganised_100k", [&] { inliers = segment(); });
+  report.add_figure("ransac_pcl_unorganised_100k_floor_f1", floor_f1(row, inliers));
+  report.add_ratio("ransac_pcl_unorganised_100k", "psf_unorganised_100k");
+}
+
+}  // namespace
+
+BenchReport bench_scan(int runs, const FloorBaseline& baseline,
+                       const FloorBaseline& normals_baseline) {
   OSR_CHECK(runs >= 1, "bench_scan: runs must be >= 1");
   BenchOptions bench_options;
   bench_options.runs = runs;
@@ -108,6 +154,7 @@ BenchReport bench_scan(int runs, const FloorBaseline& baseline) {
   report.add_ratio("rht_400k", "rht_20k");
   if (baseline) report.add_ratio("ransac_pcl_400k", "ransac_pcl_20k");
   report.add_figure("points_400k/points_20k", valid_400k / valid_20k);
+  bench_unorganised(report, normals_baseline);
   return report;
 }
 
