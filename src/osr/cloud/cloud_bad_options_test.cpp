@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "osr/cloud/bottle_posture.hpp"
+#include "osr/cloud/knn_normals.hpp"
 #include "osr/cloud/normals.hpp"
 #include "osr/cloud/psf.hpp"
 #include "osr/cloud/rht.hpp"
@@ -158,6 +159,37 @@ TEST(CloudBadOptionsTest, SyntheticScanWithBadOptionsIsInvalidOptions) {
   o = {};
   o.half_width_steps = -1;
   EXPECT_THROW(synthetic::render_synthetic_scan(scene, o, rng), InvalidOptions);
+}
+
+TEST(CloudBadOptionsTest, UnorganisedCloudOptionsAreChecked) {
+  PointGrid row(100, 1);
+  for (int i = 0; i < 100; ++i)
+    row.points[i] = Eigen::Vector3f(0.01f * (i % 10), 0.01f * (i / 10), 0);
+  const PointNeighbours neighbours(row);
+  KnnNormalOptions knn;
+  knn.max_span = 0.01;  // below min_span
+  const std::string why =
+      invalid_options_message([&] { compute_knn_normals(row, neighbours, knn); });
+  EXPECT_NE(why.find("compute_knn_normals"), std::string::npos) << why;
+  EXPECT_NE(why.find("max_span"), std::string::npos) << why;
+  knn = {};
+  knn.min_spread = kNaN;
+  EXPECT_THROW(compute_knn_normals_sampled(row, neighbours, knn, 2), InvalidOptions);
+  RhtOptions rht;
+  rht.sample_cell = 0;
+  std::mt19937_64 rng(1);
+  EXPECT_THROW(find_planes_rht(row, rht, rng), InvalidOptions);
+  ScanMeasurementOptions o;
+  o.min_grid_normal_fraction = 2;
+  EXPECT_THROW(measure_scan(row, o), InvalidOptions);
+  o = {};
+  o.knn.min_neighbours = 2;
+  EXPECT_THROW(find_scan_planes(row, nullptr, o), InvalidOptions);
+  // Normals of another size than the cloud are a contract violation, not a silent answer.
+  SampledNormals off;
+  off.index = {1000};
+  off.normal = {Eigen::Vector3f::UnitZ()};
+  EXPECT_THROW(find_planes_psf(row, off, PsfOptions{}), ContractViolation);
 }
 
 }  // namespace
