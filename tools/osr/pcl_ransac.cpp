@@ -52,7 +52,7 @@ std::vector<std::size_t> PclRansacBaseline::segment_with_normals(double distance
   pcl::SACSegmentationFromNormals<pcl::PointXYZ, pcl::Normal> seg;
   seg.setOptimizeCoefficients(true);
   seg.setModelType(pcl::SACMODEL_NORMAL_PLANE);
-  seg.setNormalDistanceWeight(0.1);
+  seg.setNormalDistanceWeight(0.02);
   seg.setMethodType(pcl::SAC_RANSAC);
   seg.setDistanceThreshold(distance);
   seg.setInputCloud(impl_->cloud);

@@ -22,7 +22,8 @@ class PclRansacBaseline {
   std::vector<std::size_t> segment(double distance) const;
   // PCL's pipeline for a cloud without a grid (issue 15): normals from the k nearest
   // neighbours (pcl::NormalEstimation, k-d tree, one thread), then RANSAC on points and
-  // normals (SACMODEL_NORMAL_PLANE, normal distance weight 0.1) at `distance`.
+  // normals (SACMODEL_NORMAL_PLANE, normal distance weight 0.02: the best floor F1 of 0.02, 0.05
+  // and 0.1 at k 10, 20, 50 on a simulated street scan) at `distance`.
   std::vector<std::size_t> segment_with_normals(double distance, int k) const;
 
  private:
