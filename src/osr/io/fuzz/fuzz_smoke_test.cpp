@@ -94,6 +94,7 @@ void smoke(const std::string& name, Target target, int base_mutations) {
 }
 
 TEST(FuzzSmokeTest, Pcd) { smoke("pcd", pcd, 8000); }
+TEST(FuzzSmokeTest, Ply) { smoke("ply", ply, 6000); }
 TEST(FuzzSmokeTest, ScanRaw) { smoke("scan_raw", scan_raw, 10000); }
 TEST(FuzzSmokeTest, HeadConfig) { smoke("head_config", head_config, 500); }
 TEST(FuzzSmokeTest, EigenModel) { smoke("eigen_model", eigen_model, 8000); }

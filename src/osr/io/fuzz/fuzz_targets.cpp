@@ -8,6 +8,7 @@
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/io/pcd.hpp"
+#include "osr/io/ply.hpp"
 #include "osr/io/scan_raw.hpp"
 #include "osr/io/template_folder.hpp"
 #include "osr/io/voc_annotation.hpp"
@@ -40,10 +41,26 @@ int refuse_or_check(F&& read) {
 
 int pcd(const std::uint8_t* data, std::size_t size) {
   return refuse_or_check([&] {
-    const PointGrid g = parse_pcd(text_of(data, size), "fuzz.pcd");
+    const CloudFile c = parse_pcd_cloud(text_of(data, size), "fuzz.pcd");
+    const PointGrid& g = c.grid;
     check(g.consistent());
     check(g.size() == static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height));
     for (const auto& p : g.points) check(!p.allFinite() || p.cwiseAbs().maxCoeff() <= 1e6f);
+    check(c.normals.empty() || c.normals.size() == g.size());
+    check(!c.viewpoint || c.viewpoint->allFinite());
+    check(!c.floor_normal || (c.floor_normal->allFinite() && c.floor_normal->norm() > 0));
+  });
+}
+
+int ply(const std::uint8_t* data, std::size_t size) {
+  return refuse_or_check([&] {
+    const CloudFile c = parse_ply(text_of(data, size), "fuzz.ply");
+    const PointGrid& g = c.grid;
+    check(g.consistent() && (g.size() == 0 || g.height == 1));
+    for (const auto& p : g.points) check(!p.allFinite() || p.cwiseAbs().maxCoeff() <= 1e6f);
+    check(c.normals.empty() || c.normals.size() == g.size());
+    check(!c.viewpoint || c.viewpoint->allFinite());
+    check(!c.floor_normal || (c.floor_normal->allFinite() && c.floor_normal->norm() > 0));
   });
 }
 
