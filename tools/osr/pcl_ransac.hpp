@@ -20,6 +20,11 @@ class PclRansacBaseline {
   // Grid indices of the inliers of the plane RANSAC finds at `distance` (m), with PCL's
   // default iteration count and optimised coefficients.
   std::vector<std::size_t> segment(double distance) const;
+  // PCL's pipeline for a cloud without a grid (issue 15): normals from the k nearest
+  // neighbours (pcl::NormalEstimation, k-d tree, one thread), then RANSAC on points and
+  // normals (SACMODEL_NORMAL_PLANE, normal distance weight 0.02: the best floor F1 of 0.02, 0.05
+  // and 0.1 at k 10, 20, 50 on a simulated street scan) at `distance`.
+  std::vector<std::size_t> segment_with_normals(double distance, int k) const;
 
  private:
   struct Impl;

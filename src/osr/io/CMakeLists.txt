@@ -12,6 +12,7 @@ osr_add_library(io
     detail/lzf.cpp
     pcd.cpp
     ply.cpp
+    point_cloud_file.cpp
     scan_raw.cpp
     output_path.cpp
     read_file.cpp
@@ -21,7 +22,8 @@ osr_add_library(io
 
 osr_add_test(io_test
   SOURCES atomic_file_test.cpp read_file_test.cpp output_path_test.cpp head_config_test.cpp pcd_test.cpp ply_test.cpp scan_raw_test.cpp
-  DEPS osr_io)
+    cloud_file_test.cpp
+  DEPS osr_io osr_synthetic)
 
 # Eigenspace model file, image folders and Pascal-VOC annotations (issue 5, vision).
 target_sources(osr_io PRIVATE eigen_model_file.cpp image_files.cpp template_folder.cpp
@@ -54,7 +56,7 @@ if(OSR_BUILD_TESTS)
   target_sources(io_test PRIVATE fuzz/fuzz_targets.cpp fuzz/fuzz_smoke_test.cpp)
 endif()
 if(OSR_BUILD_FUZZERS)
-  foreach(reader pcd scan_raw head_config eigen_model voc_annotation templates_json)
+  foreach(reader pcd ply scan_raw head_config eigen_model voc_annotation templates_json)
     add_executable(${reader}_fuzzer fuzz/${reader}_fuzzer.cpp fuzz/fuzz_targets.cpp)
     target_link_libraries(${reader}_fuzzer PRIVATE osr_io)
     target_compile_options(${reader}_fuzzer PRIVATE -fsanitize=fuzzer,address)
