@@ -49,6 +49,13 @@ target_sources(osr_cli PRIVATE cascade_commands.cpp)
 target_sources(osr_cli PRIVATE cmd_track.cpp cmd_eval_track.cpp cmd_bench_track.cpp)
 target_link_libraries(osr_cli PRIVATE opencv_videoio)
 
+# ROS 1 (issue 17): osr ros, osr record, and bags as input.
+if(TARGET osr_ros)
+  target_sources(osr_cli PRIVATE cmd_ros.cpp)
+  target_link_libraries(osr_cli PRIVATE osr_ros)
+  target_compile_definitions(osr_cli PRIVATE OSR_HAVE_ROS=1)
+endif()
+
 # Every subcommand includes CLI11 (header-only: each translation unit compiles the whole
 # library) and nlohmann-json; building the subcommands in batches compiles them once per
 # batch instead of once per file, which halves the tool's share of a fresh build.

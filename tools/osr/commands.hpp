@@ -36,4 +36,7 @@ void add_track_command(CLI::App& app);
 void add_eval_track_command(CLI::App& eval);
 void add_bench_track_command(CLI::App& bench);
 
+// ROS 1 (issue 17): osr ros, osr record; built when OSR_WITH_ROS found the packages.
+void add_ros_commands(CLI::App& app);
+
 }  // namespace osr::tools

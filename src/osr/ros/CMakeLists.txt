@@ -39,10 +39,13 @@ target_link_libraries(osr_ros PRIVATE $<BUILD_INTERFACE:osr_ros_deps>)
 set_property(GLOBAL APPEND PROPERTY OSR_LIBRARIES osr_ros)
 
 if(OSR_BUILD_TESTS)
-  add_executable(ros_test ros_messages_test.cpp bag_test.cpp)
+  add_executable(ros_test ros_messages_test.cpp bag_test.cpp node_test.cpp)
   osr_ros_cxx17(ros_test)
   target_link_libraries(ros_test PRIVATE osr_ros $<LINK_ONLY:osr_sim> $<LINK_ONLY:osr_ros_deps>
                         GTest::gtest GTest::gtest_main)
   target_include_directories(ros_test SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS})
+  # node_test runs the osr program against a master of its own.
+  target_compile_definitions(ros_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+  add_dependencies(ros_test osr_cli)
   gtest_discover_tests(ros_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -1,0 +1,122 @@
+// osr ros | osr record: the head on ROS 1 topics, and into a bag (src/osr/ros, docs/ros.md).
+
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "commands.hpp"
+#include "head_options.hpp"
+#include "osr/io/output_path.hpp"
+#include "osr/ros/bag_record.hpp"
+#include "osr/ros/ros_node.hpp"
+#include "osr/sim/scene.hpp"
+#include "osr/sim/simulated_head.hpp"
+
+namespace osr::tools {
+namespace {
+
+// The head a ROS command runs on: the simulated street of a seed, with the head of --config.
+struct RosHeadOptions {
+  HeadOptions head;
+  std::string kind = "sim";
+  std::uint64_t scene_seed = 1000;
+  int lines = 40;
+  bool json = false;
+
+  void add_to(CLI::App& cmd) {
+    head.add_to(cmd);
+    cmd.add_option("--head", kind, "which head: sim (the simulated street)")
+        ->check(CLI::IsMember({"sim"}))
+        ->capture_default_str();
+    cmd.add_option("--scene", scene_seed, "seed of the simulated street")->capture_default_str();
+    cmd.add_option("--lines", lines, "tilt-scan lines per sweep")
+        ->check(CLI::Range(2, 1000))
+        ->capture_default_str();
+    cmd.add_flag("--json", json, "print the counts as JSON");
+  }
+  std::unique_ptr<sim::SimulatedHead> make_head() const {
+    return std::make_unique<sim::SimulatedHead>(sim::make_street_scene(scene_seed),
+                                                head.load_head());
+  }
+  ros::StreamOptions stream() const {
+    ros::StreamOptions s;
+    s.sweep.lines = lines;
+    return s;
+  }
+};
+
+nlohmann::json counts_json(const ros::StreamCounts& c) {
+  return {
+      {"scans", c.scans}, {"frames", c.frames}, {"clouds", c.clouds}, {"transforms", c.transforms}};
+}
+
+void run_ros(const RosHeadOptions& o, double max_seconds) {
+  auto head = o.make_head();
+  ros::NodeOptions options;
+  options.max_seconds = max_seconds;
+  options.stream = o.stream();
+  const sim::SimulatedHead* sim = head.get();
+  const ros::NodeReport r =
+      ros::run_node(*head, options, [sim] { return sim->world_from_robot(); });
+  nlohmann::json j = counts_json(r.counts);
+  j["wall_seconds"] = r.wall_seconds;
+  j["interrupted"] = r.interrupted;
+  if (o.json)
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    std::printf("osr ros: %d scans, %d stereo frames, %d clouds in %.1f s%s\n", r.counts.scans,
+                r.counts.frames, r.counts.clouds, r.wall_seconds,
+                r.interrupted ? " (interrupted)" : "");
+}
+
+void run_record(const RosHeadOptions& o, const std::string& out, double duration, bool force) {
+  io::check_output_file(out, force, "--out");
+  auto head = o.make_head();
+  ros::StreamOptions stream = o.stream();
+  stream.duration_s = duration;
+  const sim::SimulatedHead* sim = head.get();
+  const ros::RecordReport r =
+      ros::record_bag(*head, out, stream, [sim] { return sim->world_from_robot(); });
+  nlohmann::json j = counts_json(r.counts);
+  j["head_seconds"] = r.head_seconds;
+  j["bag"] = out;
+  if (o.json)
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    std::printf("wrote %s: %.1f s of head time, %d scans, %d stereo frames, %d clouds\n",
+                out.c_str(), r.head_seconds, r.counts.scans, r.counts.frames, r.counts.clouds);
+}
+
+}  // namespace
+
+void add_ros_commands(CLI::App& app) {
+  {
+    auto o = std::make_shared<RosHeadOptions>();
+    auto max_seconds = std::make_shared<double>(0.0);
+    CLI::App* cmd =
+        app.add_subcommand("ros", "Publish the head on ROS 1 topics (ROS_MASTER_URI) until SIGINT");
+    o->add_to(*cmd);
+    cmd->add_option("--max-seconds", *max_seconds, "stop after this many wall seconds (0: never)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->callback([o, max_seconds] { run_ros(*o, *max_seconds); });
+  }
+  {
+    auto o = std::make_shared<RosHeadOptions>();
+    auto out = std::make_shared<std::string>();
+    auto duration = std::make_shared<double>(10.0);
+    auto force = std::make_shared<bool>(false);
+    CLI::App* cmd = app.add_subcommand(
+        "record", "Record the head's scans, clouds, images and tf into a ROS bag (no master)");
+    o->add_to(*cmd);
+    cmd->add_option("--out", *out, "the bag to write")->required();
+    cmd->add_option("--duration", *duration, "head seconds to record (whole sweeps)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_flag("--force", *force, "replace the bag when it exists");
+    cmd->callback([=] { run_record(*o, *out, *duration, *force); });
+  }
+}
+
+}  // namespace osr::tools
