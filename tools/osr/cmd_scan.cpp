@@ -20,6 +20,9 @@
 #include "osr/io/scan_raw.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "scan_json.hpp"
+#ifdef OSR_HAVE_ROS
+#include "osr/ros/bag_reader.hpp"
+#endif
 
 namespace osr::tools {
 namespace {
@@ -38,7 +41,8 @@ struct ScanCommandOptions {
 };
 
 // A PCD file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled into Σr
-// with the head's kinematics (--config, else the embedded default head).
+// with the head's kinematics (--config, else the embedded default head), or the last cloud of
+// a bag `osr record` wrote.
 PointGrid load_grid(const std::string& path, const std::string& config) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd") return io::read_pcd(path);
@@ -47,7 +51,10 @@ PointGrid load_grid(const std::string& path, const std::string& config) {
         config.empty() ? io::default_head_geometry() : io::load_head_config(config);
     return lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, UrgParameters{});
   }
-  throw io::InputError(path, "", "expected a .pcd file or a scan_raw .txt file");
+#ifdef OSR_HAVE_ROS
+  if (ext == ".bag") return ros::read_bag_clouds(path).back().grid;  // the last sweep recorded
+#endif
+  throw io::InputError(path, "", "expected a .pcd file, a scan_raw .txt file or a ROS .bag");
 }
 
 // Fewer valid (finite) points than this is no scan of a scene: an all-NaN, all-inf or nearly
@@ -119,7 +126,8 @@ void add_scan_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "scan", "Planes (PSF or RHT), objects and bottle postures of an organised point cloud");
   cmd->add_option("--input", o->input,
-                  "organised cloud: FILE.pcd (ascii, binary, binary_compressed)")
+                  "organised cloud: FILE.pcd (ascii, binary, binary_compressed), scan_raw .txt, or a "
+                  "ROS .bag from osr record (its last /osr/cloud)")
       ->required();
   cmd->add_option("--method", o->method, "plane finder")
       ->check(CLI::IsMember({"psf", "rht"}))
