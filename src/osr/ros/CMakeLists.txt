@@ -24,7 +24,8 @@ add_library(osr_ros STATIC
   bag_writer.cpp
   bag_reader.cpp
   bag_record.cpp
-  ros_node.cpp)
+  ros_node.cpp
+  local_master.cpp)
 add_library(osr::ros ALIAS osr_ros)
 set_target_properties(osr_ros PROPERTIES EXPORT_NAME ros)
 target_include_directories(osr_ros PUBLIC

@@ -3,84 +3,33 @@
 // camera_info and tf arrive with the expected frame ids and spacing; SIGINT stops the node
 // cleanly; an unreachable master is one error line and exit 1, not a hang.
 
-#include <arpa/inet.h>
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
 #include <tf2_msgs/TFMessage.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "osr/ros/local_master.hpp"
 
 namespace osr::ros {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-int free_loopback_port() {
-  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t n = sizeof a;
-  if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &n) != 0) {
-    ::close(s);
-    return -1;
-  }
-  ::close(s);
-  return ntohs(a.sin_port);
-}
-
-// A child process with its stdout and stderr in `log`.
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-// Waits up to `timeout` for `pid`; its exit status, or −1 if it did not end (then killed).
-int wait_for(pid_t pid, std::chrono::seconds timeout) {
-  const auto end = Clock::now() + timeout;
-  while (Clock::now() < end) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid)
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return -1;
-}
 
 std::string read_text(const fs::path& p) {
   std::ifstream f(p);
@@ -89,51 +38,36 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-bool have_rosmaster() { return std::system("command -v rosmaster >/dev/null 2>&1") == 0; }
-
 class NodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have_rosmaster()) GTEST_SKIP() << "rosmaster is not installed (python3-rosmaster)";
-    dir_ = fs::temp_directory_path() / ("osr_node_test_" + std::to_string(::getpid()));
+    if (!LocalMaster::available()) GTEST_SKIP() << "rosmaster is not installed (python3-rosmaster)";
+    dir_ = fs::temp_directory_path() /
+           ("osr_node_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
-    port_ = free_loopback_port();
-    ASSERT_GT(port_, 0);
-    const std::string uri = "http://127.0.0.1:" + std::to_string(port_) + "/";
-    ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
-    ::setenv("ROS_IP", "127.0.0.1", 1);
-    ::setenv("ROS_HOME", dir_.c_str(), 1);
   }
   void TearDown() override {
-    if (master_ > 0) {
-      ::kill(master_, SIGINT);
-      wait_for(master_, std::chrono::seconds(10));
-    }
+    master_.reset();
     if (!dir_.empty()) fs::remove_all(dir_);
-  }
-  void start_master() {
-    master_ =
-        spawn({"rosmaster", "--core", "-p", std::to_string(port_)}, (dir_ / "master.log").string());
-    ASSERT_GT(master_, 0);
   }
 
   fs::path dir_;
-  int port_ = -1;
-  pid_t master_ = -1;
+  std::unique_ptr<LocalMaster> master_;
 };
 
 TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
-  start_master();
+  master_ = std::make_unique<LocalMaster>(dir_.string());
   int argc = 0;
   ::ros::init(argc, nullptr, "osr_node_test",
               ::ros::init_options::AnonymousName | ::ros::init_options::NoSigintHandler);
   const auto master_end = Clock::now() + std::chrono::seconds(20);
   while (!::ros::master::check() && Clock::now() < master_end)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(::ros::master::check()) << read_text(dir_ / "master.log");
+  ASSERT_TRUE(::ros::master::check());
 
   const fs::path log = dir_ / "node.log";
-  const pid_t node = spawn({OSR_PROGRAM, "ros", "--lines", "6", "--json"}, log.string());
+  const pid_t node = spawn_process({OSR_PROGRAM, "ros", "--lines", "6", "--json"}, log.string());
   ASSERT_GT(node, 0);
 
   ::ros::NodeHandle nh;
@@ -167,7 +101,7 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ::kill(node, SIGINT);
-  const int status = wait_for(node, std::chrono::seconds(20));
+  const int status = wait_process(node, 20);
   const std::string output = read_text(log);
   ::ros::shutdown();
 
@@ -189,12 +123,14 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
 }
 
 TEST_F(NodeTest, AnUnreachableMasterIsOneErrorLineNotAHang) {
-  // No master on the port.
+  // ROS_MASTER_URI names a port where nothing listens.
+  const std::string uri = "http://127.0.0.1:" + std::to_string(free_loopback_port()) + "/";
+  ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
   const fs::path log = dir_ / "node.log";
   const auto t0 = Clock::now();
-  const pid_t node = spawn({OSR_PROGRAM, "ros", "--lines", "4"}, log.string());
+  const pid_t node = spawn_process({OSR_PROGRAM, "ros", "--lines", "4"}, log.string());
   ASSERT_GT(node, 0);
-  EXPECT_EQ(wait_for(node, std::chrono::seconds(30)), 1);
+  EXPECT_EQ(wait_process(node, 30), 1);
   EXPECT_LT(Clock::now() - t0, std::chrono::seconds(30));
   const std::string output = read_text(log);
   EXPECT_NE(output.find("cannot reach the ROS master at http://127.0.0.1:"), std::string::npos)
