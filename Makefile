@@ -57,3 +57,8 @@ bench-pcl: build
 
 # osr bench track: CAMSHIFT and the detect → track loop beside OpenCV's CamShift, CSRT and KCF.
 BENCHES += track
+
+# osr bench ros: the ROS 1 bridge at the head's rates on loopback (built when ROS 1 is found).
+ifneq ($(wildcard /usr/include/ros/ros.h),)
+BENCHES += ros
+endif

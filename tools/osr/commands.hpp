@@ -38,5 +38,6 @@ void add_bench_track_command(CLI::App& bench);
 
 // ROS 1 (issue 17): osr ros, osr record; built when OSR_WITH_ROS found the packages.
 void add_ros_commands(CLI::App& app);
+void add_bench_ros_command(CLI::App& bench);
 
 }  // namespace osr::tools

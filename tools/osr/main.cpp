@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   osr::tools::add_bench_scan_command(*bench);
   osr::tools::add_bench_stereo_command(*bench);
   osr::tools::add_bench_track_command(*bench);
+#ifdef OSR_HAVE_ROS
+  osr::tools::add_bench_ros_command(*bench);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

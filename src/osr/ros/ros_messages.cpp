@@ -147,10 +147,14 @@ sensor_msgs::Image to_image(const cv::Mat& bgr, const std::string& frame_id,
   image.encoding = sensor_msgs::image_encodings::BGR8;
   image.is_bigendian = 0;
   image.step = static_cast<std::uint32_t>(bgr.cols * 3);
-  image.data.resize(static_cast<std::size_t>(image.step) * image.height);
-  for (int r = 0; r < bgr.rows; ++r)
-    std::memcpy(image.data.data() + static_cast<std::size_t>(r) * image.step, bgr.ptr(r),
-                image.step);
+  if (bgr.isContinuous()) {  // one pass, no zero-fill first
+    image.data.assign(bgr.data, bgr.data + static_cast<std::size_t>(image.step) * image.height);
+  } else {
+    image.data.resize(static_cast<std::size_t>(image.step) * image.height);
+    for (int r = 0; r < bgr.rows; ++r)
+      std::memcpy(image.data.data() + static_cast<std::size_t>(r) * image.step, bgr.ptr(r),
+                  image.step);
+  }
   return image;
 }
 
