@@ -23,6 +23,9 @@
 #include "osr/io/scan_raw.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "scan_json.hpp"
+#ifdef OSR_HAVE_ROS
+#include "osr/ros/bag_reader.hpp"
+#endif
 
 namespace osr::tools {
 namespace {
@@ -41,8 +44,9 @@ struct ScanCommandOptions {
   bool force = false;
 };
 
-// A PCD or PLY file, or a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled
-// into Σr with the head's kinematics (--config, else the embedded default head).
+// A PCD or PLY file, a raw tilt scan (scan_raw.txt: URG ranges + head angles) assembled into Σr
+// with the head's kinematics (--config, else the embedded default head), or the last cloud of a
+// bag `osr record` wrote.
 io::CloudFile load_cloud(const std::string& path, const std::string& config) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".pcd" || ext == ".ply") return io::read_cloud_file(path);
@@ -53,7 +57,15 @@ io::CloudFile load_cloud(const std::string& path, const std::string& config) {
     c.grid = lrf::assemble_tilt_scan(io::read_scan_raw(path), head.kinematics, UrgParameters{});
     return c;
   }
-  throw io::InputError(path, "", "expected a .pcd or .ply file or a scan_raw .txt file");
+#ifdef OSR_HAVE_ROS
+  if (ext == ".bag") {  // the last sweep recorded
+    io::CloudFile c;
+    c.grid = ros::read_bag_clouds(path).back().grid;
+    return c;
+  }
+#endif
+  throw io::InputError(path, "",
+                       "expected a .pcd or .ply file, a scan_raw .txt file or a ROS .bag");
 }
 
 // A vector from the command line when given there, else from the file when it says, else the
@@ -147,7 +159,8 @@ void add_scan_command(CLI::App& app) {
       "scan", "Planes (PSF or RHT), objects and bottle postures of a point cloud");
   cmd->add_option("--input", o->input,
                   "cloud: FILE.pcd (ascii, binary, binary_compressed; organised or not), "
-                  "FILE.ply (ascii, binary little-endian) or a scan_raw FILE.txt")
+                  "FILE.ply (ascii, binary little-endian), a scan_raw FILE.txt or a ROS .bag from "
+                  "osr record (its last /osr/cloud)")
       ->required();
   cmd->add_option("--method", o->method, "plane finder")
       ->check(CLI::IsMember({"psf", "rht"}))
