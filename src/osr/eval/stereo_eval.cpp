@@ -71,13 +71,13 @@ sim::Scene target_scene(std::uint64_t seed) {
   return sim::make_street_scene(seed, o);
 }
 
-double median(std::vector<double> v) {
+double upper_median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
-double quantile(std::vector<double> v, double q) {
+double lower_rank_quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
@@ -149,9 +149,9 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
       depth.push_back(t.depth_error_mm);
       centre.push_back(t.centre_error_mm);
     }
-    bin.median_depth_error_mm = median(depth);
-    bin.median_centre_error_mm = median(centre);
-    bin.p90_centre_error_mm = quantile(centre, 0.9);
+    bin.median_depth_error_mm = upper_median(depth);
+    bin.median_centre_error_mm = upper_median(centre);
+    bin.p90_centre_error_mm = lower_rank_quantile(centre, 0.9);
     result.depth_error.push_back(bin);
   }
   return result;

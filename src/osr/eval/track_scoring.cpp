@@ -9,14 +9,12 @@ namespace osr::eval {
 
 namespace {
 
-double median(std::vector<double> v) {
+double median_or_zero(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
-
-cv::Point2d centre(const cv::Rect2d& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
 
 }  // namespace
 
@@ -42,7 +40,7 @@ void TrackScorer::add(const ScoredFrame& s) {
   if (s.visible) {
     ++f_.visible_frames;
     success_ += hit;
-    if (s.box && s.truth) centre_errors_.push_back(cv::norm(centre(*s.box) - centre(*s.truth)));
+    if (s.box && s.truth) centre_errors_.push_back(cv::norm(vision::box_centre(*s.box) - vision::box_centre(*s.truth)));
   }
   if (s.lost) {
     ++f_.losses;
@@ -63,8 +61,8 @@ TrackFigures TrackScorer::figures() const {
   TrackFigures f = f_;
   if (lost_at_ >= 0) ++f.never_reacquired;
   f.success_rate = f.visible_frames ? static_cast<double>(success_) / f.visible_frames : 0.0;
-  f.center_error_px = median(centre_errors_);
-  if (!reacquire_.empty()) f.reacquire_frames = median(reacquire_);
+  f.center_error_px = median_or_zero(centre_errors_);
+  if (!reacquire_.empty()) f.reacquire_frames = median_or_zero(reacquire_);
   f.ms_per_frame = f.frames ? total_ms_ / f.frames : 0.0;
   return f;
 }

@@ -35,7 +35,7 @@ vision::LitterCascadeModel tiny_model() {
   return m;
 }
 
-std::string expect_input_error(const std::string& bytes) {
+std::string cascade_decode_error(const std::string& bytes) {
   try {
     decode_cascade_model(bytes, "m.osr");
   } catch (const InputError& e) {
@@ -67,22 +67,22 @@ TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
 
 TEST(CascadeModelFileTest, CorruptTruncatedAndWrongMethodFilesGiveOneClearError) {
   const std::string bytes = encode_cascade_model(tiny_model());
-  EXPECT_NE(expect_input_error(bytes.substr(0, bytes.size() / 2)).find("truncated"),
+  EXPECT_NE(cascade_decode_error(bytes.substr(0, bytes.size() / 2)).find("truncated"),
             std::string::npos);
-  EXPECT_NE(expect_input_error(bytes.substr(0, 10)).find("truncated"), std::string::npos);
+  EXPECT_NE(cascade_decode_error(bytes.substr(0, 10)).find("truncated"), std::string::npos);
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x20;
-  EXPECT_NE(expect_input_error(flipped).find("hash"), std::string::npos);
-  EXPECT_NE(expect_input_error("not a model at all").find("OSRCASCD"), std::string::npos);
+  EXPECT_NE(cascade_decode_error(flipped).find("hash"), std::string::npos);
+  EXPECT_NE(cascade_decode_error("not a model at all").find("OSRCASCD"), std::string::npos);
   std::string version = bytes;
   version[8] = 9;
-  EXPECT_NE(expect_input_error(version).find("version"), std::string::npos);
+  EXPECT_NE(cascade_decode_error(version).find("version"), std::string::npos);
   // An eigenspace model handed to the cascade reader says so.
   vision::TrainingOptions t;
   t.k = 3;
   const auto r = vision::train_eigen_model(synthetic::synthetic_template_set(2, 4), t);
   ASSERT_TRUE(r.model);
-  EXPECT_NE(expect_input_error(encode_eigen_model(*r.model)).find("eigenspace"), std::string::npos);
+  EXPECT_NE(cascade_decode_error(encode_eigen_model(*r.model)).find("eigenspace"), std::string::npos);
   EXPECT_THROW(read_cascade_model("/nonexistent/model.osr"), InputError);
 }
 

@@ -24,7 +24,7 @@ vision::EigenModel small_model() {
   return *r.model;
 }
 
-std::string expect_input_error(const std::string& bytes) {
+std::string eigen_decode_error(const std::string& bytes) {
   try {
     decode_eigen_model(bytes, "m.osr");
   } catch (const InputError& e) {
@@ -71,26 +71,26 @@ TEST(EigenModelFileTest, ReadsVersionOneAsWholeWindowBoxes) {
 TEST(EigenModelFileTest, EveryTruncationIsAClearError) {
   const std::string bytes = encode_eigen_model(small_model());
   for (size_t n = 0; n < bytes.size(); n += (n < 64 ? 1 : 97)) {
-    const std::string what = expect_input_error(bytes.substr(0, n));
+    const std::string what = eigen_decode_error(bytes.substr(0, n));
     EXPECT_TRUE(what.find("truncated") != std::string::npos ||
                 what.find("not an osr eigenspace model") != std::string::npos)
         << n << ": " << what;
   }
-  EXPECT_NE(expect_input_error(bytes + "x").find("longer"), std::string::npos);
+  EXPECT_NE(eigen_decode_error(bytes + "x").find("longer"), std::string::npos);
 }
 
 TEST(EigenModelFileTest, CorruptForeignAndNewerFilesAreRefused) {
   const std::string bytes = encode_eigen_model(small_model());
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
-  EXPECT_NE(expect_input_error(flipped).find("checksum"), std::string::npos);
-  EXPECT_NE(expect_input_error("\x89PNG\r\n\x1a\n and more").find("not an osr"), std::string::npos);
+  EXPECT_NE(eigen_decode_error(flipped).find("checksum"), std::string::npos);
+  EXPECT_NE(eigen_decode_error("\x89PNG\r\n\x1a\n and more").find("not an osr"), std::string::npos);
   std::string newer = bytes;
   newer[8] = 3;
-  EXPECT_NE(expect_input_error(newer).find("version 3"), std::string::npos);
+  EXPECT_NE(eigen_decode_error(newer).find("version 3"), std::string::npos);
   std::string huge_k = bytes;
   huge_k[20] = static_cast<char>(0xff);  // K far above the rank
-  EXPECT_NE(expect_input_error(huge_k).find("K"), std::string::npos);
+  EXPECT_NE(eigen_decode_error(huge_k).find("K"), std::string::npos);
 }
 
 TEST(EigenModelFileTest, WritesAtomicallyAndReadsBack) {
@@ -149,12 +149,12 @@ TEST(EigenModelFileTest, NonFiniteValuesWithAValidChecksumAreRefused) {
   std::string nan = bytes.substr(0, bytes.size() - 8);
   const float q = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(nan.data() + coefficients + 4, &q, 4);
-  EXPECT_EQ(expect_input_error(with_hash(nan)),
+  EXPECT_EQ(eigen_decode_error(with_hash(nan)),
             "m.osr: key 'coefficients': value 1 is not a finite number");
   std::string inf = bytes.substr(0, bytes.size() - 8);
   const double i = std::numeric_limits<double>::infinity();
   std::memcpy(inf.data() + 36, &i, 8);  // d_1
-  EXPECT_EQ(expect_input_error(with_hash(inf)),
+  EXPECT_EQ(eigen_decode_error(with_hash(inf)),
             "m.osr: key 'singular_values': value 0 is not a finite number");
 }
 

@@ -43,7 +43,7 @@ void expect_same(const PointGrid& a, const PointGrid& b) {
   }
 }
 
-std::string error_of(const std::string& bytes) {
+std::string pcd_error_of(const std::string& bytes) {
   try {
     parse_pcd(bytes, "bad.pcd");
   } catch (const InputError& e) {
@@ -167,42 +167,42 @@ TEST(PcdTest, MalformedFilesGiveOneClearError) {
   auto with = [&](const std::string& size_line, const std::string& data) {
     return head + size_line + data;
   };
-  EXPECT_NE(error_of(with("WIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n", "")).find("POINTS"),
+  EXPECT_NE(pcd_error_of(with("WIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n", "")).find("POINTS"),
             std::string::npos);
-  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nDATA ascii\n0 0 0\n")
+  EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nDATA ascii\n0 0 0\n")
                 .find("unknown field type 'Q'"),
             std::string::npos);
   EXPECT_NE(
-      error_of("FIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 0 0\n").find("SIZE"),
+      pcd_error_of("FIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 0 0\n").find("SIZE"),
       std::string::npos);
-  EXPECT_NE(error_of(with("WIDTH 2\nHEIGHT 1\nDATA ascii\n", "1 2 3\n")).find("truncated"),
+  EXPECT_NE(pcd_error_of(with("WIDTH 2\nHEIGHT 1\nDATA ascii\n", "1 2 3\n")).find("truncated"),
             std::string::npos);
-  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2    \n")).find("2 values"),
+  EXPECT_NE(pcd_error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2    \n")).find("2 values"),
             std::string::npos);
-  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2 x\n")).find("not a number"),
+  EXPECT_NE(pcd_error_of(with("WIDTH 1\nHEIGHT 1\nDATA ascii\n", "1 2 x\n")).find("not a number"),
             std::string::npos);
-  EXPECT_NE(error_of("FIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 0 0\n")
+  EXPECT_NE(pcd_error_of("FIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 0 0\n")
                 .find("x, y and z"),
             std::string::npos);
-  EXPECT_NE(error_of("hello world\n").find("bad.pcd"), std::string::npos);
-  EXPECT_NE(error_of("").find("DATA"), std::string::npos);
-  EXPECT_NE(error_of(with("WIDTH 1\nHEIGHT 1\nDATA lzma\n", "")).find("lzma"), std::string::npos);
+  EXPECT_NE(pcd_error_of("hello world\n").find("bad.pcd"), std::string::npos);
+  EXPECT_NE(pcd_error_of("").find("DATA"), std::string::npos);
+  EXPECT_NE(pcd_error_of(with("WIDTH 1\nHEIGHT 1\nDATA lzma\n", "")).find("lzma"), std::string::npos);
 
   const PointGrid grid = sample_grid(true);
   const std::string binary = format_pcd(grid, PcdEncoding::kBinary);
-  EXPECT_NE(error_of(binary.substr(0, binary.size() - 5)).find("truncated binary"),
+  EXPECT_NE(pcd_error_of(binary.substr(0, binary.size() - 5)).find("truncated binary"),
             std::string::npos);
   const std::string packed = format_pcd(grid, PcdEncoding::kBinaryCompressed);
-  EXPECT_NE(error_of(packed.substr(0, packed.size() - 5)).find("truncated compressed"),
+  EXPECT_NE(pcd_error_of(packed.substr(0, packed.size() - 5)).find("truncated compressed"),
             std::string::npos);
   std::string corrupt = packed;
   corrupt[corrupt.size() - 3] = static_cast<char>(0xFF);
   corrupt[corrupt.size() - 2] = static_cast<char>(0xFF);
-  EXPECT_NE(error_of(corrupt), "no error");
+  EXPECT_NE(pcd_error_of(corrupt), "no error");
   std::string wrong_size = packed;
   const std::size_t sizes_at = packed.find("DATA binary_compressed\n") + 23;
   wrong_size[sizes_at + 4] = static_cast<char>(wrong_size[sizes_at + 4] + 1);
-  EXPECT_NE(error_of(wrong_size).find("uncompressed size"), std::string::npos);
+  EXPECT_NE(pcd_error_of(wrong_size).find("uncompressed size"), std::string::npos);
 }
 
 // Issue 18: a COUNT × SIZE × WIDTH that wraps 64 bits made the data-size check pass on the
@@ -212,7 +212,7 @@ TEST(PcdTest, OverflowingHeadersAreRefusedBeforeAnyRead) {
   const std::string fields = "FIELDS x y z pad\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 1048576\n";
   const std::string big = "WIDTH 200000000\nHEIGHT 1\n";
   for (const char* data : {"binary", "binary_compressed", "ascii"}) {
-    const std::string e = error_of(fields + big + "DATA " + data + "\n" + std::string(64, '\x01'));
+    const std::string e = pcd_error_of(fields + big + "DATA " + data + "\n" + std::string(64, '\x01'));
     EXPECT_EQ(e.rfind("bad.pcd: key '", 0), 0u) << e;
     EXPECT_TRUE(e.find("overflows") != std::string::npos ||
                 e.find("truncated") != std::string::npos ||
@@ -229,17 +229,17 @@ TEST(PcdTest, OverflowingHeadersAreRefusedBeforeAnyRead) {
     counts += " 1048576";
   }
   for (const char* data : {"binary", "binary_compressed", "ascii"}) {
-    EXPECT_EQ(error_of(names + "\n" + sizes + "\n" + types + "\n" + counts + "\n" + big + "DATA " +
+    EXPECT_EQ(pcd_error_of(names + "\n" + sizes + "\n" + types + "\n" + counts + "\n" + big + "DATA " +
                        data + "\n" + std::string(64, '\x01')),
               "bad.pcd: key 'COUNT': COUNT×SIZE×POINTS overflows")
         << data;
   }
   // COUNT beyond 2^20, a SIZE that wraps an int to 4, many fields of the largest count.
-  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 4294967297\nWIDTH 1\n"
+  EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 4294967297\nWIDTH 1\n"
                      "DATA binary\n")
                 .find("key 'COUNT'"),
             std::string::npos);
-  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4294967300\nTYPE F F F\nWIDTH 1\nDATA binary\n")
+  EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4294967300\nTYPE F F F\nWIDTH 1\nDATA binary\n")
                 .find("cannot have size 4294967300"),
             std::string::npos);
 }
@@ -247,7 +247,7 @@ TEST(PcdTest, OverflowingHeadersAreRefusedBeforeAnyRead) {
 TEST(PcdTest, WrappedOrNegativeDimensionsAreRefused) {
   const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
   const auto e = [&](const std::string& dims) {
-    return error_of(fields + dims + "DATA ascii\n1 2 3\n");
+    return pcd_error_of(fields + dims + "DATA ascii\n1 2 3\n");
   };
   // 4294967978 read through an int cast was 682.
   EXPECT_EQ(e("WIDTH 4294967978\nHEIGHT 1\n"),
@@ -267,15 +267,15 @@ TEST(PcdTest, ShortDataIsRefusedBeforeTheGridIsAllocated) {
   rusage before{};
   getrusage(RUSAGE_SELF, &before);
   const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 200000000\nDATA ";
-  EXPECT_NE(error_of(header + "binary\n" + std::string(1000, '\0')).find("truncated binary"),
+  EXPECT_NE(pcd_error_of(header + "binary\n" + std::string(1000, '\0')).find("truncated binary"),
             std::string::npos);
-  EXPECT_NE(error_of(header + "ascii\n" + std::string(1000, '1')).find("truncated"),
+  EXPECT_NE(pcd_error_of(header + "ascii\n" + std::string(1000, '1')).find("truncated"),
             std::string::npos);
   std::string sizes(8, '\0');
   const std::uint32_t packed[2] = {100, 2'400'000'000u};
   std::memcpy(sizes.data(), packed, 8);
   EXPECT_NE(
-      error_of(header + "binary_compressed\n" + sizes + std::string(100, '\0')).find("cannot hold"),
+      pcd_error_of(header + "binary_compressed\n" + sizes + std::string(100, '\0')).find("cannot hold"),
       std::string::npos);
   rusage after{};
   getrusage(RUSAGE_SELF, &after);
@@ -288,10 +288,10 @@ TEST(PcdTest, RandomBodyIsRefused) {
   std::string body(12 * 400, '\0');
   for (char& c : body) c = static_cast<char>(rng());
   const std::string e =
-      error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 20\nHEIGHT 20\nDATA binary\n" + body);
+      pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 20\nHEIGHT 20\nDATA binary\n" + body);
   EXPECT_NE(e.find("key 'DATA': point "), std::string::npos) << e;
   EXPECT_NE(e.find("(expected at most 1e6"), std::string::npos) << e;
-  EXPECT_NE(error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 2e7 0\n"),
+  EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 2e7 0\n"),
             "no error");
 }
 

@@ -14,7 +14,7 @@
 namespace osr::io {
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string scan_raw_error_of(const std::string& text) {
   try {
     parse_scan_raw(text, "scan_raw.txt");
   } catch (const InputError& e) {
@@ -85,24 +85,24 @@ TEST(ScanRawTest, RoundTripsThroughAFile) {
 }
 
 TEST(ScanRawTest, MalformedFilesNameFileAndLine) {
-  EXPECT_EQ(error_of(""), "scan_raw.txt: empty file (expected '# osr scan_raw 1')");
-  EXPECT_EQ(error_of("# osr scan_raw 2\n"), "scan_raw.txt: line 1: expected '# osr scan_raw 1'");
-  EXPECT_EQ(error_of("# osr scan_raw 1\n"), "scan_raw.txt: line 2: missing '# steps FIRST LAST'");
-  EXPECT_EQ(error_of("# osr scan_raw 1\n# steps 44\n"),
+  EXPECT_EQ(scan_raw_error_of(""), "scan_raw.txt: empty file (expected '# osr scan_raw 1')");
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 2\n"), "scan_raw.txt: line 1: expected '# osr scan_raw 1'");
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n"), "scan_raw.txt: line 2: missing '# steps FIRST LAST'");
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n# steps 44\n"),
             "scan_raw.txt: line 2: expected '# steps FIRST LAST'");
-  EXPECT_EQ(error_of("# osr scan_raw 1\n# steps 50 44\n"),
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n# steps 50 44\n"),
             "scan_raw.txt: line 2: need 0 <= FIRST <= LAST (got 50 44)");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0 0 0 0 0 1 2\n"),
+  EXPECT_EQ(scan_raw_error_of(std::string(kHeader) + "0 0 0 0 0 1 2\n"),
             "scan_raw.txt: line 4: expected 8 values (5 numbers + 3 ranges), got 7");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0 0 0 0 0 1 2 3\n0 0 x 0 0 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(std::string(kHeader) + "0 0 0 0 0 1 2 3\n0 0 x 0 0 1 2 3\n"),
             "scan_raw.txt: line 5: tilt_start_rad is not a finite number: 'x'");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0 0 0 0 nan 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(std::string(kHeader) + "0 0 0 0 nan 1 2 3\n"),
             "scan_raw.txt: line 4: roll_rad is not a finite number: 'nan'");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0 0 0 0 0 1 2.5 3\n"),
+  EXPECT_EQ(scan_raw_error_of(std::string(kHeader) + "0 0 0 0 0 1 2.5 3\n"),
             "scan_raw.txt: line 4: range 1 is not an integer in 0..65535: '2.5'");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0 0 0 0 0 1 2 70000\n"),
+  EXPECT_EQ(scan_raw_error_of(std::string(kHeader) + "0 0 0 0 0 1 2 70000\n"),
             "scan_raw.txt: line 4: range 2 is not an integer in 0..65535: '70000'");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0 0 0 0 0 -1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(std::string(kHeader) + "0 0 0 0 0 -1 2 3\n"),
             "scan_raw.txt: line 4: range 0 is not an integer in 0..65535: '-1'");
 }
 
@@ -150,21 +150,21 @@ TEST(ScanRawTest, AFloorSweepThroughTheFileAssemblesFlat) {
 // Issue 18: angles of 1e300 rad gave planes and objects; a header alone gave an empty scan.
 TEST(ScanRawTest, OutOfRangeAnglesAndTimesAndEmptyScansAreRefused) {
   const std::string h = kHeader;
-  EXPECT_EQ(error_of(h + "0 0 1e300 0 0 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(h + "0 0 1e300 0 0 1 2 3\n"),
             "scan_raw.txt: line 4: tilt_start_rad 1e300 is out of range (expected |angle| ≤ 2π)");
-  EXPECT_EQ(error_of(h + "0 -7 0 0 0 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(h + "0 -7 0 0 0 1 2 3\n"),
             "scan_raw.txt: line 4: pan_rad -7 is out of range (expected |angle| ≤ 2π)");
-  EXPECT_EQ(error_of(h + "0 0 0 6.5 0 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(h + "0 0 0 6.5 0 1 2 3\n"),
             "scan_raw.txt: line 4: tilt_end_rad 6.5 is out of range (expected |angle| ≤ 2π)");
-  EXPECT_EQ(error_of(h + "1e20 0 0 0 0 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(h + "1e20 0 0 0 0 1 2 3\n"),
             "scan_raw.txt: line 4: time_s 1e20 is out of range (expected |t| ≤ 1e10 s)");
-  EXPECT_EQ(error_of(h + "0 0 1e999 0 0 1 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(h + "0 0 1e999 0 0 1 2 3\n"),
             "scan_raw.txt: line 4: tilt_start_rad is not a finite number: '1e999'");
-  EXPECT_EQ(error_of(h), "scan_raw.txt: no scan lines after the header");
-  EXPECT_EQ(error_of(h + "0 0 0 0 0 99999999999999999999 2 3\n"),
+  EXPECT_EQ(scan_raw_error_of(h), "scan_raw.txt: no scan lines after the header");
+  EXPECT_EQ(scan_raw_error_of(h + "0 0 0 0 0 99999999999999999999 2 3\n"),
             "scan_raw.txt: line 4: range 0 is not an integer in 0..65535: "
             "'99999999999999999999'");
-  EXPECT_EQ(error_of("# osr scan_raw 1\n# steps 0 99999999999999999999\n"),
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n# steps 0 99999999999999999999\n"),
             "scan_raw.txt: line 2: expected '# steps FIRST LAST'");
 }
 

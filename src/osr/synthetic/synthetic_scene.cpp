@@ -27,14 +27,14 @@ std::string SyntheticScanOptions::validate() const {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoHit = std::numeric_limits<double>::infinity();
 
 double hit_cylinder(const SyntheticCylinder& c, const Eigen::Vector3d& o,
                     const Eigen::Vector3d& d) {
   const Eigen::Vector3d a = c.axis.normalized();
   const Eigen::Vector3d oc = o - c.center;
   const Eigen::Vector3d dp = d - a * d.dot(a), op = oc - a * oc.dot(a);
-  double best = kInf;
+  double best = kNoHit;
   const double qa = dp.squaredNorm(), qb = 2 * dp.dot(op),
                qc = op.squaredNorm() - c.radius * c.radius;
   const double disc = qb * qb - 4 * qa * qc;
@@ -58,9 +58,9 @@ double hit_sphere(const SyntheticSphere& s, const Eigen::Vector3d& o, const Eige
   const Eigen::Vector3d oc = o - s.center;
   const double b = oc.dot(d), c = oc.squaredNorm() - s.radius * s.radius;
   const double disc = b * b - c;
-  if (disc < 0) return kInf;
+  if (disc < 0) return kNoHit;
   const double t0 = -b - std::sqrt(disc), t1 = -b + std::sqrt(disc);
-  return t0 > 0 ? t0 : (t1 > 0 ? t1 : kInf);
+  return t0 > 0 ? t0 : (t1 > 0 ? t1 : kNoHit);
 }
 
 }  // namespace
@@ -86,7 +86,7 @@ PointGrid render_synthetic_scan(const SyntheticScene& scene, const SyntheticScan
       const int step = o.urg.front_step - o.half_width_steps + i;
       const double a = o.urg.step_angle(step);
       dirs[i] = robot_from_lrf.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-      double best = kInf;
+      double best = kNoHit;
       std::uint32_t lab = kLabelNone;
       for (const auto& p : scene.planes) {
         const double denom = p.normal.dot(dirs[i]);

@@ -19,6 +19,9 @@ osr_add_library(vision
   DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc opencv_ml opencv_objdetect opencv_video
   PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_vision PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
+# Its Impl holds FFTW buffers whose deleters live in an anonymous namespace, which GCC rejects
+# (-Wsubobject-linkage) in a file included into a unity batch: it compiles on its own.
+set_source_files_properties(subspace_detector.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 osr_add_test(vision_test
   SOURCES

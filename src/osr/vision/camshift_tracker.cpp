@@ -6,6 +6,7 @@
 #include <opencv2/video/tracking.hpp>
 
 #include "osr/core/error.hpp"
+#include "osr/vision/subspace_detector.hpp"
 
 namespace osr::vision {
 
@@ -28,7 +29,6 @@ CamShiftTracker::CamShiftTracker(const CamShiftOptions& options) : options_(opti
 
 namespace {
 
-cv::Point2d centre(const cv::Rect2d& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
 
 cv::Rect grown(const cv::Rect& r, double margin, cv::Size image) {
   const int dx = static_cast<int>(std::ceil(margin * r.width));
@@ -71,7 +71,7 @@ TrackStep CamShiftTracker::init(const cv::Mat& bgr, const cv::Rect2d& box) {
   initial_area_px_ = s.window.area();
   initial_mean_ = s.mean_probability;
   reference_size_ = box.size();
-  box_offset_ = centre(box) - blob_centre_;
+  box_offset_ = box_centre(box) - blob_centre_;
   scale_ = 1;
   s.box = box;
   return s;
@@ -100,7 +100,7 @@ std::optional<cv::Rect2d> CamShiftTracker::find_again(const cv::Mat& bgr,
   if (!has_model()) return std::nullopt;
   const cv::Rect image({0, 0}, bgr.size());
   // The blob's window: the expected box less the box's offset from the blob, at its scale.
-  const cv::Point2d blob = centre(expected) - box_offset_ * scale_;
+  const cv::Point2d blob = box_centre(expected) - box_offset_ * scale_;
   const cv::Size2d side(std::sqrt(initial_area_px_) * scale_, std::sqrt(initial_area_px_) * scale_);
   cv::Rect w = cv::Rect(cv::Rect2d(blob.x - side.width / 2, blob.y - side.height / 2, side.width,
                                    side.height)) &
@@ -134,7 +134,7 @@ TrackStep CamShiftTracker::resume(const cv::Mat& bgr, const cv::Rect2d& box) {
   border_frames_ = 0;
   tracking_ = true;
   last_loss_ = LossReason::kNone;
-  blob_centre_ = centre(box) - box_offset_ * scale_;
+  blob_centre_ = box_centre(box) - box_offset_ * scale_;
   TrackStep s = step(bgr, grown(window_, options_.region_margin, bgr.size()));
   if (s.lost()) {
     tracking_ = false;
@@ -150,7 +150,7 @@ void CamShiftTracker::recentre(const cv::Rect2d& box) {
   window_ = moved;
   reference_size_ = cv::Size2d(box.width / scale_, box.height / scale_);
   // The blob stays where it was found; the box's centre is the detector's.
-  box_offset_ = (centre(box) - blob_centre_) * (1.0 / scale_);
+  box_offset_ = (box_centre(box) - blob_centre_) * (1.0 / scale_);
 }
 
 TrackStep CamShiftTracker::step(const cv::Mat& bgr, cv::Rect region) {

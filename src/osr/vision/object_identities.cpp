@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "osr/core/error.hpp"
+#include "osr/vision/subspace_detector.hpp"
 
 namespace osr::vision {
 
@@ -21,10 +22,6 @@ ObjectIdentities::ObjectIdentities(const IdentityOptions& options) : options_(op
   require_valid(options_, "ObjectIdentities");
 }
 
-namespace {
-cv::Point2d centre(const cv::Rect2d& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
-}  // namespace
-
 cv::Rect2d ObjectIdentities::predicted_box(const KnownObject& o, int frame) const {
   // Constant velocity, but not for ever: a long occlusion says little about where it went.
   const double dt = std::min(frame - o.last_seen, 30);
@@ -39,7 +36,7 @@ std::vector<int> ObjectIdentities::associate(const std::vector<cv::Rect2d>& boxe
     for (size_t k = 0; k < objects_.size(); ++k) {
       if (objects_[k].id == exclude) continue;
       const cv::Rect2d p = predicted_box(objects_[k], frame);
-      const double d = cv::norm(centre(boxes[b]) - centre(p));
+      const double d = cv::norm(box_centre(boxes[b]) - box_centre(p));
       const double limit = options_.gate * std::max(p.width, p.height);
       const double ratio = boxes[b].area() / std::max(p.area(), 1e-9);
       if (d <= limit && ratio <= options_.max_area_ratio && ratio >= 1 / options_.max_area_ratio)
@@ -66,7 +63,7 @@ void ObjectIdentities::update(int id, const cv::Rect2d& box, int frame) {
   for (KnownObject& o : objects_) {
     if (o.id != id) continue;
     if (frame > o.last_seen) {
-      const cv::Point2d v = (centre(box) - centre(o.box)) * (1.0 / (frame - o.last_seen));
+      const cv::Point2d v = (box_centre(box) - box_centre(o.box)) * (1.0 / (frame - o.last_seen));
       const double a = options_.velocity_smoothing;
       o.velocity = o.velocity * (1 - a) + v * a;
     }

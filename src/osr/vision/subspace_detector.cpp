@@ -463,6 +463,10 @@ size_t detector_memory_bytes(const EigenModel& model, cv::Size frame, const Dete
   return total + workers * (largest_spectrum + 2 * largest_real);
 }
 
+cv::Point2d box_centre(const cv::Rect2d& box) {
+  return {box.x + box.width / 2, box.y + box.height / 2};
+}
+
 double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b) {
   const double inter = (a & b).area();
   const double uni = a.area() + b.area() - inter;

@@ -113,6 +113,7 @@ std::vector<Detection> non_maximum_suppression(std::vector<Detection> detections
                                                int max_keep);
 
 double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b);
+cv::Point2d box_centre(const cv::Rect2d& box);
 
 // The chapter's §3.1.3 target choice (ALGORITHMS.md §4.1): the detection whose window centre
 // is nearest the centre of the image's lower edge (W/2, H − 1), ties to the larger R.
