@@ -16,7 +16,7 @@
 namespace osr::eval {
 namespace {
 
-const std::vector<double> kSweep = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+const std::vector<double> kPhotoThresholds = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
 
 ModelResult evaluate(const std::string& name, const std::string& trained_on,
                      const vision::EigenModel& model, const std::vector<io::VocAnnotation>& test,
@@ -26,7 +26,7 @@ ModelResult evaluate(const std::string& name, const std::string& trained_on,
   res.trained_on = trained_on;
   res.templates = model.templates;
   vision::DetectorOptions d;
-  d.threshold = std::min(kSweep.front(), o.threshold);
+  d.threshold = std::min(kPhotoThresholds.front(), o.threshold);
   d.transposed_too = true;  // real bottles lie along either axis of the photo
   d.min_ncc = o.min_ncc;
   d.max_detections = 200;
@@ -48,7 +48,7 @@ ModelResult evaluate(const std::string& name, const std::string& trained_on,
     std::vector<cv::Rect2d> truth;
     for (const auto& obj : a.objects)
       truth.emplace_back(obj.box.x * sx, obj.box.y * sy, obj.box.width * sx, obj.box.height * sy);
-    std::set<double> thresholds(kSweep.begin(), kSweep.end());
+    std::set<double> thresholds(kPhotoThresholds.begin(), kPhotoThresholds.end());
     thresholds.insert(o.threshold);
     for (double th : thresholds) {
       std::vector<vision::Detection> kept;

@@ -18,7 +18,7 @@
 namespace osr::eval {
 namespace {
 
-const std::vector<double> kSweep = {0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8};
+const std::vector<double> kSceneThresholds = {0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8};
 
 cv::Rect2d to_rect(const sim::Box& b) { return {b[0], b[1], b[2], b[3]}; }
 
@@ -91,12 +91,12 @@ SceneDetectionReport evaluate_on_scenes(const vision::EigenModel& model,
   require_valid(o, "evaluate_on_scenes");
   const geometry::HeadGeometry geo = io::default_head_geometry();
   vision::DetectorOptions d;
-  d.threshold = std::min(kSweep.front(), o.threshold);
+  d.threshold = std::min(kSceneThresholds.front(), o.threshold);
   d.nms_iou = o.nms_iou;
   d.min_ncc = o.min_ncc;
   d.max_detections = 200;
   std::optional<vision::SubspaceDetector> detector;
-  std::set<double> thresholds(kSweep.begin(), kSweep.end());
+  std::set<double> thresholds(kSceneThresholds.begin(), kSceneThresholds.end());
   thresholds.insert(o.threshold);
   // lighting → threshold → counts
   std::map<std::string, std::map<double, vision::MatchCounts>> at;
