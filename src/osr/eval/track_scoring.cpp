@@ -40,7 +40,8 @@ void TrackScorer::add(const ScoredFrame& s) {
   if (s.visible) {
     ++f_.visible_frames;
     success_ += hit;
-    if (s.box && s.truth) centre_errors_.push_back(cv::norm(vision::box_centre(*s.box) - vision::box_centre(*s.truth)));
+    if (s.box && s.truth)
+      centre_errors_.push_back(cv::norm(vision::box_centre(*s.box) - vision::box_centre(*s.truth)));
   }
   if (s.lost) {
     ++f_.losses;

@@ -82,7 +82,8 @@ TEST(CascadeModelFileTest, CorruptTruncatedAndWrongMethodFilesGiveOneClearError)
   t.k = 3;
   const auto r = vision::train_eigen_model(synthetic::synthetic_template_set(2, 4), t);
   ASSERT_TRUE(r.model);
-  EXPECT_NE(cascade_decode_error(encode_eigen_model(*r.model)).find("eigenspace"), std::string::npos);
+  EXPECT_NE(cascade_decode_error(encode_eigen_model(*r.model)).find("eigenspace"),
+            std::string::npos);
   EXPECT_THROW(read_cascade_model("/nonexistent/model.osr"), InputError);
 }
 

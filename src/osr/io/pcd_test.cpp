@@ -186,7 +186,8 @@ TEST(PcdTest, MalformedFilesGiveOneClearError) {
             std::string::npos);
   EXPECT_NE(pcd_error_of("hello world\n").find("bad.pcd"), std::string::npos);
   EXPECT_NE(pcd_error_of("").find("DATA"), std::string::npos);
-  EXPECT_NE(pcd_error_of(with("WIDTH 1\nHEIGHT 1\nDATA lzma\n", "")).find("lzma"), std::string::npos);
+  EXPECT_NE(pcd_error_of(with("WIDTH 1\nHEIGHT 1\nDATA lzma\n", "")).find("lzma"),
+            std::string::npos);
 
   const PointGrid grid = sample_grid(true);
   const std::string binary = format_pcd(grid, PcdEncoding::kBinary);
@@ -212,7 +213,8 @@ TEST(PcdTest, OverflowingHeadersAreRefusedBeforeAnyRead) {
   const std::string fields = "FIELDS x y z pad\nSIZE 4 4 4 8\nTYPE F F F F\nCOUNT 1 1 1 1048576\n";
   const std::string big = "WIDTH 200000000\nHEIGHT 1\n";
   for (const char* data : {"binary", "binary_compressed", "ascii"}) {
-    const std::string e = pcd_error_of(fields + big + "DATA " + data + "\n" + std::string(64, '\x01'));
+    const std::string e =
+        pcd_error_of(fields + big + "DATA " + data + "\n" + std::string(64, '\x01'));
     EXPECT_EQ(e.rfind("bad.pcd: key '", 0), 0u) << e;
     EXPECT_TRUE(e.find("overflows") != std::string::npos ||
                 e.find("truncated") != std::string::npos ||
@@ -229,14 +231,14 @@ TEST(PcdTest, OverflowingHeadersAreRefusedBeforeAnyRead) {
     counts += " 1048576";
   }
   for (const char* data : {"binary", "binary_compressed", "ascii"}) {
-    EXPECT_EQ(pcd_error_of(names + "\n" + sizes + "\n" + types + "\n" + counts + "\n" + big + "DATA " +
-                       data + "\n" + std::string(64, '\x01')),
+    EXPECT_EQ(pcd_error_of(names + "\n" + sizes + "\n" + types + "\n" + counts + "\n" + big +
+                           "DATA " + data + "\n" + std::string(64, '\x01')),
               "bad.pcd: key 'COUNT': COUNT×SIZE×POINTS overflows")
         << data;
   }
   // COUNT beyond 2^20, a SIZE that wraps an int to 4, many fields of the largest count.
   EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 4294967297\nWIDTH 1\n"
-                     "DATA binary\n")
+                         "DATA binary\n")
                 .find("key 'COUNT'"),
             std::string::npos);
   EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4294967300\nTYPE F F F\nWIDTH 1\nDATA binary\n")
@@ -274,9 +276,9 @@ TEST(PcdTest, ShortDataIsRefusedBeforeTheGridIsAllocated) {
   std::string sizes(8, '\0');
   const std::uint32_t packed[2] = {100, 2'400'000'000u};
   std::memcpy(sizes.data(), packed, 8);
-  EXPECT_NE(
-      pcd_error_of(header + "binary_compressed\n" + sizes + std::string(100, '\0')).find("cannot hold"),
-      std::string::npos);
+  EXPECT_NE(pcd_error_of(header + "binary_compressed\n" + sizes + std::string(100, '\0'))
+                .find("cannot hold"),
+            std::string::npos);
   rusage after{};
   getrusage(RUSAGE_SELF, &after);
   EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024);  // KiB
@@ -287,8 +289,8 @@ TEST(PcdTest, RandomBodyIsRefused) {
   std::mt19937 rng(18);
   std::string body(12 * 400, '\0');
   for (char& c : body) c = static_cast<char>(rng());
-  const std::string e =
-      pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 20\nHEIGHT 20\nDATA binary\n" + body);
+  const std::string e = pcd_error_of(
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 20\nHEIGHT 20\nDATA binary\n" + body);
   EXPECT_NE(e.find("key 'DATA': point "), std::string::npos) << e;
   EXPECT_NE(e.find("(expected at most 1e6"), std::string::npos) << e;
   EXPECT_NE(pcd_error_of("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n0 2e7 0\n"),

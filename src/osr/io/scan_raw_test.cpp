@@ -86,8 +86,10 @@ TEST(ScanRawTest, RoundTripsThroughAFile) {
 
 TEST(ScanRawTest, MalformedFilesNameFileAndLine) {
   EXPECT_EQ(scan_raw_error_of(""), "scan_raw.txt: empty file (expected '# osr scan_raw 1')");
-  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 2\n"), "scan_raw.txt: line 1: expected '# osr scan_raw 1'");
-  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n"), "scan_raw.txt: line 2: missing '# steps FIRST LAST'");
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 2\n"),
+            "scan_raw.txt: line 1: expected '# osr scan_raw 1'");
+  EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n"),
+            "scan_raw.txt: line 2: missing '# steps FIRST LAST'");
   EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n# steps 44\n"),
             "scan_raw.txt: line 2: expected '# steps FIRST LAST'");
   EXPECT_EQ(scan_raw_error_of("# osr scan_raw 1\n# steps 50 44\n"),

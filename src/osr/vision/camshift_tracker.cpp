@@ -29,7 +29,6 @@ CamShiftTracker::CamShiftTracker(const CamShiftOptions& options) : options_(opti
 
 namespace {
 
-
 cv::Rect grown(const cv::Rect& r, double margin, cv::Size image) {
   const int dx = static_cast<int>(std::ceil(margin * r.width));
   const int dy = static_cast<int>(std::ceil(margin * r.height));
