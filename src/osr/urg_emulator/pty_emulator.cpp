@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "osr/core/error.hpp"
+#include "osr/urg_emulator/pty.hpp"
 
 namespace osr::urg_emulator {
 
@@ -113,27 +114,9 @@ PtyEmulator::~PtyEmulator() {
 }
 
 void PtyEmulator::open_pty() {
-  const int m = ::posix_openpt(O_RDWR | O_NOCTTY);
-  if (m < 0) throw osr::Error(std::string("posix_openpt: ") + std::strerror(errno));
-  char name[128];
-  if (::grantpt(m) != 0 || ::unlockpt(m) != 0 || ::ptsname_r(m, name, sizeof name) != 0) {
-    ::close(m);
-    throw osr::Error(std::string("pty: ") + std::strerror(errno));
-  }
-  // Our own slave descriptor keeps the line raw before a client opens it (no echo of our
-  // output back to us) and keeps the master readable while clients come and go.
-  const int s = ::open(name, O_RDWR | O_NOCTTY);
-  if (s < 0) {
-    ::close(m);
-    throw osr::Error(std::string(name) + ": " + std::strerror(errno));
-  }
-  termios tio{};
-  tcgetattr(s, &tio);
-  cfmakeraw(&tio);
-  cfsetispeed(&tio, B115200);
-  cfsetospeed(&tio, B115200);
-  tcsetattr(s, TCSANOW, &tio);
-  ::fcntl(m, F_SETFL, ::fcntl(m, F_GETFL) | O_NONBLOCK);
+  const RawPty pty = open_raw_pty();
+  const int m = pty.master, s = pty.slave;
+  const std::string name = pty.slave_path;
   std::lock_guard<std::mutex> lock(mutex_);
   master_ = m;
   slave_ = s;
@@ -142,7 +125,7 @@ void PtyEmulator::open_pty() {
   if (!options_.link.empty()) {
     const std::string tmp = options_.link + ".new";
     ::unlink(tmp.c_str());
-    if (::symlink(name, tmp.c_str()) != 0 || ::rename(tmp.c_str(), options_.link.c_str()) != 0)
+    if (::symlink(name.c_str(), tmp.c_str()) != 0 || ::rename(tmp.c_str(), options_.link.c_str()) != 0)
       throw osr::Error(options_.link + ": cannot link: " + std::strerror(errno));
   }
 }
