@@ -53,3 +53,6 @@ target_link_libraries(osr_cli PRIVATE opencv_videoio)
 # library) and nlohmann-json; building the subcommands in batches compiles them once per
 # batch instead of once per file, which halves the tool's share of a fresh build.
 set_target_properties(osr_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+
+# osr run on the hardware head or emulated devices (issue 16).
+target_sources(osr_cli PRIVATE cmd_run.cpp)

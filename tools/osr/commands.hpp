@@ -36,4 +36,7 @@ void add_track_command(CLI::App& app);
 void add_eval_track_command(CLI::App& eval);
 void add_bench_track_command(CLI::App& bench);
 
+// osr run --head hw|emulated (issue 16).
+void add_run_command(CLI::App& app);
+
 }  // namespace osr::tools

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   osr::tools::add_scan_command(app);
   osr::tools::add_stereo_command(app);
   osr::tools::add_track_command(app);
+  osr::tools::add_run_command(app);
   CLI::App* eval = app.add_subcommand("eval", "Measure a method against ground truth");
   eval->require_subcommand(1);
   osr::tools::add_eval_detect_command(*eval);

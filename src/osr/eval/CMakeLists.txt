@@ -38,3 +38,6 @@ target_sources(osr_eval PRIVATE subspace_box_detector.cpp track_json.cpp track_s
 # OpenCV contrib's CSRT and KCF, the loop's peers: evaluation and benchmark only.
 target_link_libraries(osr_eval PRIVATE opencv_tracking opencv_video)
 target_sources(eval_test PRIVATE track_scoring_test.cpp)
+
+# `osr run`'s one call on a sensor head and its JSON (issue 16).
+target_sources(osr_eval PRIVATE head_run.cpp)

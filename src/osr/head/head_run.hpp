@@ -16,8 +16,7 @@ namespace osr::head {
 
 struct RunDetection {
   int frame = 0;     // index of the stereo frame
-  cv::Rect box;      // in the left image, pixels
-  double score = 0;  // the detector's
+  cv::Rect2d box;    // in the left image, pixels
 };
 
 struct HeadRunOptions {

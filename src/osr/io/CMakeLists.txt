@@ -67,3 +67,7 @@ if(OSR_BUILD_FUZZERS)
                      ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${reader} $<TARGET_FILE:${reader}_fuzzer>)
   endforeach()
 endif()
+
+# The `hardware:` section of the head config: the real head's devices (issue 16).
+target_sources(osr_io PRIVATE hardware_config.cpp)
+target_sources(io_test PRIVATE hardware_config_test.cpp)
