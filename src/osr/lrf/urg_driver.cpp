@@ -359,15 +359,21 @@ struct UrgDriver::Streaming {
   // done(), this MD's last scan, or a fault (returned; kNone otherwise). Bad frames are
   // counted and skipped.
   Fault take_frames(const std::string& command) {
+    // A counted MD sends request.scans frames: once they all came, whole or damaged, it is
+    // over, even when the damaged one was the last (its count of scans left unreadable).
+    int frames_seen = 0;
+    const auto md_over = [&] { return request.scans != 0 && frames_seen >= request.scans; };
     for (;;) {
       const Reply r = driver.read_frame(frame_timeout);
       if (!r.ok()) return r.fault;
+      ++frames_seen;
       const scip::Frame& f = r.frame;
       if (f.echo.size() != command.size() ||
           f.echo.compare(0, kCountDigits, command, 0, kCountDigits) != 0) {
         // Once the stream runs only its frames come: this is one mangled in its echo.
         ++driver.stats_.dropped_scans;
         driver.emit(DriverEventKind::kMalformedFrame, "echo '" + f.echo + "'");
+        if (md_over()) return Fault::kNone;  // ask for the remainder on the same port
         continue;
       }
       int remaining = -1;
@@ -375,6 +381,7 @@ struct UrgDriver::Streaming {
           scip::decode_scan_frame(f, request, true, driver.info_.parameters, &remaining);
       if (!d.ok()) {
         driver.count_decode_failure(d);
+        if (md_over()) return Fault::kNone;  // ask for the remainder on the same port
         continue;
       }
       d.scan.host_time = std::chrono::system_clock::now();

@@ -438,6 +438,25 @@ TEST(UrgDriverTest, ChecksumErrorInAStreamDropsThatScanAndAsksForTheMissingOne) 
   EXPECT_NE(std::find(c.begin(), c.end(), "MD0044072501001"), c.end());
 }
 
+TEST(UrgDriverTest, DamagedLastFrameOfACountedStreamAsksForTheRestOnTheSamePort) {
+  Rig rig;
+  rig.peer.fail_scan(4, FakeFault::kBadChecksum);  // the last of the MD of 5
+  UrgDriver& driver = rig.driver();
+  std::vector<std::uint32_t> times;
+  const std::size_t n = driver.stream({}, 5, [&](const Scan& s) {
+    times.push_back(s.device_time_ms);
+    return true;
+  });
+  EXPECT_EQ(n, 5u);
+  EXPECT_EQ(times, (std::vector<std::uint32_t>{0, 100, 200, 300, 500}));
+  // No wait for a frame that never comes, no reconnect: one more scan asked for at once.
+  EXPECT_EQ(driver.stats().timeouts, 0u);
+  EXPECT_EQ(driver.stats().reconnects, 0u);
+  EXPECT_EQ(rig.peer.opens(), 1);
+  const std::vector<std::string>& c = rig.peer.commands();
+  EXPECT_NE(std::find(c.begin(), c.end(), "MD0044072501001"), c.end());
+}
+
 TEST(UrgDriverTest, GarbageInAStreamIsDroppedAndTheStreamGoesOn) {
   Rig rig;
   rig.peer.fail_scan(1, FakeFault::kGarbage);

@@ -20,6 +20,7 @@ UrgProtocol::UrgProtocol(UrgParameters urg, UrgIdentity identity, RangeSource& r
 
 void UrgProtocol::power_on(double now_s) {
   timer_zero_s_ = now_s;
+  pending_.clear();
   laser_on_ = false;
   time_adjust_ = false;
   streaming_ = false;
@@ -127,6 +128,7 @@ struct UrgProtocol::CommandHandlers {
   std::string qt_or_rs() const {
     device.laser_on_ = false;
     device.streaming_ = false;
+    device.pending_.clear();
     if (cmd.symbol == "RS") device.timer_zero_s_ = now_s;
     return status("00");
   }
@@ -166,13 +168,19 @@ struct UrgProtocol::CommandHandlers {
     return single ? one_scan(p.request) : start_stream(p.request);
   }
 
-  // GD/GS: the scan frame of the next mirror turn, or 10 when the laser is off.
+  // GD/GS: the scan frame of the mirror's next turn, sent when that scan is done (from
+  // due_frames), or 10 at once when the laser is off.
   std::string one_scan(const scip::ScanRequest& request) const {
     if (!device.laser_on_) return status("10");
-    const double t = std::max(now_s, device.next_scan_s_);
+    const double t = device.streaming_ ? std::max(now_s, device.next_scan_s_)
+                                       : device.next_scan_start(now_s);
     SentScan s = device.make_scan(t, request, echo, "00");
     ++device.scan_index_;
-    return s.bytes;
+    // The data is whole when the mirror has passed the request's last step.
+    const double done = t + device.period_s_ * (request.end_step + 1) /
+                                std::max(1, device.urg_.angular_resolution);
+    device.pending_.push_back({done, std::move(s)});
+    return {};
   }
 
   // MD/MS: the stream starts (its frames come from due_frames); the reply acknowledges it.
@@ -213,8 +221,18 @@ std::string UrgProtocol::handle(std::string_view line, double now_s) {
   return on.status("0E");  // undefined command
 }
 
+double UrgProtocol::next_scan_start(double t_s) const {
+  // A small tolerance, so that a time on a scan boundary is that scan's.
+  const double turns = std::ceil((t_s - timer_zero_s_) / period_s_ - 1e-9);
+  return timer_zero_s_ + std::max(0.0, turns) * period_s_;
+}
+
 std::vector<SentScan> UrgProtocol::due_frames(double now_s) {
   std::vector<SentScan> out;
+  while (!pending_.empty() && pending_.front().due_s <= now_s) {
+    out.push_back(std::move(pending_.front().scan));
+    pending_.erase(pending_.begin());
+  }
   while (streaming_ && next_scan_s_ <= now_s) {
     const double t = next_scan_s_;
     next_scan_s_ += period_s_;
@@ -241,7 +259,9 @@ std::vector<SentScan> UrgProtocol::due_frames(double now_s) {
 }
 
 double UrgProtocol::next_due_s() const {
-  return streaming_ ? next_scan_s_ : std::numeric_limits<double>::infinity();
+  double due = streaming_ ? next_scan_s_ : std::numeric_limits<double>::infinity();
+  if (!pending_.empty()) due = std::min(due, pending_.front().due_s);
+  return due;
 }
 
 }  // namespace osr::urg_emulator

@@ -40,11 +40,12 @@ class UrgProtocol {
               double scan_period_s = 0.0);
 
   // The reply bytes to one command line (terminator removed) received at `now_s` seconds
-  // since power-up. Empty lines give no reply.
+  // since power-up. Empty lines give no reply; nor does a GD/GS that is accepted: its frame
+  // comes from due_frames once the mirror's next scan is done, as on the device.
   std::string handle(std::string_view line, double now_s);
-  // The MD/MS frames due by `now_s`, in order.
+  // The MD/MS frames and GD/GS replies due by `now_s`, in order.
   std::vector<SentScan> due_frames(double now_s);
-  // When the next MD/MS frame is due (infinity when not streaming).
+  // When the next frame is due (infinity when none is).
   double next_due_s() const;
   // Power cycle: laser off, no stream, timer zero at `now_s`, SCIP 1.1 if so configured.
   void power_on(double now_s);
@@ -63,6 +64,13 @@ class UrgProtocol {
   SentScan make_scan(double t_s, const lrf::scip::ScanRequest& r, std::string_view echo,
                      std::string_view status);
   std::uint32_t timer_ms(double t_s) const;
+  // When the mirror's next scan starts at or after `t_s` (it turns from power-up on).
+  double next_scan_start(double t_s) const;
+
+  struct PendingReply {
+    double due_s;  // when the scan it carries is done
+    SentScan scan;
+  };
 
   UrgParameters urg_;
   UrgIdentity id_;
@@ -80,6 +88,7 @@ class UrgProtocol {
   int skip_ = 0;            // scans to skip before the next frame (scan interval)
   double next_scan_s_ = 0;  // time of the next scan of the mirror
   std::uint64_t scan_index_ = 0;
+  std::vector<PendingReply> pending_;  // GD/GS replies waiting for their scan, in order
 };
 
 }  // namespace osr::urg_emulator

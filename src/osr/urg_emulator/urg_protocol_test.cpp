@@ -69,7 +69,14 @@ TEST_F(UrgProtocolTest, LaserCommandsAndSingleScans) {
   EXPECT_EQ(urg_.handle("BM", 0), "BM\n02R\n\n");
   scip::ScanRequest r;
   r.cluster = 2;
-  const std::string reply = urg_.handle(scip::gd_command(r), 1.5);
+  // GD waits for the mirror's next scan (at 1.5 s, on the 100 ms rhythm since power-up) and
+  // answers when the mirror has passed step 725: 726/1024 of a turn later.
+  EXPECT_EQ(urg_.handle(scip::gd_command(r), 1.5), "");
+  EXPECT_NEAR(urg_.next_due_s(), 1.5 + 0.1 * 726 / 1024, 1e-9);
+  EXPECT_TRUE(urg_.due_frames(1.56).empty());
+  const std::vector<SentScan> sent = urg_.due_frames(1.58);
+  ASSERT_EQ(sent.size(), 1u);
+  const std::string reply = sent[0].bytes;
   const scip::ScanDecodeResult d = scip::decode_scan_frame(one_frame(reply), r, false, {});
   ASSERT_TRUE(d.ok()) << d.detail;
   ASSERT_EQ(d.scan.size(), 341u);
@@ -77,6 +84,11 @@ TEST_F(UrgProtocolTest, LaserCommandsAndSingleScans) {
   EXPECT_EQ(d.scan.ranges_mm[28], 1101);  // steps 100 (code 7), 101: the valid one
   EXPECT_EQ(d.scan.ranges_mm[78], 0);     // steps 200, 201: both codes → the first's
   EXPECT_EQ(d.scan.device_time_ms, 1500u);
+  // Between two scans it waits for the next: asked at 1.52 s, it is the scan of 1.6 s.
+  EXPECT_EQ(urg_.handle(scip::gd_command(r), 1.52), "");
+  const std::vector<SentScan> next = urg_.due_frames(1.7);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next[0].timestamp_ms, 1600u);
   EXPECT_EQ(urg_.handle("QT", 2), "QT\n00P\n\n");
   EXPECT_FALSE(urg_.laser_on());
   EXPECT_EQ(urg_.handle("GD0044072501", 2), "GD0044072501\n10Q\n\n");
@@ -135,10 +147,12 @@ TEST_F(UrgProtocolTest, TimeSyncAndReset) {
   EXPECT_EQ(urg_.handle("RS", 4), "RS\n00P\n\n");
   urg_.handle("BM", 4);
   scip::ScanRequest r;
-  const scip::ScanDecodeResult d =
-      scip::decode_scan_frame(one_frame(urg_.handle(scip::gd_command(r), 4.25)), r, false, {});
+  EXPECT_EQ(urg_.handle(scip::gd_command(r), 4.25), "");
+  const std::vector<SentScan> sent = urg_.due_frames(5.0);
+  ASSERT_EQ(sent.size(), 1u);
+  const scip::ScanDecodeResult d = scip::decode_scan_frame(one_frame(sent[0].bytes), r, false, {});
   ASSERT_TRUE(d.ok());
-  EXPECT_EQ(d.scan.device_time_ms, 250u);  // the timer restarted at RS
+  EXPECT_EQ(d.scan.device_time_ms, 300u);  // the timer restarted at RS; the next scan after 250 ms
 }
 
 TEST_F(UrgProtocolTest, BootsInScip11WhenAskedUntilSwitched) {
