@@ -20,12 +20,13 @@ struct Result {
   std::string out;
 };
 
-// Runs osr with `args`; stderr goes to a file of this process's own.
-Result run(const std::string& args) {
+// Runs `prefix` osr `args` (prefix: a wrapper such as timeout); stderr goes to a file of this
+// process's own.
+Result run_program(const std::string& prefix, const std::string& args) {
   const std::string err =
       std::string(::testing::TempDir()) + "osr_urg_cli_" + std::to_string(::getpid()) + ".err";
   Result r;
-  FILE* pipe = popen((std::string(OSR_PROGRAM) + " " + args + " 2>" + err).c_str(), "r");
+  FILE* pipe = popen((prefix + OSR_PROGRAM + " " + args + " 2>" + err).c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer{};
   while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
@@ -34,6 +35,8 @@ Result run(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+Result run(const std::string& args) { return run_program("", args); }
 
 // `osr urg-emulator` as a child process, stopped with SIGTERM when the test is done.
 class EmulatorProcess {
@@ -99,6 +102,55 @@ TEST(UrgCliTest, UrgReadsScansFromTheEmulatorAsJson) {
   ASSERT_EQ(csv.exit_code, 0);
   EXPECT_EQ(csv.out.rfind("timestamp_ms,step44,step45,", 0), 0u);
   EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 3);
+}
+
+TEST(UrgCliTest, UnlimitedStreamPrintsEachScanAsItArrives) {
+  EmulatorProcess emulator({"--period-ms", "10", "--duration", "60"});
+  const std::string path = emulator.first_line();
+  ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << path;
+  // ^C after a second: what arrived is already printed, one JSON object per line, and the
+  // stream ends cleanly with the driver's figures.
+  const Result r =
+      run_program("timeout --preserve-status -s INT 1.5 ", "urg --device " + path + " --scans 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::vector<nlohmann::json> lines;
+  std::size_t start = 0, end;
+  while ((end = r.out.find('\n', start)) != std::string::npos) {
+    lines.push_back(nlohmann::json::parse(r.out.substr(start, end - start)));
+    start = end + 1;
+  }
+  ASSERT_GE(lines.size(), 4u);
+  EXPECT_EQ(lines.front()["info"]["version"]["PROT"], "SCIP 2.0");
+  for (std::size_t k = 1; k + 1 < lines.size(); ++k)
+    EXPECT_EQ(lines[k]["scan"]["ranges_mm"].size(), 682u) << k;
+  EXPECT_EQ(lines.back()["stats"]["scans"].get<std::size_t>(), lines.size() - 2);
+}
+
+TEST(UrgCliTest, RunOnTheEmulatedHeadReportsFramesScansAndFaults) {
+  const std::string small = "run --head emulated --frames 4 --max-frames 4 --sweep-every 2 "
+                            "--sweep-lines 3 --json";
+  const Result r = run(small);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["tilt_scans"], 2);
+  EXPECT_EQ(j["scans"], 6);
+  EXPECT_TRUE(j["faults"].empty());
+  EXPECT_TRUE(j["detections"].is_array());
+
+  // A board that goes silent during the first sweep: the run stops, says why, exit 1, and
+  // the broken sweep is not counted.
+  const Result silent = run(small + " --motor-faults silent=30");
+  EXPECT_EQ(silent.exit_code, 1);
+  const nlohmann::json s = nlohmann::json::parse(silent.out);
+  EXPECT_EQ(s["tilt_scans"], 0);
+  EXPECT_EQ(s["scans"], 0);
+  ASSERT_FALSE(s["faults"].empty());
+  EXPECT_EQ(s["faults"].back()["source"], "motor");
+  EXPECT_EQ(s["faults"].back()["recovered"], false);
+
+  EXPECT_EQ(run("run --head hw").exit_code, 2);  // hw needs --config
+  EXPECT_EQ(run("run --head emulated --motor-faults nope=1").exit_code, 2);
 }
 
 TEST(UrgCliTest, BadArgumentsAndMissingDevices) {
