@@ -90,3 +90,10 @@ cameras:
       rows: 1
       cols: 5
       data: [0.0, 0.0, 0.0, 0.0, 0.0]
+
+hardware:                                 # the real head's devices (osr run --head hw; docs/hardware.md)
+  left_camera: /dev/video0                # V4L2 device, video file or image folder
+  right_camera: /dev/video2               # (a UVC camera often has a second, metadata node)
+  urg: /dev/ttyACM0                       # the URG-04LX (CDC-ACM)
+  motors: /dev/ttyUSB0                    # the stepper board (stepper line protocol)
+  motor_baud: 115200

@@ -110,8 +110,8 @@ TEST(UrgCliTest, UnlimitedStreamPrintsEachScanAsItArrives) {
   ASSERT_EQ(path.rfind("/dev/pts/", 0), 0u) << path;
   // ^C after a second: what arrived is already printed, one JSON object per line, and the
   // stream ends cleanly with the driver's figures.
-  const Result r =
-      run_program("timeout --preserve-status -s INT 1.5 ", "urg --device " + path + " --scans 0 --json");
+  const Result r = run_program("timeout --preserve-status -s INT 1.5 ",
+                               "urg --device " + path + " --scans 0 --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::vector<nlohmann::json> lines;
   std::size_t start = 0, end;
@@ -127,8 +127,9 @@ TEST(UrgCliTest, UnlimitedStreamPrintsEachScanAsItArrives) {
 }
 
 TEST(UrgCliTest, RunOnTheEmulatedHeadReportsFramesScansAndFaults) {
-  const std::string small = "run --head emulated --frames 4 --max-frames 4 --sweep-every 2 "
-                            "--sweep-lines 3 --json";
+  const std::string small =
+      "run --head emulated --frames 4 --max-frames 4 --sweep-every 2 "
+      "--sweep-lines 3 --json";
   const Result r = run(small);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);

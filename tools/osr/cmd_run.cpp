@@ -56,7 +56,8 @@ head::HeadRunReport run_session(head::HardwareHead& head, const RunCliOptions& o
 
 std::unique_ptr<head::HardwareHead> open_hardware(const RunCliOptions& o) {
   if (o.geometry.config.empty())
-    throw CLI::ValidationError("--config", "--head hw needs the head's config (its hardware: section)");
+    throw CLI::ValidationError("--config",
+                               "--head hw needs the head's config (its hardware: section)");
   const geometry::HeadGeometry geometry = o.geometry.load_head();
   const io::HardwareConfig hw = io::load_hardware_config(o.geometry.config);
   head::SerialMotorOptions motor;
@@ -64,9 +65,9 @@ std::unique_ptr<head::HardwareHead> open_hardware(const RunCliOptions& o) {
   motor.baud = hw.motor_baud;
   lrf::UrgDriverOptions urg;
   urg.device = hw.urg;
-  auto cameras = std::make_unique<head::StereoCamera>(
-      std::make_unique<head::VideoCamera>(hw.left_camera),
-      std::make_unique<head::VideoCamera>(hw.right_camera));
+  auto cameras =
+      std::make_unique<head::StereoCamera>(std::make_unique<head::VideoCamera>(hw.left_camera),
+                                           std::make_unique<head::VideoCamera>(hw.right_camera));
   return std::make_unique<head::HardwareHead>(geometry, std::move(cameras),
                                               std::make_unique<head::SerialMotorController>(motor),
                                               std::make_unique<lrf::UrgDriver>(urg));
@@ -120,7 +121,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--max-seconds", o->max_seconds, "stop after this many seconds")
       ->check(CLI::Range(0.001, 1e6))
       ->capture_default_str();
-  cmd->add_option("--max-frames", o->max_frames, "stop after this many stereo frames (0 = no limit)")
+  cmd->add_option("--max-frames", o->max_frames,
+                  "stop after this many stereo frames (0 = no limit)")
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--sweep-every", o->sweep_every, "a tilt sweep after every N frames (0 = none)")

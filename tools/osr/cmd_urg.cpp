@@ -39,8 +39,8 @@ extern "C" void on_urg_signal(int) { g_urg_stop = true; }
 
 nlohmann::json urg_scan_json(const lrf::Scan& s) {
   const double host = std::chrono::duration<double>(s.host_time.time_since_epoch()).count();
-  return {{"timestamp", s.device_time_ms}, {"host_time_s", host},
-          {"first_step", s.first_step},    {"last_step", s.last_step},
+  return {{"timestamp", s.device_time_ms},  {"host_time_s", host},
+          {"first_step", s.first_step},     {"last_step", s.last_step},
           {"error_codes", s.error_count()}, {"ranges_mm", s.ranges_mm}};
 }
 
@@ -102,7 +102,8 @@ void run(const UrgOptions& o) {
   const lrf::DeviceInfo& info = driver.info();
   if (o.csv) print_csv_header(info.parameters);
   if (!o.json && !o.csv) print_info_text(o, info);
-  if (json_lines) std::printf("%s\n", nlohmann::json{{"info", urg_info_json(o, info)}}.dump().c_str());
+  if (json_lines)
+    std::printf("%s\n", nlohmann::json{{"info", urg_info_json(o, info)}}.dump().c_str());
   std::fflush(stdout);
   nlohmann::json kept = nlohmann::json::array();  // a counted --json's scans
   std::size_t received = 0;

@@ -29,8 +29,8 @@ nlohmann::json to_json(const head::HeadRunReport& r) {
   for (const head::RunDetection& d : r.detections)
     detections.push_back(
         {{"frame", d.frame}, {"box", {d.box.x, d.box.y, d.box.width, d.box.height}}});
-  return {{"frames", r.frames},         {"scans", r.scans},           {"tilt_scans", r.tilt_scans},
-          {"faults", faults},           {"detections", detections}, {"stopped_by", r.stopped_by}};
+  return {{"frames", r.frames}, {"scans", r.scans},         {"tilt_scans", r.tilt_scans},
+          {"faults", faults},   {"detections", detections}, {"stopped_by", r.stopped_by}};
 }
 
 }  // namespace osr::eval

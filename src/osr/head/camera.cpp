@@ -23,7 +23,8 @@ int device_index(const std::string& source) {
 
 bool is_image_name(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" ||
          ext == ".tif" || ext == ".tiff";
 }
@@ -54,8 +55,8 @@ bool VideoCamera::open(std::string* why) {
     return !images_.empty();
   }
   const int index = device_index(source_);
-  const bool ok = index >= 0 ? capture_->capture.open(index, cv::CAP_V4L2)
-                             : capture_->capture.open(source_);
+  const bool ok =
+      index >= 0 ? capture_->capture.open(index, cv::CAP_V4L2) : capture_->capture.open(source_);
   if (!ok || !capture_->capture.isOpened()) *why = source_ + ": OpenCV cannot open it";
   return ok && capture_->capture.isOpened();
 }

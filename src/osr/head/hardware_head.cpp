@@ -76,14 +76,15 @@ std::optional<Duration> HardwareHead::move_to(const geometry::MotorAngles& targe
   for (int attempt = 1;; ++attempt) {
     motors_->move_to(goal);
     const Clock::time_point deadline =
-        Clock::now() + std::chrono::microseconds(static_cast<long long>(options_.move_timeout_s * 1e6));
+        Clock::now() +
+        std::chrono::microseconds(static_cast<long long>(options_.move_timeout_s * 1e6));
     MotorState s = motors_->state();
     while (s.moving) {
       if (Clock::now() > deadline) {
         motors_->stop();
-        throw HardwareFault(FaultSource::kMotor,
-                            "still moving after " + std::to_string(options_.move_timeout_s) +
-                                " s towards " + pulses_text(goal));
+        throw HardwareFault(FaultSource::kMotor, "still moving after " +
+                                                     std::to_string(options_.move_timeout_s) +
+                                                     " s towards " + pulses_text(goal));
       }
       std::this_thread::sleep_for(
           std::chrono::microseconds(static_cast<long long>(options_.poll_s * 1e6)));
@@ -91,8 +92,8 @@ std::optional<Duration> HardwareHead::move_to(const geometry::MotorAngles& targe
     }
     pulses_ = s.pulses;
     if (same(s.pulses, goal)) return Clock::now() - start;
-    const std::string lost = "lost steps: stopped at " + pulses_text(s.pulses) + ", wanted " +
-                             pulses_text(goal);
+    const std::string lost =
+        "lost steps: stopped at " + pulses_text(s.pulses) + ", wanted " + pulses_text(goal);
     if (attempt >= options_.move_tries) throw HardwareFault(FaultSource::kMotor, lost);
     record({FaultSource::kMotor, lost + "; moving again", true});
   }

@@ -9,8 +9,8 @@ std::string HeadRunOptions::validate() const {
   return sweep.validate();
 }
 
-HeadRunReport run_head(SensorHead& head, const HeadRunOptions& options,
-                       const FrameDetector& detect, const SweepHandler& on_sweep) {
+HeadRunReport run_head(SensorHead& head, const HeadRunOptions& options, const FrameDetector& detect,
+                       const SweepHandler& on_sweep) {
   require_valid(options, "run_head");
   HeadRunReport report;
   const Duration start = head.now();

@@ -15,14 +15,14 @@
 namespace osr::head {
 
 struct RunDetection {
-  int frame = 0;     // index of the stereo frame
-  cv::Rect2d box;    // in the left image, pixels
+  int frame = 0;   // index of the stereo frame
+  cv::Rect2d box;  // in the left image, pixels
 };
 
 struct HeadRunOptions {
-  double max_seconds = 5.0;  // s on the head's clock; the run also ends at the input's end
-  int max_frames = 0;        // 0 = no limit
-  int frames_per_sweep = 10; // a tilt sweep after every N frames (0 = no sweeps)
+  double max_seconds = 5.0;   // s on the head's clock; the run also ends at the input's end
+  int max_frames = 0;         // 0 = no limit
+  int frames_per_sweep = 10;  // a tilt sweep after every N frames (0 = no sweeps)
   TiltSweep sweep{0.0, 0.6981317, 20};
   std::string validate() const;
 };

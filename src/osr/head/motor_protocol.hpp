@@ -28,8 +28,8 @@ enum class CommandKind {
 
 struct Command {
   CommandKind kind = CommandKind::kVersion;
-  Axis axis = Axis::kPan;    // all but VERSION and STOP
-  std::int64_t pulses = 0;   // MOVE
+  Axis axis = Axis::kPan;   // all but VERSION and STOP
+  std::int64_t pulses = 0;  // MOVE
 };
 
 // The board's error codes (ERR <code> <text>).
@@ -54,8 +54,8 @@ enum class ReplyKind {
 struct Reply {
   ReplyKind kind = ReplyKind::kOk;
   Axis axis = Axis::kPan;
-  std::int64_t pulses = 0;  // POS
-  bool moving = false;      // POS
+  std::int64_t pulses = 0;                      // POS
+  bool moving = false;                          // POS
   std::int64_t min_pulses = 0, max_pulses = 0;  // LIMITS
   int error = 0;                                // ERR code
   std::string text;                             // VERSION / ERR text

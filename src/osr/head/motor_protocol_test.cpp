@@ -16,13 +16,11 @@ using motor::CommandKind;
 using motor::ReplyKind;
 
 TEST(MotorProtocol, CommandsRoundTrip) {
-  const Command commands[] = {{CommandKind::kMove, Axis::kTilt, -1234},
-                              {CommandKind::kMove, Axis::kPan, 0},
-                              {CommandKind::kPosition, Axis::kRoll, 0},
-                              {CommandKind::kHome, Axis::kPan, 0},
-                              {CommandKind::kLimits, Axis::kTilt, 0},
-                              {CommandKind::kStop, Axis::kPan, 0},
-                              {CommandKind::kVersion, Axis::kPan, 0}};
+  const Command commands[] = {
+      {CommandKind::kMove, Axis::kTilt, -1234}, {CommandKind::kMove, Axis::kPan, 0},
+      {CommandKind::kPosition, Axis::kRoll, 0}, {CommandKind::kHome, Axis::kPan, 0},
+      {CommandKind::kLimits, Axis::kTilt, 0},   {CommandKind::kStop, Axis::kPan, 0},
+      {CommandKind::kVersion, Axis::kPan, 0}};
   for (const Command& c : commands) {
     std::string line = motor::encode(c);
     ASSERT_EQ(line.back(), '\n');
@@ -41,10 +39,14 @@ TEST(MotorProtocol, CommandsRoundTrip) {
 
 TEST(MotorProtocol, BadCommandsGetTheirErrorCode) {
   const std::pair<const char*, motor::ErrorCode> cases[] = {
-      {"WALK T 3", motor::ErrorCode::kUnknownCommand}, {"MOVE Q 3", motor::ErrorCode::kBadAxis},
-      {"MOVE T", motor::ErrorCode::kBadNumber},       {"MOVE T 3x", motor::ErrorCode::kBadNumber},
-      {"MOVE T +3", motor::ErrorCode::kBadNumber},    {"MOVE  T 3", motor::ErrorCode::kBadAxis},
-      {"POS", motor::ErrorCode::kBadAxis},            {"STOP now", motor::ErrorCode::kUnknownCommand},
+      {"WALK T 3", motor::ErrorCode::kUnknownCommand},
+      {"MOVE Q 3", motor::ErrorCode::kBadAxis},
+      {"MOVE T", motor::ErrorCode::kBadNumber},
+      {"MOVE T 3x", motor::ErrorCode::kBadNumber},
+      {"MOVE T +3", motor::ErrorCode::kBadNumber},
+      {"MOVE  T 3", motor::ErrorCode::kBadAxis},
+      {"POS", motor::ErrorCode::kBadAxis},
+      {"STOP now", motor::ErrorCode::kUnknownCommand},
       {"MOVE T 99999999999999", motor::ErrorCode::kBadNumber}};
   for (const auto& [line, expected] : cases) {
     motor::ErrorCode code{};
@@ -83,9 +85,12 @@ TEST(MotorProtocol, RepliesRoundTripAndGarbageIsRefused) {
     EXPECT_FALSE(motor::parse_reply(garbage, &why)) << garbage;
     EXPECT_FALSE(why.empty());
   }
-  EXPECT_TRUE(motor::answers({CommandKind::kPosition, Axis::kTilt, 0}, *motor::parse_reply("POS T 1 IDLE", &why)));
-  EXPECT_FALSE(motor::answers({CommandKind::kPosition, Axis::kPan, 0}, *motor::parse_reply("POS T 1 IDLE", &why)));
-  EXPECT_FALSE(motor::answers({CommandKind::kPosition, Axis::kPan, 0}, *motor::parse_reply("OK", &why)));
+  EXPECT_TRUE(motor::answers({CommandKind::kPosition, Axis::kTilt, 0},
+                             *motor::parse_reply("POS T 1 IDLE", &why)));
+  EXPECT_FALSE(motor::answers({CommandKind::kPosition, Axis::kPan, 0},
+                              *motor::parse_reply("POS T 1 IDLE", &why)));
+  EXPECT_FALSE(
+      motor::answers({CommandKind::kPosition, Axis::kPan, 0}, *motor::parse_reply("OK", &why)));
 }
 
 // A board behind the transport seam: each written line goes to `answer`, whose text is what
@@ -129,8 +134,9 @@ ControllerWithBoard make_controller(std::function<std::string(const std::string&
   SerialMotorOptions o;
   o.device = "scripted";
   o.reply_timeout_s = 0.01;
-  out.controller = std::make_unique<SerialMotorController>(
-      o, [&board](std::string*) { return std::unique_ptr<lrf::SerialTransport>(std::move(board)); });
+  out.controller = std::make_unique<SerialMotorController>(o, [&board](std::string*) {
+    return std::unique_ptr<lrf::SerialTransport>(std::move(board));
+  });
   return out;
 }
 
@@ -138,9 +144,9 @@ TEST(SerialMotorController, RetriesLostAndGarbledRepliesThenGivesUp) {
   int calls = 0;
   auto c = make_controller([&](const std::string& line) -> std::string {
     ++calls;
-    if (calls == 1) return "";                     // lost
-    if (calls == 2) return "\x7fgarbage\n";        // garbled
-    if (calls == 3) return "POS P 5 IDLE\nOK\n";   // a stale line first, then the answer
+    if (calls == 1) return "";                    // lost
+    if (calls == 2) return "\x7fgarbage\n";       // garbled
+    if (calls == 3) return "POS P 5 IDLE\nOK\n";  // a stale line first, then the answer
     return line.rfind("POS", 0) == 0 ? "POS " + line.substr(4) + " 9 IDLE\n" : "OK\n";
   });
   std::vector<FaultReport> faults;

@@ -89,10 +89,9 @@ motor::Reply SerialMotorController::transact(const motor::Command& command) {
       }
       if (!motor::answers(command, *reply)) continue;
       if (reply->kind == motor::ReplyKind::kError)
-        throw HardwareFault(FaultSource::kMotor, port_->name() + ": '" + command_text(command) +
-                                                     "' refused: ERR " +
-                                                     std::to_string(reply->error) + " " +
-                                                     reply->text);
+        throw HardwareFault(FaultSource::kMotor,
+                            port_->name() + ": '" + command_text(command) + "' refused: ERR " +
+                                std::to_string(reply->error) + " " + reply->text);
       return *reply;
     }
   }
@@ -103,8 +102,7 @@ motor::Reply SerialMotorController::transact(const motor::Command& command) {
 
 void SerialMotorController::move_to(const geometry::MotorPulses& target) {
   const std::int64_t counts[] = {target.pan, target.tilt, target.roll};
-  for (int k = 0; k < 3; ++k)
-    transact({motor::CommandKind::kMove, motor::kAxes[k], counts[k]});
+  for (int k = 0; k < 3; ++k) transact({motor::CommandKind::kMove, motor::kAxes[k], counts[k]});
 }
 
 MotorState SerialMotorController::state() {

@@ -47,8 +47,7 @@ std::string StereoCamera::try_grab(StereoGrab& out) {
     same_[k] = same_bytes(*images[k], previous_[k]) ? same_[k] + 1 : 0;
     previous_[k] = images[k]->clone();
     if (same_[k] + 1 >= options_.frozen_frames)
-      frozen = cams[k]->name() + ": frozen (" + std::to_string(same_[k] + 1) +
-               " identical frames)";
+      frozen = cams[k]->name() + ": frozen (" + std::to_string(same_[k] + 1) + " identical frames)";
   }
   return frozen;
 }

@@ -16,13 +16,14 @@ namespace osr::head {
 
 struct StereoCameraOptions {
   int frozen_frames = 5;  // identical frames in a row that mean a frozen camera (≥ 2)
-  int max_reopens = 3;    // re-opens in a row, without frozen_frames good frames between, before giving up
+  int max_reopens =
+      3;  // re-opens in a row, without frozen_frames good frames between, before giving up
   std::string validate() const;
 };
 
 struct StereoGrab {
-  cv::Mat left, right;                          // CV_8UC3
-  std::chrono::steady_clock::time_point time;   // when both were latched
+  cv::Mat left, right;                         // CV_8UC3
+  std::chrono::steady_clock::time_point time;  // when both were latched
 };
 
 class StereoCamera {

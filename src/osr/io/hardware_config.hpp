@@ -8,7 +8,7 @@
 namespace osr::io {
 
 struct HardwareConfig {
-  std::string left_camera;   // /dev/videoN, a video file or an image folder
+  std::string left_camera;  // /dev/videoN, a video file or an image folder
   std::string right_camera;
   std::string urg = "/dev/ttyACM0";     // the URG-04LX's port
   std::string motors = "/dev/ttyUSB0";  // the stepper board's port

@@ -97,10 +97,9 @@ EmulatedHardware::EmulatedHardware(const geometry::HeadGeometry& geometry,
   }
 
   // The URG-04LX and the stepper board, each on its pty, served by its own thread.
-  ranges_ = std::make_unique<SimulatedSceneSource>(sim::make_named_scene(options_.scene,
-                                                                         options_.seed),
-                                                   geometry_.kinematics, geometry::MotorAngles{},
-                                                   sim::UrgErrorModel{}, options_.seed);
+  ranges_ = std::make_unique<SimulatedSceneSource>(
+      sim::make_named_scene(options_.scene, options_.seed), geometry_.kinematics,
+      geometry::MotorAngles{}, sim::UrgErrorModel{}, options_.seed);
   PtyEmulatorOptions urg_options;
   urg_options.scan_period_s = options_.urg_period_s;
   urg_options.max_log = 0;
@@ -135,9 +134,9 @@ std::unique_ptr<head::HardwareHead> EmulatedHardware::make_head() const {
   auto cameras = std::make_unique<head::StereoCamera>(std::make_unique<head::VideoCamera>(left_),
                                                       std::make_unique<head::VideoCamera>(right_),
                                                       options_.cameras);
-  return std::make_unique<head::HardwareHead>(
-      geometry_, std::move(cameras), std::make_unique<head::SerialMotorController>(motor),
-      std::make_unique<lrf::UrgDriver>(urg), options_.head);
+  return std::make_unique<head::HardwareHead>(geometry_, std::move(cameras),
+                                              std::make_unique<head::SerialMotorController>(motor),
+                                              std::make_unique<lrf::UrgDriver>(urg), options_.head);
 }
 
 }  // namespace osr::urg_emulator

@@ -27,8 +27,8 @@ struct EmulatedHeadOptions {
   double motor_pulses_per_s = 40000;  // the board's pulse rate
   MotorFaults motor_faults;
   int camera_freeze_at = 0;  // 0 = never; else the right camera repeats frame N from frame N on
-  head::SerialMotorOptions motor;     // device is set to the emulator's pty
-  lrf::UrgDriverOptions urg;          // device is set to the emulator's pty
+  head::SerialMotorOptions motor;  // device is set to the emulator's pty
+  lrf::UrgDriverOptions urg;       // device is set to the emulator's pty
   head::StereoCameraOptions cameras;
   head::HardwareHeadOptions head;
   std::string validate() const;

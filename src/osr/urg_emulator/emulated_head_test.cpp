@@ -79,8 +79,8 @@ TEST(EmulatedHead, MotorThatStopsAnsweringMidSweepEndsTheRunCleanly) {
   EmulatedHardware hw(geometry::HeadGeometry{}, o);
   auto head = hw.make_head();
   int sweeps_handed_on = 0;
-  const head::HeadRunReport r = head::run_head(*head, run_options(6, 2), {},
-                                               [&](const lrf::RawTiltScan&) { ++sweeps_handed_on; });
+  const head::HeadRunReport r = head::run_head(
+      *head, run_options(6, 2), {}, [&](const lrf::RawTiltScan&) { ++sweeps_handed_on; });
   EXPECT_EQ(r.frames, 2);
   EXPECT_EQ(r.tilt_scans, 0);  // the broken sweep is dropped whole
   EXPECT_EQ(r.scans, 0);
@@ -102,7 +102,7 @@ TEST(EmulatedHead, LostStepsAreMovedAgainThenReported) {
 
 TEST(EmulatedHead, FrozenCameraIsReportedAndThePairReopened) {
   EmulatedHeadOptions o = fast_options();
-  o.camera_freeze_at = 2;   // the right camera repeats frame 2 from frame 2 on
+  o.camera_freeze_at = 2;  // the right camera repeats frame 2 from frame 2 on
   o.cameras.frozen_frames = 3;
   EmulatedHardware hw(geometry::HeadGeometry{}, o);
   auto head = hw.make_head();

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "osr/core/error.hpp"
+#include "osr/urg_emulator/detail/fault_list.hpp"
 #include "osr/urg_emulator/pty.hpp"
 
 namespace osr::urg_emulator {
@@ -26,14 +27,6 @@ void sleep_s(double s, const std::atomic<bool>& stop) {
   const Clock::time_point until =
       Clock::now() + std::chrono::microseconds(static_cast<long long>(s * 1e6));
   while (!stop && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-}
-
-bool parse_number(std::string_view s, double& v) {
-  const std::string text(s);
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && errno == 0 && std::isfinite(v);
 }
 
 }  // namespace
@@ -56,19 +49,7 @@ bool FaultOptions::any() const {
 
 FaultOptions parse_faults(std::string_view text, std::string* error) {
   FaultOptions f;
-  error->clear();
-  if (text.empty() || text == "none") return f;
-  while (!text.empty()) {
-    const std::size_t comma = text.find(',');
-    const std::string_view item = text.substr(0, comma);
-    text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
-    const std::size_t eq = item.find('=');
-    double v = 0;
-    if (eq == std::string_view::npos || !parse_number(item.substr(eq + 1), v)) {
-      *error = "fault '" + std::string(item) + "' is not NAME=NUMBER";
-      return f;
-    }
-    const std::string_view name = item.substr(0, eq);
+  const auto set = [&f](std::string_view name, double v) {
     if (name == "checksum")
       f.checksum_error_rate = v;
     else if (name == "drop")
@@ -83,13 +64,13 @@ FaultOptions parse_faults(std::string_view text, std::string* error) {
       f.stall_after_scans = static_cast<int>(v);
     else if (name == "stall_s")
       f.stall_s = v;
-    else {
-      *error = "unknown fault '" + std::string(name) +
-               "' (checksum, drop, hangup, hangup_s, slow, stall, stall_s)";
-      return f;
-    }
-  }
-  *error = f.validate();
+    else
+      return false;
+    return true;
+  };
+  detail::parse_fault_list(text, "fault", "checksum, drop, hangup, hangup_s, slow, stall, stall_s",
+                           set, error);
+  if (error->empty()) *error = f.validate();
   return f;
 }
 
@@ -125,7 +106,8 @@ void PtyEmulator::open_pty() {
   if (!options_.link.empty()) {
     const std::string tmp = options_.link + ".new";
     ::unlink(tmp.c_str());
-    if (::symlink(name.c_str(), tmp.c_str()) != 0 || ::rename(tmp.c_str(), options_.link.c_str()) != 0)
+    if (::symlink(name.c_str(), tmp.c_str()) != 0 ||
+        ::rename(tmp.c_str(), options_.link.c_str()) != 0)
       throw osr::Error(options_.link + ": cannot link: " + std::strerror(errno));
   }
 }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "osr/core/error.hpp"
+#include "osr/urg_emulator/detail/fault_list.hpp"
 
 namespace osr::urg_emulator {
 
@@ -13,14 +14,6 @@ namespace motor = head::motor;
 namespace {
 
 std::size_t index(motor::Axis axis) { return static_cast<std::size_t>(axis); }
-
-bool parse_number(std::string_view s, double& v) {
-  const std::string text(s);
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && errno == 0 && std::isfinite(v);
-}
 
 }  // namespace
 
@@ -38,19 +31,7 @@ bool MotorFaults::any() const {
 
 MotorFaults parse_motor_faults(std::string_view text, std::string* error) {
   MotorFaults f;
-  error->clear();
-  if (text.empty() || text == "none") return f;
-  while (!text.empty()) {
-    const std::size_t comma = text.find(',');
-    const std::string_view item = text.substr(0, comma);
-    text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
-    const std::size_t eq = item.find('=');
-    double v = 0;
-    if (eq == std::string_view::npos || !parse_number(item.substr(eq + 1), v)) {
-      *error = "motor fault '" + std::string(item) + "' is not NAME=NUMBER";
-      return f;
-    }
-    const std::string_view name = item.substr(0, eq);
+  const auto set = [&f](std::string_view name, double v) {
     if (name == "silent")
       f.silent_after = static_cast<int>(v);
     else if (name == "garbage")
@@ -59,12 +40,12 @@ MotorFaults parse_motor_faults(std::string_view text, std::string* error) {
       f.drop_rate = v;
     else if (name == "lost")
       f.lost_steps = static_cast<int>(v);
-    else {
-      *error = "unknown motor fault '" + std::string(name) + "' (silent, garbage, drop, lost)";
-      return f;
-    }
-  }
-  *error = f.validate();
+    else
+      return false;
+    return true;
+  };
+  detail::parse_fault_list(text, "motor fault", "silent, garbage, drop, lost", set, error);
+  if (error->empty()) *error = f.validate();
   return f;
 }
 
@@ -96,7 +77,8 @@ void StepperBoard::start_move(motor::Axis axis, std::int64_t to, double now_s) {
   Motion& m = axes_[index(axis)];
   const std::int64_t from = position(axis, now_s);
   // Lost steps: the move ends short by that many pulses (never past its start).
-  const std::int64_t lost = std::min<std::int64_t>(options_.faults.lost_steps, std::llabs(to - from));
+  const std::int64_t lost =
+      std::min<std::int64_t>(options_.faults.lost_steps, std::llabs(to - from));
   m = {from, to >= from ? to - lost : to + lost, now_s};
 }
 

@@ -16,10 +16,10 @@
 namespace osr::urg_emulator {
 
 struct MotorFaults {
-  int silent_after = 0;      // 0 = never; else no reply at all after this many commands
-  double garbage_rate = 0;   // probability that a reply is replaced by noise
-  double drop_rate = 0;      // probability that a reply is lost
-  int lost_steps = 0;        // pulses every move ends short of its target
+  int silent_after = 0;     // 0 = never; else no reply at all after this many commands
+  double garbage_rate = 0;  // probability that a reply is replaced by noise
+  double drop_rate = 0;     // probability that a reply is lost
+  int lost_steps = 0;       // pulses every move ends short of its target
   std::string validate() const;
   bool any() const;
 };
@@ -32,10 +32,10 @@ struct AxisLimits {
 };
 
 struct StepperBoardOptions {
-  double pulses_per_s = 40000;            // every axis's constant rate
-  std::array<AxisLimits, 3> limits;       // pan, tilt, roll
+  double pulses_per_s = 40000;       // every axis's constant rate
+  std::array<AxisLimits, 3> limits;  // pan, tilt, roll
   MotorFaults faults;
-  std::uint64_t seed = 1;                 // of the random faults
+  std::uint64_t seed = 1;  // of the random faults
   std::string validate() const;
 };
 

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <thread>
 
-#include "osr/urg_emulator/motor_emulator.hpp"
 #include "osr/head/serial_motor_controller.hpp"
+#include "osr/urg_emulator/motor_emulator.hpp"
 
 namespace osr::urg_emulator {
 namespace {

@@ -28,7 +28,8 @@ void UrgProtocol::power_on(double now_s) {
 }
 
 std::uint32_t UrgProtocol::timer_ms(double t_s) const {
-  const double ms = std::floor((t_s - timer_zero_s_) * 1000.0);
+  // A nanosecond of slack: a scan time computed as zero + k·period lands on its millisecond.
+  const double ms = std::floor((t_s - timer_zero_s_) * 1000.0 + 1e-6);
   return static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::max(0.0, ms)) & 0xFFFFFF);
 }
 
@@ -172,13 +173,13 @@ struct UrgProtocol::CommandHandlers {
   // due_frames), or 10 at once when the laser is off.
   std::string one_scan(const scip::ScanRequest& request) const {
     if (!device.laser_on_) return status("10");
-    const double t = device.streaming_ ? std::max(now_s, device.next_scan_s_)
-                                       : device.next_scan_start(now_s);
+    const double t =
+        device.streaming_ ? std::max(now_s, device.next_scan_s_) : device.next_scan_start(now_s);
     SentScan s = device.make_scan(t, request, echo, "00");
     ++device.scan_index_;
     // The data is whole when the mirror has passed the request's last step.
-    const double done = t + device.period_s_ * (request.end_step + 1) /
-                                std::max(1, device.urg_.angular_resolution);
+    const double done =
+        t + device.period_s_ * (request.end_step + 1) / std::max(1, device.urg_.angular_resolution);
     device.pending_.push_back({done, std::move(s)});
     return {};
   }
