@@ -96,6 +96,10 @@ void run(const UrgOptions& o) {
   driver.set_event_handler([](const lrf::DriverEvent& e) {
     std::fprintf(stderr, "osr urg: %s: %s\n", lrf::to_string(e.kind), e.detail.c_str());
   });
+  if (o.scans == 0) {  // ^C ends an unlimited stream cleanly, from the start on
+    std::signal(SIGINT, on_urg_signal);
+    std::signal(SIGTERM, on_urg_signal);
+  }
   const bool json_lines = o.json && o.scans == 0;
   const bool one_json = o.json && !json_lines;
   driver.connect();
@@ -126,10 +130,6 @@ void run(const UrgOptions& o) {
       for (int k = 0; (o.scans == 0 || k < o.scans) && !g_urg_stop; ++k)
         on_scan(driver.single_scan());
     } else {
-      if (o.scans == 0) {
-        std::signal(SIGINT, on_urg_signal);
-        std::signal(SIGTERM, on_urg_signal);
-      }
       driver.stream({}, static_cast<std::size_t>(o.scans), on_scan);
     }
   } catch (const lrf::DeviceError& e) {
