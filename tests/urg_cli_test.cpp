@@ -141,7 +141,7 @@ TEST(UrgCliTest, RunOnTheEmulatedHeadReportsFramesScansAndFaults) {
 
   // A board that goes silent during the first sweep: the run stops, says why, exit 1, and
   // the broken sweep is not counted.
-  const Result silent = run(small + " --motor-faults silent=30");
+  const Result silent = run(small + " --motor-faults silent=20");
   EXPECT_EQ(silent.exit_code, 1);
   const nlohmann::json s = nlohmann::json::parse(silent.out);
   EXPECT_EQ(s["tilt_scans"], 0);

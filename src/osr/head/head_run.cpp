@@ -32,10 +32,10 @@ HeadRunReport run_head(SensorHead& head, const HeadRunOptions& options, const Fr
       ++report.frames;
       if (options.frames_per_sweep > 0 && report.frames % options.frames_per_sweep == 0) {
         const lrf::RawTiltScan sweep = tilt_scan(head, options.sweep);
-        head.move_to(home);
         report.scans += static_cast<int>(sweep.lines.size());
         ++report.tilt_scans;
         if (on_sweep) on_sweep(sweep);
+        head.move_to(home);  // back to where the cameras looked (a fault here keeps the sweep)
       }
     }
   } catch (const EndOfInput& e) {

@@ -75,7 +75,7 @@ TEST(EmulatedHead, GrabsFramesAndTakesTiltScansAtTheCommandedAngles) {
 
 TEST(EmulatedHead, MotorThatStopsAnsweringMidSweepEndsTheRunCleanly) {
   EmulatedHeadOptions o = fast_options();
-  o.motor_faults.silent_after = 30;  // the constructor's 3 polls, then well into the first sweep
+  o.motor_faults.silent_after = 30;  // 3 polls at the start; a line takes 9 or more commands
   EmulatedHardware hw(geometry::HeadGeometry{}, o);
   auto head = hw.make_head();
   int sweeps_handed_on = 0;
