@@ -8,5 +8,5 @@ target_sources(osr_head PRIVATE camera.cpp hardware_fault.cpp hardware_head.cpp 
                motor_protocol.cpp serial_motor_controller.cpp stereo_camera.cpp)
 target_link_libraries(osr_head PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc)
 
-osr_add_test(head_test SOURCES sensor_head_test.cpp motor_protocol_test.cpp
+osr_add_test(head_test SOURCES sensor_head_test.cpp motor_protocol_test.cpp head_bad_options_test.cpp
              stereo_camera_test.cpp DEPS osr_head)

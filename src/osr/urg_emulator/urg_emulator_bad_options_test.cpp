@@ -9,8 +9,10 @@
 #include "osr/core/error.hpp"
 #include "osr/sim/scene.hpp"
 #include "osr/synthetic/synthetic_room.hpp"
+#include "osr/urg_emulator/emulated_head.hpp"
 #include "osr/urg_emulator/pty_emulator.hpp"
 #include "osr/urg_emulator/simulated_scene_source.hpp"
+#include "osr/urg_emulator/stepper_board.hpp"
 #include "osr/urg_emulator/urg_protocol.hpp"
 
 namespace osr::urg_emulator {
@@ -55,6 +57,21 @@ TEST(UrgEmulatorBadOptionsTest, SimulatedSceneSourceWithABadModelIsInvalidOption
   geometry::HeadKinematics head;
   head.roll.microsteps = 0;
   EXPECT_THROW(SimulatedSceneSource(sim::make_named_scene("empty", 1), head, {}), InvalidOptions);
+}
+
+TEST(UrgEmulatorBadOptionsTest, StepperBoardAndEmulatedHardwareWithBadOptions) {
+  StepperBoardOptions board;
+  board.limits[1] = {10, -10};
+  EXPECT_THROW(StepperBoard{board}, InvalidOptions);
+  board = {};
+  board.faults.garbage_rate = kNaN;
+  EXPECT_THROW(StepperBoard{board}, InvalidOptions);
+  EmulatedHeadOptions head;
+  head.scene = "moon";  // checked before anything is rendered or opened
+  EXPECT_THROW(EmulatedHardware(geometry::HeadGeometry{}, head), InvalidOptions);
+  head = {};
+  head.cameras.max_reopens = -1;
+  EXPECT_THROW(EmulatedHardware(geometry::HeadGeometry{}, head), InvalidOptions);
 }
 
 }  // namespace
