@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
 #ifdef OSR_HAVE_ROS
   osr::tools::add_ros_commands(app);
 #endif
+  osr::tools::add_run_command(app);
   CLI::App* eval = app.add_subcommand("eval", "Measure a method against ground truth");
   eval->require_subcommand(1);
   osr::tools::add_eval_detect_command(*eval);
