@@ -13,7 +13,7 @@
 namespace osr::io {
 namespace {
 
-constexpr char kMagic[8] = {'O', 'S', 'R', 'C', 'A', 'S', 'C', 'D'};
+constexpr char kCascadeMagic[8] = {'O', 'S', 'R', 'C', 'A', 'S', 'C', 'D'};
 constexpr char kEigenMagic[8] = {'O', 'S', 'R', 'E', 'I', 'G', 'E', 'N'};
 constexpr size_t kHeader = 8 + 4 + 8;
 constexpr std::uint64_t kMaxBody = 1ull << 31;
@@ -68,7 +68,7 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
 
 std::string model_file_method(const std::string& path) {
   const std::string bytes = read_all(path);
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kMagic, 8) == 0) return "cascade";
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kCascadeMagic, 8) == 0) return "cascade";
   if (bytes.size() >= 8 && std::memcmp(bytes.data(), kEigenMagic, 8) == 0) return "eigenspace";
   return "";
 }
@@ -77,7 +77,7 @@ std::string encode_cascade_model(const vision::LitterCascadeModel& m) {
   nlohmann::json j = options_json(m);
   j["verifier"] = m.verifier.serialise();
   const std::string body = j.dump();
-  std::string out(kMagic, 8);
+  std::string out(kCascadeMagic, 8);
   const std::uint32_t version = kCascadeModelVersion;
   const std::uint64_t n = body.size();
   out.append(reinterpret_cast<const char*>(&version), 4);
@@ -93,7 +93,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     throw InputError(file, "magic",
                      "an eigenspace model (OSREIGEN), not a cascade model: use --method "
                      "eigenspace or train with --method cascade");
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kCascadeMagic, 8) != 0)
     throw InputError(file, "magic", "not a cascade model file (expected OSRCASCD)");
   if (bytes.size() < kHeader + 8) throw InputError(file, "", "truncated: no room for the header");
   std::uint32_t version = 0;

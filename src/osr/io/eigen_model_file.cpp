@@ -18,7 +18,7 @@ static_assert(std::endian::native == std::endian::little, "the model file is lit
 
 namespace {
 
-constexpr char kMagic[8] = {'O', 'S', 'R', 'E', 'I', 'G', 'E', 'N'};
+constexpr char kEigenMagic[8] = {'O', 'S', 'R', 'E', 'I', 'G', 'E', 'N'};
 constexpr std::uint32_t kMaxSide = 4096;
 constexpr std::uint32_t kMaxTemplates = 1u << 20;
 
@@ -103,7 +103,7 @@ void check_values(const vision::EigenModel& m, const std::string& file) {
 
 std::string encode_eigen_model(const vision::EigenModel& m) {
   std::string out;
-  out.append(kMagic, sizeof kMagic);
+  out.append(kEigenMagic, sizeof kEigenMagic);
   put(out, static_cast<std::uint32_t>(kEigenModelVersion));
   for (int v : {m.width, m.height, m.k, m.templates, m.rank(), static_cast<int>(m.normalisation)})
     put(out, static_cast<std::uint32_t>(v));
@@ -118,10 +118,10 @@ std::string encode_eigen_model(const vision::EigenModel& m) {
 }
 
 vision::EigenModel decode_eigen_model(const std::string& bytes, const std::string& file) {
-  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+  if (bytes.size() < sizeof kEigenMagic || std::memcmp(bytes.data(), kEigenMagic, sizeof kEigenMagic) != 0)
     throw InputError(file, "", "not an osr eigenspace model (no OSREIGEN header)");
   Reader r(bytes, file);
-  r.get_all<char>(sizeof kMagic, "magic");
+  r.get_all<char>(sizeof kEigenMagic, "magic");
   const auto version = r.get<std::uint32_t>("version");
   // Version 1 had no template boxes: read as whole-window boxes.
   if (version != kEigenModelVersion && version != 1)

@@ -17,7 +17,7 @@ namespace osr::io {
 
 namespace {
 
-constexpr const char* kMagic = "# osr scan_raw 1";
+constexpr const char* kScanRawMagic = "# osr scan_raw 1";
 constexpr const char* kFields =
     "# fields: time_s pan_rad tilt_start_rad tilt_end_rad roll_rad ranges_mm...";
 
@@ -69,10 +69,10 @@ lrf::RawTiltScan parse_scan_raw(const std::string& text, const std::string& file
 
   // Line 1: the format tag.
   if (!std::getline(in, line))
-    throw InputError(file, "", "empty file (expected '" + std::string(kMagic) + "')");
+    throw InputError(file, "", "empty file (expected '" + std::string(kScanRawMagic) + "')");
   ++line_no;
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kMagic) fail_at(file, line_no, "expected '" + std::string(kMagic) + "'");
+  if (line != kScanRawMagic) fail_at(file, line_no, "expected '" + std::string(kScanRawMagic) + "'");
 
   // Line 2: the step range.
   if (!std::getline(in, line)) fail_at(file, line_no + 1, "missing '# steps FIRST LAST'");
@@ -132,7 +132,7 @@ lrf::RawTiltScan read_scan_raw(const std::string& path) {
 
 std::string format_scan_raw(const lrf::RawTiltScan& scan) {
   std::string out;
-  out += kMagic;
+  out += kScanRawMagic;
   out +=
       "\n# steps " + std::to_string(scan.first_step) + " " + std::to_string(scan.last_step) + "\n";
   out += kFields;
