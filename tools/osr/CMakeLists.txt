@@ -62,4 +62,4 @@ endif()
 set_target_properties(osr_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
 # osr run on the hardware head or emulated devices (issue 16).
-target_sources(osr_cli PRIVATE cmd_run.cpp)
+target_sources(osr_cli PRIVATE cmd_run.cpp hardware_heads.cpp)

@@ -1,11 +1,13 @@
 // osr ros | osr record: the head on ROS 1 topics, and into a bag (src/osr/ros, docs/ros.md).
 
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "commands.hpp"
+#include "hardware_heads.hpp"
 #include "head_options.hpp"
 #include "osr/io/output_path.hpp"
 #include "osr/ros/bag_record.hpp"
@@ -16,7 +18,8 @@
 namespace osr::tools {
 namespace {
 
-// The head a ROS command runs on: the simulated street of a seed, with the head of --config.
+// The head a ROS command runs on: the simulated street of a seed with the head of --config, or
+// the real head of --config's hardware: section.
 struct RosHeadOptions {
   HeadOptions head;
   std::string kind = "sim";
@@ -26,8 +29,9 @@ struct RosHeadOptions {
 
   void add_to(CLI::App& cmd) {
     head.add_to(cmd);
-    cmd.add_option("--head", kind, "which head: sim (the simulated street)")
-        ->check(CLI::IsMember({"sim"}))
+    cmd.add_option("--head", kind,
+                   "sim (the simulated street) or hw (the devices of --config's hardware: section)")
+        ->check(CLI::IsMember({"sim", "hw"}))
         ->capture_default_str();
     cmd.add_option("--scene", scene_seed, "seed of the simulated street")->capture_default_str();
     cmd.add_option("--lines", lines, "tilt-scan lines per sweep")
@@ -35,9 +39,18 @@ struct RosHeadOptions {
         ->capture_default_str();
     cmd.add_flag("--json", json, "print the counts as JSON");
   }
-  std::unique_ptr<sim::SimulatedHead> make_head() const {
-    return std::make_unique<sim::SimulatedHead>(sim::make_street_scene(scene_seed),
-                                                head.load_head());
+  // The head, and where its robot stands in the world (the simulation knows; a real robot
+  // without odometry stands at the world's origin).
+  struct Opened {
+    std::unique_ptr<osr::head::SensorHead> head;
+    std::function<Eigen::Isometry3d()> world_from_robot;
+  };
+  Opened open() const {
+    if (kind == "hw") return {open_hardware_head(head), {}};
+    auto sim =
+        std::make_unique<sim::SimulatedHead>(sim::make_street_scene(scene_seed), head.load_head());
+    const sim::SimulatedHead* view = sim.get();
+    return {std::move(sim), [view] { return view->world_from_robot(); }};
   }
   ros::StreamOptions stream() const {
     ros::StreamOptions s;
@@ -52,13 +65,11 @@ nlohmann::json counts_json(const ros::StreamCounts& c) {
 }
 
 void run_ros(const RosHeadOptions& o, double max_seconds) {
-  auto head = o.make_head();
+  auto opened = o.open();
   ros::NodeOptions options;
   options.max_seconds = max_seconds;
   options.stream = o.stream();
-  const sim::SimulatedHead* sim = head.get();
-  const ros::NodeReport r =
-      ros::run_node(*head, options, [sim] { return sim->world_from_robot(); });
+  const ros::NodeReport r = ros::run_node(*opened.head, options, opened.world_from_robot);
   nlohmann::json j = counts_json(r.counts);
   j["wall_seconds"] = r.wall_seconds;
   j["interrupted"] = r.interrupted;
@@ -72,12 +83,10 @@ void run_ros(const RosHeadOptions& o, double max_seconds) {
 
 void run_record(const RosHeadOptions& o, const std::string& out, double duration, bool force) {
   io::check_output_file(out, force, "--out");
-  auto head = o.make_head();
+  auto opened = o.open();
   ros::StreamOptions stream = o.stream();
   stream.duration_s = duration;
-  const sim::SimulatedHead* sim = head.get();
-  const ros::RecordReport r =
-      ros::record_bag(*head, out, stream, [sim] { return sim->world_from_robot(); });
+  const ros::RecordReport r = ros::record_bag(*opened.head, out, stream, opened.world_from_robot);
   nlohmann::json j = counts_json(r.counts);
   j["head_seconds"] = r.head_seconds;
   j["bag"] = out;

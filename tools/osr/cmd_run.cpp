@@ -8,13 +8,12 @@
 #include <string>
 
 #include "commands.hpp"
+#include "hardware_heads.hpp"
 #include "head_options.hpp"
 #include "osr/core/units.hpp"
 #include "osr/eval/head_run.hpp"
 #include "osr/head/hardware_head.hpp"
-#include "osr/head/serial_motor_controller.hpp"
 #include "osr/io/eigen_model_file.hpp"
-#include "osr/io/hardware_config.hpp"
 #include "osr/sim/scene.hpp"
 #include "osr/urg_emulator/emulated_head.hpp"
 
@@ -54,25 +53,6 @@ head::HeadRunReport run_session(head::HardwareHead& head, const RunCliOptions& o
   return report;
 }
 
-std::unique_ptr<head::HardwareHead> open_hardware(const RunCliOptions& o) {
-  if (o.geometry.config.empty())
-    throw CLI::ValidationError("--config",
-                               "--head hw needs the head's config (its hardware: section)");
-  const geometry::HeadGeometry geometry = o.geometry.load_head();
-  const io::HardwareConfig hw = io::load_hardware_config(o.geometry.config);
-  head::SerialMotorOptions motor;
-  motor.device = hw.motors;
-  motor.baud = hw.motor_baud;
-  lrf::UrgDriverOptions urg;
-  urg.device = hw.urg;
-  auto cameras =
-      std::make_unique<head::StereoCamera>(std::make_unique<head::VideoCamera>(hw.left_camera),
-                                           std::make_unique<head::VideoCamera>(hw.right_camera));
-  return std::make_unique<head::HardwareHead>(geometry, std::move(cameras),
-                                              std::make_unique<head::SerialMotorController>(motor),
-                                              std::make_unique<lrf::UrgDriver>(urg));
-}
-
 void print(const RunCliOptions& o, const head::HeadRunReport& r) {
   if (o.json) {
     std::printf("%s\n", eval::to_json(r).dump().c_str());
@@ -89,7 +69,7 @@ void print(const RunCliOptions& o, const head::HeadRunReport& r) {
 void run(const RunCliOptions& o) {
   head::HeadRunReport report;
   if (o.head == "hw") {
-    report = run_session(*open_hardware(o), o);
+    report = run_session(*open_hardware_head(o.geometry), o);
   } else {
     urg_emulator::EmulatedHeadOptions e;
     e.scene = o.scene;
