@@ -9,41 +9,21 @@
 // Time: the body shares the head's clock (a simulation advances one clock for both); every
 // call that moves something returns when the motion has ended, with the time it took.
 
-#include <array>
 #include <chrono>
 #include <opencv2/core.hpp>
 #include <optional>
-#include <vector>
 
+#include "osr/robot/grasp_sort_safety.hpp"
+#include "osr/robot/pose2d.hpp"
 #include "osr/robot/robot_config.hpp"
+#include "osr/robot/robot_types.hpp"
 
 namespace osr::robot {
 
 using Duration = std::chrono::nanoseconds;  // the same clock as head::Duration
 
-// The robot frame Σr on the ground, in the odometry frame (the pose where the robot started):
-// x forward, y left, theta about z (rad).
-struct Pose2d {
-  double x = 0.0, y = 0.0, theta = 0.0;
-};
-
-enum class Side { kLeft, kRight };
-// The chapter sorts cans from bottles with the magnetic sensor: steel cans into one bin, the
-// rest (aluminium cans, PET bottles) into the other.
-enum class Bin { kSteelCans, kOther };
-
-const char* to_string(Side side);  // "left", "right"
-const char* to_string(Bin bin);    // "steel_cans", "other"
-
-// Joint angles of one arm, rad: q[0..3] shoulder to wrist pitch, q[4] the wrist roll θ_hr5.
-using ArmJoints = std::array<double, 5>;
-
-// One sweep of the safety scanner, in Σr on its horizontal plane (RobotConfig's height):
-// bearing and range of each beam, NaN where nothing returned.
-struct SafetyScan {
-  std::vector<double> bearing_rad;
-  std::vector<double> range_m;
-};
+// Pose2d (pose2d.hpp), Side, Bin, ArmJoints (robot_types.hpp) and SafetyScan
+// (grasp_sort_safety.hpp) are the vocabulary of this interface.
 
 class RobotBody {
  public:
@@ -72,7 +52,7 @@ class RobotBody {
   virtual double hand_opening(Side side) const = 0;
 
   // --- sensors in the hands -------------------------------------------------------------
-  virtual cv::Mat grab_hand_eye(Side side) = 0;    // CV_8UC3 BGR, RobotConfig's hand camera
+  virtual cv::Mat grab_hand_eye(Side side) = 0;      // CV_8UC3 BGR, RobotConfig's hand camera
   virtual double strain_gauge(Side side) const = 0;  // grip force signal, N
   virtual bool magnetic(Side side) const = 0;        // the claws' magnetic sensor fires
   // Opens the hand over the bin (moving the arm there and back); returns the time it took.

@@ -1,0 +1,32 @@
+#pragma once
+// The three small decisions of ALGORITHMS.md §10.3 steps 6–7 and the people rule: is something
+// held (strain gauge), which bin (magnetic sensor), must the robot stop (safety scan).
+
+#include <optional>
+#include <vector>
+
+#include "osr/robot/robot_config.hpp"
+
+namespace osr::robot {
+
+// One sweep of the safety scanner, in Σr on its horizontal plane (RobotConfig's height):
+// bearing and range of each beam from the scanner, NaN where nothing returned.
+struct SafetyScan {
+  std::vector<double> bearing_rad;
+  std::vector<double> range_m;
+};
+
+// The strain gauge confirms a grasp above RobotConfig::grip_force_threshold_n.
+bool grasp_confirmed(const RobotConfig& config, double strain_gauge_n);
+
+// Magnetic sensor fires → steel can bin; otherwise the other bin.
+Bin sort_bin(bool magnetic);
+
+// The nearest return of the scan (m), nullopt when nothing returned.
+std::optional<double> nearest_return(const SafetyScan& scan);
+// Anything closer than `distance_m` to the scanner: stop drive and arms.
+bool people_within(const SafetyScan& scan, double distance_m);
+// The same with RobotConfig::safety_distance_m.
+bool safety_stop(const RobotConfig& config, const SafetyScan& scan);
+
+}  // namespace osr::robot
