@@ -8,9 +8,10 @@ osr_add_library(sim
     scene.cpp
     sequence.cpp
     simulated_head.cpp
+    simulated_robot.cpp
     templates.cpp
     truth.cpp
-  DEPS osr_geometry osr_lrf osr_cloud osr_head opencv_core opencv_imgproc
+  DEPS osr_geometry osr_lrf osr_cloud osr_head osr_robot opencv_core opencv_imgproc
        nlohmann_json::nlohmann_json)
 
 osr_add_test(sim_test
@@ -22,6 +23,7 @@ osr_add_test(sim_test
     scene_test.cpp
     sequence_test.cpp
     simulated_head_test.cpp
+    simulated_robot_test.cpp
     templates_test.cpp
     truth_test.cpp
   DEPS osr_sim osr_io)

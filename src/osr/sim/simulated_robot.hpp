@@ -1,0 +1,119 @@
+#pragma once
+// The simulated OSR-02 body: robot::RobotBody over the simulated street, sharing the clock and
+// the scene of a SimulatedHead (one clock for both; every motion advances it). The base is a
+// differential drive with wheel slip and a seeded odometry drift and moves the head's
+// world_from_robot; the arms move at their joint speeds; the hand-eye cameras are rendered by
+// the camera renderer; a grasp holds only when the claws' position, yaw and opening fit the
+// object (docs/robot.md); a held object travels with the hand and leaves the street in a bin.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "osr/robot/robot_body.hpp"
+#include "osr/sim/camera_renderer.hpp"
+#include "osr/sim/simulated_head.hpp"
+
+namespace osr::sim {
+
+struct SimulatedRobotOptions {
+  double slip_sigma = 0.03;         // white wheel-speed noise on the ground, fraction per step
+  double wheel_bias_sigma = 0.008;  // per-wheel constant scale error (seeded): odometry drift
+  double step_s = 0.01;             // s, integration step of the base
+  // The grasp (docs/robot.md): what a closing hand tolerates.
+  double grasp_yaw_tolerance_rad = 15.0 * 3.14159265358979323846 / 180.0;
+  double grasp_lateral_fraction = 0.5;  // across the claws, of the local object radius
+  double grasp_height_fraction = 0.6;   // along the approach axis, of the local object radius
+  double opening_margin_m = 0.005;      // the open claws must clear the object by this
+  // Strain gauge: grip force of a held bottle / aluminium can / steel can, and its noise.
+  double bottle_grip_n = 4.0, aluminium_can_grip_n = 6.0, steel_can_grip_n = 8.0;
+  double strain_noise_n = 0.15;
+  CameraOptions hand_eye_camera = hand_eye_defaults();
+  std::uint64_t seed = 1;
+  std::string validate() const;
+  static CameraOptions hand_eye_defaults();
+};
+
+// A litter object that left the street in a bin.
+struct CollectedItem {
+  int object = -1;  // index into Scene::litter
+  robot::Bin bin = robot::Bin::kOther;
+  double time_s = 0.0;
+};
+
+// A pedestrian nearer to Σr's origin than the footprint radius while the base or an arm moved.
+struct PedestrianContact {
+  int pedestrian = -1;
+  double time_s = 0.0;
+  double distance_m = 0.0;
+};
+
+class SimulatedRobot : public robot::RobotBody {
+ public:
+  // The robot starts where `head.world_from_robot()` puts it (its odometry frame's origin),
+  // arms in their rest posture, hands open. `head` must outlive the robot.
+  SimulatedRobot(SimulatedHead& head, const robot::RobotConfig& config = {},
+                 const SimulatedRobotOptions& options = {});
+
+  // robot::RobotBody
+  const robot::RobotConfig& config() const override { return config_; }
+  robot::Pose2d odometry() const override { return odometry_; }
+  robot::Duration drive(double v, double omega, robot::Duration duration) override;
+  void stop() override;
+  robot::ArmJoints arm_joints(robot::Side side) const override { return arm(side).q; }
+  std::optional<robot::Duration> move_arm(robot::Side side, const robot::ArmJoints& q) override;
+  robot::Duration set_hand_opening(robot::Side side, double opening_m) override;
+  double hand_opening(robot::Side side) const override { return arm(side).opening; }
+  cv::Mat grab_hand_eye(robot::Side side) override;
+  double strain_gauge(robot::Side side) const override;
+  bool magnetic(robot::Side side) const override;
+  robot::Duration release_into_bin(robot::Side side, robot::Bin bin) override;
+  robot::SafetyScan safety_scan() override;
+
+  // --- truth, for tests and eval ------------------------------------------------------
+  robot::Pose2d true_pose() const { return world_pose_; }  // Σr in Σw
+  const std::vector<CollectedItem>& collected() const { return collected_; }
+  const std::vector<PedestrianContact>& pedestrian_contacts() const { return contacts_; }
+  std::optional<int> held_object(robot::Side side) const { return arm(side).held; }
+  geometry::Transform world_from_hand(robot::Side side) const;
+  // The rest posture the arms start in (hand 0.25 m below and 0.15 m ahead of the shoulder,
+  // pointing down).
+  static robot::ArmJoints rest_posture(const robot::ArmConfig& arm);
+
+ private:
+  struct ArmState {
+    robot::ArmJoints q{};
+    double opening = 0.0;
+    std::optional<int> held;
+    geometry::Transform hand_from_object = geometry::Transform::Identity();
+  };
+  ArmState& arm(robot::Side side) { return arms_[side == robot::Side::kRight ? 0 : 1]; }
+  const ArmState& arm(robot::Side side) const { return arms_[side == robot::Side::kRight ? 0 : 1]; }
+  void step_base(double v_cmd, double omega_cmd, double dt);
+  void brake();
+  void advance(double seconds, bool moving);  // the clock, with the contact check
+  void check_contacts();
+  void carry_held(robot::Side side);
+  std::optional<int> fitting_object(robot::Side side, double* diameter) const;
+  void remove_from_street(int object);
+  geometry::Transform world_from_robot() const;
+
+  SimulatedHead& head_;
+  robot::RobotConfig config_;
+  SimulatedRobotOptions options_;
+  std::array<CameraRenderer, 2> hand_eye_;  // right, left
+  std::array<ArmState, 2> arms_;
+  robot::Pose2d world_pose_, odometry_;
+  double v_ = 0.0, omega_ = 0.0;  // the base's current speeds
+  std::array<double, 2> wheel_bias_{};
+  mutable std::mt19937_64 rng_;
+  std::uint64_t frames_ = 0;
+  std::vector<CollectedItem> collected_;
+  std::vector<PedestrianContact> contacts_;
+  std::vector<bool> in_contact_;
+};
+
+}  // namespace osr::sim

@@ -1,0 +1,225 @@
+#include "osr/sim/simulated_robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "osr/core/units.hpp"
+#include "osr/io/head_config.hpp"
+#include "osr/robot/arm_kinematics.hpp"
+
+namespace osr::sim {
+namespace {
+
+using robot::Side;
+
+// A street with `bottles` + `cans` lying litter and nothing else moving.
+Scene litter_scene(std::uint64_t seed, int bottles, int cans, int pedestrians = 0) {
+  SceneOptions o;
+  o.bottles = bottles;
+  o.cans = cans;
+  o.pedestrians = pedestrians;
+  o.clutter = 0;
+  o.standing_fraction = 0.0;
+  return make_street_scene(seed, o);
+}
+
+// The robot placed (heading 0) so that litter object 0's centre is at its grasp position.
+geometry::Transform robot_at_object(const Scene& scene, const robot::RobotConfig& config) {
+  const Eigen::Vector3d c = scene.litter[0].centre_world();
+  geometry::Transform t = geometry::Transform::Identity();
+  t.translation() =
+      Eigen::Vector3d(c.x() - config.grasp_position.x(), c.y() - config.grasp_position.y(), 0.0);
+  return t;
+}
+
+// The joints that put the right hand's grasp point on object 0's axis, pointing down, the
+// grip axis along the object turned by `yaw_error`.
+robot::ArmJoints grasp_joints(const Scene& scene, const geometry::Transform& world_from_robot,
+                              const robot::RobotConfig& config, double yaw_error = 0.0) {
+  const LitterObject& obj = scene.litter[0];
+  const Eigen::Vector3d c = world_from_robot.inverse() * obj.centre_world();
+  const Eigen::Vector3d axis = world_from_robot.linear().transpose() * obj.axis_world;
+  robot::ArmSolution s = robot::inverse_kinematics(config.right_arm, {c});
+  EXPECT_TRUE(s.ok());
+  s.q[4] = *robot::roll_for_object_yaw(config.right_arm, s.q[0],
+                                       std::atan2(axis.y(), axis.x()) + yaw_error, 0.0);
+  return s.q;
+}
+
+struct Fixture {
+  explicit Fixture(Scene scene, const geometry::Transform& pose = geometry::Transform::Identity(),
+                   std::uint64_t seed = 1)
+      : head(std::move(scene), io::default_head_geometry(), {}, {}, pose),
+        robot(head, {}, options(seed)) {}
+  static SimulatedRobotOptions options(std::uint64_t seed) {
+    SimulatedRobotOptions o;
+    o.seed = seed;
+    return o;
+  }
+  SimulatedHead head;
+  SimulatedRobot robot;
+};
+
+TEST(SimulatedRobotTest, DrivesStraightAndTurnsAsCommandedWithinSlip) {
+  Fixture f(litter_scene(3, 0, 0));
+  // 0.4 m/s for 3 s: 0.8 s ramps at 0.5 m/s² up and down: 0.16 + 0.88 + 0.16 = 1.2 m.
+  EXPECT_EQ(f.robot.drive(0.4, 0.0, std::chrono::seconds(3)), std::chrono::seconds(3));
+  f.robot.stop();
+  EXPECT_NEAR(f.robot.odometry().x, 1.2, 0.01);
+  EXPECT_NEAR(f.robot.odometry().y, 0.0, 1e-9);
+  EXPECT_NEAR(head::to_seconds(f.head.now()), 3.8, 0.02);
+  const robot::Pose2d truth = f.robot.true_pose();
+  EXPECT_NEAR(truth.x, 1.2, 0.05);
+  EXPECT_NEAR(truth.theta, 0.0, 3 * kDeg);
+  EXPECT_NEAR(f.head.world_from_robot().translation().x(), truth.x, 1e-12);
+  // Turn at 0.8 rad/s for 2 s: 0.4 s ramps at 2 rad/s²: 0.16 + 1.28 + 0.16 = 1.6 rad.
+  const double theta0 = truth.theta, odo0 = f.robot.odometry().theta;
+  f.robot.drive(0.0, 0.8, std::chrono::seconds(2));
+  f.robot.stop();
+  EXPECT_NEAR(f.robot.odometry().theta - odo0, 1.6, 0.01);
+  EXPECT_NEAR(f.robot.true_pose().theta - theta0, 1.6, 0.08);
+  // Commands beyond the limits are clamped to them.
+  const robot::Pose2d before = f.robot.odometry();
+  f.robot.drive(5.0, 0.0, std::chrono::seconds(4));
+  f.robot.stop();
+  const double moved = std::hypot(f.robot.odometry().x - before.x, f.robot.odometry().y - before.y);
+  EXPECT_LT(moved, 0.8 * 4 + 0.8);
+}
+
+TEST(SimulatedRobotTest, OdometryDriftsButStaysBounded) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    Fixture f(litter_scene(3, 0, 0), geometry::Transform::Identity(), seed);
+    for (int k = 0; k < 10; ++k) f.robot.drive(0.5, 0.3, std::chrono::seconds(1));
+    f.robot.stop();
+    const robot::Pose2d o = f.robot.odometry(), t = f.robot.true_pose();
+    const double error = std::hypot(o.x - t.x, o.y - t.y);
+    EXPECT_GT(error, 1e-4) << "seed " << seed;  // it drifts
+    EXPECT_LT(error, 0.25) << "seed " << seed;  // < 5 % of the ~5 m driven
+  }
+}
+
+TEST(SimulatedRobotTest, ArmMovesAtItsJointSpeedsAndRefusesLimits) {
+  Fixture f(litter_scene(3, 0, 0));
+  const robot::ArmJoints from = f.robot.arm_joints(Side::kRight);
+  robot::ArmJoints to = from;
+  to[0] += 30 * kDeg;  // 0.5 s at 60°/s
+  const auto took = f.robot.move_arm(Side::kRight, to);
+  ASSERT_TRUE(took);
+  EXPECT_NEAR(head::to_seconds(*took), 0.5, 1e-6);
+  EXPECT_NEAR(head::to_seconds(f.head.now()), 0.5, 1e-6);
+  to[4] = 4.0;
+  EXPECT_FALSE(f.robot.move_arm(Side::kRight, to));
+  EXPECT_EQ(f.robot.arm_joints(Side::kRight)[0], from[0] + 30 * kDeg);
+}
+
+TEST(SimulatedRobotTest, GraspAtTheTruePoseSucceedsAndTheBinTakesIt) {
+  const robot::RobotConfig config;
+  Scene scene = litter_scene(11, 1, 0);
+  const geometry::Transform pose = robot_at_object(scene, config);
+  Fixture f(scene, pose);
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, grasp_joints(scene, pose, config)));
+  EXPECT_LT(f.robot.strain_gauge(Side::kRight), config.grip_force_threshold_n);
+  f.robot.set_hand_opening(Side::kRight, 0.0);
+  ASSERT_EQ(f.robot.held_object(Side::kRight), 0);
+  const double diameter = f.robot.hand_opening(Side::kRight);
+  EXPECT_GT(diameter, 0.04);  // stopped on the bottle, not closed
+  EXPECT_TRUE(robot::grasp_confirmed(config, f.robot.strain_gauge(Side::kRight)));
+  EXPECT_FALSE(f.robot.magnetic(Side::kRight));
+  // The bottle travels with the hand.
+  const Eigen::Vector3d before = f.head.scene().litter[0].centre_world();
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, SimulatedRobot::rest_posture(config.right_arm)));
+  EXPECT_GT(f.head.scene().litter[0].centre_world().z() - before.z(), 0.1);
+  f.robot.release_into_bin(Side::kRight, robot::Bin::kOther);
+  EXPECT_EQ(litter_primitive(f.head.scene(), 0), nullptr);  // gone from the street
+  ASSERT_EQ(f.robot.collected().size(), 1u);
+  EXPECT_EQ(f.robot.collected()[0].object, 0);
+  EXPECT_EQ(f.robot.collected()[0].bin, robot::Bin::kOther);
+  EXPECT_FALSE(f.robot.held_object(Side::kRight));
+}
+
+TEST(SimulatedRobotTest, GraspWithTheYawOffBy40DegreesFails) {
+  const robot::RobotConfig config;
+  Scene scene = litter_scene(11, 1, 0);
+  const geometry::Transform pose = robot_at_object(scene, config);
+  Fixture f(scene, pose);
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, grasp_joints(scene, pose, config, 40 * kDeg)));
+  f.robot.set_hand_opening(Side::kRight, 0.0);
+  EXPECT_FALSE(f.robot.held_object(Side::kRight));
+  EXPECT_EQ(f.robot.hand_opening(Side::kRight), config.right_arm.hand_min_opening_m);
+  EXPECT_FALSE(robot::grasp_confirmed(config, f.robot.strain_gauge(Side::kRight)));
+  // Off by 3 cm across the claws: fails too.
+  f.robot.set_hand_opening(Side::kRight, 0.12);
+  const LitterObject& obj = scene.litter[0];
+  robot::ArmJoints q = grasp_joints(scene, pose, config);
+  const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(obj.axis_world).normalized();
+  const robot::ArmSolution off = robot::inverse_kinematics(
+      config.right_arm, {pose.inverse() * (obj.centre_world() + 0.03 * across), M_PI / 2, q[4]});
+  ASSERT_TRUE(off.ok());
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, off.q));
+  f.robot.set_hand_opening(Side::kRight, 0.0);
+  EXPECT_FALSE(f.robot.held_object(Side::kRight));
+  // A hand not opened wide enough lands on the bottle.
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, q));
+  f.robot.set_hand_opening(Side::kRight, 0.03);
+  f.robot.set_hand_opening(Side::kRight, 0.0);
+  EXPECT_FALSE(f.robot.held_object(Side::kRight));
+  // Opened wide and at the true pose: it holds.
+  f.robot.set_hand_opening(Side::kRight, 0.12);
+  f.robot.set_hand_opening(Side::kRight, 0.0);
+  EXPECT_EQ(f.robot.held_object(Side::kRight), 0);
+}
+
+TEST(SimulatedRobotTest, OnlyTheSteelCanIsMagnetic) {
+  const robot::RobotConfig config;
+  bool saw_steel = false, saw_aluminium = false;
+  for (std::uint64_t seed = 1; seed < 40 && !(saw_steel && saw_aluminium); ++seed) {
+    Scene scene = litter_scene(seed, 0, 1);
+    const int kind = scene.litter[0].kind;
+    if ((kind == 13 && saw_steel) || (kind == 12 && saw_aluminium)) continue;
+    const geometry::Transform pose = robot_at_object(scene, config);
+    Fixture f(scene, pose);
+    ASSERT_TRUE(f.robot.move_arm(Side::kRight, grasp_joints(scene, pose, config)));
+    f.robot.set_hand_opening(Side::kRight, 0.0);
+    ASSERT_EQ(f.robot.held_object(Side::kRight), 0) << "seed " << seed;
+    EXPECT_EQ(f.robot.magnetic(Side::kRight), kind == 13);
+    EXPECT_EQ(robot::sort_bin(f.robot.magnetic(Side::kRight)),
+              kind == 13 ? robot::Bin::kSteelCans : robot::Bin::kOther);
+    (kind == 13 ? saw_steel : saw_aluminium) = true;
+  }
+  EXPECT_TRUE(saw_steel && saw_aluminium);
+}
+
+TEST(SimulatedRobotTest, PedestrianInFrontShowsInTheSafetyScan) {
+  Scene scene = litter_scene(5, 0, 0, 1);
+  scene.pedestrians[0].speed = 0.0;
+  scene.pedestrians[0].x = 1.5;  // 1.2 m ahead of the scanner at x = 0.3
+  scene.pedestrians[0].y0 = 0.0;
+  scene.set_time(0.0);
+  Fixture f(scene);
+  const robot::SafetyScan scan = f.robot.safety_scan();
+  ASSERT_EQ(scan.range_m.size(), 541u);
+  const auto nearest = robot::nearest_return(scan);
+  ASSERT_TRUE(nearest);
+  // The nearer leg: 0.10 m before the pedestrian's centre, 6.5 cm radius.
+  EXPECT_NEAR(*nearest, 1.2 - 0.10 - 0.065, 0.02);
+  EXPECT_TRUE(robot::people_within(scan, 1.2));
+  EXPECT_FALSE(robot::safety_stop(f.robot.config(), scan));  // 0.8 m: not yet
+  EXPECT_TRUE(f.robot.pedestrian_contacts().empty());
+  // Driving into the pedestrian is a contact in the truth.
+  f.robot.drive(0.5, 0.0, std::chrono::seconds(3));
+  f.robot.stop();
+  EXPECT_EQ(f.robot.pedestrian_contacts().size(), 1u);
+}
+
+TEST(SimulatedRobotTest, HandEyeImageIsRenderedAndTakesAFrame) {
+  Fixture f(litter_scene(3, 1, 0));
+  const cv::Mat image = f.robot.grab_hand_eye(Side::kRight);
+  EXPECT_EQ(image.cols, 320);
+  EXPECT_EQ(image.rows, 240);
+  EXPECT_EQ(image.type(), CV_8UC3);
+  EXPECT_GT(f.head.now(), head::Duration(0));
+}
+
+}  // namespace
+}  // namespace osr::sim
