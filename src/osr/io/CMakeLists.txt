@@ -67,3 +67,15 @@ if(OSR_BUILD_FUZZERS)
                      ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${reader} $<TARGET_FILE:${reader}_fuzzer>)
   endforeach()
 endif()
+
+# The OSR-02 robot configuration (issue 14): config/osr02.yaml, embedded as the default.
+set(default_robot_yaml "${OSR_SOURCE_ROOT}/config/osr02.yaml")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${default_robot_yaml}")
+file(READ "${default_robot_yaml}" OSR_DEFAULT_ROBOT_YAML)
+configure_file(default_robot_config.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_robot_config.cpp"
+               @ONLY)
+target_sources(osr_io PRIVATE robot_config.cpp "${CMAKE_CURRENT_BINARY_DIR}/default_robot_config.cpp")
+target_link_libraries(osr_io PUBLIC osr_robot)
+if(OSR_BUILD_TESTS)
+  target_sources(io_test PRIVATE robot_config_test.cpp)
+endif()

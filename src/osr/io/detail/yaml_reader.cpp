@@ -114,4 +114,16 @@ std::vector<double> YamlNode::matrix(const std::string& key, int rows, int cols)
   return m.numbers("data", static_cast<std::size_t>(rows * cols));
 }
 
+void YamlNode::only_keys(std::initializer_list<const char*> known) const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (ok) continue;
+    std::string list;
+    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    fail(key, "unknown key (expected one of: " + list + ")");
+  }
+}
+
 }  // namespace osr::io::detail

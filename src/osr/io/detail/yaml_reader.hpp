@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ class YamlNode {
   Eigen::Vector3d vector3(const std::string& key) const;
   // A ROS/OpenCV matrix {rows: R, cols: C, data: [...]}; checks rows, cols and data size.
   std::vector<double> matrix(const std::string& key, int rows, int cols) const;
+
+  // Fails on the first key of this mapping not in `known` (a misspelt key is not ignored).
+  void only_keys(std::initializer_list<const char*> known) const;
 
   const std::string& file() const { return file_; }
   std::string key_path(const std::string& key) const;
