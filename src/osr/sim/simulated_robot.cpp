@@ -281,10 +281,10 @@ cv::Mat SimulatedRobot::grab_hand_eye(Side side) {
   const geometry::Transform world_from_camera =
       world_from_hand(side) * config_.arm(side).hand_eye.hand_from_camera;
   const std::size_t i = side == Side::kRight ? 0 : 1;
-  const RenderedImage image = hand_eye_[i].render(
+  last_hand_eye_[i] = hand_eye_[i].render(
       scene, world_from_camera, detail::mix64(options_.seed * 0x2545F491 + 31 * frames_++ + i));
   advance(head_.options().frame_period_s, false);
-  return image.bgr;
+  return last_hand_eye_[i].bgr;
 }
 
 double SimulatedRobot::strain_gauge(Side side) const {

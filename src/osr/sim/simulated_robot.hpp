@@ -79,6 +79,10 @@ class SimulatedRobot : public robot::RobotBody {
   const std::vector<PedestrianContact>& pedestrian_contacts() const { return contacts_; }
   std::optional<int> held_object(robot::Side side) const { return arm(side).held; }
   geometry::Transform world_from_hand(robot::Side side) const;
+  // The last hand-eye frame of `side` with its per-pixel primitive map (empty before any grab).
+  const RenderedImage& last_hand_eye(robot::Side side) const {
+    return last_hand_eye_[side == robot::Side::kRight ? 0 : 1];
+  }
   // The rest posture the arms start in (hand 0.25 m below and 0.15 m ahead of the shoulder,
   // pointing down).
   static robot::ArmJoints rest_posture(const robot::ArmConfig& arm);
@@ -106,6 +110,7 @@ class SimulatedRobot : public robot::RobotBody {
   SimulatedRobotOptions options_;
   std::array<CameraRenderer, 2> hand_eye_;  // right, left
   std::array<ArmState, 2> arms_;
+  std::array<RenderedImage, 2> last_hand_eye_;
   robot::Pose2d world_pose_, odometry_;
   double v_ = 0.0, omega_ = 0.0;  // the base's current speeds
   std::array<double, 2> wheel_bias_{};

@@ -212,6 +212,39 @@ TEST(SimulatedRobotTest, PedestrianInFrontShowsInTheSafetyScan) {
   EXPECT_EQ(f.robot.pedestrian_contacts().size(), 1u);
 }
 
+// The hand 0.25 m above a lying bottle, grip axis along it: the bottle is centred in x in the
+// hand-eye image (x_t = 0 means between the claws); moved across the claws, it shows on the
+// side the servo's law expects (object at +x: move the hand along the camera's +x).
+TEST(SimulatedRobotTest, HandEyeImageCentresTheObjectBetweenTheClaws) {
+  const robot::RobotConfig config;
+  Scene scene = litter_scene(11, 1, 0);
+  const geometry::Transform pose = robot_at_object(scene, config);
+  Fixture f(scene, pose);
+  const robot::ArmJoints grasp = grasp_joints(scene, pose, config);
+  const robot::HandPose hand = robot::forward_kinematics(config.right_arm, grasp);
+  auto centroid_x = [&](const Eigen::Vector3d& offset) {
+    const robot::ArmSolution s = robot::inverse_kinematics(
+        config.right_arm,
+        {hand.position + Eigen::Vector3d(0, 0, 0.25) + offset, M_PI / 2, grasp[4]});
+    EXPECT_TRUE(s.ok());
+    EXPECT_TRUE(f.robot.move_arm(Side::kRight, s.q));
+    f.robot.grab_hand_eye(Side::kRight);
+    const cv::Mat& prim = f.robot.last_hand_eye(Side::kRight).primitive;
+    const int object =
+        static_cast<int>(litter_primitive(f.head.scene(), 0) - f.head.scene().primitives.data());
+    double sum = 0;
+    int n = 0;
+    for (int v = 0; v < prim.rows; ++v)
+      for (int u = 0; u < prim.cols; ++u)
+        if (prim.at<int>(v, u) == object) sum += u, ++n;
+    EXPECT_GT(n, 200);
+    return n ? sum / n - config.right_arm.hand_eye.intrinsics.cx : 1e9;
+  };
+  EXPECT_NEAR(centroid_x(Eigen::Vector3d::Zero()), 0.0, 4.0);
+  const Eigen::Vector3d closing = hand.rotation.col(1);  // the camera's x axis
+  EXPECT_LT(centroid_x(0.04 * closing), -15.0);          // hand moved +x: the object shows at −x
+}
+
 TEST(SimulatedRobotTest, HandEyeImageIsRenderedAndTakesAFrame) {
   Fixture f(litter_scene(3, 1, 0));
   const cv::Mat image = f.robot.grab_hand_eye(Side::kRight);
