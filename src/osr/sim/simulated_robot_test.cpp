@@ -7,6 +7,7 @@
 #include "osr/core/units.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/robot/arm_kinematics.hpp"
+#include "osr/robot/hand_eye_servo.hpp"
 
 namespace osr::sim {
 namespace {
@@ -243,6 +244,59 @@ TEST(SimulatedRobotTest, HandEyeImageCentresTheObjectBetweenTheClaws) {
   EXPECT_NEAR(centroid_x(Eigen::Vector3d::Zero()), 0.0, 4.0);
   const Eigen::Vector3d closing = hand.rotation.col(1);  // the camera's x axis
   EXPECT_LT(centroid_x(0.04 * closing), -15.0);          // hand moved +x: the object shows at −x
+}
+
+// §10.3 on the simulated body: pre-positioned 2.5 cm off across the bottle (a grasp there
+// fails), the hand-eye servo on the rendered image centres it; descending and closing holds it.
+TEST(SimulatedRobotTest, HandEyeServoOnTheRenderedImageFixesALateralError) {
+  const robot::RobotConfig config;
+  Scene scene = litter_scene(11, 1, 0);
+  const geometry::Transform pose = robot_at_object(scene, config);
+  Fixture f(scene, pose);
+  const robot::ArmJoints grasp = grasp_joints(scene, pose, config);
+  const robot::HandPose hand = robot::forward_kinematics(config.right_arm, grasp);
+  const double centre_z = hand.position.z();
+  robot::ArmSolution s = robot::inverse_kinematics(
+      config.right_arm, {hand.position + 0.025 * hand.rotation.col(1) + Eigen::Vector3d(0, 0, 0.25),
+                         M_PI / 2, grasp[4] + 0.15});
+  ASSERT_TRUE(s.ok());
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, s.q));
+  robot::HandEyeServoOptions servo;
+  servo.gain_per_s = servo.roll_gain_per_s = 10.0;  // fewer frames for the test
+  bool centred = false;
+  for (int step = 0; step < 12 && !centred; ++step) {
+    f.robot.grab_hand_eye(Side::kRight);
+    const cv::Mat& prim = f.robot.last_hand_eye(Side::kRight).primitive;
+    const int object =
+        static_cast<int>(litter_primitive(f.head.scene(), 0) - f.head.scene().primitives.data());
+    double sum = 0;
+    int n = 0;
+    for (int v = 0; v < prim.rows; ++v)
+      for (int u = 0; u < prim.cols; ++u)
+        if (prim.at<int>(v, u) == object) sum += u, ++n;
+    ASSERT_GT(n, 0);
+    const robot::ArmJoints q = f.robot.arm_joints(Side::kRight);
+    const double depth =
+        robot::forward_kinematics(config.right_arm, q).position.z() + 0.10 - centre_z;
+    const robot::ServoStep next = robot::hand_eye_servo_step(
+        config.right_arm, q, {sum / n - config.right_arm.hand_eye.intrinsics.cx, depth, grasp[4]},
+        servo);
+    centred = next.centred;
+    if (centred) break;
+    s = robot::inverse_kinematics(config.right_arm, next.target);
+    ASSERT_TRUE(s.ok());
+    ASSERT_TRUE(f.robot.move_arm(Side::kRight, s.q));
+  }
+  ASSERT_TRUE(centred);
+  robot::HandPose now =
+      robot::forward_kinematics(config.right_arm, f.robot.arm_joints(Side::kRight));
+  now.position.z() = centre_z;
+  s = robot::inverse_kinematics(config.right_arm,
+                                {now.position, M_PI / 2, f.robot.arm_joints(Side::kRight)[4]});
+  ASSERT_TRUE(s.ok());
+  ASSERT_TRUE(f.robot.move_arm(Side::kRight, s.q));
+  f.robot.set_hand_opening(Side::kRight, 0.0);
+  EXPECT_EQ(f.robot.held_object(Side::kRight), 0);
 }
 
 TEST(SimulatedRobotTest, HandEyeImageIsRenderedAndTakesAFrame) {
