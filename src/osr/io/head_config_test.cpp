@@ -6,30 +6,19 @@
 #include <fstream>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/config_test_util.hpp"
 
 namespace osr::io {
 namespace {
 
 const std::string kShipped = std::string(OSR_SOURCE_DIR) + "/config/sensor_head.yaml";
 
-// The default text with the first occurrence of `from` replaced by `to`. (Plain text, not
-// std::regex: GCC 12's regex trips -Wmaybe-uninitialized under the sanitizers.)
-std::string replace_first(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "not found: " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing::replace_first;
 
 // The error message parse_head_config gives for the default text with one edit applied.
 std::string error_after(const std::string& from, const std::string& to) {
-  const std::string text = replace_first(default_head_config_yaml(), from, to);
-  try {
-    parse_head_config(text, "head.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::error_after_edit(default_head_config_yaml(), from, to,
+                                   [](const std::string& t) { parse_head_config(t, "head.yaml"); });
 }
 
 TEST(HeadConfigTest, ShippedFileLoadsAndMatchesTheInCodeDesign) {

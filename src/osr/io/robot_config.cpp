@@ -34,13 +34,8 @@ robot::HandEyeCameraConfig read_hand_eye(const YamlNode& c) {
                "translation"});
   robot::HandEyeCameraConfig cam;
   geometry::CameraIntrinsics& in = cam.intrinsics;
-  for (const char* key : {"image_width", "image_height"}) {
-    const long long side = c.integer(key);
-    if (side < 1 || side > kMaxImageSide)
-      c.fail(key, "expected an integer in 1 … 100000, got " + std::to_string(side));
-  }
-  in.width = static_cast<int>(c.integer("image_width"));
-  in.height = static_cast<int>(c.integer("image_height"));
+  in.width = static_cast<int>(c.integer_in("image_width", 1, kMaxImageSide));
+  in.height = static_cast<int>(c.integer_in("image_height", 1, kMaxImageSide));
   in.focal_length = c.positive("focal_length");
   in.scale_x = c.positive("fx") / in.focal_length;
   in.scale_y = c.positive("fy") / in.focal_length;
@@ -115,10 +110,7 @@ robot::RobotConfig parse_robot_config(const std::string& yaml_text, const std::s
   c.safety_scanner_height_m = safety.positive("scanner_height_m");
   c.safety_scanner.position_in_robot = vector2(safety, "scanner_position");
   c.safety_scanner.fov_rad = safety.positive("scanner_fov_deg") * kDeg;
-  const long long beams = safety.integer("scanner_beams");
-  if (beams < 2 || beams > kMaxBeams)
-    safety.fail("scanner_beams", "expected an integer in 2 … 100000, got " + std::to_string(beams));
-  c.safety_scanner.beams = static_cast<int>(beams);
+  c.safety_scanner.beams = static_cast<int>(safety.integer_in("scanner_beams", 2, kMaxBeams));
   c.safety_scanner.max_range_m = safety.positive("scanner_max_range_m");
   c.grip_force_threshold_n = root.positive("grip_force_threshold_n");
   if (const std::string why = c.validate(); !why.empty()) root.fail("", why);

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "osr/io/config_error.hpp"
+#include "osr/io/config_test_util.hpp"
 
 namespace osr::io {
 namespace {
@@ -13,16 +14,9 @@ const std::string kShipped = std::string(OSR_SOURCE_DIR) + "/config/osr02.yaml";
 
 // The message parse_robot_config gives for the default text with its first `from` replaced.
 std::string error_after(const std::string& from, const std::string& to) {
-  std::string text = default_robot_config_yaml();
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "not found: " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  try {
-    parse_robot_config(text, "osr02.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::error_after_edit(default_robot_config_yaml(), from, to, [](const std::string& t) {
+    parse_robot_config(t, "osr02.yaml");
+  });
 }
 
 TEST(RobotConfigFileTest, ShippedFileIsTheInCodeDefault) {

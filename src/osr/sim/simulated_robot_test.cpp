@@ -48,6 +48,20 @@ robot::ArmJoints grasp_joints(const Scene& scene, const geometry::Transform& wor
   return s.q;
 }
 
+// The mean image column of litter object 0 in the last hand-eye frame, relative to c_x
+// (a truth-based stand-in for a detector in the hand-eye image); NaN when it is not seen.
+double object_x_t(const SimulatedRobot& robot, const SimulatedHead& head) {
+  const cv::Mat& prim = robot.last_hand_eye(Side::kRight).primitive;
+  const int object =
+      static_cast<int>(litter_primitive(head.scene(), 0) - head.scene().primitives.data());
+  double sum = 0;
+  int n = 0;
+  for (int v = 0; v < prim.rows; ++v)
+    for (int u = 0; u < prim.cols; ++u)
+      if (prim.at<int>(v, u) == object) sum += u, ++n;
+  return n > 100 ? sum / n - robot.config().right_arm.hand_eye.intrinsics.cx : NAN;
+}
+
 struct Fixture {
   explicit Fixture(Scene scene, const geometry::Transform& pose = geometry::Transform::Identity(),
                    std::uint64_t seed = 1)
@@ -230,16 +244,7 @@ TEST(SimulatedRobotTest, HandEyeImageCentresTheObjectBetweenTheClaws) {
     EXPECT_TRUE(s.ok());
     EXPECT_TRUE(f.robot.move_arm(Side::kRight, s.q));
     f.robot.grab_hand_eye(Side::kRight);
-    const cv::Mat& prim = f.robot.last_hand_eye(Side::kRight).primitive;
-    const int object =
-        static_cast<int>(litter_primitive(f.head.scene(), 0) - f.head.scene().primitives.data());
-    double sum = 0;
-    int n = 0;
-    for (int v = 0; v < prim.rows; ++v)
-      for (int u = 0; u < prim.cols; ++u)
-        if (prim.at<int>(v, u) == object) sum += u, ++n;
-    EXPECT_GT(n, 200);
-    return n ? sum / n - config.right_arm.hand_eye.intrinsics.cx : 1e9;
+    return object_x_t(f.robot, f.head);
   };
   EXPECT_NEAR(centroid_x(Eigen::Vector3d::Zero()), 0.0, 4.0);
   const Eigen::Vector3d closing = hand.rotation.col(1);  // the camera's x axis
@@ -266,21 +271,13 @@ TEST(SimulatedRobotTest, HandEyeServoOnTheRenderedImageFixesALateralError) {
   bool centred = false;
   for (int step = 0; step < 12 && !centred; ++step) {
     f.robot.grab_hand_eye(Side::kRight);
-    const cv::Mat& prim = f.robot.last_hand_eye(Side::kRight).primitive;
-    const int object =
-        static_cast<int>(litter_primitive(f.head.scene(), 0) - f.head.scene().primitives.data());
-    double sum = 0;
-    int n = 0;
-    for (int v = 0; v < prim.rows; ++v)
-      for (int u = 0; u < prim.cols; ++u)
-        if (prim.at<int>(v, u) == object) sum += u, ++n;
-    ASSERT_GT(n, 0);
+    const double x_t = object_x_t(f.robot, f.head);
+    ASSERT_TRUE(std::isfinite(x_t));
     const robot::ArmJoints q = f.robot.arm_joints(Side::kRight);
     const double depth =
         robot::forward_kinematics(config.right_arm, q).position.z() + 0.10 - centre_z;
-    const robot::ServoStep next = robot::hand_eye_servo_step(
-        config.right_arm, q, {sum / n - config.right_arm.hand_eye.intrinsics.cx, depth, grasp[4]},
-        servo);
+    const robot::ServoStep next =
+        robot::hand_eye_servo_step(config.right_arm, q, {x_t, depth, grasp[4]}, servo);
     centred = next.centred;
     if (centred) break;
     s = robot::inverse_kinematics(config.right_arm, next.target);

@@ -76,6 +76,14 @@ long long YamlNode::integer(const std::string& key) const {
   }
 }
 
+long long YamlNode::integer_in(const std::string& key, long long min, long long max) const {
+  const long long v = integer(key);
+  if (v < min || v > max)
+    fail(key, "expected an integer in " + std::to_string(min) + " … " + std::to_string(max) +
+                  ", got " + std::to_string(v));
+  return v;
+}
+
 std::string YamlNode::text(const std::string& key) const {
   if (!has(key)) fail(key, "missing (expected a string)");
   if (!node_[key].IsScalar()) fail(key, "expected a string");

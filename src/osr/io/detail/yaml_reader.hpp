@@ -24,6 +24,7 @@ class YamlNode {
   double number_or(const std::string& key, double fallback) const;
   double positive(const std::string& key) const;  // required number > 0
   long long integer(const std::string& key) const;
+  long long integer_in(const std::string& key, long long min, long long max) const;  // required
   std::string text(const std::string& key) const;
   std::vector<double> numbers(const std::string& key, std::size_t count) const;
   std::vector<double> numbers_any(const std::string& key) const;  // a list of any length
