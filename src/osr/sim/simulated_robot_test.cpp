@@ -76,6 +76,17 @@ struct Fixture {
   SimulatedRobot robot;
 };
 
+// The robot placed so that a lying bottle (seed 11: a 0.035 m radius PET bottle) lies at its
+// grasp position, with the arm joints that grasp it at its true pose.
+struct BottleAhead {
+  robot::RobotConfig config;
+  Scene scene = litter_scene(11, 1, 0);
+  geometry::Transform pose = robot_at_object(scene, config);
+  Fixture f{scene, pose};
+  robot::ArmJoints grasp = grasp_joints(scene, pose, config);
+  robot::HandPose hand = robot::forward_kinematics(config.right_arm, grasp);
+};
+
 TEST(SimulatedRobotTest, DrivesStraightAndTurnsAsCommandedWithinSlip) {
   Fixture f(litter_scene(3, 0, 0));
   // 0.4 m/s for 3 s: 0.8 s ramps at 0.5 m/s² up and down: 0.16 + 0.88 + 0.16 = 1.2 m.
@@ -129,10 +140,8 @@ TEST(SimulatedRobotTest, ArmMovesAtItsJointSpeedsAndRefusesLimits) {
 }
 
 TEST(SimulatedRobotTest, GraspAtTheTruePoseSucceedsAndTheBinTakesIt) {
-  const robot::RobotConfig config;
-  Scene scene = litter_scene(11, 1, 0);
-  const geometry::Transform pose = robot_at_object(scene, config);
-  Fixture f(scene, pose);
+  BottleAhead bottle;
+  auto& [config, scene, pose, f, grasp, hand] = bottle;
   ASSERT_TRUE(f.robot.move_arm(Side::kRight, grasp_joints(scene, pose, config)));
   EXPECT_LT(f.robot.strain_gauge(Side::kRight), config.grip_force_threshold_n);
   f.robot.set_hand_opening(Side::kRight, 0.0);
@@ -154,10 +163,8 @@ TEST(SimulatedRobotTest, GraspAtTheTruePoseSucceedsAndTheBinTakesIt) {
 }
 
 TEST(SimulatedRobotTest, GraspWithTheYawOffBy40DegreesFails) {
-  const robot::RobotConfig config;
-  Scene scene = litter_scene(11, 1, 0);
-  const geometry::Transform pose = robot_at_object(scene, config);
-  Fixture f(scene, pose);
+  BottleAhead bottle;
+  auto& [config, scene, pose, f, grasp, hand] = bottle;
   ASSERT_TRUE(f.robot.move_arm(Side::kRight, grasp_joints(scene, pose, config, 40 * kDeg)));
   f.robot.set_hand_opening(Side::kRight, 0.0);
   EXPECT_FALSE(f.robot.held_object(Side::kRight));
@@ -231,12 +238,8 @@ TEST(SimulatedRobotTest, PedestrianInFrontShowsInTheSafetyScan) {
 // hand-eye image (x_t = 0 means between the claws); moved across the claws, it shows on the
 // side the servo's law expects (object at +x: move the hand along the camera's +x).
 TEST(SimulatedRobotTest, HandEyeImageCentresTheObjectBetweenTheClaws) {
-  const robot::RobotConfig config;
-  Scene scene = litter_scene(11, 1, 0);
-  const geometry::Transform pose = robot_at_object(scene, config);
-  Fixture f(scene, pose);
-  const robot::ArmJoints grasp = grasp_joints(scene, pose, config);
-  const robot::HandPose hand = robot::forward_kinematics(config.right_arm, grasp);
+  BottleAhead bottle;
+  auto& [config, scene, pose, f, grasp, hand] = bottle;
   auto centroid_x = [&](const Eigen::Vector3d& offset) {
     const robot::ArmSolution s = robot::inverse_kinematics(
         config.right_arm,
@@ -254,12 +257,8 @@ TEST(SimulatedRobotTest, HandEyeImageCentresTheObjectBetweenTheClaws) {
 // §10.3 on the simulated body: pre-positioned 2.5 cm off across the bottle (a grasp there
 // fails), the hand-eye servo on the rendered image centres it; descending and closing holds it.
 TEST(SimulatedRobotTest, HandEyeServoOnTheRenderedImageFixesALateralError) {
-  const robot::RobotConfig config;
-  Scene scene = litter_scene(11, 1, 0);
-  const geometry::Transform pose = robot_at_object(scene, config);
-  Fixture f(scene, pose);
-  const robot::ArmJoints grasp = grasp_joints(scene, pose, config);
-  const robot::HandPose hand = robot::forward_kinematics(config.right_arm, grasp);
+  BottleAhead bottle;
+  auto& [config, scene, pose, f, grasp, hand] = bottle;
   const double centre_z = hand.position.z();
   robot::ArmSolution s = robot::inverse_kinematics(
       config.right_arm, {hand.position + 0.025 * hand.rotation.col(1) + Eigen::Vector3d(0, 0, 0.25),
