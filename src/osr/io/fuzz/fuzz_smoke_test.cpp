@@ -96,6 +96,7 @@ void smoke(const std::string& name, Target target, int base_mutations) {
 TEST(FuzzSmokeTest, Pcd) { smoke("pcd", pcd, 8000); }
 TEST(FuzzSmokeTest, ScanRaw) { smoke("scan_raw", scan_raw, 10000); }
 TEST(FuzzSmokeTest, HeadConfig) { smoke("head_config", head_config, 500); }
+TEST(FuzzSmokeTest, RobotConfig) { smoke("robot_config", robot_config, 300); }
 TEST(FuzzSmokeTest, EigenModel) { smoke("eigen_model", eigen_model, 8000); }
 TEST(FuzzSmokeTest, VocAnnotation) { smoke("voc_annotation", voc_annotation, 6000); }
 TEST(FuzzSmokeTest, TemplatesJson) { smoke("templates_json", templates_json, 10000); }

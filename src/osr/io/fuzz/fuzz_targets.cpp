@@ -8,6 +8,7 @@
 #include "osr/io/eigen_model_file.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/io/pcd.hpp"
+#include "osr/io/robot_config.hpp"
 #include "osr/io/scan_raw.hpp"
 #include "osr/io/template_folder.hpp"
 #include "osr/io/voc_annotation.hpp"
@@ -65,6 +66,13 @@ int head_config(const std::uint8_t* data, std::size_t size) {
     check(h.validate().empty());
     for (const auto* in : {&h.left_intrinsics, &h.right_intrinsics})
       check(in->width >= 1 && in->width <= 100000 && in->height >= 1 && in->height <= 100000);
+  });
+}
+
+int robot_config(const std::uint8_t* data, std::size_t size) {
+  return refuse_or_check([&] {
+    const robot::RobotConfig c = parse_robot_config(text_of(data, size), "fuzz_osr02.yaml");
+    check(c.validate().empty());
   });
 }
 

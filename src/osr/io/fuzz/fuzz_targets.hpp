@@ -12,6 +12,7 @@ namespace osr::io::fuzz {
 int pcd(const std::uint8_t* data, std::size_t size);
 int scan_raw(const std::uint8_t* data, std::size_t size);
 int head_config(const std::uint8_t* data, std::size_t size);
+int robot_config(const std::uint8_t* data, std::size_t size);
 // The first byte picks whether the trailing checksum is recomputed, so that the fuzzer gets
 // past it to the sizes and values.
 int eigen_model(const std::uint8_t* data, std::size_t size);
