@@ -21,7 +21,7 @@ namespace osr::sim {
 
 struct SimulatedRobotOptions {
   double slip_sigma = 0.03;         // white wheel-speed noise on the ground, fraction per step
-  double wheel_bias_sigma = 0.008;  // per-wheel constant scale error (seeded): odometry drift
+  double wheel_bias_sigma = 0.004;  // per-wheel constant scale error (seeded): odometry drift
   double step_s = 0.01;             // s, integration step of the base
   // The grasp (docs/robot.md): what a closing hand tolerates.
   double grasp_yaw_tolerance_rad = 15.0 * 3.14159265358979323846 / 180.0;
