@@ -76,6 +76,14 @@ long long YamlNode::integer(const std::string& key) const {
   }
 }
 
+long long YamlNode::integer_in(const std::string& key, long long min, long long max) const {
+  const long long v = integer(key);
+  if (v < min || v > max)
+    fail(key, "expected an integer in " + std::to_string(min) + " … " + std::to_string(max) +
+                  ", got " + std::to_string(v));
+  return v;
+}
+
 std::string YamlNode::text(const std::string& key) const {
   if (!has(key)) fail(key, "missing (expected a string)");
   if (!node_[key].IsScalar()) fail(key, "expected a string");
@@ -112,6 +120,18 @@ std::vector<double> YamlNode::matrix(const std::string& key, int rows, int cols)
   if (m.integer("rows") != rows) m.fail("rows", "expected " + std::to_string(rows));
   if (m.integer("cols") != cols) m.fail("cols", "expected " + std::to_string(cols));
   return m.numbers("data", static_cast<std::size_t>(rows * cols));
+}
+
+void YamlNode::only_keys(std::initializer_list<const char*> known) const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (ok) continue;
+    std::string list;
+    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    fail(key, "unknown key (expected one of: " + list + ")");
+  }
 }
 
 }  // namespace osr::io::detail
