@@ -1,0 +1,63 @@
+#pragma once
+// What the Fig. 3 pipeline can be tuned by: the search views, confirmation and centring, the
+// scan and measurement, the approach, safety, and a time limit for every state.
+
+#include <string>
+#include <vector>
+
+#include "osr/cloud/scan_measurement.hpp"
+#include "osr/pipeline/pipeline_state.hpp"
+#include "osr/vision/track_loop.hpp"
+
+namespace osr::pipeline {
+
+// Simulated seconds a state may run (of the head's clock) before it times out.
+struct StateTimeouts {
+  double search_s = 120.0, confirm_s = 5.0, track_s = 10.0, scan_s = 30.0, measure_s = 5.0;
+  double approach_s = 60.0, grasp_s = 60.0;
+  std::string validate() const;
+};
+
+struct PipelineOptions {
+  RetryLimits retries;
+  StateTimeouts timeouts;
+  // SEARCH: head pan angles looked at in turn (rad, Σr), at search_tilt; after every view came
+  // back empty the robot drives search_drive_m forward, at most search_drives times.
+  std::vector<double> search_pans{0.0, 0.45, -0.45, 0.9, -0.9, 1.35, -1.35};
+  double search_tilt = 0.436332;  // rad, the standard pose's 25°
+  int search_drives = 1;
+  double search_drive_m = 0.8;
+  // Detections whose ground point lies this close to a target already collected or given up
+  // are not that target again (m, odometry frame).
+  double ignore_radius_m = 0.30;
+  double max_target_range_m = 3.2;  // m: detections farther away are not pursued
+  // CONFIRM / TRACK (the vision loop's confirmation and CAMSHIFT).
+  vision::TrackLoopOptions track;
+  int confirm_max_frames = 6;     // frames to wait for the loop's confirmation
+  double centred_px = 24.0;       // the target counts as centred within this of the image centre
+  int max_centring_moves = 3;     // head moves to centre it
+  double target_height_m = 0.03;  // the box centre's height above the floor (a lying bottle)
+  // SCAN: a sweep of scan_lines lines over ±scan_half_deg of tilt around the target's
+  // depression angle (±fine_half_deg close to the grasp).
+  int scan_lines = 40;
+  double scan_half_deg = 7.0;
+  double fine_half_deg = 12.0;
+  // MEASURE
+  cloud::ScanMeasurementOptions measure;
+  double agree_m = 0.35;      // the measured object lies this close to the track's point
+  double in_reach_m = 0.10;   // the object lies this close to RobotConfig::grasp_position
+  int max_approach_legs = 4;  // approach → fine scan → approach again, at most this often
+  // APPROACH: drive in steps of approach_step_s; legs longer than leg_m stop leg_m short of
+  // the grasp position for a re-measure on the way.
+  double approach_step_s = 0.25;
+  double arrive_m = 0.03;  // m: the target this close to the grasp position
+  double leg_m = 1.2;
+  // SAFETY: while someone is within RobotConfig::safety_distance_m, wait in steps of
+  // safety_wait_s (at most max_safety_wait_s, then the state times out).
+  double safety_wait_s = 0.2;
+  double max_safety_wait_s = 60.0;
+  double max_seconds = 600.0;  // simulated seconds for the whole run
+  std::string validate() const;
+};
+
+}  // namespace osr::pipeline
