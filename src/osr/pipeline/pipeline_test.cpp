@@ -1,0 +1,198 @@
+// The pipeline stepping on a simulated head (low resolution, one item) and a fake body: a full
+// pick cycle, the retry after a wrong yaw, the can bin, a person stopping the arm.
+
+#include "osr/pipeline/pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include "osr/geometry/head_geometry.hpp"
+#include "osr/pipeline/pipeline_test_fakes.hpp"
+
+namespace osr::pipeline {
+namespace {
+
+using testing::FakeBody;
+
+struct Rig {
+  sim::SimulatedHead head;
+  FakeBody body;
+  bool picked = false;
+  std::optional<cv::Rect2d> phantom;  // the detector reports this box instead
+  int grasp_calls = 0;
+  double yaw_error_first_attempt = 0.0;  // added to the measured yaw on the first grasp
+
+  explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
+
+  Eigen::Vector3d truth_robot() const {
+    return geometry::inverse(head.world_from_robot()) * head.scene().litter[0].centre_world();
+  }
+  double truth_yaw_robot() const {
+    const Eigen::Vector3d a =
+        head.world_from_robot().linear().transpose() * head.scene().litter[0].axis_world;
+    return std::atan2(a.y(), a.x());
+  }
+
+  Methods methods() {
+    Methods m;
+    m.detect = [this](const cv::Mat& bgr) {
+      std::vector<cv::Rect2d> boxes;
+      if (picked || !body.binned.empty()) return boxes;
+      if (phantom) return std::vector<cv::Rect2d>{*phantom};
+      const geometry::HeadPoint p =
+          geometry::locate_robot_point(head.geometry(), head.angles(), truth_robot());
+      if (p.left.ok() && bgr.cols == head.geometry().left_intrinsics.width)
+        boxes.emplace_back(p.left.pixel.x() - 14, p.left.pixel.y() - 6, 28, 12);
+      return boxes;
+    };
+    m.approach = [](const Eigen::Vector2d& t, const Eigen::Vector2d& goal) {
+      const Eigen::Vector2d e = t - goal;
+      DriveCommand c;
+      c.omega = 1.5 * std::atan2(e.y(), t.x());
+      c.v = std::clamp(1.0 * e.x(), -0.5, 0.5) * std::max(0.0, std::cos(std::atan2(e.y(), t.x())));
+      c.arrived = e.norm() < 0.02;
+      return c;
+    };
+    m.grasp = [this](robot::RobotBody& b, const cloud::BottlePosture& measured,
+                     const SafetyGate& gate) {
+      cloud::BottlePosture p = measured;
+      if (grasp_calls++ == 0) p.yaw += yaw_error_first_attempt;
+      for (int i = 0; i < 3; ++i) {
+        if (!gate()) return GraspResult{};
+        b.move_arm(robot::Side::kRight, {0.1 * i, 0, 0, 0, 0});
+      }
+      body.close_on(p, truth_robot(), truth_yaw_robot());
+      return GraspResult{true, {}};
+    };
+    m.person_near = [](const robot::SafetyScan& s, const robot::RobotConfig& c) {
+      for (double r : s.range_m)
+        if (r < c.safety_distance_m) return true;
+      return false;
+    };
+    return m;
+  }
+
+  PipelineRun run(PipelineOptions o = {}) {
+    o.search_pans = {0.0, 0.5, -0.5};
+    o.search_drives = 0;
+    o.max_seconds = 300;
+    o.scan_lines = 24;
+    Pipeline p(head, body, methods(), o);
+    const PipelineRun r = p.run();
+    return r;
+  }
+};
+
+std::vector<State> visited(const PipelineRun& r) {
+  std::vector<State> s;
+  for (const Event& e : r.events)
+    if (e.kind == EventKind::kTransition) s.push_back(e.to);
+  return s;
+}
+
+bool visits(const PipelineRun& r, State s) {
+  const auto v = visited(r);
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+TEST(Pipeline, FullPickCyclePicksUpTheBottle) {
+  Rig rig(testing::one_item_scene(0, 1.6, 0.3, 0.6));
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(r.targets.size(), 1u);
+  const TargetRecord& t = r.targets[0];
+  EXPECT_TRUE(t.collected);
+  EXPECT_EQ(t.grasp_attempts, 1);
+  ASSERT_TRUE(t.posture);
+  EXPECT_LT(testing::yaw_difference(t.posture->yaw, rig.truth_yaw_robot()), 10 * M_PI / 180);
+  ASSERT_EQ(rig.body.binned.size(), 1u);
+  EXPECT_EQ(rig.body.binned[0], robot::Bin::kOther);
+  for (State s : {State::kConfirm, State::kTrack, State::kScan, State::kMeasure, State::kApproach,
+                  State::kGrasp, State::kCheck, State::kSort, State::kDone})
+    EXPECT_TRUE(visits(r, s)) << to_string(s);
+  EXPECT_EQ(r.events.back().to, State::kDone);
+  EXPECT_EQ(r.safety_stops, 0);
+  EXPECT_GT(r.path.size(), 2u);  // it drove
+}
+
+TEST(Pipeline, WrongYawFailsTheGraspAndTheRetrySucceeds) {
+  Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
+  rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_TRUE(r.targets[0].collected);
+  EXPECT_EQ(r.targets[0].grasp_attempts, 2);
+  // The failed check re-measured before the second grasp.
+  bool retried = false;
+  for (std::size_t i = 0; i + 1 < r.events.size(); ++i)
+    if (r.events[i].from == State::kCheck && r.events[i].outcome == Outcome::kNotHeld)
+      retried = r.events[i].to == State::kScan;
+  EXPECT_TRUE(retried);
+}
+
+TEST(Pipeline, GraspThatNeverHoldsGivesUpAfterTheBound) {
+  Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
+  rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;
+  PipelineOptions o;
+  o.retries.max_grasp_attempts = 1;
+  const PipelineRun r = rig.run(o);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_FALSE(r.targets[0].collected);
+  EXPECT_EQ(r.targets[0].cause, FailureCause::kGraspMissed);
+}
+
+TEST(Pipeline, SteelCanGoesToTheCanBin) {
+  Rig rig(testing::one_item_scene(sim::kBottleKinds + 1, 1.3, 0.1, 0.3));
+  rig.body.magnetic_item = true;
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(rig.body.binned.size(), 1u);
+  EXPECT_EQ(rig.body.binned[0], robot::Bin::kSteelCans);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_EQ(r.targets[0].bin, robot::Bin::kSteelCans);
+}
+
+TEST(Pipeline, PersonSteppingInStopsTheArmUntilClear) {
+  Rig rig(testing::one_item_scene(0, 1.4, 0.2, 0.2));
+  // The person steps in once the robot is at the item (the grasp starts after ~30 s).
+  double in_at = -1;
+  rig.body.person_script = [&](double t) {
+    if (in_at < 0 && rig.body.arm_moves > 0) in_at = t;
+    return in_at >= 0 && t < in_at + 3.0;
+  };
+  const PipelineRun r = rig.run();
+  EXPECT_EQ(r.safety_stops, 1);
+  EXPECT_EQ(rig.body.arm_moves_while_person_near, 0);
+  EXPECT_GE(rig.body.stops, 1);
+  bool stopped = false, cleared = false;
+  for (const Event& e : r.events) {
+    stopped |= e.kind == EventKind::kSafetyStop && e.from == State::kGrasp;
+    cleared |= e.kind == EventKind::kSafetyClear && stopped;
+  }
+  EXPECT_TRUE(stopped);
+  EXPECT_TRUE(cleared);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_TRUE(r.targets[0].collected);  // it resumed
+}
+
+TEST(Pipeline, DetectionThatTheTrackerCannotHoldIsNotPursued) {
+  Rig rig(testing::one_item_scene(0, 3.0, 1.5, 0.2));
+  rig.phantom = cv::Rect2d(150, 150, 28, 12);  // plain grey ground in front: no hue to follow
+  const PipelineRun r = rig.run();
+  EXPECT_TRUE(r.targets.empty());
+  int back = 0;
+  for (const Event& e : r.events)
+    back +=
+        e.from == State::kConfirm && e.to == State::kSearch && e.outcome == Outcome::kNotPersistent;
+  EXPECT_EQ(back, 3);  // once per view
+  EXPECT_EQ(r.events.back().to, State::kDone);
+}
+
+TEST(Pipeline, NothingToFindEndsDoneAfterEveryView) {
+  Rig rig(testing::one_item_scene(0, 1.4, 0.2, 0.2));
+  rig.picked = true;  // the detector sees nothing
+  const PipelineRun r = rig.run();
+  EXPECT_TRUE(r.targets.empty());
+  EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
+  EXPECT_EQ(r.frames, 3);
+}
+
+}  // namespace
+}  // namespace osr::pipeline
