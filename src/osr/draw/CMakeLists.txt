@@ -17,3 +17,6 @@ osr_add_test(draw_test
 
 # The track loop's frames (issue 12).
 target_sources(osr_draw PRIVATE track_view.cpp)
+
+# The pipeline's rear monitor (issue 14).
+target_sources(osr_draw PRIVATE rear_monitor.cpp)
