@@ -3,10 +3,8 @@ osr_add_library(pipeline
     pipeline_state.cpp
     target_geometry.cpp
     pipeline.cpp
-  DEPS osr_vision osr_stereo osr_cloud osr_head osr_lrf osr_geometry)
-if(TARGET osr_robot)
-  target_link_libraries(osr_pipeline PUBLIC osr_robot)
-endif()
+    robot_methods.cpp
+  DEPS osr_vision osr_stereo osr_cloud osr_robot osr_head osr_lrf osr_geometry)
 
 osr_add_test(pipeline_test
   SOURCES

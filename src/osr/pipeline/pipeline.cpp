@@ -8,6 +8,7 @@
 #include "osr/core/error.hpp"
 #include "osr/lrf/tilt_assembly.hpp"
 #include "osr/pipeline/target_geometry.hpp"
+#include "osr/robot/grasp_sort_safety.hpp"
 
 namespace osr::pipeline {
 
@@ -346,15 +347,14 @@ struct Pipeline::Impl {
   }
 
   Outcome check() {
-    if (body.strain_gauge(robot::Side::kRight) > body.config().grip_force_threshold_n)
+    if (robot::grasp_confirmed(body.config(), body.strain_gauge(robot::Side::kRight)))
       return Outcome::kHeld;
     body.set_hand_opening(robot::Side::kRight, body.config().right_arm.hand_max_opening_m);
     return Outcome::kNotHeld;
   }
 
   Outcome sort() {
-    const robot::Bin bin =
-        body.magnetic(robot::Side::kRight) ? robot::Bin::kSteelCans : robot::Bin::kOther;
+    const robot::Bin bin = robot::sort_bin(body.magnetic(robot::Side::kRight));
     wait_until_clear();
     body.release_into_bin(robot::Side::kRight, bin);
     current()->bin = bin;

@@ -1,0 +1,35 @@
+#pragma once
+// The robot module's methods behind the pipeline's interfaces: the running control
+// (robot::ApproachController), the safety rule (robot::safety_stop) and the hand-eye grasp
+// sequence of ALGORITHMS.md §10.3 (inverse kinematics, the hand-eye servo, descend, close,
+// lift) on a robot::RobotBody.
+
+#include <string>
+
+#include "osr/pipeline/pipeline.hpp"
+#include "osr/robot/approach_controller.hpp"
+#include "osr/robot/hand_eye_servo.hpp"
+#include "osr/vision/litter_proposals.hpp"
+
+namespace osr::pipeline {
+
+struct GraspSequenceOptions {
+  double hover_m = 0.20;           // the hand starts this far above the measured centre
+  int max_servo_steps = 25;        // hand-eye servo steps at most
+  double grip_margin_m = 0.03;     // the hand opens to the item's diameter plus this
+  double standing_grip_fraction = 0.6;  // a standing item is gripped at this share of its height
+  robot::HandEyeServoOptions servo;
+  vision::ProposalOptions proposals;  // finds the item in the hand-eye image
+  std::string validate() const;
+};
+
+ApproachLaw approach_law(const robot::RobotConfig& config, const robot::ApproachOptions& options = {});
+PersonCheck person_check();
+GraspSequence hand_eye_grasp(const GraspSequenceOptions& options = {});
+
+// The item's horizontal offset from the hand-eye image's centre (px, x_t), from the proposal
+// nearest the centre; nullopt when the image shows none.
+std::optional<double> hand_eye_offset(const cv::Mat& bgr, const geometry::CameraIntrinsics& k,
+                                      const vision::ProposalOptions& proposals);
+
+}  // namespace osr::pipeline
