@@ -57,3 +57,6 @@ bench-pcl: build
 
 # osr bench track: CAMSHIFT and the detect → track loop beside OpenCV's CamShift, CSRT and KCF.
 BENCHES += track
+
+# osr bench pipeline: wall against simulated time of every stage of the Fig. 3 pipeline.
+BENCHES += pipeline

@@ -53,3 +53,7 @@ target_link_libraries(osr_cli PRIVATE opencv_videoio)
 # library) and nlohmann-json; building the subcommands in batches compiles them once per
 # batch instead of once per file, which halves the tool's share of a fresh build.
 set_target_properties(osr_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+
+# The Fig. 3 pipeline: osr demo, osr eval pick, osr bench pipeline (issue 14).
+target_sources(osr_cli PRIVATE pick_model.cpp cmd_eval_pick.cpp cmd_bench_pipeline.cpp)
+target_link_libraries(osr_cli PRIVATE osr_pipeline)

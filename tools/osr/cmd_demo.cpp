@@ -1,104 +1,200 @@
-// osr demo: what the project can show today on the default (simulated) head.
+// osr demo: the robot cleaning the default simulated street (issue 14) — the Fig. 3 pipeline on
+// the simulated OSR-02 and sensor head, a progress line per stage on stderr, a rear-monitor
+// picture per stage, the scanned clouds, report.json and a summary table.
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
-#include "head_options.hpp"
-#include "osr/draw/geometry_demo_view.hpp"
-#include "osr/geometry/forward_scan.hpp"
+#include "osr/cloud/scan_measurement.hpp"
+#include "osr/draw/rear_monitor.hpp"
+#include "osr/eval/pick_eval.hpp"
+#include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/output_path.hpp"
+#include "osr/io/ply.hpp"
+#include "osr/pipeline/target_geometry.hpp"
+#include "pick_model.hpp"
 
 namespace osr::tools {
 namespace {
 
 struct DemoOptions {
-  HeadOptions head;
-  double range_m = 1.0;
+  std::string scene = "default";
   std::string out_dir = "out/demo";
+  double max_seconds = 900.0;
+  std::string model;
   bool force = false;
 };
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr std::uint64_t kDefaultStreetSeed = 1;  // a tuning seed: the README's street
 
-void print_camera_summary(const char* name, const geometry::GeometryDemoResult& r, bool left) {
-  double bmin = 1e9, bmax = -1e9, umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
-  int hits = 0;
-  for (const auto& beam : r.beams) {
-    const auto& p = left ? beam.point.left : beam.point.right;
-    if (!p.ok()) continue;
-    ++hits;
-    bmin = std::min(bmin, beam.bearing), bmax = std::max(bmax, beam.bearing);
-    umin = std::min(umin, p.pixel.x()), umax = std::max(umax, p.pixel.x());
-    vmin = std::min(vmin, p.pixel.y()), vmax = std::max(vmax, p.pixel.y());
+std::uint64_t demo_seed(const std::string& scene) {
+  if (scene == "default") return kDefaultStreetSeed;
+  try {
+    std::size_t used = 0;
+    const unsigned long long seed = std::stoull(scene, &used);
+    if (used == scene.size()) return seed;
+  } catch (const std::exception&) {
   }
-  if (hits == 0) {
-    std::printf("  %-6s camera: no beam lands in the image\n", name);
-    return;
-  }
-  std::printf(
-      "  %-6s camera: %3d beams, bearings %+6.1f°..%+6.1f°, u %6.1f..%6.1f, v %6.1f..%6.1f\n", name,
-      hits, bmin * kRadToDeg, bmax * kRadToDeg, umin, umax, vmin, vmax);
+  throw io::InputError("--scene", scene, "expected 'default' or a seed (a whole number)");
 }
 
-std::string pixel_text(const geometry::Projection& p) {
-  if (!p.ok()) return geometry::to_string(p.status);
+// Draws and writes what the demo shows of each stage.
+class DemoRecorder {
+ public:
+  DemoRecorder(std::filesystem::path dir, const robot::RobotConfig& config)
+      : dir_(std::move(dir)), config_(config), t0_(std::chrono::steady_clock::now()) {}
+
+  void operator()(const pipeline::StageView& v) {
+    if (v.target_index >= 0) targets_[v.target_index] = *v.target;
+    const bool idle = v.state == pipeline::State::kSearch &&
+                      v.outcome == pipeline::Outcome::kNothingFound;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    std::fprintf(stderr, "[sim %6.1f s | wall %5.1f s] %-8s %-17s target %d\n", v.time_s, wall,
+                 pipeline::to_string(v.state), pipeline::to_string(v.outcome), v.target_index);
+    ++stage_;
+    if (v.state == pipeline::State::kMeasure && v.grid && v.grid->size() > 0) {
+      const std::string ply = (dir_ / ("scan_" + std::to_string(++scans_) + ".ply")).string();
+      io::write_ply(ply, *v.grid, v.labels && v.labels->size() == v.grid->size()
+                                      ? *v.labels
+                                      : std::vector<std::uint32_t>(v.grid->size(), 0));
+    }
+    if (idle && stage_ > 1) return;  // empty search views: no picture
+    char name[64];
+    std::snprintf(name, sizeof name, "monitor_%03d_%s.png", stage_, pipeline::to_string(v.state));
+    io::write_image(draw::render_rear_monitor(monitor(v)), (dir_ / name).string());
+    ++pictures_;
+  }
+  int pictures() const { return pictures_; }
+  int scans() const { return scans_; }
+
+ private:
+  draw::RearMonitorInput monitor(const pipeline::StageView& v) const {
+    draw::RearMonitorInput in;
+    char text[160];
+    std::snprintf(text, sizeof text, "%s -> %s", pipeline::to_string(v.state),
+                  pipeline::to_string(v.outcome));
+    in.title = text;
+    int collected = 0;
+    for (const auto& [i, t] : targets_) collected += t.collected;
+    std::snprintf(text, sizeof text, "t = %.1f s simulated   target %d   collected %d", v.time_s,
+                  v.target_index, collected);
+    in.detail = text;
+    if (v.left) in.left = *v.left;
+    in.box = v.box;
+    in.tracking = v.state == pipeline::State::kTrack || v.state == pipeline::State::kConfirm;
+    if (v.hand_eye) in.hand_eye = *v.hand_eye;
+    if (v.grid)
+      for (std::size_t i = 0; i < v.grid->size(); i += 2) {
+        const Eigen::Vector3f& p = v.grid->points[i];
+        if (!p.allFinite()) continue;
+        const bool object = v.labels && i < v.labels->size() &&
+                            (*v.labels)[i] >= cloud::kMeasuredObjectBase;
+        (object ? in.object_points : in.scan_points).push_back(p.head<2>());
+      }
+    if (v.safety) {
+      const Eigen::Vector2d at = config_.safety_scanner.position_in_robot;
+      for (std::size_t i = 0; i < v.safety->range_m.size(); ++i) {
+        const double r = v.safety->range_m[i], b = v.safety->bearing_rad[i];
+        if (std::isfinite(r)) in.safety_points.emplace_back(at.x() + r * std::cos(b), at.y() + r * std::sin(b));
+      }
+    }
+    in.grasp_position = config_.grasp_position;
+    in.safety_distance_m = config_.safety_distance_m;
+    if (v.target) {
+      in.target = pipeline::robot_from_odom(v.odometry, v.target->centre_odom);
+      in.current = v.target->centre_odom;
+    }
+    if (v.path)
+      for (const robot::Pose2d& p : *v.path) in.path.push_back({p.x, p.y, p.theta});
+    for (const auto& [i, t] : targets_) {
+      if (t.collected) in.collected.push_back(t.centre_odom);
+      else if (t.cause != pipeline::FailureCause::kNone) in.given_up.push_back(t.centre_odom);
+    }
+    return in;
+  }
+
+  std::filesystem::path dir_;
+  robot::RobotConfig config_;
+  std::chrono::steady_clock::time_point t0_;
+  std::map<int, pipeline::TargetRecord> targets_;
+  int stage_ = 0, scans_ = 0, pictures_ = 0;
+};
+
+std::string cell(const std::optional<double>& v, const char* format) {
+  if (!v) return "-";
   char text[32];
-  std::snprintf(text, sizeof text, "(%6.1f, %6.1f)", p.pixel.x(), p.pixel.y());
+  std::snprintf(text, sizeof text, format, *v);
   return text;
 }
 
-void run(const DemoOptions& o) {
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  const std::string png = (std::filesystem::path(o.out_dir) / "geometry.png").string();
-  io::check_output_file(png, o.force, "--out");
-  const geometry::HeadGeometry head = o.head.load_head();
-  geometry::GeometryDemoOptions options;
-  options.range_m = o.range_m;
-  options.angles = o.head.angles(head);
-  const UrgParameters urg;
-  const geometry::GeometryDemoResult r = geometry::map_forward_scan(head, urg, options);
+void print_table(const eval::PickSceneResult& r) {
+  std::printf("\n  #  class   kind                  pose      collected  bin         grasps  pos err  yaw err  failure\n");
+  for (const eval::PickItem& it : r.items)
+    std::printf("  %-2d %-7s %-21s %-9s %-10s %-11s %6d  %7s  %7s  %s\n", it.object, it.cls.c_str(),
+                it.kind.c_str(), it.standing ? "standing" : "lying", it.collected ? "yes" : "no",
+                it.bin ? robot::to_string(*it.bin) : "-", it.grasp_attempts,
+                cell(it.position_error_m ? std::optional<double>(*it.position_error_m * 1000) : std::nullopt,
+                     "%.0f mm").c_str(),
+                cell(it.yaw_error_deg, "%.1f°").c_str(), it.failure.empty() ? "" : it.failure.c_str());
+  const eval::PickSummary& s = r.summary;
+  std::printf("\ncollected %d of %d (%.0f %%), grasp success %.2f (%d of %d), mis-sorted %d, "
+              "safety stops %d, pedestrian contacts %d\n",
+              s.collected, s.present, 100.0 * s.collected_ratio, s.grasp_success_rate, s.grasps_held,
+              s.grasp_attempts, s.mis_sorted, s.safety_stops, s.pedestrian_contacts);
+  std::printf("%.1f s simulated (%.1f s per item collected), %.1f s wall, %d frames%s\n", s.sim_seconds,
+              s.mean_seconds_per_item, s.wall_seconds, r.run.frames,
+              r.run.time_limit ? "; stopped at the time limit" : "");
+}
 
-  std::printf("osr demo: geometry of the sensor head (%s)\n", o.head.config_name().c_str());
-  std::printf("URG-04LX forward %.0f° scan, every beam at %.2f m: %zu beams, steps %d..%d\n",
-              options.field_deg, o.range_m, r.beams.size(), r.beams.front().step,
-              r.beams.back().step);
-  print_camera_summary("left", r, true);
-  print_camera_summary("right", r, false);
-  std::printf("  seen by both cameras: %d beams (stereo baseline %.3f m)\n", r.both_hits,
-              head.stereo_rig().baseline());
-  std::printf("\n  bearing  step  robot Σr [x, y, z] m          left (u, v)        right (u, v)\n");
-  for (const auto& beam : r.beams) {
-    const double deg = beam.bearing * kRadToDeg;
-    if (std::abs(std::remainder(deg, 10.0)) > 0.176 && beam.step != r.beams.front().step &&
-        beam.step != r.beams.back().step)
-      continue;  // one row per 10° of bearing
-    const auto& p = beam.point.robot;
-    std::printf("  %+6.1f°  %4d  [%6.3f, %6.3f, %6.3f]   %-17s  %-17s\n", deg, beam.step, p.x(),
-                p.y(), p.z(), pixel_text(beam.point.left).c_str(),
-                pixel_text(beam.point.right).c_str());
+void run(const DemoOptions& o) {
+  const std::uint64_t seed = demo_seed(o.scene);
+  if (!(o.max_seconds > 0)) throw io::InputError("--max-seconds", std::to_string(o.max_seconds), "must be > 0");
+  const std::filesystem::path dir(o.out_dir);
+  const std::string report_path = (dir / "report.json").string();
+  io::check_output_file(report_path, o.force, "--out");
+  std::filesystem::create_directories(dir);
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {  // last run's pictures
+    const std::string name = entry.path().filename().string();
+    if ((name.rfind("monitor_", 0) == 0 && entry.path().extension() == ".png") ||
+        (name.rfind("scan_", 0) == 0 && entry.path().extension() == ".ply"))
+      std::filesystem::remove(entry.path());
   }
-  io::write_image(draw::render_geometry_demo(head, r, options), png);
-  std::printf("\nwrote %s (left | right | top view)\n", png.c_str());
+  const PickModel model = pick_model(o.model);
+  std::printf("osr demo: the simulated OSR-02 cleaning street %llu (detector %s)\n",
+              static_cast<unsigned long long>(seed), model.name.c_str());
+  eval::PickOptions po;
+  po.max_seconds = o.max_seconds;
+  DemoRecorder recorder(dir, robot::RobotConfig{});
+  const eval::PickSceneResult r =
+      eval::run_pick_scene(seed, model.model, po, [&](const pipeline::StageView& v) { recorder(v); });
+  nlohmann::json j = eval::to_json(r);
+  j["detector"] = model.name;
+  io::write_file_atomically(report_path, j.dump(2) + "\n");
+  print_table(r);
+  std::printf("wrote %s, %d rear-monitor pictures and %d scans (PLY) in %s\n", report_path.c_str(),
+              recorder.pictures(), recorder.scans(), o.out_dir.c_str());
 }
 
 }  // namespace
 
 void add_demo_command(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* cmd = app.add_subcommand("demo", "Run the demo on the default (simulated) head");
-  o->head.add_to(*cmd);
-  cmd->add_option("--range", o->range_m, "range of every beam, metres")
-      ->check(CLI::Range(0.02, 5.6))
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "The robot cleaning the default simulated street (the Fig. 3 pipeline)");
+  cmd->add_option("--scene", o->scene, "'default' or a street seed")->capture_default_str();
+  cmd->add_option("--out", o->out_dir, "folder for report.json, pictures and clouds")
       ->capture_default_str();
-  cmd->add_option("--out", o->out_dir, "folder for the pictures")->capture_default_str();
-  cmd->add_flag("--force", o->force, "replace the pictures when they exist");
+  cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit, s")->capture_default_str();
+  cmd->add_option("--model", o->model,
+                  std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
+  cmd->add_flag("--force", o->force, "replace report.json when it exists");
   cmd->callback([o] { run(*o); });
 }
 

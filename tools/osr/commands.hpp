@@ -35,5 +35,8 @@ void add_bench_stereo_command(CLI::App& bench);
 void add_track_command(CLI::App& app);
 void add_eval_track_command(CLI::App& eval);
 void add_bench_track_command(CLI::App& bench);
+// osr eval pick, osr bench pipeline (issue 14; osr demo runs the same pipeline).
+void add_eval_pick_command(CLI::App& eval);
+void add_bench_pipeline_command(CLI::App& bench);
 
 }  // namespace osr::tools

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   osr::tools::add_eval_scan_command(*eval);
   osr::tools::add_eval_stereo_command(*eval);
   osr::tools::add_eval_track_command(*eval);
+  osr::tools::add_eval_pick_command(*eval);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
   osr::tools::add_bench_lrf_command(*bench);
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   osr::tools::add_bench_scan_command(*bench);
   osr::tools::add_bench_stereo_command(*bench);
   osr::tools::add_bench_track_command(*bench);
+  osr::tools::add_bench_pipeline_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

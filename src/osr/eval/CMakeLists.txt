@@ -38,3 +38,6 @@ target_sources(osr_eval PRIVATE subspace_box_detector.cpp track_json.cpp track_s
 # OpenCV contrib's CSRT and KCF, the loop's peers: evaluation and benchmark only.
 target_link_libraries(osr_eval PRIVATE opencv_tracking opencv_video)
 target_sources(eval_test PRIVATE track_scoring_test.cpp)
+# The Fig. 3 pipeline on simulated streets: osr demo, osr eval pick (issue 14).
+target_sources(osr_eval PRIVATE pick_eval.cpp)
+target_link_libraries(osr_eval PUBLIC osr_pipeline osr_robot)

@@ -318,8 +318,7 @@ struct Pipeline::Impl {
     const Eigen::Vector2d start = target_in_robot().head<2>();
     const double far = (start - grasp).norm();
     const Eigen::Vector2d goal =
-        far > o.leg_m ? Eigen::Vector2d(grasp + (start - grasp) * (1.0 - o.leg_m * 0.8 / far))
-                      : grasp;
+        far > o.leg_m ? Eigen::Vector2d(grasp + (start - grasp) * (o.leg_stop_m / far)) : grasp;
     for (;;) {
       if (!wait_until_clear() || timed_out()) return Outcome::kTimeout;
       const Eigen::Vector3d p = target_in_robot();
@@ -401,6 +400,7 @@ struct Pipeline::Impl {
     v.labels = &labels;
     v.path = &run.path;
     v.target = target >= 0 ? &run.targets[target] : nullptr;
+    v.target_index = target;
     v.odometry = body.odometry();
     observer(v);
   }
@@ -487,6 +487,7 @@ std::string PipelineOptions::validate() const {
   if (!(scan_half_deg > 0 && fine_half_deg > 0)) return "scan half widths must be > 0";
   if (!(agree_m > 0 && in_reach_m > 0 && arrive_m > 0 && leg_m > 0))
     return "agree_m, in_reach_m, arrive_m and leg_m must be > 0";
+  if (!(leg_stop_m > 0 && leg_stop_m < leg_m)) return "leg_stop_m must lie in (0, leg_m)";
   if (!(approach_step_s > 0 && safety_wait_s > 0 && max_safety_wait_s >= 0))
     return "approach_step_s and safety_wait_s must be > 0";
   if (!(max_seconds > 0)) return "max_seconds must be > 0";

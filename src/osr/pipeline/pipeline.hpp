@@ -112,6 +112,7 @@ struct StageView {
   const std::vector<std::uint32_t>* labels = nullptr;  // its measurement labels
   const std::vector<robot::Pose2d>* path = nullptr;
   const TargetRecord* target = nullptr;
+  int target_index = -1;  // into PipelineRun::targets
   robot::Pose2d odometry;
 };
 using StageObserver = std::function<void(const StageView&)>;

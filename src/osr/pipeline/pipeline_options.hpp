@@ -47,11 +47,12 @@ struct PipelineOptions {
   double agree_m = 0.35;      // the measured object lies this close to the track's point
   double in_reach_m = 0.10;   // the object lies this close to RobotConfig::grasp_position
   int max_approach_legs = 4;  // approach → fine scan → approach again, at most this often
-  // APPROACH: drive in steps of approach_step_s; legs longer than leg_m stop leg_m short of
-  // the grasp position for a re-measure on the way.
+  // APPROACH: drive in steps of approach_step_s; a target farther than leg_m from the grasp
+  // position is first brought to leg_stop_m from it, for a re-measure on the way.
   double approach_step_s = 0.25;
   double arrive_m = 0.03;  // m: the target this close to the grasp position
   double leg_m = 1.2;
+  double leg_stop_m = 0.8;
   // SAFETY: while someone is within RobotConfig::safety_distance_m, wait in steps of
   // safety_wait_s (at most max_safety_wait_s, then the state times out).
   double safety_wait_s = 0.2;
