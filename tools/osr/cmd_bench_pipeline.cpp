@@ -29,7 +29,8 @@ void run(const BenchPipelineOptions& o) {
   eval::PickOptions po;
   po.max_seconds = o.max_seconds;
   eval::PickSceneResult r;
-  report.time_case("street_" + std::to_string(o.seed), [&] { r = eval::run_pick_scene(o.seed, model.model, po); });
+  report.time_case("street_" + std::to_string(o.seed),
+                   [&] { r = eval::run_pick_scene(o.seed, model.model, po); });
   double worst = 0;
   for (const auto& [state, t] : r.run.timing) {
     const std::string name = pipeline::to_string(state);
@@ -58,9 +59,11 @@ void run(const BenchPipelineOptions& o) {
 
 void add_bench_pipeline_command(CLI::App& bench) {
   auto o = std::make_shared<BenchPipelineOptions>();
-  CLI::App* cmd = bench.add_subcommand("pipeline", "Wall against simulated time of every pipeline stage");
+  CLI::App* cmd =
+      bench.add_subcommand("pipeline", "Wall against simulated time of every pipeline stage");
   cmd->add_option("--seed", o->seed, "street seed")->capture_default_str();
-  cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit, s")->capture_default_str();
+  cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit, s")
+      ->capture_default_str();
   cmd->add_option("--model", o->model, "cascade model (default: the demo's cached one)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] { run(*o); });

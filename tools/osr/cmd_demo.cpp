@@ -53,17 +53,19 @@ class DemoRecorder {
 
   void operator()(const pipeline::StageView& v) {
     if (v.target_index >= 0) targets_[v.target_index] = *v.target;
-    const bool idle = v.state == pipeline::State::kSearch &&
-                      v.outcome == pipeline::Outcome::kNothingFound;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const bool idle =
+        v.state == pipeline::State::kSearch && v.outcome == pipeline::Outcome::kNothingFound;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     std::fprintf(stderr, "[sim %6.1f s | wall %5.1f s] %-8s %-17s target %d\n", v.time_s, wall,
                  pipeline::to_string(v.state), pipeline::to_string(v.outcome), v.target_index);
     ++stage_;
     if (v.state == pipeline::State::kMeasure && v.grid && v.grid->size() > 0) {
       const std::string ply = (dir_ / ("scan_" + std::to_string(++scans_) + ".ply")).string();
-      io::write_ply(ply, *v.grid, v.labels && v.labels->size() == v.grid->size()
-                                      ? *v.labels
-                                      : std::vector<std::uint32_t>(v.grid->size(), 0));
+      io::write_ply(ply, *v.grid,
+                    v.labels && v.labels->size() == v.grid->size()
+                        ? *v.labels
+                        : std::vector<std::uint32_t>(v.grid->size(), 0));
     }
     if (idle && stage_ > 1) return;  // empty search views: no picture
     char name[64];
@@ -94,15 +96,16 @@ class DemoRecorder {
       for (std::size_t i = 0; i < v.grid->size(); i += 2) {
         const Eigen::Vector3f& p = v.grid->points[i];
         if (!p.allFinite()) continue;
-        const bool object = v.labels && i < v.labels->size() &&
-                            (*v.labels)[i] >= cloud::kMeasuredObjectBase;
+        const bool object =
+            v.labels && i < v.labels->size() && (*v.labels)[i] >= cloud::kMeasuredObjectBase;
         (object ? in.object_points : in.scan_points).push_back(p.head<2>());
       }
     if (v.safety) {
       const Eigen::Vector2d at = config_.safety_scanner.position_in_robot;
       for (std::size_t i = 0; i < v.safety->range_m.size(); ++i) {
         const double r = v.safety->range_m[i], b = v.safety->bearing_rad[i];
-        if (std::isfinite(r)) in.safety_points.emplace_back(at.x() + r * std::cos(b), at.y() + r * std::sin(b));
+        if (std::isfinite(r))
+          in.safety_points.emplace_back(at.x() + r * std::cos(b), at.y() + r * std::sin(b));
       }
     }
     in.grasp_position = config_.grasp_position;
@@ -114,8 +117,10 @@ class DemoRecorder {
     if (v.path)
       for (const robot::Pose2d& p : *v.path) in.path.push_back({p.x, p.y, p.theta});
     for (const auto& [i, t] : targets_) {
-      if (t.collected) in.collected.push_back(t.centre_odom);
-      else if (t.cause != pipeline::FailureCause::kNone) in.given_up.push_back(t.centre_odom);
+      if (t.collected)
+        in.collected.push_back(t.centre_odom);
+      else if (t.cause != pipeline::FailureCause::kNone)
+        in.given_up.push_back(t.centre_odom);
     }
     return in;
   }
@@ -135,31 +140,39 @@ std::string cell(const std::optional<double>& v, const char* format) {
 }
 
 void print_table(const eval::PickSceneResult& r) {
-  std::printf("\n  #  class   kind                  pose      collected  bin         grasps  pos err  yaw err  failure\n");
+  std::printf(
+      "\n  #  class   kind                  pose      collected  bin         grasps  pos err  yaw "
+      "err  failure\n");
   for (const eval::PickItem& it : r.items)
     std::printf("  %-2d %-7s %-21s %-9s %-10s %-11s %6d  %7s  %7s  %s\n", it.object, it.cls.c_str(),
                 it.kind.c_str(), it.standing ? "standing" : "lying", it.collected ? "yes" : "no",
                 it.bin ? robot::to_string(*it.bin) : "-", it.grasp_attempts,
-                cell(it.position_error_m ? std::optional<double>(*it.position_error_m * 1000) : std::nullopt,
-                     "%.0f mm").c_str(),
-                cell(it.yaw_error_deg, "%.1f°").c_str(), it.failure.empty() ? "" : it.failure.c_str());
+                cell(it.position_error_m ? std::optional<double>(*it.position_error_m * 1000)
+                                         : std::nullopt,
+                     "%.0f mm")
+                    .c_str(),
+                cell(it.yaw_error_deg, "%.1f°").c_str(),
+                it.failure.empty() ? "" : it.failure.c_str());
   const eval::PickSummary& s = r.summary;
-  std::printf("\ncollected %d of %d (%.0f %%), grasp success %.2f (%d of %d), mis-sorted %d, "
-              "safety stops %d, pedestrian contacts %d\n",
-              s.collected, s.present, 100.0 * s.collected_ratio, s.grasp_success_rate, s.grasps_held,
-              s.grasp_attempts, s.mis_sorted, s.safety_stops, s.pedestrian_contacts);
-  std::printf("%.1f s simulated (%.1f s per item collected), %.1f s wall, %d frames%s\n", s.sim_seconds,
-              s.mean_seconds_per_item, s.wall_seconds, r.run.frames,
+  std::printf(
+      "\ncollected %d of %d (%.0f %%), grasp success %.2f (%d of %d), mis-sorted %d, "
+      "safety stops %d, pedestrian contacts %d\n",
+      s.collected, s.present, 100.0 * s.collected_ratio, s.grasp_success_rate, s.grasps_held,
+      s.grasp_attempts, s.mis_sorted, s.safety_stops, s.pedestrian_contacts);
+  std::printf("%.1f s simulated (%.1f s per item collected), %.1f s wall, %d frames%s\n",
+              s.sim_seconds, s.mean_seconds_per_item, s.wall_seconds, r.run.frames,
               r.run.time_limit ? "; stopped at the time limit" : "");
 }
 
 void run(const DemoOptions& o) {
   const std::uint64_t seed = demo_seed(o.scene);
-  if (!(o.max_seconds > 0)) throw io::InputError("--max-seconds", std::to_string(o.max_seconds), "must be > 0");
+  if (!(o.max_seconds > 0))
+    throw io::InputError("--max-seconds", std::to_string(o.max_seconds), "must be > 0");
   const std::filesystem::path dir(o.out_dir);
   const std::string report_path = (dir / "report.json").string();
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
   io::check_output_file(report_path, o.force, "--out");
-  std::filesystem::create_directories(dir);
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {  // last run's pictures
     const std::string name = entry.path().filename().string();
     if ((name.rfind("monitor_", 0) == 0 && entry.path().extension() == ".png") ||
@@ -172,8 +185,8 @@ void run(const DemoOptions& o) {
   eval::PickOptions po;
   po.max_seconds = o.max_seconds;
   DemoRecorder recorder(dir, robot::RobotConfig{});
-  const eval::PickSceneResult r =
-      eval::run_pick_scene(seed, model.model, po, [&](const pipeline::StageView& v) { recorder(v); });
+  const eval::PickSceneResult r = eval::run_pick_scene(
+      seed, model.model, po, [&](const pipeline::StageView& v) { recorder(v); });
   nlohmann::json j = eval::to_json(r);
   j["detector"] = model.name;
   io::write_file_atomically(report_path, j.dump(2) + "\n");
@@ -191,9 +204,11 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--scene", o->scene, "'default' or a street seed")->capture_default_str();
   cmd->add_option("--out", o->out_dir, "folder for report.json, pictures and clouds")
       ->capture_default_str();
-  cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit, s")->capture_default_str();
-  cmd->add_option("--model", o->model,
-                  std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
+  cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit, s")
+      ->capture_default_str();
+  cmd->add_option(
+      "--model", o->model,
+      std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
   cmd->add_flag("--force", o->force, "replace report.json when it exists");
   cmd->callback([o] { run(*o); });
 }

@@ -29,11 +29,14 @@ void print_pick(const eval::PickEvalReport& r) {
   std::printf("  safety_stops %d, pedestrian_contacts %d\n", s.safety_stops, s.pedestrian_contacts);
   std::printf("  mean_seconds_per_item %.1f s simulated (%.0f s simulated, %.0f s wall in all)\n",
               s.mean_seconds_per_item, s.sim_seconds, s.wall_seconds);
-  std::printf("  posture errors over %d measured items: position mean %.0f mm max %.0f mm, yaw mean %.1f° max %.1f°\n",
-              s.measured, 1000 * s.mean_position_error_m, 1000 * s.max_position_error_m,
-              s.mean_yaw_error_deg, s.max_yaw_error_deg);
+  std::printf(
+      "  posture errors over %d measured items: position mean %.0f mm max %.0f mm, yaw mean %.1f° "
+      "max %.1f°\n",
+      s.measured, 1000 * s.mean_position_error_m, 1000 * s.max_position_error_m,
+      s.mean_yaw_error_deg, s.max_yaw_error_deg);
   std::printf("  failures:");
-  for (const char* cause : {"not_detected", "lost", "mis_measured", "grasp_missed", "out_of_reach", "timeout"})
+  for (const char* cause :
+       {"not_detected", "lost", "mis_measured", "grasp_missed", "out_of_reach", "timeout"})
     std::printf(" %s %d", cause, s.failures.count(cause) ? s.failures.at(cause) : 0);
   std::printf("\n");
 }
@@ -60,15 +63,19 @@ void run(const EvalPickOptions& o) {
 
 void add_eval_pick_command(CLI::App& eval) {
   auto o = std::make_shared<EvalPickOptions>();
-  CLI::App* cmd = eval.add_subcommand("pick", "The pipeline cleaning simulated streets, against truth");
-  cmd->add_option("--scenes", o->scenes, "street scenes")->check(CLI::Range(1, 10000))->capture_default_str();
+  CLI::App* cmd =
+      eval.add_subcommand("pick", "The pipeline cleaning simulated streets, against truth");
+  cmd->add_option("--scenes", o->scenes, "street scenes")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   cmd->add_option("--first-seed", o->first_seed, "seed of the first scene (>= 1000: held out)")
       ->capture_default_str();
   cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit per scene, s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--model", o->model,
-                  std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
+  cmd->add_option(
+      "--model", o->model,
+      std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] { run(*o); });
 }

@@ -21,7 +21,8 @@ PickModel pick_model(const std::string& path, const std::string& cache) {
     m.name = cache + " (" + m.model.trained_on + ")";
     return m;
   }
-  std::fprintf(stderr, "training the cascade verifier on simulator seeds 1-40 (once; cached in %s)\n",
+  std::fprintf(stderr,
+               "training the cascade verifier on simulator seeds 1-40 (once; cached in %s)\n",
                cache.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   eval::CascadeTrainingOptions t;

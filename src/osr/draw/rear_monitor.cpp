@@ -43,7 +43,10 @@ cv::Mat lrf_panel(const RearMonitorInput& in) {
                cv::LINE_AA);
   cv::circle(panel, v(0, 0), static_cast<int>(in.safety_distance_m * v.scale),
              cv::Scalar(40, 40, 120), 1, cv::LINE_AA);
-  for (const auto& p : in.scan_points) panel.at<cv::Vec3b>(v(p.x(), p.y())) = {150, 150, 150};
+  const cv::Rect inside(0, 0, panel.cols, panel.rows);
+  for (const auto& p : in.scan_points)
+    if (const cv::Point q = v(p.x(), p.y()); inside.contains(q))
+      panel.at<cv::Vec3b>(q) = {150, 150, 150};
   for (const auto& p : in.object_points) cv::circle(panel, v(p.x(), p.y()), 1, kYellow, cv::FILLED);
   for (const auto& p : in.safety_points) cv::circle(panel, v(p.x(), p.y()), 2, kRed, cv::FILLED);
   cv::drawMarker(panel, v(in.grasp_position.x(), in.grasp_position.y()), kCyan, cv::MARKER_CROSS,

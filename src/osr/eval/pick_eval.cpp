@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "osr/core/error.hpp"
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/sim/litter_catalog.hpp"
 #include "osr/sim/scene.hpp"
@@ -22,7 +23,8 @@ double yaw_difference_deg(double a, double b) {  // mod 180°
 vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade) {
   return [&cascade](const cv::Mat& bgr) {
     std::vector<cv::Rect2d> boxes;
-    for (const vision::LitterDetection& d : vision::detect_litter(bgr, cascade.verifier, cascade.options))
+    for (const vision::LitterDetection& d :
+         vision::detect_litter(bgr, cascade.verifier, cascade.options))
       boxes.push_back(d.box);
     return boxes;
   };
@@ -65,7 +67,8 @@ PickSummary summarise(const PickSceneResult& r, int contacts) {
   s.sim_seconds = r.run.sim_s;
   s.wall_seconds = r.run.wall_s;
   s.collected_ratio = s.present ? static_cast<double>(s.collected) / s.present : 1.0;
-  s.grasp_success_rate = s.grasp_attempts ? static_cast<double>(s.grasps_held) / s.grasp_attempts : 0.0;
+  s.grasp_success_rate =
+      s.grasp_attempts ? static_cast<double>(s.grasps_held) / s.grasp_attempts : 0.0;
   s.mean_seconds_per_item = s.collected ? s.sim_seconds / s.collected : 0.0;
   return s;
 }
@@ -125,7 +128,7 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
 
   PickSceneResult r;
   r.seed = seed;
-  r.run = p.run();
+  // The truth before the run: collected items leave the street.
 
   const sim::Scene& scene = head.scene();
   for (std::size_t k = 0; k < scene.litter.size(); ++k) {
@@ -142,6 +145,8 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
                               : std::atan2(ob.axis_world.y(), ob.axis_world.x());
     r.items.push_back(it);
   }
+  r.run = p.run();
+
   // Targets → items: the nearest item to where the target was measured (or located).
   for (std::size_t i = 0; i < r.run.targets.size(); ++i) {
     const pipeline::TargetRecord& t = r.run.targets[i];
@@ -162,7 +167,8 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
     best->grasp_attempts += t.grasp_attempts;
     best->started_s = t.started_s;
     best->ended_s = t.ended_s;
-    best->failure = t.cause == pipeline::FailureCause::kNone ? "timeout" : pipeline::to_string(t.cause);
+    best->failure =
+        t.cause == pipeline::FailureCause::kNone ? "timeout" : pipeline::to_string(t.cause);
     if (t.posture) {
       best->measured_centre = w;
       best->position_error_m = (w - best->true_centre).norm();
@@ -193,7 +199,8 @@ void accumulate(PickSummary& t, const PickSummary& s) {
         (t.mean_position_error_m * t.measured + s.mean_position_error_m * s.measured) / measured;
   // Yaw means are weighted by the measured counts too (close enough: lying items dominate).
   if (measured > 0)
-    t.mean_yaw_error_deg = (t.mean_yaw_error_deg * t.measured + s.mean_yaw_error_deg * s.measured) / measured;
+    t.mean_yaw_error_deg =
+        (t.mean_yaw_error_deg * t.measured + s.mean_yaw_error_deg * s.measured) / measured;
   t.measured = measured;
   t.max_position_error_m = std::max(t.max_position_error_m, s.max_position_error_m);
   t.max_yaw_error_deg = std::max(t.max_yaw_error_deg, s.max_yaw_error_deg);
@@ -209,12 +216,13 @@ void accumulate(PickSummary& t, const PickSummary& s) {
   t.wall_seconds += s.wall_seconds;
   for (const auto& [cause, n] : s.failures) t.failures[cause] += n;
   t.collected_ratio = t.present ? static_cast<double>(t.collected) / t.present : 1.0;
-  t.grasp_success_rate = t.grasp_attempts ? static_cast<double>(t.grasps_held) / t.grasp_attempts : 0.0;
+  t.grasp_success_rate =
+      t.grasp_attempts ? static_cast<double>(t.grasps_held) / t.grasp_attempts : 0.0;
   t.mean_seconds_per_item = t.collected ? t.sim_seconds / t.collected : 0.0;
 }
 
-PickEvalReport evaluate_pick(const vision::LitterCascadeModel& cascade, const std::string& model_name,
-                             const PickEvalOptions& o,
+PickEvalReport evaluate_pick(const vision::LitterCascadeModel& cascade,
+                             const std::string& model_name, const PickEvalOptions& o,
                              const std::function<void(int, const PickSummary&)>& progress) {
   require_valid(o, "evaluate_pick");
   PickEvalReport report;
@@ -231,7 +239,8 @@ PickEvalReport evaluate_pick(const vision::LitterCascadeModel& cascade, const st
 
 nlohmann::json to_json(const PickSummary& s) {
   nlohmann::json failures = nlohmann::json::object();
-  for (const char* cause : {"not_detected", "lost", "mis_measured", "grasp_missed", "out_of_reach", "timeout"})
+  for (const char* cause :
+       {"not_detected", "lost", "mis_measured", "grasp_missed", "out_of_reach", "timeout"})
     failures[cause] = s.failures.count(cause) ? s.failures.at(cause) : 0;
   return {{"scenes", s.scenes},
           {"present", s.present},
@@ -256,8 +265,12 @@ nlohmann::json to_json(const PickSummary& s) {
 
 namespace {
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
-nlohmann::json deg(double rad) { return std::isfinite(rad) ? nlohmann::json(rad * kRadToDeg) : nlohmann::json(); }
+nlohmann::json opt(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
+nlohmann::json deg(double rad) {
+  return std::isfinite(rad) ? nlohmann::json(rad * kRadToDeg) : nlohmann::json();
+}
 }  // namespace
 
 nlohmann::json to_json(const PickItem& it) {
@@ -282,9 +295,12 @@ nlohmann::json to_json(const PickItem& it) {
 }
 
 nlohmann::json to_json(const pipeline::Event& e) {
-  return {{"t_s", e.time_s},           {"kind", pipeline::to_string(e.kind)},
-          {"from", pipeline::to_string(e.from)}, {"to", pipeline::to_string(e.to)},
-          {"outcome", pipeline::to_string(e.outcome)}, {"reason", e.reason},
+  return {{"t_s", e.time_s},
+          {"kind", pipeline::to_string(e.kind)},
+          {"from", pipeline::to_string(e.from)},
+          {"to", pipeline::to_string(e.to)},
+          {"outcome", pipeline::to_string(e.outcome)},
+          {"reason", e.reason},
           {"target", e.target}};
 }
 
@@ -298,7 +314,9 @@ nlohmann::json to_json(const PickSceneResult& r) {
   for (const pipeline::Event& e : r.run.events) events.push_back(to_json(e));
   for (const auto& [state, t] : r.run.timing)
     stages[pipeline::to_string(state)] = {
-        {"runs", t.runs}, {"wall_s", t.wall_s}, {"sim_s", t.sim_s},
+        {"runs", t.runs},
+        {"wall_s", t.wall_s},
+        {"sim_s", t.sim_s},
         {"wall_per_sim", t.sim_s > 0 ? nlohmann::json(t.wall_s / t.sim_s) : nlohmann::json()}};
   j["targets"] = items;
   j["stages"] = stages;

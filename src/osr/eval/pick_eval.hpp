@@ -19,7 +19,7 @@ namespace osr::eval {
 struct PickOptions {
   pipeline::PipelineOptions pipeline = default_pick_pipeline();
   pipeline::GraspSequenceOptions grasp;
-  double max_seconds = 600.0;   // simulated seconds per scene
+  double max_seconds = 600.0;    // simulated seconds per scene
   double match_radius_m = 0.25;  // a target measured this close to an item is that item
   std::string validate() const;
   // The pipeline options the pick evaluation and the demo use (tuned on seeds < 1000).
@@ -28,12 +28,12 @@ struct PickOptions {
 
 // One litter item of the scene and what became of it.
 struct PickItem {
-  int object = -1;        // index into Scene::litter
-  std::string cls;        // "bottle" or "can"
-  std::string kind;       // the catalogue's name
-  bool steel = false;     // a steel can (the magnetic sensor fires)
+  int object = -1;                                        // index into Scene::litter
+  std::string cls;                                        // "bottle" or "can"
+  std::string kind;                                       // the catalogue's name
+  bool steel = false;                                     // a steel can (the magnetic sensor fires)
   Eigen::Vector3d true_centre = Eigen::Vector3d::Zero();  // Σw
-  double true_yaw = 0.0;  // rad, Σw, mod π (NaN standing)
+  double true_yaw = 0.0;                                  // rad, Σw, mod π (NaN standing)
   bool standing = false;
   int target = -1;  // the pipeline target that pursued it (last), −1 when none
   std::optional<Eigen::Vector3d> measured_centre;  // Σw, from the last measurement
@@ -91,9 +91,10 @@ struct PickEvalReport {
   std::vector<PickSummary> per_scene;
 };
 
-PickEvalReport evaluate_pick(const vision::LitterCascadeModel& cascade, const std::string& model_name,
-                             const PickEvalOptions& options,
-                             const std::function<void(int scene, const PickSummary&)>& progress = {});
+PickEvalReport evaluate_pick(
+    const vision::LitterCascadeModel& cascade, const std::string& model_name,
+    const PickEvalOptions& options,
+    const std::function<void(int scene, const PickSummary&)>& progress = {});
 
 // Adds `scene` into `total` (counts summed, means re-weighted).
 void accumulate(PickSummary& total, const PickSummary& scene);

@@ -158,15 +158,17 @@ struct Pipeline::Impl {
 
   // --- the states' work ----------------------------------------------------------------
   Outcome search() {
-    if (view >= o.search_pans.size()) {
+    const std::size_t views = o.search_pans.size() * o.search_tilts.size();
+    if (view >= views) {
       if (drives >= o.search_drives) return Outcome::kStreetClear;
       ++drives;
       view = 0;
       if (!drive_straight(o.search_drive_m)) return Outcome::kTimeout;
     }
     geometry::MotorAngles a = head.angles();
-    a.alpha = o.search_pans[view++];
-    a.beta = o.search_tilt;
+    a.alpha = o.search_pans[view % o.search_pans.size()];
+    a.beta = o.search_tilts[view / o.search_pans.size()];
+    ++view;
     head.move_to(a);
     const cv::Mat frame = grab();
     const auto boxes = fresh(methods.detect(frame));
@@ -330,8 +332,14 @@ struct Pipeline::Impl {
       run.path.push_back(body.odometry());
     }
     body.stop();
-    head.move_to(look_at(head.geometry(), head.angles(), target_in_robot()));
+    const Eigen::Vector3d p = target_in_robot();
+    head.move_to(look_at(head.geometry(), head.angles(), p));
     grab();
+    // The target where it should be in this view (the monitor's box).
+    const geometry::HeadPoint hp = geometry::locate_robot_point(head.geometry(), head.angles(), p);
+    if (box && hp.left.ok())
+      box = cv::Rect2d(hp.left.pixel.x() - box->width, hp.left.pixel.y() - box->height,
+                       2 * box->width, 2 * box->height);
     return Outcome::kArrived;
   }
 
@@ -422,15 +430,20 @@ struct Pipeline::Impl {
     timing.sim_s += now_s() - t_sim;
     ++timing.runs;
     const Decision d = decide(s, out, attempts, o.retries);
-    notify(s, out);
     log(EventKind::kTransition, out, d.next, d.reason);
-    if (TargetRecord* t = current(); t && (d.collected || d.gave_up != FailureCause::kNone)) {
+    const bool target_ends = current() && (d.collected || d.gave_up != FailureCause::kNone);
+    if (target_ends) {
+      TargetRecord* t = current();
       t->collected = d.collected;
       t->cause = d.gave_up;
       t->rescans = attempts.rescans;
       t->ended_s = now_s();
       ignored.push_back(t->centre_odom);
+    }
+    notify(s, out);
+    if (target_ends) {
       target = -1;
+      hand_eye = cv::Mat();
       // Searching starts over from the first view where the robot now stands.
       view = 0;
       drives = 0;
@@ -479,7 +492,8 @@ std::string PipelineOptions::validate() const {
   if (std::string bad = timeouts.validate(); !bad.empty()) return "timeouts: " + bad;
   if (std::string bad = track.validate(); !bad.empty()) return "track: " + bad;
   if (std::string bad = measure.validate(); !bad.empty()) return "measure: " + bad;
-  if (search_pans.empty()) return "search_pans must not be empty";
+  if (search_pans.empty() || search_tilts.empty())
+    return "search_pans and search_tilts must not be empty";
   if (search_drives < 0) return "search_drives must be >= 0";
   if (confirm_max_frames < 1) return "confirm_max_frames must be >= 1";
   if (max_centring_moves < 0) return "max_centring_moves must be >= 0";

@@ -21,10 +21,11 @@ struct StateTimeouts {
 struct PipelineOptions {
   RetryLimits retries;
   StateTimeouts timeouts;
-  // SEARCH: head pan angles looked at in turn (rad, Σr), at search_tilt; after every view came
+  // SEARCH: the views looked at in turn: every pan (rad, Σr) at the first tilt, then at the
+  // next (rad; 25° sees about 0.6–2.5 m, 50° what lies near the robot); after every view came
   // back empty the robot drives search_drive_m forward, at most search_drives times.
   std::vector<double> search_pans{0.0, 0.45, -0.45, 0.9, -0.9, 1.35, -1.35};
-  double search_tilt = 0.436332;  // rad, the standard pose's 25°
+  std::vector<double> search_tilts{0.436332, 0.872665};
   int search_drives = 1;
   double search_drive_m = 0.8;
   // Detections whose ground point lies this close to a target already collected or given up

@@ -73,6 +73,7 @@ struct Rig {
 
   PipelineRun run(PipelineOptions o = {}) {
     o.search_pans = {0.0, 0.5, -0.5};
+    o.search_tilts = {0.436332};
     o.search_drives = 0;
     o.max_seconds = 300;
     o.scan_lines = 24;

@@ -73,7 +73,8 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
       if (auto r = robot::roll_for_object_yaw(arm, first.q[0], target.yaw, roll)) roll = *r;
     above.roll_rad = roll;
     if (!gate()) return result;
-    body.set_hand_opening(side, std::min(arm.hand_max_opening_m, 2 * target.radius + o.grip_margin_m));
+    body.set_hand_opening(side,
+                          std::min(arm.hand_max_opening_m, 2 * target.radius + o.grip_margin_m));
     if (!move(above)) return result;
     // 2–4. Servo x_t → 0 in the hand-eye image and θ_hr5 → θ_h.
     const double depth = o.hover_m + arm.hand_eye.hand_from_camera.translation().z() * -1.0;

@@ -14,16 +14,17 @@
 namespace osr::pipeline {
 
 struct GraspSequenceOptions {
-  double hover_m = 0.20;           // the hand starts this far above the measured centre
-  int max_servo_steps = 25;        // hand-eye servo steps at most
-  double grip_margin_m = 0.03;     // the hand opens to the item's diameter plus this
+  double hover_m = 0.20;                // the hand starts this far above the measured centre
+  int max_servo_steps = 25;             // hand-eye servo steps at most
+  double grip_margin_m = 0.03;          // the hand opens to the item's diameter plus this
   double standing_grip_fraction = 0.6;  // a standing item is gripped at this share of its height
   robot::HandEyeServoOptions servo;
   vision::ProposalOptions proposals;  // finds the item in the hand-eye image
   std::string validate() const;
 };
 
-ApproachLaw approach_law(const robot::RobotConfig& config, const robot::ApproachOptions& options = {});
+ApproachLaw approach_law(const robot::RobotConfig& config,
+                         const robot::ApproachOptions& options = {});
 PersonCheck person_check();
 GraspSequence hand_eye_grasp(const GraspSequenceOptions& options = {});
 
