@@ -20,11 +20,13 @@ double yaw_difference_deg(double a, double b) {  // mod 180°
   return std::abs(std::remainder(a - b, M_PI)) * kRadToDeg;
 }
 
-vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade) {
-  return [&cascade](const cv::Mat& bgr) {
+vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
+                                     double min_confidence) {
+  vision::CascadeOptions options = cascade.options;
+  options.min_confidence = min_confidence;
+  return [&cascade, options](const cv::Mat& bgr) {
     std::vector<cv::Rect2d> boxes;
-    for (const vision::LitterDetection& d :
-         vision::detect_litter(bgr, cascade.verifier, cascade.options))
+    for (const vision::LitterDetection& d : vision::detect_litter(bgr, cascade.verifier, options))
       boxes.push_back(d.box);
     return boxes;
   };
@@ -87,6 +89,7 @@ std::string PickOptions::validate() const {
   if (std::string bad = grasp.validate(); !bad.empty()) return "grasp: " + bad;
   if (!(max_seconds > 0)) return "max_seconds must be > 0";
   if (!(match_radius_m > 0)) return "match_radius_m must be > 0";
+  if (!(min_confidence >= 0 && min_confidence <= 1)) return "min_confidence must lie in [0, 1]";
   return {};
 }
 
@@ -111,7 +114,7 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
   sim::SimulatedRobot body(head, robot::RobotConfig{}, ro);
 
   pipeline::Methods m;
-  m.detect = cascade_detector(cascade);
+  m.detect = cascade_detector(cascade, o.min_confidence);
   m.approach = pipeline::approach_law(body.config());
   m.grasp = pipeline::hand_eye_grasp(o.grasp);
   m.person_near = pipeline::person_check();

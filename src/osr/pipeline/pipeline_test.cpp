@@ -197,3 +197,176 @@ TEST(Pipeline, NothingToFindEndsDoneAfterEveryView) {
 
 }  // namespace
 }  // namespace osr::pipeline
+
+// --- on the simulated OSR-02 (sim::SimulatedRobot) with the robot module's methods -----------
+
+#include "osr/pipeline/robot_methods.hpp"
+#include "osr/robot/grasp_sort_safety.hpp"
+#include "osr/sim/simulated_robot.hpp"
+
+namespace osr::pipeline {
+namespace {
+
+struct SimRig {
+  sim::SimulatedHead head;
+  sim::SimulatedRobot body;
+  int grasps = 0;
+  double yaw_error_first_attempt = 0.0;
+
+  explicit SimRig(sim::Scene scene)
+      : head(std::move(scene), testing::small_head()), body(head, robot::RobotConfig{}) {}
+
+  Eigen::Vector3d truth_robot() const {
+    return geometry::inverse(head.world_from_robot()) * head.scene().litter[0].centre_world();
+  }
+
+  Methods methods() {
+    Methods m;
+    m.detect = [this](const cv::Mat& bgr) {
+      std::vector<cv::Rect2d> boxes;
+      if (!body.collected().empty() || body.held_object(robot::Side::kRight)) return boxes;
+      const geometry::HeadPoint p =
+          geometry::locate_robot_point(head.geometry(), head.angles(), truth_robot());
+      if (p.left.ok() && bgr.cols == head.geometry().left_intrinsics.width)
+        boxes.emplace_back(p.left.pixel.x() - 14, p.left.pixel.y() - 6, 28, 12);
+      return boxes;
+    };
+    m.approach = approach_law(body.config());
+    GraspSequence grasp = hand_eye_grasp();
+    m.grasp = [this, grasp](robot::RobotBody& b, const cloud::BottlePosture& measured,
+                            const SafetyGate& gate) {
+      cloud::BottlePosture p = measured;
+      if (grasps++ == 0) p.yaw += yaw_error_first_attempt;
+      return grasp(b, p, gate);
+    };
+    m.person_near = person_check();
+    return m;
+  }
+
+  PipelineRun run(const StageObserver& observer = {}) {
+    PipelineOptions o;
+    o.search_pans = {0.0, 0.5, -0.5};
+    o.search_tilts = {0.436332};
+    o.search_drives = 0;
+    o.max_seconds = 300;
+    o.scan_lines = 24;
+    Pipeline p(head, body, methods(), o);
+    if (observer) p.set_observer(observer);
+    return p.run();
+  }
+};
+
+TEST(PipelineOnSimulatedRobot, FullPickCyclePicksUpTheBottle) {
+  SimRig rig(testing::one_item_scene(0, 1.5, 0.2, 0.5));
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(rig.body.collected().size(), 1u);
+  EXPECT_EQ(rig.body.collected()[0].object, 0);
+  EXPECT_EQ(rig.body.collected()[0].bin, robot::Bin::kOther);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_TRUE(r.targets[0].collected);
+  EXPECT_EQ(r.targets[0].grasp_attempts, 1);
+  EXPECT_TRUE(rig.body.pedestrian_contacts().empty());
+}
+
+TEST(PipelineOnSimulatedRobot, WrongYawFailsTheGraspAndTheRetrySucceeds) {
+  SimRig rig(testing::one_item_scene(0, 1.4, -0.1, -0.3));
+  rig.yaw_error_first_attempt = 60.0 * M_PI / 180.0;
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_EQ(r.targets[0].grasp_attempts, 2);
+  EXPECT_TRUE(r.targets[0].collected);
+  ASSERT_EQ(rig.body.collected().size(), 1u);
+}
+
+TEST(PipelineOnSimulatedRobot, SteelCanGoesToTheCanBin) {
+  SimRig rig(testing::one_item_scene(sim::kBottleKinds + 1, 1.3, 0.1, 0.4));
+  rig.run();
+  ASSERT_EQ(rig.body.collected().size(), 1u);
+  EXPECT_EQ(rig.body.collected()[0].bin, robot::Bin::kSteelCans);
+}
+
+// The simulated robot, counting the arm motions started while a pedestrian (truth) stood
+// within the safety distance of the safety scanner.
+class WatchedBody : public robot::RobotBody {
+ public:
+  WatchedBody(sim::SimulatedRobot& body, sim::SimulatedHead& head) : b_(body), head_(head) {}
+  const robot::RobotConfig& config() const override { return b_.config(); }
+  robot::Pose2d odometry() const override { return b_.odometry(); }
+  robot::Duration drive(double v, double w, robot::Duration d) override {
+    return b_.drive(v, w, d);
+  }
+  void stop() override { b_.stop(); }
+  robot::ArmJoints arm_joints(robot::Side s) const override { return b_.arm_joints(s); }
+  std::optional<robot::Duration> move_arm(robot::Side s, const robot::ArmJoints& q) override {
+    ++arm_moves;
+    arm_moves_near += person_near();
+    return b_.move_arm(s, q);
+  }
+  robot::Duration set_hand_opening(robot::Side s, double m) override {
+    return b_.set_hand_opening(s, m);
+  }
+  double hand_opening(robot::Side s) const override { return b_.hand_opening(s); }
+  cv::Mat grab_hand_eye(robot::Side s) override { return b_.grab_hand_eye(s); }
+  double strain_gauge(robot::Side s) const override { return b_.strain_gauge(s); }
+  bool magnetic(robot::Side s) const override { return b_.magnetic(s); }
+  robot::Duration release_into_bin(robot::Side s, robot::Bin bin) override {
+    return b_.release_into_bin(s, bin);
+  }
+  robot::SafetyScan safety_scan() override { return b_.safety_scan(); }
+
+  bool person_near() const {
+    const robot::Pose2d pose = b_.true_pose();
+    const Eigen::Vector2d at = config().safety_scanner.position_in_robot;
+    const Eigen::Vector2d scanner(pose.x + std::cos(pose.theta) * at.x(),
+                                  pose.y + std::sin(pose.theta) * at.x());
+    for (const sim::Pedestrian& p : head_.scene().pedestrians)
+      if ((p.position(head::to_seconds(head_.now())) - scanner).norm() <
+          config().safety_distance_m - 0.2)
+        return true;
+    return false;
+  }
+  int arm_moves = 0, arm_moves_near = 0;
+
+ private:
+  sim::SimulatedRobot& b_;
+  sim::SimulatedHead& head_;
+};
+
+TEST(PipelineOnSimulatedRobot, PedestrianSteppingInStopsTheArm) {
+  SimRig rig(testing::one_item_scene(0, 1.4, 0.2, 0.2, 1));
+  WatchedBody watched(rig.body, rig.head);
+  PipelineOptions o;
+  o.search_pans = {0.0};
+  o.search_tilts = {0.436332};
+  o.search_drives = 0;
+  o.scan_lines = 24;
+  Pipeline p(rig.head, watched, rig.methods(), o);
+  // Once the item is in reach, a pedestrian walks across 0.6 m in front of the robot.
+  p.set_observer([&](const StageView& v) {
+    sim::Pedestrian& walker = rig.head.scene().pedestrians[0];
+    if (v.outcome != Outcome::kMeasuredInReach || walker.speed > 0) return;
+    const robot::Pose2d pose = rig.body.true_pose();
+    walker.x = pose.x + 0.6 * std::cos(pose.theta);
+    walker.speed = 0.8;
+    walker.y_min = -100;
+    walker.y_max = 100;
+    walker.y0 = pose.y - 1.0 - walker.speed * v.time_s;  // 1 m to the side now, walking in
+    rig.head.scene().set_time(v.time_s);
+  });
+  const PipelineRun r = p.run();
+  EXPECT_GE(r.safety_stops, 1);
+  bool stopped_in_grasp = false, cleared = false;
+  for (const Event& e : r.events) {
+    stopped_in_grasp |= e.kind == EventKind::kSafetyStop && e.from == State::kGrasp;
+    cleared |= e.kind == EventKind::kSafetyClear && stopped_in_grasp;
+  }
+  EXPECT_TRUE(stopped_in_grasp);
+  EXPECT_TRUE(cleared);
+  EXPECT_GT(watched.arm_moves, 0);
+  EXPECT_EQ(watched.arm_moves_near, 0);  // no arm motion began with the person near
+  EXPECT_TRUE(rig.body.pedestrian_contacts().empty());
+  ASSERT_EQ(rig.body.collected().size(), 1u);  // it resumed and finished
+}
+
+}  // namespace
+}  // namespace osr::pipeline

@@ -35,12 +35,13 @@ inline geometry::HeadGeometry small_head() {
   return g;
 }
 
-// A street with one item `kind` lying at (x, y) with axis yaw `yaw`, nobody walking.
-inline sim::Scene one_item_scene(int kind, double x, double y, double yaw) {
+// A street with one item `kind` lying at (x, y) with axis yaw `yaw`, nobody walking (or one
+// pedestrian far away, for a test to move).
+inline sim::Scene one_item_scene(int kind, double x, double y, double yaw, int pedestrians = 0) {
   sim::SceneOptions o;
   o.bottles = 1;
   o.cans = 0;
-  o.pedestrians = 0;
+  o.pedestrians = pedestrians;
   o.clutter = 0;
   o.light = sim::Light::kOvercast;
   sim::Scene s = sim::make_street_scene(7, o);
@@ -63,6 +64,11 @@ inline sim::Scene one_item_scene(int kind, double x, double y, double yaw) {
       p.world_from_local_translation = ob.base_world;
       p.update_bound();
     }
+  for (sim::Pedestrian& p : s.pedestrians) {  // parked far down the street
+    p.x = 11.0;
+    p.speed = 0.0;
+  }
+  s.set_time(0.0);
   return s;
 }
 

@@ -9,7 +9,14 @@
 
 namespace osr::pipeline {
 
+vision::ProposalOptions GraspSequenceOptions::hand_eye_proposals() {
+  vision::ProposalOptions p;
+  p.max_side_fraction = 0.95;
+  return p;
+}
+
 std::string GraspSequenceOptions::validate() const {
+  if (!(max_servo_shift_m >= 0)) return "max_servo_shift_m must be >= 0";
   if (!(hover_m > 0)) return "hover_m must be > 0";
   if (max_servo_steps < 0) return "max_servo_steps must be >= 0";
   if (!(grip_margin_m >= 0)) return "grip_margin_m must be >= 0";
@@ -85,6 +92,8 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
       const robot::ServoStep step =
           robot::hand_eye_servo_step(arm, body.arm_joints(side), {*x_t, depth, roll}, o.servo);
       if (step.centred) break;
+      const Eigen::Vector3d shift = step.target.position - above.position;
+      if (shift.head<2>().norm() > o.max_servo_shift_m) break;  // trust the LRF from here
       if (!move(step.target)) break;
     }
     // 5. Down to the grasp height and close.

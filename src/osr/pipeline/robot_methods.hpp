@@ -14,12 +14,17 @@
 namespace osr::pipeline {
 
 struct GraspSequenceOptions {
-  double hover_m = 0.20;                // the hand starts this far above the measured centre
-  int max_servo_steps = 25;             // hand-eye servo steps at most
+  double hover_m = 0.20;     // the hand starts this far above the measured centre
+  int max_servo_steps = 25;  // hand-eye servo steps at most
+  // The LRF's posture is good to a few mm: the servo may move the hand at most this far from
+  // it (a hand-eye view that shows only part of a large bottle must not pull the hand off).
+  double max_servo_shift_m = 0.02;
   double grip_margin_m = 0.03;          // the hand opens to the item's diameter plus this
   double standing_grip_fraction = 0.6;  // a standing item is gripped at this share of its height
   robot::HandEyeServoOptions servo;
-  vision::ProposalOptions proposals;  // finds the item in the hand-eye image
+  // Finds the item in the hand-eye image; close up it may fill most of the view.
+  vision::ProposalOptions proposals = hand_eye_proposals();
+  static vision::ProposalOptions hand_eye_proposals();
   std::string validate() const;
 };
 
