@@ -105,15 +105,24 @@ struct Pipeline::Impl {
   // --- safety ------------------------------------------------------------------------------
   // Stops drive and arms while a person is near; false when the wait ran out.
   bool wait_until_clear() {
-    double waited = 0.0;
+    robot::RobotConfig guard = body.config();
+    guard.safety_distance_m += o.safety_margin_m;
+    robot::RobotConfig resume = guard;
+    resume.safety_distance_m += o.resume_margin_m;
+    double waited = 0.0, clear_for = 0.0;
     for (;;) {
       safety = body.safety_scan();
-      if (!methods.person_near(safety, body.config())) break;
-      if (!in_person_stop) {
-        body.stop();
-        in_person_stop = true;
-        ++run.safety_stops;
-        log(EventKind::kSafetyStop, Outcome::kTimeout, state, "person within the safety distance");
+      if (!methods.person_near(safety, in_person_stop ? resume : guard)) {
+        if (!in_person_stop || clear_for >= o.resume_hold_s) break;
+        clear_for += o.safety_wait_s;
+      } else {
+        clear_for = 0.0;
+        if (!in_person_stop) {
+          body.stop();
+          in_person_stop = true;
+          ++run.safety_stops;
+          log(EventKind::kSafetyStop, Outcome::kTimeout, state, "person within the safety distance");
+        }
       }
       if (waited >= o.max_safety_wait_s) return false;
       head.wait(seconds(o.safety_wait_s));
@@ -502,6 +511,8 @@ std::string PipelineOptions::validate() const {
   if (!(agree_m > 0 && in_reach_m > 0 && arrive_m > 0 && leg_m > 0))
     return "agree_m, in_reach_m, arrive_m and leg_m must be > 0";
   if (!(leg_stop_m > 0 && leg_stop_m < leg_m)) return "leg_stop_m must lie in (0, leg_m)";
+  if (!(safety_margin_m >= 0 && resume_margin_m >= 0 && resume_hold_s >= 0))
+    return "safety_margin_m, resume_margin_m and resume_hold_s must be >= 0";
   if (!(approach_step_s > 0 && safety_wait_s > 0 && max_safety_wait_s >= 0))
     return "approach_step_s and safety_wait_s must be > 0";
   if (!(max_seconds > 0)) return "max_seconds must be > 0";

@@ -54,8 +54,14 @@ struct PipelineOptions {
   double arrive_m = 0.03;  // m: the target this close to the grasp position
   double leg_m = 1.2;
   double leg_stop_m = 0.8;
-  // SAFETY: while someone is within RobotConfig::safety_distance_m, wait in steps of
-  // safety_wait_s (at most max_safety_wait_s, then the state times out).
+  // SAFETY: a motion takes time, so nothing starts while someone is within
+  // RobotConfig::safety_distance_m + safety_margin_m; once stopped, the robot waits in steps of
+  // safety_wait_s until nobody is within that + resume_margin_m for resume_hold_s (the
+  // scanner does not see behind the robot, where a person who walked past still is), at
+  // most max_safety_wait_s, then the state times out.
+  double safety_margin_m = 0.3;
+  double resume_margin_m = 0.3;
+  double resume_hold_s = 1.0;
   double safety_wait_s = 0.2;
   double max_safety_wait_s = 60.0;
   double max_seconds = 600.0;  // simulated seconds for the whole run

@@ -17,6 +17,7 @@ vision::ProposalOptions GraspSequenceOptions::hand_eye_proposals() {
 
 std::string GraspSequenceOptions::validate() const {
   if (!(max_servo_shift_m >= 0)) return "max_servo_shift_m must be >= 0";
+  if (!(max_slice_s > 0)) return "max_slice_s must be > 0";
   if (!(hover_m > 0)) return "hover_m must be > 0";
   if (max_servo_steps < 0) return "max_servo_steps must be >= 0";
   if (!(grip_margin_m >= 0)) return "grip_margin_m must be >= 0";
@@ -65,10 +66,20 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
     const robot::Side side = robot::Side::kRight;
     const robot::ArmConfig& arm = body.config().arm(side);
     GraspResult result;
+    // Joint-space slices of at most max_slice_s each, the safety gate before every one: a
+    // person walking in stops the arm within a slice.
     auto move = [&](const robot::HandTarget& t) {
       const robot::ArmSolution s = robot::inverse_kinematics(arm, t);
-      if (!s.ok() || !gate()) return false;
-      return body.move_arm(side, s.q).has_value();
+      if (!s.ok()) return false;
+      const robot::ArmJoints from = body.arm_joints(side);
+      const int slices =
+          std::max(1, static_cast<int>(std::ceil(robot::move_seconds(arm, from, s.q) / o.max_slice_s)));
+      for (int k = 1; k <= slices; ++k) {
+        robot::ArmJoints q;
+        for (std::size_t j = 0; j < q.size(); ++j) q[j] = from[j] + (s.q[j] - from[j]) * k / slices;
+        if (!gate() || !body.move_arm(side, q)) return false;
+      }
+      return true;
     };
     // 1. Pre-position above the measured centre, the wrist turned to the item's yaw.
     robot::HandTarget above;
