@@ -81,6 +81,7 @@ pipeline::PipelineOptions PickOptions::default_pick_pipeline() {
   pipeline::PipelineOptions o;
   // The cascade works on whole frames (its proposals assume the frame's scale).
   o.track.detect_near_track = false;
+  o.search_drives = 2;
   return o;
 }
 

@@ -23,7 +23,7 @@ struct PickOptions {
   double match_radius_m = 0.25;  // a target measured this close to an item is that item
   // The cascade's confidence threshold while searching: below the model's own (recall first;
   // CONFIRM, the tracker and the LRF's measurement weed out false detections).
-  double min_confidence = 0.4;
+  double min_confidence = 0.3;
   std::string validate() const;
   // The pipeline options the pick evaluation and the demo use (tuned on seeds < 1000).
   static pipeline::PipelineOptions default_pick_pipeline();
