@@ -84,12 +84,23 @@ TEST(CliTest, MissingConfigIsAUserError) {
   EXPECT_EQ(r.err, "osr: /nonexistent/head.yaml: no such YAML file\n");
 }
 
-TEST(CliTest, DemoWritesItsPicture) {
+// The demo runs the whole pipeline for about a minute (make demo); here only what it refuses
+// before it starts: each a one-line user error, nothing written.
+TEST(CliTest, DemoRefusesBadInputBeforeItStarts) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "osr_demo_test";
-  const auto r = run_osr("demo --force --out " + dir.string());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(std::filesystem::exists(dir / "geometry.png"));
-  EXPECT_NE(r.out.find("485 beams"), std::string::npos) << r.out;
+  std::filesystem::remove_all(dir);
+  auto r = run_osr("demo --scene nonsense --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--scene"), std::string::npos) << r.err;
+  r = run_osr("demo --max-seconds 0 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--max-seconds"), std::string::npos) << r.err;
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "report.json") << "{}"; }
+  r = run_osr("demo --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("report.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "monitor_001_search.png"));
 }
 
 // Issue 18: a FIFO as --config waited forever, /dev/zero grew past 2 GB.

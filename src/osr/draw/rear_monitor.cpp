@@ -57,7 +57,7 @@ cv::Mat lrf_panel(const RearMonitorInput& in) {
   // The robot: a box with its front.
   cv::rectangle(panel, v(0.35, 0.35), v(-0.35, -0.35), kWhite, 1);
   cv::line(panel, v(0, 0), v(0.45, 0), kWhite, 1);
-  label(panel, "LRF from above (grey tilt scan, yellow object, red safety)");
+  label(panel, "LRF from above: scan, object, safety");
   return panel;
 }
 
@@ -93,7 +93,7 @@ cv::Mat path_panel(const RearMonitorInput& in) {
                     px(p.x + 0.4 * std::cos(p.theta), p.y + 0.4 * std::sin(p.theta)), kWhite, 1,
                     cv::LINE_AA, 0, 0.3);
   }
-  label(panel, "path (odometry), green collected, red given up");
+  label(panel, "path: collected, given up");
   return panel;
 }
 
