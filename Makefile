@@ -62,3 +62,5 @@ BENCHES += track
 ifneq ($(wildcard /usr/include/ros/ros.h),)
 BENCHES += ros
 endif
+# osr bench pipeline: wall against simulated time of every stage of the Fig. 3 pipeline.
+BENCHES += pipeline

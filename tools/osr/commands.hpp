@@ -35,6 +35,9 @@ void add_bench_stereo_command(CLI::App& bench);
 void add_track_command(CLI::App& app);
 void add_eval_track_command(CLI::App& eval);
 void add_bench_track_command(CLI::App& bench);
+// osr eval pick, osr bench pipeline (issue 14; osr demo runs the same pipeline).
+void add_eval_pick_command(CLI::App& eval);
+void add_bench_pipeline_command(CLI::App& bench);
 
 // ROS 1 (issue 17): osr ros, osr record; built when OSR_WITH_ROS found the packages.
 void add_ros_commands(CLI::App& app);

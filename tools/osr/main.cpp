@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   osr::tools::add_eval_scan_command(*eval);
   osr::tools::add_eval_stereo_command(*eval);
   osr::tools::add_eval_track_command(*eval);
+  osr::tools::add_eval_pick_command(*eval);
   CLI::App* bench = app.add_subcommand("bench", "Time a method beside its baseline");
   bench->require_subcommand(1);
   osr::tools::add_bench_lrf_command(*bench);
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
 #ifdef OSR_HAVE_ROS
   osr::tools::add_bench_ros_command(*bench);
 #endif
+  osr::tools::add_bench_pipeline_command(*bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

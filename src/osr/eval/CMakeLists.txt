@@ -41,3 +41,6 @@ target_sources(eval_test PRIVATE track_scoring_test.cpp)
 
 # `osr run`'s one call on a sensor head and its JSON (issue 16).
 target_sources(osr_eval PRIVATE head_run.cpp)
+# The Fig. 3 pipeline on simulated streets: osr demo, osr eval pick (issue 14).
+target_sources(osr_eval PRIVATE pick_eval.cpp)
+target_link_libraries(osr_eval PUBLIC osr_pipeline osr_robot)
