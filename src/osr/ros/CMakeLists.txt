@@ -26,7 +26,8 @@ add_library(osr_ros STATIC
   bag_record.cpp
   ros_node.cpp
   local_master.cpp
-  bridge_bench.cpp)
+  bridge_bench.cpp
+  message_memory.cpp)
 add_library(osr::ros ALIAS osr_ros)
 set_target_properties(osr_ros PROPERTIES EXPORT_NAME ros)
 target_include_directories(osr_ros PUBLIC

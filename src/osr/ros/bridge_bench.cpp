@@ -17,6 +17,7 @@
 
 #include "osr/core/error.hpp"
 #include "osr/ros/local_master.hpp"
+#include "osr/ros/message_memory.hpp"
 #include "osr/ros/ros_messages.hpp"
 
 namespace osr::ros {
@@ -109,6 +110,7 @@ std::string BridgeBenchOptions::validate() const {
 
 BridgeBenchResult bench_bridge(const BridgeBenchOptions& o, const std::string& work_dir) {
   require_valid(o, "bench_bridge");
+  keep_message_memory();
   LocalMaster master(work_dir);
   int fds[2];
   if (::pipe(fds) != 0) throw Error("bench_bridge: cannot create a pipe");

@@ -13,6 +13,7 @@
 #include "osr/core/error.hpp"
 #include "osr/geometry/standard_pose.hpp"
 #include "osr/ros/head_stream.hpp"
+#include "osr/ros/message_memory.hpp"
 
 namespace osr::ros {
 namespace {
@@ -81,6 +82,7 @@ std::string NodeOptions::validate() const {
 NodeReport run_node(head::SensorHead& head, const NodeOptions& options,
                     std::function<Eigen::Isometry3d()> world_from_robot) {
   require_valid(options, "run_node");
+  keep_message_memory();
   int argc = 0;
   ::ros::init(argc, nullptr, options.name, ::ros::init_options::NoSigintHandler);
   ::ros::master::setRetryTimeout(::ros::WallDuration(options.master_timeout_s));
