@@ -31,54 +31,15 @@ struct Pieces {
   std::size_t size() const { return points.size(); }
 };
 
-// The connected pieces of the used, valid points by flood fill over the grid: neighbours
-// within `window` grid steps join when their 3-D gap is at most max_gap + gap_per_metre ×
-// the distance from the viewpoint. In the order of their first point.
-std::vector<std::vector<std::size_t>> connected_pieces(const PointGrid& grid,
-                                                       const std::vector<char>& use,
-                                                       const Eigen::Vector3d& viewpoint,
-                                                       const SegmentOptions& o) {
+// The connected pieces of the used, valid points by flood fill: `joined(k, gap, out)` lists in
+// `out` the used, valid points within `gap` of point k, the gap growing with the distance from
+// the viewpoint (max_gap + gap_per_metre × distance). In the order of their first point.
+template <class Joined>
+std::vector<std::vector<std::size_t>> flood_fill(const PointGrid& grid,
+                                                 const std::vector<char>& use,
+                                                 const Eigen::Vector3d& viewpoint,
+                                                 const SegmentOptions& o, Joined&& joined) {
   std::vector<std::vector<std::size_t>> pieces;
-  std::vector<char> seen(grid.size(), 0);
-  const Eigen::Vector3f view = viewpoint.cast<float>();
-  std::vector<std::size_t> stack;
-  for (std::size_t seed = 0; seed < grid.size(); ++seed) {
-    if (seen[seed] || !use[seed] || !grid.points[seed].allFinite()) continue;
-    std::vector<std::size_t> component;
-    stack.assign(1, seed);
-    seen[seed] = 1;
-    while (!stack.empty()) {
-      const std::size_t k = stack.back();
-      stack.pop_back();
-      component.push_back(k);
-      const int i = static_cast<int>(k % grid.width), j = static_cast<int>(k / grid.width);
-      for (int dj = -o.window; dj <= o.window; ++dj) {
-        for (int di = -o.window; di <= o.window; ++di) {
-          const int ni = i + di, nj = j + dj;
-          if (ni < 0 || nj < 0 || ni >= grid.width || nj >= grid.height) continue;
-          const std::size_t q = grid.index(ni, nj);
-          if (seen[q] || !use[q] || !grid.points[q].allFinite()) continue;
-          const float gap =
-              static_cast<float>(o.max_gap + o.gap_per_metre * (grid.points[k] - view).norm());
-          if ((grid.points[q] - grid.points[k]).squaredNorm() > gap * gap) continue;
-          seen[q] = 1;
-          stack.push_back(q);
-        }
-      }
-    }
-    pieces.push_back(std::move(component));
-  }
-  return pieces;
-}
-
-// The same for a cloud without a grid (height 1): neighbours are the used points within the
-// gap, found in a k-d tree over them.
-std::vector<std::vector<std::size_t>> connected_pieces_unorganised(const PointGrid& grid,
-                                                                   const std::vector<char>& use,
-                                                                   const Eigen::Vector3d& viewpoint,
-                                                                   const SegmentOptions& o) {
-  std::vector<std::vector<std::size_t>> pieces;
-  const PointNeighbours neighbours(grid, &use);
   std::vector<char> seen(grid.size(), 0);
   const Eigen::Vector3f view = viewpoint.cast<float>();
   std::vector<std::size_t> stack, near;
@@ -93,7 +54,8 @@ std::vector<std::vector<std::size_t>> connected_pieces_unorganised(const PointGr
       component.push_back(k);
       const float gap =
           static_cast<float>(o.max_gap + o.gap_per_metre * (grid.points[k] - view).norm());
-      neighbours.within(grid.points[k], gap, near);
+      near.clear();
+      joined(k, gap, near);
       for (std::size_t q : near) {
         if (seen[q]) continue;
         seen[q] = 1;
@@ -103,6 +65,40 @@ std::vector<std::vector<std::size_t>> connected_pieces_unorganised(const PointGr
     pieces.push_back(std::move(component));
   }
   return pieces;
+}
+
+// Over the grid: neighbours within `window` grid steps.
+std::vector<std::vector<std::size_t>> connected_pieces(const PointGrid& grid,
+                                                       const std::vector<char>& use,
+                                                       const Eigen::Vector3d& viewpoint,
+                                                       const SegmentOptions& o) {
+  return flood_fill(grid, use, viewpoint, o,
+                    [&](std::size_t k, float gap, std::vector<std::size_t>& out) {
+                      const int i = static_cast<int>(k % grid.width);
+                      const int j = static_cast<int>(k / grid.width);
+                      for (int nj = std::max(0, j - o.window);
+                           nj <= std::min(grid.height - 1, j + o.window); ++nj) {
+                        for (int ni = std::max(0, i - o.window);
+                             ni <= std::min(grid.width - 1, i + o.window); ++ni) {
+                          const std::size_t q = grid.index(ni, nj);
+                          if (!use[q] || !grid.points[q].allFinite()) continue;
+                          if ((grid.points[q] - grid.points[k]).squaredNorm() > gap * gap) continue;
+                          out.push_back(q);
+                        }
+                      }
+                    });
+}
+
+// A cloud without a grid (height 1): neighbours found in a k-d tree over the used points.
+std::vector<std::vector<std::size_t>> connected_pieces_unorganised(const PointGrid& grid,
+                                                                   const std::vector<char>& use,
+                                                                   const Eigen::Vector3d& viewpoint,
+                                                                   const SegmentOptions& o) {
+  const PointNeighbours neighbours(grid, &use);
+  return flood_fill(grid, use, viewpoint, o,
+                    [&](std::size_t k, float gap, std::vector<std::size_t>& out) {
+                      neighbours.within(grid.points[k], gap, out);
+                    });
 }
 
 // The pieces with their bounding boxes.

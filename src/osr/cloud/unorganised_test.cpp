@@ -11,6 +11,7 @@
 #include "osr/cloud/knn_normals.hpp"
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/core/error.hpp"
+#include "osr/synthetic/synthetic_scene.hpp"
 
 namespace osr::cloud {
 namespace {
@@ -29,22 +30,6 @@ synthetic::SyntheticScene plane_and_cylinders() {
   scene.cylinders.push_back(
       synthetic::standing_bottle(scene.planes[0], {0.9, -0.3, 0}, 0.04, 0.25));
   return scene;
-}
-
-// The valid points of a grid in a shuffled order, as one row (height 1), labels kept.
-PointGrid shuffled_row(const PointGrid& grid, std::uint64_t seed) {
-  std::vector<std::size_t> valid;
-  for (std::size_t k = 0; k < grid.size(); ++k)
-    if (grid.points[k].allFinite()) valid.push_back(k);
-  std::mt19937_64 rng(seed);
-  std::shuffle(valid.begin(), valid.end(), rng);
-  PointGrid row(static_cast<int>(valid.size()), 1);
-  row.labels.resize(valid.size());
-  for (std::size_t q = 0; q < valid.size(); ++q) {
-    row.points[q] = grid.points[valid[q]];
-    row.labels[q] = grid.labels[valid[q]];
-  }
-  return row;
 }
 
 // The floor within 0.5° / 5 mm and each cylinder's centre within 15 mm (closest match).
@@ -73,7 +58,7 @@ TEST_P(UnorganisedCloudTest, ShuffledRowGivesThePlaneAndCylindersAsTheGridDoes) 
   EXPECT_EQ(organised.normals, NormalSource::kGrid);
   expect_scene_found(organised, scene, "organised");
 
-  const PointGrid row = shuffled_row(grid, 5);
+  const PointGrid row = synthetic::shuffled_row(grid, 5);
   const ScanMeasurement unorganised = measure_scan(row, o);
   EXPECT_EQ(unorganised.normals, NormalSource::kNearestNeighbours);
   expect_scene_found(unorganised, scene, "unorganised");
@@ -101,7 +86,7 @@ TEST_P(UnorganisedCloudTest, MostlyHolesGridIsMeasuredWithoutItsGrid) {
 
 TEST_P(UnorganisedCloudTest, FileNormalsAreUsedWhenPresent) {
   const synthetic::SyntheticScene scene = plane_and_cylinders();
-  const PointGrid row = shuffled_row(testing::render(scene, 33), 6);
+  const PointGrid row = synthetic::shuffled_row(testing::render(scene, 33), 6);
   std::vector<Eigen::Vector3f> normals(row.size());
   const PointNeighbours neighbours(row);
   normals = compute_knn_normals(row, neighbours, KnnNormalOptions{});

@@ -53,27 +53,12 @@ std::vector<std::size_t> floor_inliers(const cloud::PlaneSet& planes) {
   return {};
 }
 
-PointGrid shuffled_points(const PointGrid& grid, std::uint64_t seed) {
-  std::vector<std::size_t> valid;
-  for (std::size_t k = 0; k < grid.size(); ++k)
-    if (grid.points[k].allFinite()) valid.push_back(k);
-  std::mt19937_64 rng(seed);
-  std::shuffle(valid.begin(), valid.end(), rng);
-  PointGrid row(static_cast<int>(valid.size()), 1);
-  if (grid.has_labels()) row.labels.resize(valid.size());
-  for (std::size_t q = 0; q < valid.size(); ++q) {
-    row.points[q] = grid.points[valid[q]];
-    if (grid.has_labels()) row.labels[q] = grid.labels[valid[q]];
-  }
-  return row;
-}
-
 namespace {
 
 // Issue 15: the 100k cloud without its grid, PSF (k-d tree, its normals and the planes, all
 // timed) beside PCL's normals + RANSAC.
 void bench_unorganised(BenchReport& report, const FloorBaseline& normals_baseline) {
-  const PointGrid row = shuffled_points(scan_bench_cloud(100000), 7);
+  const PointGrid row = synthetic::shuffled_row(scan_bench_cloud(100000), 7);
   cloud::ScanMeasurementOptions o;
   o.method = cloud::PlaneMethod::kPsf;
   o.psf.max_planes = 1;

@@ -38,9 +38,6 @@ double floor_f1(const PointGrid& grid, const std::vector<std::size_t>& inliers);
 // The inliers of the first plane within 20° of z (the floor), or none.
 std::vector<std::size_t> floor_inliers(const cloud::PlaneSet& planes);
 
-// The valid points of a grid, labels kept, shuffled into one row (a cloud without a grid).
-PointGrid shuffled_points(const PointGrid& grid, std::uint64_t seed);
-
 // Times every case (`runs` timed runs each); the baseline's cases when it is given. The
 // unorganised cases (issue 15) take the 100k cloud's points shuffled into one row: PSF with
 // its k-d-tree normals (the tree's build timed too), and `normals_baseline` (PCL's normals +

@@ -1,10 +1,23 @@
 #include "osr/geometry/pinhole_camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "osr/core/error.hpp"
 
 namespace osr::geometry {
+
+CameraIntrinsics scaled_to_width(const CameraIntrinsics& in, int width) {
+  const double s = static_cast<double>(width) / in.width;
+  CameraIntrinsics out = in;
+  out.width = width;
+  out.height = std::max(1, static_cast<int>(std::lround(in.height * s)));
+  out.scale_x *= s;
+  out.scale_y *= s;
+  out.cx = (in.cx + 0.5) * s - 0.5;
+  out.cy = (in.cy + 0.5) * s - 0.5;
+  return out;
+}
 
 std::string CameraIntrinsics::validate() const {
   if (width <= 0 || height <= 0) return "image size must be positive";

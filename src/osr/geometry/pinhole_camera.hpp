@@ -44,6 +44,10 @@ struct Projection {
   std::optional<Eigen::Vector2d> pixel_if_ok() const;
 };
 
+// The same camera with its image resampled to `width` pixels across (the aspect kept): the
+// focal lengths in pixels scale, and the principal point with the pixel centres.
+CameraIntrinsics scaled_to_width(const CameraIntrinsics& in, int width);
+
 // "ok", "behind_camera", "outside_image".
 const char* to_string(ProjectionStatus status);
 

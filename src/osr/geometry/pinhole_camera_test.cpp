@@ -29,6 +29,24 @@ TEST(PinholeCameraTest, ProjectionMatchesHandComputedPixels) {
   EXPECT_NEAR(p.pixel.y(), 212.5, 1e-9);
 }
 
+TEST(PinholeCameraTest, ScaledCameraSeesTheSamePointAtTheScaledPixel) {
+  // Half the width: pixel edges map to pixel edges, so a pixel (u, v) becomes
+  // ((u + 0.5)/2 − 0.5, (v + 0.5)/2 − 0.5), and the frame's corners stay its corners.
+  const PinholeCamera full(default_intrinsics());
+  const CameraIntrinsics half_intrinsics = scaled_to_width(default_intrinsics(), 320);
+  EXPECT_EQ(half_intrinsics.height, 240);
+  EXPECT_DOUBLE_EQ(half_intrinsics.cx, 159.5);
+  EXPECT_DOUBLE_EQ(half_intrinsics.cy, 119.5);
+  const PinholeCamera half(half_intrinsics);
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0.2, -0.1, 2.0), Eigen::Vector3d(-0.3, 0.2, 1.1)}) {
+    const Projection a = full.project(p), b = half.project(p);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_NEAR(b.pixel.x(), (a.pixel.x() + 0.5) / 2 - 0.5, 1e-9);
+    EXPECT_NEAR(b.pixel.y(), (a.pixel.y() + 0.5) / 2 - 0.5, 1e-9);
+  }
+}
+
 TEST(PinholeCameraTest, BehindAndOutsideAreReportedNotGuessed) {
   const PinholeCamera camera(default_intrinsics());
   EXPECT_EQ(camera.project({0, 0, -1}).status, ProjectionStatus::kBehindCamera);

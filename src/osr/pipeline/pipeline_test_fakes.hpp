@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "osr/cloud/bottle_posture.hpp"
+#include "osr/geometry/pinhole_camera.hpp"
 #include "osr/geometry/transform.hpp"
 #include "osr/pipeline/pipeline.hpp"
 #include "osr/sim/litter_catalog.hpp"
@@ -20,14 +21,8 @@ namespace osr::pipeline::testing {
 // The default head with images half the size (fast to render).
 inline geometry::HeadGeometry small_head() {
   geometry::HeadGeometry g;
-  for (geometry::CameraIntrinsics* k : {&g.left_intrinsics, &g.right_intrinsics}) {
-    k->width = 320;
-    k->height = 240;
-    k->scale_x /= 2.0;
-    k->scale_y /= 2.0;
-    k->cx = 159.5;
-    k->cy = 119.5;
-  }
+  g.left_intrinsics = geometry::scaled_to_width(g.left_intrinsics, 320);
+  g.right_intrinsics = geometry::scaled_to_width(g.right_intrinsics, 320);
   g.kinematics.tilt.min_angle = -30.0 * M_PI / 180.0;
   g.kinematics.tilt.max_angle = 75.0 * M_PI / 180.0;
   g.kinematics.pan.min_angle = -120.0 * M_PI / 180.0;

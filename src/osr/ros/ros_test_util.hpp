@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "osr/geometry/pinhole_camera.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/sim/simulated_head.hpp"
 
@@ -11,14 +12,8 @@ namespace osr::ros::testing {
 
 inline geometry::HeadGeometry small_head() {
   geometry::HeadGeometry g = io::default_head_geometry();
-  for (geometry::CameraIntrinsics* c : {&g.left_intrinsics, &g.right_intrinsics}) {
-    c->width = 160;
-    c->height = 120;
-    c->scale_x /= 4;
-    c->scale_y /= 4;
-    c->cx = 79.5;
-    c->cy = 59.5;
-  }
+  g.left_intrinsics = geometry::scaled_to_width(g.left_intrinsics, 160);
+  g.right_intrinsics = geometry::scaled_to_width(g.right_intrinsics, 160);
   return g;
 }
 

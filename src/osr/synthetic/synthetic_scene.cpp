@@ -188,4 +188,19 @@ SyntheticScene random_scene(const RandomSceneOptions& o, std::mt19937_64& rng) {
   return scene;
 }
 
+PointGrid shuffled_row(const PointGrid& grid, std::uint64_t seed) {
+  std::vector<std::size_t> valid;
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    if (grid.points[k].allFinite()) valid.push_back(k);
+  std::mt19937_64 rng(seed);
+  std::shuffle(valid.begin(), valid.end(), rng);
+  PointGrid row(static_cast<int>(valid.size()), 1);
+  if (grid.has_labels()) row.labels.resize(valid.size());
+  for (std::size_t q = 0; q < valid.size(); ++q) {
+    row.points[q] = grid.points[valid[q]];
+    if (grid.has_labels()) row.labels[q] = grid.labels[valid[q]];
+  }
+  return row;
+}
+
 }  // namespace osr::synthetic

@@ -67,6 +67,10 @@ struct SyntheticScanOptions {
 PointGrid render_synthetic_scan(const SyntheticScene& scene, const SyntheticScanOptions& options,
                                 std::mt19937_64& rng);
 
+// The valid points of a grid in a seeded shuffled order as one row (height 1), labels kept:
+// the same scan as a cloud without a grid.
+PointGrid shuffled_row(const PointGrid& grid, std::uint64_t seed);
+
 // A random street-like scene for evaluation: a floor (tilted up to `max_floor_tilt`), with
 // probability 1/2 a wall 2–3 m ahead, and 1–3 bottles (r 30–45 mm, L 150–300 mm, lying with
 // probability 0.7 else standing, any yaw) at 0.5–2 m, within ±35° of straight ahead, apart.

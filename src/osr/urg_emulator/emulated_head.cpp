@@ -16,19 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The intrinsics of the same camera with its image scaled to `width` pixels.
-geometry::CameraIntrinsics scaled(const geometry::CameraIntrinsics& in, int width) {
-  const double s = static_cast<double>(width) / in.width;
-  geometry::CameraIntrinsics out = in;
-  out.width = width;
-  out.height = std::max(1, static_cast<int>(std::lround(in.height * s)));
-  out.scale_x *= s;
-  out.scale_y *= s;
-  out.cx = (in.cx + 0.5) * s - 0.5;
-  out.cy = (in.cy + 0.5) * s - 0.5;
-  return out;
-}
-
 // The board's soft limits: the kinematics' angle limits in pulses.
 std::array<AxisLimits, 3> pulse_limits(const geometry::HeadKinematics& k) {
   const geometry::MotorAxis* axes[3] = {&k.pan, &k.tilt, &k.roll};
@@ -73,8 +60,10 @@ EmulatedHardware::EmulatedHardware(const geometry::HeadGeometry& geometry,
     : options_(options), geometry_(geometry) {
   require_valid(options_, "EmulatedHardware");
   require_valid(geometry, "EmulatedHardware: geometry");
-  geometry_.left_intrinsics = scaled(geometry.left_intrinsics, options_.image_width);
-  geometry_.right_intrinsics = scaled(geometry.right_intrinsics, options_.image_width);
+  geometry_.left_intrinsics =
+      geometry::scaled_to_width(geometry.left_intrinsics, options_.image_width);
+  geometry_.right_intrinsics =
+      geometry::scaled_to_width(geometry.right_intrinsics, options_.image_width);
 
   // The two cameras: frames of the simulated street at the head's standard pose.
   folder_ = make_temp_folder();
