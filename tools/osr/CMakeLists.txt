@@ -64,5 +64,6 @@ set_target_properties(osr_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
 # osr run on the hardware head or emulated devices (issue 16).
 target_sources(osr_cli PRIVATE cmd_run.cpp hardware_heads.cpp)
 # The Fig. 3 pipeline: osr demo, osr eval pick, osr bench pipeline (issue 14).
-target_sources(osr_cli PRIVATE pick_model.cpp cmd_eval_pick.cpp cmd_bench_pipeline.cpp)
+target_sources(osr_cli PRIVATE pick_model.cpp cmd_eval_pick.cpp cmd_bench_pipeline.cpp
+               replay_body.cpp)
 target_link_libraries(osr_cli PRIVATE osr_pipeline)

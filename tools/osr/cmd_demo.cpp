@@ -2,6 +2,7 @@
 // the simulated OSR-02 and sensor head, a progress line per stage on stderr, a rear-monitor
 // picture per stage, the scanned clouds, report.json and a summary table.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,9 +11,11 @@
 #include <string>
 
 #include "commands.hpp"
+#include "head_options.hpp"
 #include "osr/cloud/scan_measurement.hpp"
 #include "osr/draw/rear_monitor.hpp"
 #include "osr/eval/pick_eval.hpp"
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/io/atomic_file.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
@@ -20,6 +23,11 @@
 #include "osr/io/ply.hpp"
 #include "osr/pipeline/target_geometry.hpp"
 #include "pick_model.hpp"
+#include "replay_body.hpp"
+
+#ifdef OSR_HAVE_ROS
+#include "osr/ros/bag_head.hpp"
+#endif
 
 namespace osr::tools {
 namespace {
@@ -30,6 +38,8 @@ struct DemoOptions {
   double max_seconds = 900.0;
   std::string model;
   bool force = false;
+  std::string replay;  // a bag from `osr record`: the sensing part on recorded data
+  std::string config;  // the head config it was recorded with (empty: the default head)
 };
 
 constexpr std::uint64_t kDefaultStreetSeed = 1;  // a tuning seed: the README's street
@@ -48,8 +58,13 @@ std::uint64_t demo_seed(const std::string& scene) {
 // Draws and writes what the demo shows of each stage.
 class DemoRecorder {
  public:
-  DemoRecorder(std::filesystem::path dir, const robot::RobotConfig& config)
-      : dir_(std::move(dir)), config_(config), t0_(std::chrono::steady_clock::now()) {}
+  // `clock` names the head's time in the pictures ("simulated", "recorded").
+  DemoRecorder(std::filesystem::path dir, const robot::RobotConfig& config,
+               const char* clock = "simulated")
+      : dir_(std::move(dir)),
+        config_(config),
+        clock_(clock),
+        t0_(std::chrono::steady_clock::now()) {}
 
   void operator()(const pipeline::StageView& v) {
     if (v.target_index >= 0) targets_[v.target_index] = *v.target;
@@ -57,7 +72,8 @@ class DemoRecorder {
         v.state == pipeline::State::kSearch && v.outcome == pipeline::Outcome::kNothingFound;
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    std::fprintf(stderr, "[sim %6.1f s | wall %5.1f s] %-8s %-17s target %d\n", v.time_s, wall,
+    std::fprintf(stderr, "[%s %6.1f s | wall %5.1f s] %-8s %-17s target %d\n",
+                 clock_ == std::string("simulated") ? "sim" : clock_, v.time_s, wall,
                  pipeline::to_string(v.state), pipeline::to_string(v.outcome), v.target_index);
     ++stage_;
     if (v.state == pipeline::State::kMeasure && v.grid && v.grid->size() > 0) {
@@ -85,7 +101,7 @@ class DemoRecorder {
     in.title = text;
     int collected = 0;
     for (const auto& [i, t] : targets_) collected += t.collected;
-    std::snprintf(text, sizeof text, "t = %.1f s simulated   target %d   collected %d", v.time_s,
+    std::snprintf(text, sizeof text, "t = %.1f s %s   target %d   collected %d", v.time_s, clock_,
                   v.target_index, collected);
     in.detail = text;
     if (v.left) in.left = *v.left;
@@ -127,6 +143,7 @@ class DemoRecorder {
 
   std::filesystem::path dir_;
   robot::RobotConfig config_;
+  const char* clock_;
   std::chrono::steady_clock::time_point t0_;
   std::map<int, pipeline::TargetRecord> targets_;
   int stage_ = 0, scans_ = 0, pictures_ = 0;
@@ -164,10 +181,9 @@ void print_table(const eval::PickSceneResult& r) {
               r.run.time_limit ? "; stopped at the time limit" : "");
 }
 
-void run(const DemoOptions& o) {
-  const std::uint64_t seed = demo_seed(o.scene);
-  if (!(o.max_seconds > 0))
-    throw io::InputError("--max-seconds", std::to_string(o.max_seconds), "must be > 0");
+// The output folder with report.json checked (--force) and the last run's pictures removed;
+// returns report.json's path.
+std::string prepare_output(const DemoOptions& o) {
   const std::filesystem::path dir(o.out_dir);
   const std::string report_path = (dir / "report.json").string();
   std::error_code ec;
@@ -179,6 +195,15 @@ void run(const DemoOptions& o) {
         (name.rfind("scan_", 0) == 0 && entry.path().extension() == ".ply"))
       std::filesystem::remove(entry.path());
   }
+  return report_path;
+}
+
+void run(const DemoOptions& o) {
+  const std::uint64_t seed = demo_seed(o.scene);
+  if (!(o.max_seconds > 0))
+    throw io::InputError("--max-seconds", std::to_string(o.max_seconds), "must be > 0");
+  const std::filesystem::path dir(o.out_dir);
+  const std::string report_path = prepare_output(o);
   const PickModel model = pick_model(o.model);
   std::printf("osr demo: the simulated OSR-02 cleaning street %llu (detector %s)\n",
               static_cast<unsigned long long>(seed), model.name.c_str());
@@ -195,6 +220,138 @@ void run(const DemoOptions& o) {
               recorder.pictures(), recorder.scans(), o.out_dir.c_str());
 }
 
+#ifdef OSR_HAVE_ROS
+nlohmann::json posture_json(const cloud::BottlePosture& b) {
+  return {{"centre", {b.center.x(), b.center.y(), b.center.z()}},
+          {"axis", {b.axis.x(), b.axis.y(), b.axis.z()}},
+          {"radius_m", b.radius},
+          {"length_m", b.length},
+          {"standing", b.standing},
+          {"yaw_deg", std::isfinite(b.yaw) ? nlohmann::json(b.yaw * 180.0 / M_PI) : nullptr}};
+}
+
+nlohmann::json replay_target_json(const pipeline::TargetRecord& t) {
+  nlohmann::json j = {{"started_s", t.started_s},
+                      {"ended_s", t.ended_s},
+                      {"rescans", t.rescans},
+                      {"measured", t.posture.has_value()},
+                      {"approach_grasp_not_executed", t.not_executed},
+                      {"failure", t.cause == pipeline::FailureCause::kNone
+                                      ? nlohmann::json()
+                                      : nlohmann::json(pipeline::to_string(t.cause))}};
+  if (t.track_point)
+    j["track_point"] = {t.track_point->x(), t.track_point->y(), t.track_point->z()};
+  if (t.posture) j["posture"] = posture_json(*t.posture);
+  return j;
+}
+
+// The pipeline's sensing part on a recorded bag: a BagHead, a body that refuses to move, and
+// PipelineOptions::sensing_only, so every target ends when it is measured.
+void run_replay(const DemoOptions& o) {
+  HeadOptions head_options;
+  head_options.config = o.config;
+  ros::BagHead head(o.replay, head_options.load_head());
+  const std::filesystem::path dir(o.out_dir);
+  const std::string report_path = prepare_output(o);
+  const PickModel model = pick_model(o.model);
+  std::printf(
+      "osr demo --replay: %s, %d stereo frames, %d sweeps of %d lines, %.1f s recorded "
+      "(detector %s)\n",
+      o.replay.c_str(), head.frame_count(), head.sweep_count(), head.sweep_lines(),
+      head::to_seconds(head.duration()), model.name.c_str());
+  const robot::RobotConfig robot_config;
+  ReplayBody body(robot_config, head);
+  pipeline::PipelineOptions po = eval::PickOptions::default_pick_pipeline();
+  po.sensing_only = true;
+  po.search_drives = 0;  // the recording cannot drive on
+  // Every recorded frame may be a search view (the head's pans are the recording's); the
+  // sweeps are the recorded ones.
+  po.search_pans.assign(static_cast<std::size_t>(std::max(1, head.frame_count())), 0.0);
+  po.search_tilts = {geometry::kStandardHeadAngles.beta};
+  po.scan_lines = std::max(2, head.sweep_lines());
+  po.max_seconds = std::min(o.max_seconds, head::to_seconds(head.duration()) + 1.0);
+  pipeline::Methods methods;
+  methods.detect = eval::cascade_detector(model.model, eval::PickOptions{}.min_confidence);
+  methods.approach = pipeline::approach_law(robot_config);
+  methods.grasp = pipeline::hand_eye_grasp();
+  methods.person_near = pipeline::person_check();
+  pipeline::Pipeline pipeline(head, body, methods, po);
+  DemoRecorder recorder(dir, robot_config, "recorded");
+  pipeline.set_observer([&](const pipeline::StageView& v) { recorder(v); });
+  std::string ended = "the pipeline finished";
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    while (pipeline.step()) {
+    }
+  } catch (const ros::RecordingEnded& e) {
+    ended = std::string("the recording ended during ") + pipeline::to_string(pipeline.state()) +
+            " (" + e.what() + ")";
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const pipeline::PipelineRun& run = pipeline.result();
+
+  nlohmann::json j;
+  j["source"] = "replay";
+  j["bag"] = o.replay;
+  j["head_config"] = o.config.empty() ? "embedded default" : o.config;
+  j["detector"] = model.name;
+  j["note"] =
+      "recorded data: search, confirm, track, scan and measure ran on the recording; approach, "
+      "grasp, check and sort were not executed (a recording has no robot to move)";
+  j["recording"] = {{"frames", head.frame_count()},
+                    {"lines", head.line_count()},
+                    {"sweeps", head.sweep_count()},
+                    {"sweep_lines", head.sweep_lines()},
+                    {"seconds", head::to_seconds(head.duration())},
+                    {"origin_stamp_s", head.origin_stamp_s()}};
+  j["ended"] = ended;
+  j["head_commands_ignored"] = head.commands_ignored();
+  j["body_refusals"] = body.refusals();
+  nlohmann::json states = nlohmann::json::array(), stages = nlohmann::json::object(),
+                 targets = nlohmann::json::array(), events = nlohmann::json::array();
+  for (const pipeline::Event& e : run.events) {
+    events.push_back(eval::to_json(e));
+    const std::string to = pipeline::to_string(e.to);
+    if (states.empty() || states.back() != to) states.push_back(to);
+  }
+  for (const auto& [state, t] : run.timing)
+    stages[pipeline::to_string(state)] = {
+        {"runs", t.runs}, {"wall_s", t.wall_s}, {"recorded_s", t.sim_s}};
+  int measured = 0;
+  for (const pipeline::TargetRecord& t : run.targets) {
+    targets.push_back(replay_target_json(t));
+    measured += t.posture.has_value();
+  }
+  j["states"] = states;
+  j["stages"] = stages;
+  j["frames"] = run.frames;
+  j["targets"] = targets;
+  j["measured"] = measured;
+  j["wall_seconds"] = wall_s;
+  j["events"] = events;
+  io::write_file_atomically(report_path, j.dump(2) + "\n");
+  std::printf(
+      "%zu targets confirmed, %d measured (approach and grasp not executed: recorded "
+      "data); %d frames; %s\n",
+      run.targets.size(), measured, run.frames, ended.c_str());
+  for (const pipeline::TargetRecord& t : run.targets)
+    if (t.posture)
+      std::printf("  target at (%.3f, %.3f) m Σr: %s, r = %.0f mm, l = %.0f mm\n",
+                  t.posture->center.x(), t.posture->center.y(),
+                  t.posture->standing ? "standing" : "lying", t.posture->radius * 1e3,
+                  t.posture->length * 1e3);
+  std::printf("wrote %s, %d rear-monitor pictures and %d scans (PLY) in %s\n", report_path.c_str(),
+              recorder.pictures(), recorder.scans(), o.out_dir.c_str());
+}
+#else
+void run_replay(const DemoOptions& o) {
+  throw io::InputError("--replay", o.replay,
+                       "this osr was built without ROS (OSR_WITH_ROS=OFF or ROS 1 not found): "
+                       "it cannot read bags");
+}
+#endif
+
 }  // namespace
 
 void add_demo_command(CLI::App& app) {
@@ -210,7 +367,21 @@ void add_demo_command(CLI::App& app) {
       "--model", o->model,
       std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
   cmd->add_flag("--force", o->force, "replace report.json when it exists");
-  cmd->callback([o] { run(*o); });
+  cmd->add_option("--replay", o->replay,
+                  "a bag from osr record: search, confirm, track, scan and measure on the "
+                  "recorded data (no approach or grasp: a recording has no robot)");
+  cmd->add_option("--config", o->config,
+                  "with --replay: the head config the bag was recorded with (default: the "
+                  "embedded head)");
+  cmd->callback([o] {
+    if (o->replay.empty() && !o->config.empty())
+      throw io::InputError("--config", o->config,
+                           "only with --replay (the simulated demo uses its own head)");
+    if (!o->replay.empty())
+      run_replay(*o);
+    else
+      run(*o);
+  });
 }
 
 }  // namespace osr::tools

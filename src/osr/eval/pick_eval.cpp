@@ -20,18 +20,6 @@ double yaw_difference_deg(double a, double b) {  // mod 180°
   return std::abs(std::remainder(a - b, M_PI)) * kRadToDeg;
 }
 
-vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
-                                     double min_confidence) {
-  vision::CascadeOptions options = cascade.options;
-  options.min_confidence = min_confidence;
-  return [&cascade, options](const cv::Mat& bgr) {
-    std::vector<cv::Rect2d> boxes;
-    for (const vision::LitterDetection& d : vision::detect_litter(bgr, cascade.verifier, options))
-      boxes.push_back(d.box);
-    return boxes;
-  };
-}
-
 Eigen::Vector3d world_from_robot(const robot::Pose2d& pose, const Eigen::Vector3d& p) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   return {pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y(), p.z()};
@@ -76,6 +64,18 @@ PickSummary summarise(const PickSceneResult& r, int contacts) {
 }
 
 }  // namespace
+
+vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
+                                     double min_confidence) {
+  vision::CascadeOptions options = cascade.options;
+  options.min_confidence = min_confidence;
+  return [&cascade, options](const cv::Mat& bgr) {
+    std::vector<cv::Rect2d> boxes;
+    for (const vision::LitterDetection& d : vision::detect_litter(bgr, cascade.verifier, options))
+      boxes.push_back(d.box);
+    return boxes;
+  };
+}
 
 pipeline::PipelineOptions PickOptions::default_pick_pipeline() {
   pipeline::PipelineOptions o;

@@ -102,6 +102,11 @@ PickEvalReport evaluate_pick(
 // Adds `scene` into `total` (counts summed, means re-weighted).
 void accumulate(PickSummary& total, const PickSummary& scene);
 
+// The cascade as the pipeline's detector: its boxes at `min_confidence` (the model is kept by
+// reference: it must outlive the detector).
+vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
+                                     double min_confidence);
+
 nlohmann::json to_json(const PickSummary& summary);
 nlohmann::json to_json(const PickItem& item);
 nlohmann::json to_json(const pipeline::Event& event);

@@ -121,7 +121,8 @@ struct Pipeline::Impl {
           body.stop();
           in_person_stop = true;
           ++run.safety_stops;
-          log(EventKind::kSafetyStop, Outcome::kTimeout, state, "person within the safety distance");
+          log(EventKind::kSafetyStop, Outcome::kTimeout, state,
+              "person within the safety distance");
         }
       }
       if (waited >= o.max_safety_wait_s) return false;
@@ -438,11 +439,18 @@ struct Pipeline::Impl {
     timing.wall_s += std::chrono::duration<double>(WallClock::now() - t_wall).count();
     timing.sim_s += now_s() - t_sim;
     ++timing.runs;
-    const Decision d = decide(s, out, attempts, o.retries);
+    Decision d = decide(s, out, attempts, o.retries);
+    const bool not_executed =
+        o.sensing_only && current() && (d.next == State::kApproach || d.next == State::kGrasp);
+    if (not_executed)
+      d = {State::kSearch,
+           std::string(to_string(d.next)) + " not executed: the data is recorded (sensing only)"};
     log(EventKind::kTransition, out, d.next, d.reason);
-    const bool target_ends = current() && (d.collected || d.gave_up != FailureCause::kNone);
+    const bool target_ends =
+        current() && (d.collected || d.gave_up != FailureCause::kNone || not_executed);
     if (target_ends) {
       TargetRecord* t = current();
+      t->not_executed = not_executed;
       t->collected = d.collected;
       t->cause = d.gave_up;
       t->rescans = attempts.rescans;

@@ -79,6 +79,8 @@ struct TargetRecord {
   std::optional<robot::Bin> bin;
   bool collected = false;
   FailureCause cause = FailureCause::kNone;
+  // PipelineOptions::sensing_only: measured, and the approach or grasp it needed not run.
+  bool not_executed = false;
 };
 
 struct StageTiming {

@@ -65,6 +65,10 @@ struct PipelineOptions {
   double safety_wait_s = 0.2;
   double max_safety_wait_s = 60.0;
   double max_seconds = 600.0;  // simulated seconds for the whole run
+  // Recorded data (osr demo --replay): nothing can be driven or grasped, so a target measured
+  // in or out of reach ends there (TargetRecord::not_executed) and the search goes on; APPROACH
+  // and GRASP never run.
+  bool sensing_only = false;
   std::string validate() const;
 };
 

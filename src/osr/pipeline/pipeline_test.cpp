@@ -114,6 +114,31 @@ TEST(Pipeline, FullPickCyclePicksUpTheBottle) {
   EXPECT_GT(r.path.size(), 2u);  // it drove
 }
 
+TEST(Pipeline, SensingOnlyMeasuresTheTargetAndNeverDrivesOrGrasps) {
+  Rig rig(testing::one_item_scene(0, 1.6, 0.3, 0.6));
+  PipelineOptions o;
+  o.sensing_only = true;
+  const PipelineRun r = rig.run(o);
+  ASSERT_EQ(r.targets.size(), 1u);
+  const TargetRecord& t = r.targets[0];
+  EXPECT_TRUE(t.not_executed);
+  EXPECT_FALSE(t.collected);
+  EXPECT_EQ(t.cause, FailureCause::kNone);
+  ASSERT_TRUE(t.posture);
+  EXPECT_LT((t.posture->center.head<2>() - rig.truth_robot().head<2>()).norm(), 0.05);
+  for (State s : {State::kApproach, State::kGrasp, State::kCheck, State::kSort})
+    EXPECT_FALSE(visits(r, s)) << to_string(s);
+  EXPECT_EQ(rig.grasp_calls, 0);
+  EXPECT_EQ(r.path.size(), 1u);  // it never drove
+  const auto measured = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) {
+    return e.from == State::kMeasure && e.to == State::kSearch;
+  });
+  ASSERT_NE(measured, r.events.end());
+  EXPECT_NE(measured->reason.find("not executed"), std::string::npos) << measured->reason;
+  // The measured target is not pursued again: the search ends with the street clear.
+  EXPECT_EQ(r.events.back().to, State::kDone);
+}
+
 TEST(Pipeline, WrongYawFailsTheGraspAndTheRetrySucceeds) {
   Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
   rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;

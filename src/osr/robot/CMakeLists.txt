@@ -2,6 +2,7 @@ osr_add_library(robot
   SOURCES
     approach_controller.cpp
     arm_kinematics.cpp
+    body_frames.cpp
     grasp_plan.cpp
     grasp_sort_safety.cpp
     hand_eye_servo.cpp
@@ -14,6 +15,7 @@ osr_add_test(robot_test
     robot_bad_options_test.cpp
     approach_controller_test.cpp
     arm_kinematics_test.cpp
+    body_frames_test.cpp
     grasp_plan_test.cpp
     grasp_sort_safety_test.cpp
     hand_eye_servo_test.cpp

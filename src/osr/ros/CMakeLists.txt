@@ -4,7 +4,7 @@
 # ROS 1's message headers use std::allocator<void>::rebind, which C++20 removed, so the bridge
 # compiles as C++17. It takes the osr libraries' include path and links them, but not their
 # C++20 requirement ($<LINK_ONLY:…> passes no usage requirements); its public headers
-# (stream_options, bag_record, bag_reader, ros_node) include no ROS header, so C++20 code
+# (stream_options, bag_record, bag_reader, bag_head, ros_node) include no ROS header, so C++20 code
 # (tools/osr) includes them. The osr headers it includes are C++17-clean for that reason.
 set(osr_ros_osr_deps osr_head osr_lrf osr_cloud osr_io osr_geometry osr_core)
 
@@ -24,6 +24,7 @@ add_library(osr_ros STATIC
   bag_writer.cpp
   bag_reader.cpp
   bag_record.cpp
+  bag_head.cpp
   ros_node.cpp
   local_master.cpp
   bridge_bench.cpp
@@ -42,13 +43,15 @@ target_link_libraries(osr_ros PRIVATE $<BUILD_INTERFACE:osr_ros_deps>)
 set_property(GLOBAL APPEND PROPERTY OSR_LIBRARIES osr_ros)
 
 if(OSR_BUILD_TESTS)
-  add_executable(ros_test ros_messages_test.cpp bag_test.cpp node_test.cpp)
+  add_executable(ros_test ros_messages_test.cpp bag_test.cpp node_test.cpp bag_head_test.cpp
+                          replay_demo_test.cpp)
   osr_ros_cxx17(ros_test)
   target_link_libraries(ros_test PRIVATE osr_ros $<LINK_ONLY:osr_sim> $<LINK_ONLY:osr_ros_deps>
-                        GTest::gtest GTest::gtest_main)
+                        nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_include_directories(ros_test SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS})
   # node_test runs the osr program against a master of its own.
-  target_compile_definitions(ros_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
+  target_compile_definitions(ros_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>"
+                             OSR_SOURCE_DIR="${OSR_SOURCE_ROOT}")
   add_dependencies(ros_test osr_cli)
   gtest_discover_tests(ros_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

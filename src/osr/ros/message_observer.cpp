@@ -4,18 +4,23 @@ namespace osr::ros {
 
 MessageObserver::MessageObserver(const head::SensorHead& head, MessageWriter& writer,
                                  const ::ros::Time& base, FrameIds frames,
-                                 std::function<Eigen::Isometry3d()> world_from_robot)
+                                 std::function<Eigen::Isometry3d()> world_from_robot,
+                                 BodyFrames body_frames)
     : head_(head),
       writer_(writer),
       base_(base),
       frames_(std::move(frames)),
-      world_from_robot_(std::move(world_from_robot)) {}
+      world_from_robot_(std::move(world_from_robot)),
+      body_frames_(std::move(body_frames)) {}
 
 void MessageObserver::write_tf(const geometry::MotorAngles& angles, const ::ros::Time& stamp) {
   tf2_msgs::TFMessage tf;
   const Eigen::Isometry3d world_from_robot =
       world_from_robot_ ? world_from_robot_() : Eigen::Isometry3d::Identity();
   tf.transforms = head_transforms(head_.geometry(), angles, world_from_robot, frames_, stamp);
+  if (body_frames_)
+    for (geometry_msgs::TransformStamped& t : frame_transforms(body_frames_(), stamp))
+      tf.transforms.push_back(std::move(t));
   writer_.write(Topics::kTf, tf);
   ++counts_.transforms;
 }

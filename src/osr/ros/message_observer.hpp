@@ -16,9 +16,13 @@ namespace osr::ros {
 class MessageObserver : public HeadObserver {
  public:
   // `world_from_robot`, when given, says where the robot stands (a simulation knows; a real
-  // robot's odometry); otherwise world = robot.
+  // robot's odometry); otherwise world = robot. `body_frames`, when given, adds the robot's
+  // own frames (its hands and hand-eye cameras from the arm joints, robot/body_frames.hpp) to
+  // every tf message.
+  using BodyFrames = std::function<std::vector<geometry::NamedFrame>()>;
   MessageObserver(const head::SensorHead& head, MessageWriter& writer, const ::ros::Time& base,
-                  FrameIds frames = {}, std::function<Eigen::Isometry3d()> world_from_robot = {});
+                  FrameIds frames = {}, std::function<Eigen::Isometry3d()> world_from_robot = {},
+                  BodyFrames body_frames = {});
 
   void on_scan(const lrf::RawScanLine& line) override;
   void on_frame(const head::StereoFrame& frame) override;
@@ -39,6 +43,7 @@ class MessageObserver : public HeadObserver {
   ::ros::Time base_;
   FrameIds frames_;
   std::function<Eigen::Isometry3d()> world_from_robot_;
+  BodyFrames body_frames_;
   StreamCounts counts_;
 };
 

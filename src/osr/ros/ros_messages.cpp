@@ -207,6 +207,15 @@ std::vector<geometry_msgs::TransformStamped> head_transforms(
   };
 }
 
+std::vector<geometry_msgs::TransformStamped> frame_transforms(
+    const std::vector<geometry::NamedFrame>& frames, const ::ros::Time& stamp) {
+  std::vector<geometry_msgs::TransformStamped> out;
+  out.reserve(frames.size());
+  for (const geometry::NamedFrame& f : frames)
+    out.push_back(to_transform(f.parent_from_child, f.parent, f.child, stamp));
+  return out;
+}
+
 visualization_msgs::MarkerArray bottle_markers(const cloud::ScanMeasurement& measurement,
                                                const std::string& frame_id,
                                                const ::ros::Time& stamp) {

@@ -21,6 +21,7 @@
 #include "osr/core/point_grid.hpp"
 #include "osr/core/urg_parameters.hpp"
 #include "osr/geometry/head_geometry.hpp"
+#include "osr/geometry/named_frame.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
 
 namespace osr::ros {
@@ -66,6 +67,10 @@ sensor_msgs::CameraInfo to_camera_info(const geometry::CameraIntrinsics& intrins
 std::vector<geometry_msgs::TransformStamped> head_transforms(
     const geometry::HeadGeometry& head, const geometry::MotorAngles& angles,
     const Eigen::Isometry3d& world_from_robot, const FrameIds& frames, const ::ros::Time& stamp);
+
+// Further frames by name (the robot's hands and hand-eye cameras, robot/body_frames.hpp).
+std::vector<geometry_msgs::TransformStamped> frame_transforms(
+    const std::vector<geometry::NamedFrame>& frames, const ::ros::Time& stamp);
 
 // The measured floor-standing or lying bottles as cylinder markers in Σr (namespace
 // "osr_bottles"), each with a text label; a DELETEALL first so old ones vanish.

@@ -116,6 +116,23 @@ TEST(RosMessagesTest, TransformsChainToTheHeadGeometry) {
   EXPECT_EQ(tf[3].child_frame_id, "camera_right");
 }
 
+TEST(RosMessagesTest, NamedFramesBecomeTransformsWithTheirParentChildAndPose) {
+  geometry::NamedFrame hand{"robot", "right_hand", Eigen::Isometry3d::Identity()};
+  hand.parent_from_child.translate(Eigen::Vector3d(0.5, -0.2, 0.3));
+  hand.parent_from_child.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  const auto tf = frame_transforms({hand, {"right_hand", "right_hand_eye", {}}}, kStamp);
+  ASSERT_EQ(tf.size(), 2u);
+  EXPECT_EQ(tf[0].header.frame_id, "robot");
+  EXPECT_EQ(tf[0].child_frame_id, "right_hand");
+  EXPECT_EQ(tf[0].header.stamp, kStamp);
+  EXPECT_DOUBLE_EQ(tf[0].transform.translation.y, -0.2);
+  const auto& r = tf[0].transform.rotation;
+  const Eigen::Quaterniond q(r.w, r.x, r.y, r.z);
+  EXPECT_TRUE(q.toRotationMatrix().isApprox(hand.parent_from_child.linear(), 1e-12));
+  EXPECT_EQ(tf[1].header.frame_id, "right_hand");
+  EXPECT_EQ(tf[1].child_frame_id, "right_hand_eye");
+}
+
 TEST(RosMessagesTest, BottleMarkersClearOldOnesAndCarryThePosture) {
   cloud::ScanMeasurement m;
   cloud::ScanObject o;
