@@ -48,7 +48,9 @@ if(OSR_BUILD_TESTS)
   osr_ros_cxx17(ros_test)
   target_link_libraries(ros_test PRIVATE osr_ros $<LINK_ONLY:osr_sim> $<LINK_ONLY:osr_ros_deps>
                         nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-  target_include_directories(ros_test SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS})
+  # The tests write bags of their own (rosbag, pluginlib) as well as subscribe (roscpp).
+  target_include_directories(ros_test SYSTEM PRIVATE
+                             $<TARGET_PROPERTY:osr_ros_deps,INTERFACE_INCLUDE_DIRECTORIES>)
   # node_test runs the osr program against a master of its own.
   target_compile_definitions(ros_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>"
                              OSR_SOURCE_DIR="${OSR_SOURCE_ROOT}")

@@ -64,10 +64,10 @@ class BagHeadTest : public ::testing::Test {
     StreamOptions o;
     o.sweep.lines = 12;
     o.frame_every_lines = 3;
-    o.duration_s = sweeps == 1 ? 1.0 : 4.5;  // a sweep takes about 3 s of head time
+    o.duration_s = sweeps == 1 ? 1.0 : 6.0;  // a sweep takes about 5 s of head time
     const std::string path = (dir_ / "street.bag").string();
     const RecordReport r = record_bag(observed, path, o);
-    EXPECT_EQ(r.counts.clouds, sweeps);
+    EXPECT_EQ(r.counts.clouds, sweeps) << r.head_seconds;
     return path;
   }
   fs::path dir_;
@@ -144,8 +144,8 @@ TEST_F(BagHeadTest, ATiltSweepOnTheReplayIsTheRecordedCloudAndMeasuresTheSame) {
     ++compared;
   }
   EXPECT_GT(compared, static_cast<int>(grid.size()) / 2);
-  const cloud::ScanMeasurement m = cloud::measure_scan(grid);
-  const cloud::ScanMeasurement d = cloud::measure_scan(direct);
+  const cloud::ScanMeasurement m = cloud::measure_scan(grid, cloud::ScanMeasurementOptions{});
+  const cloud::ScanMeasurement d = cloud::measure_scan(direct, cloud::ScanMeasurementOptions{});
   ASSERT_EQ(m.objects.size(), d.objects.size());
   for (std::size_t k = 0; k < m.objects.size(); ++k) {
     EXPECT_LT((m.objects[k].posture.center - d.objects[k].posture.center).norm(), 1e-4);
