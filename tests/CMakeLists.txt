@@ -37,3 +37,9 @@ osr_add_test(scan_cli_test
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(scan_cli_test PRIVATE OSR_PROGRAM="$<TARGET_FILE:osr_cli>")
 add_dependencies(scan_cli_test osr_cli)
+
+# osr demo --replay's robot body (tools/osr, issue 17).
+osr_add_test(replay_body_test
+  SOURCES replay_body_test.cpp ${OSR_SOURCE_ROOT}/tools/osr/replay_body.cpp
+  DEPS osr_robot osr_head osr_io)
+target_include_directories(replay_body_test PRIVATE ${OSR_SOURCE_ROOT}/tools/osr)

@@ -259,6 +259,7 @@ void run_replay(const DemoOptions& o) {
       "(detector %s)\n",
       o.replay.c_str(), head.frame_count(), head.sweep_count(), head.sweep_lines(),
       head::to_seconds(head.duration()), model.name.c_str());
+  std::fflush(stdout);  // before the progress lines on stderr
   const robot::RobotConfig robot_config;
   ReplayBody body(robot_config, head);
   pipeline::PipelineOptions po = eval::PickOptions::default_pick_pipeline();

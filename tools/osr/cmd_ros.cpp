@@ -10,10 +10,12 @@
 #include "hardware_heads.hpp"
 #include "head_options.hpp"
 #include "osr/io/output_path.hpp"
+#include "osr/robot/body_frames.hpp"
 #include "osr/ros/bag_record.hpp"
 #include "osr/ros/ros_node.hpp"
 #include "osr/sim/scene.hpp"
 #include "osr/sim/simulated_head.hpp"
+#include "osr/sim/simulated_robot.hpp"
 
 namespace osr::tools {
 namespace {
@@ -52,9 +54,16 @@ struct RosHeadOptions {
     const sim::SimulatedHead* view = sim.get();
     return {std::move(sim), [view] { return view->world_from_robot(); }};
   }
+  // On the simulated street the OSR-02's arms stand in the simulated robot's rest posture, so
+  // its hands and hand-eye cameras go on tf; a real head streams alone (no arm joints known).
   ros::StreamOptions stream() const {
     ros::StreamOptions s;
     s.sweep.lines = lines;
+    if (kind == "sim") {
+      const robot::RobotConfig robot;
+      s.robot_frames = robot::body_frames(robot, sim::SimulatedRobot::rest_posture(robot.right_arm),
+                                          sim::SimulatedRobot::rest_posture(robot.left_arm));
+    }
     return s;
   }
 };

@@ -18,7 +18,8 @@ RecordReport record_bag(head::SensorHead& head, const std::string& path,
   const double start_s = head::to_seconds(head.now());
   const ::ros::Time base(::ros::WallTime::now().toSec() - start_s);
   BagWriter bag(path);
-  MessageObserver observer(head, bag, base, {}, std::move(world_from_robot));
+  MessageObserver observer(head, bag, base, {}, std::move(world_from_robot),
+                           MessageObserver::fixed_frames(options.robot_frames));
   RecordReport report;
   report.counts = stream_head(head, observer, options);
   report.head_seconds = head::to_seconds(head.now()) - start_s;

@@ -2,6 +2,9 @@
 // with what was streamed, stamps that follow the head's clock; bad bags give one InputError.
 
 #include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <filesystem>
 #include <fstream>
@@ -74,6 +77,33 @@ TEST_F(BagTest, RecordingHoldsEveryTopicWithItsTypeCountAndStamps) {
   ASSERT_EQ(images.size(), 1u);
   EXPECT_EQ(images[0].bgr.cols, 160);
   EXPECT_EQ(images[0].bgr.rows, 120);
+}
+
+TEST_F(BagTest, TheRobotsFramesGoIntoEveryTfWithTheHeads) {
+  auto head = testing::small_simulated_head();
+  const std::string path = (dir_ / "arms.bag").string();
+  StreamOptions o = short_stream();
+  o.measure = false;
+  geometry::NamedFrame hand{"robot", "right_hand", geometry::Transform::Identity()};
+  hand.parent_from_child.translation() = Eigen::Vector3d(0.5, -0.25, 0.3);
+  o.robot_frames = {hand, {"right_hand", "right_hand_eye", geometry::Transform::Identity()}};
+  const RecordReport r = record_bag(*head, path, o);
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  int messages = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("/tf"))) {
+    const auto tf = m.instantiate<tf2_msgs::TFMessage>();
+    ASSERT_TRUE(tf);
+    ASSERT_EQ(tf->transforms.size(), 6u);  // world → robot → lrf → 2 cameras, then the arm's
+    EXPECT_EQ(tf->transforms[1].child_frame_id, "lrf");
+    const geometry_msgs::TransformStamped& t = tf->transforms[4];
+    EXPECT_EQ(t.header.frame_id, "robot");
+    EXPECT_EQ(t.child_frame_id, "right_hand");
+    EXPECT_EQ(t.header.stamp, tf->transforms[0].header.stamp);
+    EXPECT_DOUBLE_EQ(t.transform.translation.y, -0.25);
+    EXPECT_EQ(tf->transforms[5].child_frame_id, "right_hand_eye");
+    ++messages;
+  }
+  EXPECT_EQ(messages, r.counts.transforms);
 }
 
 TEST_F(BagTest, NotABagAndAMissingTopicAreOneInputError) {

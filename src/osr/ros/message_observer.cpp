@@ -13,6 +13,12 @@ MessageObserver::MessageObserver(const head::SensorHead& head, MessageWriter& wr
       world_from_robot_(std::move(world_from_robot)),
       body_frames_(std::move(body_frames)) {}
 
+MessageObserver::BodyFrames MessageObserver::fixed_frames(
+    std::vector<geometry::NamedFrame> frames) {
+  if (frames.empty()) return {};
+  return [frames = std::move(frames)] { return frames; };
+}
+
 void MessageObserver::write_tf(const geometry::MotorAngles& angles, const ::ros::Time& stamp) {
   tf2_msgs::TFMessage tf;
   const Eigen::Isometry3d world_from_robot =

@@ -20,6 +20,8 @@ class MessageObserver : public HeadObserver {
   // own frames (its hands and hand-eye cameras from the arm joints, robot/body_frames.hpp) to
   // every tf message.
   using BodyFrames = std::function<std::vector<geometry::NamedFrame>()>;
+  // The fixed frames of StreamOptions::robot_frames as a source (none when empty).
+  static BodyFrames fixed_frames(std::vector<geometry::NamedFrame> frames);
   MessageObserver(const head::SensorHead& head, MessageWriter& writer, const ::ros::Time& base,
                   FrameIds frames = {}, std::function<Eigen::Isometry3d()> world_from_robot = {},
                   BodyFrames body_frames = {});

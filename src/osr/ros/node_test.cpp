@@ -116,7 +116,9 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
   EXPECT_EQ(cloud_height, 6u);  // one row per sweep line
   EXPECT_EQ(image_frames, std::set<std::string>{"camera_left"});
   EXPECT_EQ(info_frames, std::set<std::string>{"camera_right"});
-  EXPECT_EQ(tf_children, (std::set<std::string>{"robot", "lrf", "camera_left", "camera_right"}));
+  EXPECT_EQ(tf_children,
+            (std::set<std::string>{"robot", "lrf", "camera_left", "camera_right", "right_hand",
+                                   "right_hand_eye", "left_hand", "left_hand_eye"}));
   // The URG's 100 ms per scan: consecutive scans never closer on the head's clock.
   for (std::size_t k = 1; k < scan_stamps.size(); ++k)
     EXPECT_GE(scan_stamps[k] - scan_stamps[k - 1], 0.0999) << k;

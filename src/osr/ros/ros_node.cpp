@@ -107,7 +107,8 @@ NodeReport run_node(head::SensorHead& head, const NodeOptions& options,
 
     NodeWriter writer(node, options.real_time);
     const ::ros::Time base = ::ros::Time::now() - ::ros::Duration(head::to_seconds(head.now()));
-    MessageObserver observer(head, writer, base, {}, std::move(world_from_robot));
+    MessageObserver observer(head, writer, base, {}, std::move(world_from_robot),
+                             MessageObserver::fixed_frames(options.stream.robot_frames));
     const auto start = std::chrono::steady_clock::now();
     const auto keep_going = [&] {
       while (paused && !g_stop && ::ros::ok()) {

@@ -4,8 +4,10 @@
 // ROS 1's message headers compile only as C++17 (see CMakeLists.txt).
 
 #include <string>
+#include <vector>
 
 #include "osr/cloud/scan_measurement.hpp"
+#include "osr/geometry/named_frame.hpp"
 #include "osr/head/sensor_head.hpp"
 
 namespace osr::ros {
@@ -19,6 +21,9 @@ struct StreamOptions {
   cloud::ScanMeasurementOptions measurement;
   double duration_s =
       10.0;  // head time to stream (whole sweeps, so at least); 0: until told to stop
+  // The robot's own frames (robot/body_frames.hpp: its hands and hand-eye cameras), added to
+  // every tf message; fixed, as the arms stand still while the head streams alone.
+  std::vector<geometry::NamedFrame> robot_frames;
   std::string validate() const;
 };
 
