@@ -48,12 +48,7 @@ class ProductionLog : public HeadObserver {
 
 class BagHeadTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("osr_bag_head_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing::make_test_dir(); }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Records `sweeps` sweeps of 12 lines from the simulated street, logging what the head made.

@@ -21,12 +21,7 @@ namespace fs = std::filesystem;
 
 class BagTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("osr_bag_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing::make_test_dir(); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };

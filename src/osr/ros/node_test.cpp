@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "osr/ros/local_master.hpp"
+#include "osr/ros/ros_test_util.hpp"
 
 namespace osr::ros {
 namespace {
@@ -31,21 +32,13 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 class NodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!LocalMaster::available()) GTEST_SKIP() << "rosmaster is not installed (python3-rosmaster)";
-    dir_ = fs::temp_directory_path() /
-           ("osr_node_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    dir_ = testing::make_test_dir();
   }
   void TearDown() override {
     master_.reset();

@@ -18,27 +18,18 @@
 #include <vector>
 
 #include "osr/ros/local_master.hpp"
+#include "osr/ros/ros_test_util.hpp"
 
 namespace osr::ros {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 class ReplayDemoTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("osr_replay_demo_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing::make_test_dir(); }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs osr with `args`; its exit code, its output in `output`.

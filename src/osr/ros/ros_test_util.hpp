@@ -1,8 +1,15 @@
 #pragma once
-// A small simulated head for the ros tests: the default geometry with 160×120 cameras, so a
-// stereo pair renders in milliseconds.
+// For the ros tests: a small simulated head (the default geometry with 160×120 cameras, so a
+// stereo pair renders in milliseconds), a folder of each test's own, and reading a file back.
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "osr/io/head_config.hpp"
 #include "osr/sim/simulated_head.hpp"
@@ -28,6 +35,25 @@ inline std::unique_ptr<sim::SimulatedHead> small_simulated_head(std::uint64_t se
   o.seed = seed;
   return std::make_unique<sim::SimulatedHead>(sim::make_street_scene(seed), small_head(),
                                               UrgParameters{}, o);
+}
+
+// An empty folder for the running test under the temp directory (suite, name and pid in its
+// name, so tests running side by side do not share it).
+inline std::filesystem::path make_test_dir() {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("osr_" + std::string(info->test_suite_name()) + "_" +
+                                     info->name() + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::string read_text(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 
 }  // namespace osr::ros::testing
