@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "osr/ros/local_master.hpp"
+#include "osr/ros/ros_test_util.hpp"
 
 namespace osr::ros {
 namespace {
@@ -31,21 +32,13 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 
 class NodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!LocalMaster::available()) GTEST_SKIP() << "rosmaster is not installed (python3-rosmaster)";
-    dir_ = fs::temp_directory_path() /
-           ("osr_node_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    dir_ = testing::make_test_dir();
   }
   void TearDown() override {
     master_.reset();
@@ -116,7 +109,9 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
   EXPECT_EQ(cloud_height, 6u);  // one row per sweep line
   EXPECT_EQ(image_frames, std::set<std::string>{"camera_left"});
   EXPECT_EQ(info_frames, std::set<std::string>{"camera_right"});
-  EXPECT_EQ(tf_children, (std::set<std::string>{"robot", "lrf", "camera_left", "camera_right"}));
+  EXPECT_EQ(tf_children,
+            (std::set<std::string>{"robot", "lrf", "camera_left", "camera_right", "right_hand",
+                                   "right_hand_eye", "left_hand", "left_hand_eye"}));
   // The URG's 100 ms per scan: consecutive scans never closer on the head's clock.
   for (std::size_t k = 1; k < scan_stamps.size(); ++k)
     EXPECT_GE(scan_stamps[k] - scan_stamps[k - 1], 0.0999) << k;
