@@ -37,7 +37,9 @@ target_sources(osr_eval PRIVATE subspace_box_detector.cpp track_json.cpp track_s
                peer_trackers.cpp track_eval.cpp track_bench.cpp)
 # OpenCV contrib's CSRT and KCF, the loop's peers: evaluation and benchmark only.
 target_link_libraries(osr_eval PRIVATE opencv_tracking opencv_video)
-target_sources(eval_test PRIVATE track_scoring_test.cpp)
+if(OSR_BUILD_TESTS)
+  target_sources(eval_test PRIVATE track_scoring_test.cpp)
+endif()
 
 # `osr run`'s one call on a sensor head and its JSON (issue 16).
 target_sources(osr_eval PRIVATE head_run.cpp)

@@ -42,12 +42,16 @@ osr_add_test(io_vision_test
 # The litter cascade's model file (issue 11).
 target_sources(osr_io PRIVATE cascade_model_file.cpp)
 target_link_libraries(osr_io PRIVATE nlohmann_json::nlohmann_json)
-target_sources(io_vision_test PRIVATE cascade_model_file_test.cpp)
+if(OSR_BUILD_TESTS)
+  target_sources(io_vision_test PRIVATE cascade_model_file_test.cpp)
+endif()
 
 # Frames of a video or an image folder and OTB ground truth (issue 12, tracking).
 target_sources(osr_io PRIVATE frame_reader.cpp)
 target_link_libraries(osr_io PRIVATE opencv_videoio opencv_imgproc)
-target_sources(io_vision_test PRIVATE otb_groundtruth_test.cpp)
+if(OSR_BUILD_TESTS)
+  target_sources(io_vision_test PRIVATE otb_groundtruth_test.cpp)
+endif()
 
 # Fuzz targets of every reader (issue 18): their entry points in the library build, replayed
 # with mutations by io_test (the smoke mode `make test` runs); libFuzzer executables with the

@@ -17,4 +17,6 @@ osr_add_test(urg_emulator_test
 target_sources(osr_urg_emulator PRIVATE pty.cpp detail/fault_list.cpp stepper_board.cpp motor_emulator.cpp
                emulated_head.cpp)
 target_link_libraries(osr_urg_emulator PUBLIC osr_head PRIVATE opencv_imgcodecs)
-target_sources(urg_emulator_test PRIVATE stepper_board_test.cpp emulated_head_test.cpp)
+if(OSR_BUILD_TESTS)
+  target_sources(urg_emulator_test PRIVATE stepper_board_test.cpp emulated_head_test.cpp)
+endif()
