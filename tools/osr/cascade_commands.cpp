@@ -9,10 +9,13 @@
 
 #include "osr/eval/detect_cascade.hpp"
 #include "osr/eval/peak_memory.hpp"
+#include "osr/geometry/standard_pose.hpp"
 #include "osr/io/cascade_model_file.hpp"
 #include "osr/io/config_error.hpp"
+#include "osr/io/head_config.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/io/output_path.hpp"
+#include "osr/io/pcd.hpp"
 
 namespace osr::tools {
 
@@ -25,6 +28,8 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.cascade.proposals.lightness_contrast = a.lightness_contrast;
   o.cascade.proposals.colour_contrast = a.colour_contrast;
   o.cascade.proposals.ground_windows = a.ground_windows;
+  o.cascade.proposals.stack_overlap = a.stack_overlap;
+  for (size_t k = 0; k < 3 && k < a.copies.size(); ++k) o.copies_per_kind[k + 1] = a.copies[k];
   o.cascade.min_confidence = a.min_confidence;
   o.verifier.trees = a.trees;
   o.verifier.max_depth = a.max_depth;
@@ -54,12 +59,24 @@ void run_detect_cascade(const CascadeDetectArgs& a) {
   const vision::LitterCascadeModel model = io::read_cascade_model(a.model);
   const cv::Mat bgr = io::read_colour_image(a.image);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto dets = vision::detect_litter(bgr, model.verifier, model.options);
+  std::vector<vision::FusedDetection> dets;
+  if (a.scan.empty()) {
+    for (const auto& d : vision::detect_litter(bgr, model.verifier, model.options))
+      dets.push_back({d, std::nullopt, false});
+  } else {
+    // The scan as `osr sim scene` writes it: Σr, taken at the standard head angles.
+    const geometry::HeadGeometry geo = io::default_head_geometry();
+    const PointGrid grid = io::read_pcd(a.scan);
+    dets = vision::detect_litter_fused(bgr, model.verifier, model.options,
+                                       eval::measured_bodies(grid, geo), grid, geo,
+                                       geometry::kStandardHeadAngles);
+  }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!a.out.empty()) {
     cv::Mat view = bgr.clone();
-    for (const auto& d : dets) {
+    for (const auto& f : dets) {
+      const vision::LitterDetection& d = f.detection;
       cv::rectangle(view, d.box, cv::Scalar(0, 255, 0), 2);
       cv::putText(
           view,
@@ -70,10 +87,20 @@ void run_detect_cascade(const CascadeDetectArgs& a) {
   }
   if (a.json) {
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& d : dets)
-      list.push_back({{"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
-                      {"class", vision::to_string(d.kind)},
-                      {"confidence", d.confidence}});
+    for (const auto& f : dets) {
+      const vision::LitterDetection& d = f.detection;
+      nlohmann::json item = {{"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
+                             {"class", vision::to_string(d.kind)},
+                             {"confidence", d.confidence}};
+      if (!a.scan.empty()) {
+        item["inside_lrf_reach"] = f.inside_reach;
+        item["centre_robot"] =
+            f.centre_robot
+                ? nlohmann::json{f.centre_robot->x(), f.centre_robot->y(), f.centre_robot->z()}
+                : nlohmann::json(nullptr);
+      }
+      list.push_back(item);
+    }
     nlohmann::json j = {{"method", "cascade"},
                         {"detections", list},
                         {"ms", ms},
@@ -84,10 +111,13 @@ void run_detect_cascade(const CascadeDetectArgs& a) {
   }
   std::printf("%s: %zu detection(s) (cascade), %.1f ms\n", a.image.c_str(), dets.size(), ms);
   for (size_t i = 0; i < dets.size(); ++i) {
-    const auto& d = dets[i];
-    std::printf("  [%zu] %-16s box (%.0f, %.0f, %.0f×%.0f)  confidence %.2f\n", i,
+    const auto& d = dets[i].detection;
+    std::printf("  [%zu] %-16s box (%.0f, %.0f, %.0f×%.0f)  confidence %.2f", i,
                 vision::to_string(d.kind), d.box.x, d.box.y, d.box.width, d.box.height,
                 d.confidence);
+    if (const auto& c = dets[i].centre_robot)
+      std::printf("  centre Σr (%.3f, %.3f, %.3f) m", c->x(), c->y(), c->z());
+    std::printf("\n");
   }
   if (!a.out.empty()) std::printf("annotated: %s\n", a.out.c_str());
 }
@@ -101,6 +131,9 @@ void print_slice(const char* name, const eval::CascadeSlice& c) {
       name, c.counts.precision(), c.counts.recall(), c.counts.true_positives,
       c.counts.false_positives, c.counts.false_negatives, c.counts.ignored, c.to_find,
       c.proposal_recall);
+  std::string fate;
+  for (const auto& [what, n] : c.fate) fate += " " + what + " " + std::to_string(n);
+  if (!fate.empty()) std::printf("  %-16s  fate:%s\n", "", fate.c_str());
 }
 
 }  // namespace
@@ -121,6 +154,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;
   o.cache_dir = a.cache;
+  o.fuse = a.fuse;
   const eval::CascadeSceneReport r = eval::evaluate_cascade_on_scenes(model, name, o);
   if (a.json) {
     std::printf("%s\n", eval::to_json(r).dump(2).c_str());
@@ -133,6 +167,17 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   print_slice("0.5-2 m, all", r.headline);
   for (const auto* group : {&r.by_class, &r.by_light, &r.by_distance})
     for (const auto& [n, c] : *group) print_slice(n.c_str(), c);
+  if (r.fused_in_reach) {
+    std::printf("  inside the LRF's reach (0.5-2 m):\n");
+    print_slice("camera only", *r.camera_in_reach);
+    print_slice("fused", *r.fused_in_reach);
+    if (r.centre_error_mm_median)
+      std::printf(
+          "  fused 3-D centres: %zu matched, median error %.1f mm, p90 %.1f mm, %d within "
+          "30 mm\n",
+          r.centre_errors_mm.size(), *r.centre_error_mm_median, *r.centre_error_mm_p90,
+          r.centres_within_30_mm);
+  }
   std::printf("  headline at other confidence thresholds:\n");
   for (const auto& [th, c] : r.sweep)
     std::printf("    %.1f: P %.3f R %.3f%s\n", th, c.precision(), c.recall(),

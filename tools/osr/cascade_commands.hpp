@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/eval/detect_cascade.hpp"
 #include "osr/vision/litter_cascade.hpp"
 
 namespace osr::tools {
@@ -20,6 +21,8 @@ struct CascadeTrainArgs {
   double lightness_contrast = vision::ProposalOptions{}.lightness_contrast;
   double colour_contrast = vision::ProposalOptions{}.colour_contrast;
   std::vector<int> ground_windows = vision::ProposalOptions{}.ground_windows;
+  double stack_overlap = vision::ProposalOptions{}.stack_overlap;
+  std::vector<int> copies = {3, 3, 3};  // lying, standing, can (CascadeTrainingOptions)
   double min_confidence = vision::CascadeOptions{}.min_confidence;
   int trees = vision::VerifierOptions{}.trees;
   int max_depth = vision::VerifierOptions{}.max_depth;
@@ -28,6 +31,7 @@ void run_train_cascade(const CascadeTrainArgs& a);
 
 struct CascadeDetectArgs {
   std::string model, image, out;
+  std::string scan;  // a tilt scan (PCD, Σr) taken at the image's head angles: fuse with it
   bool json = false;
   bool force = false;  // replace --out
 };
@@ -40,6 +44,7 @@ struct CascadeEvalArgs {
   int train_scenes = 80;
   std::string cache;
   bool json = false;
+  bool fuse = false;  // also score the cascade fused with a simulated tilt scan
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

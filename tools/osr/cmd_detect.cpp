@@ -26,6 +26,7 @@ struct DetectOptions {
   std::string model;
   std::string image;
   std::string out;
+  std::string scan;  // cascade: a tilt scan to fuse with
   vision::DetectorOptions detector;
   bool single_scale = false;
   bool json = false;
@@ -119,13 +120,19 @@ void add_detect_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "annotated PNG to write (target in red)");
+  cmd->add_option("--scan", o->scan,
+                  "cascade: tilt scan (PCD in Σr, as osr sim scene writes it, at the standard head "
+                  "angles) whose objects confirm, refute and add detections");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_flag("--force", o->force, "replace --out when it exists");
   cmd->callback([o] {
     if (io::model_file_method(o->model) == "cascade") {  // the model file says which method
-      run_detect_cascade({o->model, o->image, o->out, o->json, o->force});
+      run_detect_cascade({o->model, o->image, o->out, o->scan, o->json, o->force});
       return;
     }
+    if (!o->scan.empty())
+      throw CLI::ValidationError("--scan",
+                                 "fusion needs a cascade model (osr train --method cascade)");
     run(*o);
   });
 }

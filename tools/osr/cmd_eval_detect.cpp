@@ -35,6 +35,7 @@ struct EvalOptions {
   std::string method;     // "" : the model file's, else cascade for --scenes, eigenspace for --voc
   int train_scenes = 80;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
+  bool fuse = false;
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -93,7 +94,7 @@ void run(const EvalOptions& o) {
           : o.method == "cascade";
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
-    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json});
+    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse});
     return;
   }
   const bool given = !o.model.empty();
@@ -188,6 +189,9 @@ void add_eval_detect_command(CLI::App& eval) {
       ->check(CLI::Range(1, 999))
       ->capture_default_str();
   cmd->add_option("--cache", o->cache, "cascade: folder to keep rendered scenes in");
+  cmd->add_flag("--fuse", o->fuse,
+                "cascade: also run a tilt scan per scene and score the fused detections inside "
+                "the LRF's reach");
   cmd->callback([o] { run(*o); });
 }
 

@@ -230,6 +230,17 @@ void add_train_command(CLI::App& app) {
                   "cascade proposals: median windows (pixels) of the ground estimates")
       ->delimiter(',')
       ->check(CLI::Range(3, 4096));
+  cmd->add_option("--stack-overlap", o->cascade.stack_overlap,
+                  "cascade proposals: column overlap of two stacked boxes that also gives their "
+                  "union (0 = no unions)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--copies", o->cascade.copies,
+                  "cascade training: samples per truth box of a lying bottle, a standing bottle "
+                  "and a can (the box and jittered copies)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(CLI::Range(1, 50));
   cmd->add_option("--min-confidence", o->cascade.min_confidence,
                   "cascade: the verifier's litter vote share to keep a detection")
       ->check(CLI::Range(0.0, 1.0))

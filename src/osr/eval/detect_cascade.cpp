@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 
+#include "osr/cloud/scan_measurement.hpp"
 #include "osr/core/error.hpp"
 #include "osr/eval/detect_scenes.hpp"
 #include "osr/io/atomic_file.hpp"
@@ -42,6 +44,7 @@ LabelledScene from_capture(std::uint64_t seed, const StreetCapture& c) {
     t.box = cv::Rect2d(b[0], b[1], b[2], b[3]);
     t.kind = kind_of(ob);
     t.distance_m = std::hypot(ob.centre_robot.x(), ob.centre_robot.y());
+    t.centre_robot = ob.centre_robot;
     t.visible_pixels = ob.visible_pixels_left;
     t.inside =
         b[0] >= 1 && b[1] >= 1 && b[0] + b[2] <= image.width - 1 && b[1] + b[3] <= image.height - 1;
@@ -58,11 +61,13 @@ LabelledScene from_capture(std::uint64_t seed, const StreetCapture& c) {
 nlohmann::json scene_json(const LabelledScene& s) {
   nlohmann::json litter = nlohmann::json::array(), people = nlohmann::json::array();
   for (const LitterTruth& t : s.litter)
-    litter.push_back({{"box", {t.box.x, t.box.y, t.box.width, t.box.height}},
-                      {"kind", static_cast<int>(t.kind)},
-                      {"distance_m", t.distance_m},
-                      {"visible_pixels", t.visible_pixels},
-                      {"inside", t.inside}});
+    litter.push_back(
+        {{"box", {t.box.x, t.box.y, t.box.width, t.box.height}},
+         {"kind", static_cast<int>(t.kind)},
+         {"distance_m", t.distance_m},
+         {"centre_robot", {t.centre_robot.x(), t.centre_robot.y(), t.centre_robot.z()}},
+         {"visible_pixels", t.visible_pixels},
+         {"inside", t.inside}});
   for (const cv::Rect2d& p : s.pedestrians) people.push_back({p.x, p.y, p.width, p.height});
   return {{"seed", s.seed}, {"light", s.light}, {"litter", litter}, {"pedestrians", people}};
 }
@@ -83,6 +88,11 @@ std::optional<LabelledScene> read_cached(std::uint64_t seed, const std::string& 
       lt.box = cv::Rect2d(b[0], b[1], b[2], b[3]);
       lt.kind = static_cast<vision::LitterKind>(t.at("kind").get<int>());
       lt.distance_m = t.at("distance_m").get<double>();
+      if (t.contains("centre_robot")) {
+        const auto c = t.at("centre_robot").get<std::vector<double>>();
+        if (c.size() != 3) return std::nullopt;
+        lt.centre_robot = Eigen::Vector3d(c[0], c[1], c[2]);
+      }
       lt.visible_pixels = t.at("visible_pixels").get<int>();
       lt.inside = t.at("inside").get<bool>();
       s.litter.push_back(lt);
@@ -101,6 +111,10 @@ std::optional<LabelledScene> read_cached(std::uint64_t seed, const std::string& 
 }
 
 }  // namespace
+
+LabelledScene labelled_scene(std::uint64_t seed, const StreetCapture& capture) {
+  return from_capture(seed, capture);
+}
 
 LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir) {
   const std::string stem =
@@ -124,6 +138,8 @@ std::string CascadeTrainingOptions::validate() const {
   if (std::string bad = verifier.validate(); !bad.empty()) return "verifier: " + bad;
   if (std::string bad = cascade.validate(); !bad.empty()) return "cascade: " + bad;
   if (negatives_per_scene < 1) return "negatives_per_scene must be >= 1";
+  for (size_t k = 1; k < copies_per_kind.size(); ++k)
+    if (copies_per_kind[k] < 1) return "copies_per_kind must be >= 1 for every litter kind";
   if (!(max_distance_m > 0)) return "max_distance_m must be > 0";
   return {};
 }
@@ -147,12 +163,12 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     render_s += seconds_since(t0);
     const cv::Rect frame(0, 0, s.bgr.cols, s.bgr.rows);
     std::mt19937_64 rng(seed);
-    // Positives: the truth boxes of litter seen well enough, and two jittered copies.
+    // Positives: the truth boxes of litter seen well enough, and jittered copies.
     std::uniform_real_distribution<double> jitter(-0.06, 0.06);
     for (const LitterTruth& t : s.litter) {
       if (!t.inside || t.distance_m > o.max_distance_m) continue;
       if (t.visible_pixels < 40 || t.visible_pixels < 0.3 * t.box.area()) continue;
-      for (int j = 0; j < 3; ++j) {
+      for (int j = 0; j < o.copies_per_kind[static_cast<size_t>(t.kind)]; ++j) {
         const double dx = j ? jitter(rng) * t.box.width : 0,
                      dy = j ? jitter(rng) * t.box.height : 0;
         const double sc = j ? 1 + jitter(rng) : 1;
@@ -197,6 +213,7 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
 std::string CascadeEvalOptions::validate() const {
   if (scenes < 1) return "scenes must be >= 1";
   if (min_visible_pixels < 0) return "min_visible_pixels must be >= 0";
+  if (std::string bad = fusion.validate(); !bad.empty()) return "fusion: " + bad;
   return {};
 }
 
@@ -208,10 +225,34 @@ struct Band {
 };
 constexpr Band kBands[] = {{"0.5-1", 0.5, 1.0}, {"1-2", 1.0, 2.0}, {"2-4", 2.0, 4.0}};
 
+// What became of one object to find (CascadeSlice::fate); `kind`: the slice's, if one.
+const char* fate_of(const cv::Rect2d& f, const std::vector<vision::Detection>& dets,
+                    const std::vector<vision::ScoredBox>& scored, double min_confidence,
+                    std::optional<vision::LitterKind> kind) {
+  for (const vision::Detection& d : dets)
+    if (vision::intersection_over_union(d.box, f) >= 0.5) return "found";
+  double best_iou = 0, best_confidence = 0;
+  bool right_kind = !kind;
+  for (const vision::ScoredBox& p : scored) {
+    const double iou = vision::intersection_over_union(p.box, f);
+    best_iou = std::max(best_iou, iou);
+    if (iou < 0.5) continue;
+    best_confidence = std::max(best_confidence, p.verdict.confidence);
+    if (p.verdict.confidence >= min_confidence && kind && p.verdict.kind == *kind)
+      right_kind = true;
+  }
+  if (best_iou < 0.3) return "no_proposal";
+  if (best_iou < 0.5) return "proposal_loose";
+  if (best_confidence < min_confidence) return "verifier_rejects";
+  return right_kind ? "suppressed" : "wrong_kind";
+}
+
 // Scores detections against the truth boxes chosen by `wanted` (the rest don't care).
 template <typename Wanted>
 void score(CascadeSlice& slice, const LabelledScene& s, const std::vector<vision::Detection>& dets,
-           const std::vector<cv::Rect>& proposals, const CascadeEvalOptions& o, Wanted wanted) {
+           const std::vector<vision::ScoredBox>& scored, double min_confidence,
+           const CascadeEvalOptions& o, Wanted wanted,
+           std::optional<vision::LitterKind> kind = std::nullopt) {
   std::vector<cv::Rect2d> find, dont_care = s.pedestrians;
   for (const LitterTruth& t : s.litter) {
     const bool seen = t.inside && t.visible_pixels >= o.min_visible_pixels;
@@ -220,11 +261,12 @@ void score(CascadeSlice& slice, const LabelledScene& s, const std::vector<vision
   slice.counts += vision::match_detections(dets, find, 0.5, dont_care);
   for (const cv::Rect2d& f : find) {
     ++slice.to_find;
-    for (const cv::Rect& p : proposals)
-      if (vision::intersection_over_union(p, f) >= 0.5) {
+    for (const vision::ScoredBox& p : scored)
+      if (vision::intersection_over_union(p.box, f) >= 0.5) {
         slice.proposal_recall += 1;
         break;
       }
+    if (!scored.empty()) ++slice.fate[fate_of(f, dets, scored, min_confidence, kind)];
   }
 }
 
@@ -239,6 +281,64 @@ std::vector<vision::Detection> as_detections(const std::vector<vision::LitterDet
     out.push_back(det);
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<vision::LrfBody> measured_bodies(const PointGrid& scan,
+                                             const geometry::HeadGeometry& geo,
+                                             std::uint64_t seed) {
+  cloud::ScanMeasurementOptions measure;
+  measure.psf.viewpoint = measure.rht.viewpoint = geo.kinematics.pivot_in_robot;
+  measure.seed = seed;
+  std::vector<vision::LrfBody> bodies;
+  for (const cloud::ScanObject& ob : cloud::measure_scan(scan, measure).objects)
+    bodies.push_back({ob.posture.center, ob.posture.axis, ob.posture.length, ob.posture.radius});
+  return bodies;
+}
+
+namespace {
+
+// The scene again with its tilt scan; the fused cascade and the camera's alone scored on the
+// litter inside the LRF's reach; the 3-D centres of the fused detections against the truth.
+template <typename Near>
+void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
+                 const vision::LitterCascadeModel& model,
+                 const std::vector<vision::ScoredBox>& scored,
+                 const std::vector<vision::Detection>& camera, const CascadeEvalOptions& o,
+                 Near near) {
+  static const geometry::HeadGeometry geo = io::default_head_geometry();
+  const StreetCapture c = capture_street_scene(cached.seed, geo, true);
+  OSR_CHECK(cv::norm(c.bgr, cached.bgr, cv::NORM_INF) == 0,
+            "score_fused: the scene rendered again differs from the cached one");
+  const auto bodies = measured_bodies(*c.scan, geo, cached.seed);
+  const auto fused = vision::detect_litter_fused(c.bgr, model.verifier, model.options, bodies,
+                                                 *c.scan, geo, c.truth.angles, o.fusion);
+  const auto reach = vision::scan_reach_in_left_image(*c.scan, geo, c.truth.angles, c.bgr.size());
+  auto in_reach = [&](const LitterTruth& t) {
+    if (!near(t) || reach.size() < 3) return false;
+    const cv::Point2f foot(static_cast<float>(t.box.x + t.box.width / 2),
+                           static_cast<float>(t.box.y + t.box.height));
+    return cv::pointPolygonTest(reach, foot, false) >= 0;
+  };
+  std::vector<vision::Detection> fused_dets;
+  for (const auto& f : fused) {
+    vision::Detection d;
+    d.box = d.window = f.detection.box;
+    d.score = f.detection.confidence;
+    fused_dets.push_back(d);
+  }
+  if (!r.camera_in_reach) r.camera_in_reach.emplace(), r.fused_in_reach.emplace();
+  score(*r.camera_in_reach, cached, camera, scored, model.options.min_confidence, o, in_reach);
+  score(*r.fused_in_reach, cached, fused_dets, {}, model.options.min_confidence, o, in_reach);
+  for (const LitterTruth& t : cached.litter) {
+    if (!in_reach(t)) continue;
+    for (const auto& f : fused)
+      if (f.centre_robot && vision::intersection_over_union(f.detection.box, t.box) >= 0.5) {
+        r.centre_errors_mm.push_back(1000 * (*f.centre_robot - t.centre_robot).norm());
+        break;
+      }
+  }
 }
 
 }  // namespace
@@ -260,34 +360,38 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   for (int i = 0; i < o.scenes; ++i) {
     const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
     const auto t0 = Clock::now();
-    const auto found = vision::detect_litter(s.bgr, model.verifier, model.options);
+    const auto scored = vision::score_boxes(
+        s.bgr, vision::litter_proposals(s.bgr, model.options.proposals), model.verifier);
+    const auto found = vision::select_detections(scored, model.options);
     ms += 1000 * seconds_since(t0);
     {
       vision::CascadeOptions low = model.options;
       low.min_confidence = 0.2;
-      const auto loose = vision::detect_litter(s.bgr, model.verifier, low);
+      const auto loose = vision::select_detections(scored, low);
       for (double th : {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
         std::vector<vision::LitterDetection> kept;
         for (const auto& d : loose)
           if (d.confidence >= th) kept.push_back(d);
         CascadeSlice slice;
-        score(slice, s, as_detections(kept, std::nullopt), {}, o, near);
+        score(slice, s, as_detections(kept, std::nullopt), {}, th, o, near);
         r.sweep[th] += slice.counts;
       }
     }
-    const auto proposals = vision::litter_proposals(s.bgr, model.options.proposals);
-    proposals_total += proposals.size();
+    proposals_total += scored.size();
+    const double th = model.options.min_confidence;
     const auto all = as_detections(found, std::nullopt);
-    score(r.headline, s, all, proposals, o, near);
-    score(r.by_light[s.light], s, all, proposals, o, near);
+    score(r.headline, s, all, scored, th, o, near);
+    score(r.by_light[s.light], s, all, scored, th, o, near);
     for (const vision::LitterKind k :
          {vision::LitterKind::kBottleLying, vision::LitterKind::kBottleStanding,
           vision::LitterKind::kCan})
-      score(r.by_class[vision::to_string(k)], s, as_detections(found, k), proposals, o,
-            [&](const LitterTruth& t) { return near(t) && t.kind == k; });
+      score(
+          r.by_class[vision::to_string(k)], s, as_detections(found, k), scored, th, o,
+          [&](const LitterTruth& t) { return near(t) && t.kind == k; }, k);
     for (const Band& b : kBands)
-      score(r.by_distance[b.name], s, all, proposals, o,
+      score(r.by_distance[b.name], s, all, scored, th, o,
             [&](const LitterTruth& t) { return t.distance_m >= b.lo && t.distance_m < b.hi; });
+    if (o.fuse) score_fused(r, s, model, scored, all, o, near);
   }
   auto finish = [](CascadeSlice& c) {
     c.proposal_recall = c.to_find ? c.proposal_recall / c.to_find : 1.0;
@@ -295,16 +399,47 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   finish(r.headline);
   for (auto* m : {&r.by_class, &r.by_light, &r.by_distance})
     for (auto& [name, c] : *m) finish(c);
+  std::vector<double>& e = r.centre_errors_mm;
+  std::sort(e.begin(), e.end());
+  if (!e.empty()) {
+    auto at = [&](double q) {
+      return e[std::min(e.size() - 1, static_cast<size_t>(q * e.size()))];
+    };
+    r.centre_error_mm_median = at(0.5);
+    r.centre_error_mm_p90 = at(0.9);
+  }
+  r.centres_within_30_mm =
+      static_cast<int>(std::count_if(e.begin(), e.end(), [](double x) { return x <= 30; }));
   r.mean_ms_per_frame = ms / o.scenes;
   r.mean_proposals = proposals_total / o.scenes;
   return r;
 }
+
+namespace {
+
+template <typename Slice>
+nlohmann::json fused_json(const CascadeSceneReport& r, Slice slice) {
+  if (!r.fused_in_reach) return nullptr;
+  auto number = [](const std::optional<double>& x) -> nlohmann::json {
+    return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+  };
+  return {{"to_find", "0.5-2 m litter of the headline whose box foot lies inside the LRF's reach"},
+          {"camera_only", slice(*r.camera_in_reach)},
+          {"fused", slice(*r.fused_in_reach)},
+          {"centres", r.centre_errors_mm.size()},
+          {"centre_error_mm_median", number(r.centre_error_mm_median)},
+          {"centre_error_mm_p90", number(r.centre_error_mm_p90)},
+          {"centres_within_30_mm", r.centres_within_30_mm}};
+}
+
+}  // namespace
 
 nlohmann::json to_json(const CascadeSceneReport& r) {
   auto slice = [](const CascadeSlice& c) {
     nlohmann::json j = counts_json(c.counts);
     j["to_find"] = c.to_find;
     j["proposal_recall"] = c.proposal_recall;
+    j["fate"] = c.fate;
     return j;
   };
   auto group = [&](const std::map<std::string, CascadeSlice>& m) {
@@ -339,7 +474,8 @@ nlohmann::json to_json(const CascadeSceneReport& r) {
            }()},
           {"min_confidence", r.min_confidence},
           {"mean_ms_per_frame", r.mean_ms_per_frame},
-          {"mean_proposals", r.mean_proposals}};
+          {"mean_proposals", r.mean_proposals},
+          {"fused", fused_json(r, slice)}};
 }
 
 }  // namespace osr::eval

@@ -4,22 +4,29 @@
 // hit them, hard negatives from every other proposal), and scoring the cascade per class, per
 // light and per distance band (`osr train --method cascade`, `osr eval detect --method cascade`).
 
+#include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "osr/core/point_grid.hpp"
+#include "osr/geometry/head_geometry.hpp"
 #include "osr/vision/detection_metrics.hpp"
 #include "osr/vision/litter_cascade.hpp"
+#include "osr/vision/lrf_fusion.hpp"
 
 namespace osr::eval {
 
 struct LitterTruth {
   cv::Rect2d box;  // box_left of the truth: the projection of the whole object
   vision::LitterKind kind = vision::LitterKind::kBottleLying;
-  double distance_m = 0;  // from the robot's origin, on the ground
+  double distance_m = 0;                                   // from the robot's origin, on the ground
+  Eigen::Vector3d centre_robot = Eigen::Vector3d::Zero();  // Σr, m
   int visible_pixels = 0;
   bool inside = false;  // wholly inside the image
 };
@@ -32,6 +39,10 @@ struct LabelledScene {
   std::vector<cv::Rect2d> pedestrians;
 };
 
+struct StreetCapture;
+// The labelled scene of a capture of street scene `seed` (detect_scenes.hpp).
+LabelledScene labelled_scene(std::uint64_t seed, const StreetCapture& capture);
+
 // Street scene `seed` as `osr eval detect --scenes` renders it; with a cache folder, read from
 // it when it holds the scene (street_<seed>.png and .json) and written to it otherwise.
 LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir = "");
@@ -43,7 +54,11 @@ struct CascadeTrainingOptions {
   vision::VerifierOptions verifier;
   vision::CascadeOptions cascade;
   int negatives_per_scene = 80;  // hard negatives kept per scene (random among the proposals)
-  double max_distance_m = 4.5;   // litter farther away is not a positive
+  // Samples per truth box, by kind (background, lying, standing, can): the box and jittered
+  // copies. The street holds fewer standing bottles and cans than lying bottles, and the
+  // forest votes by counts, so the rarer kinds get more copies.
+  std::array<int, vision::kLitterLabels> copies_per_kind = {0, 3, 3, 3};
+  double max_distance_m = 4.5;  // litter farther away is not a positive
   std::string validate() const;
 };
 
@@ -60,6 +75,10 @@ struct CascadeEvalOptions {
   std::uint64_t first_seed = 1000;
   std::string cache_dir;
   int min_visible_pixels = 100;  // fewer: don't care
+  // Also run a tilt scan per scene (rendered afresh, not cached) and score the fused cascade
+  // (vision/lrf_fusion.hpp) inside the LRF's reach.
+  bool fuse = false;
+  vision::FusionOptions fusion;
   std::string validate() const;
 };
 
@@ -68,6 +87,11 @@ struct CascadeSlice {
   vision::MatchCounts counts;
   int to_find = 0;
   double proposal_recall = 0;  // share of the slice's objects some proposal covers at IoU ≥ 0.5
+  // Where each object to find went: "found"; lost because no proposal covers it ("no_proposal",
+  // or "proposal_loose" when the best proposal reaches IoU 0.3 … 0.5), because the verifier
+  // scores every covering proposal below the threshold ("verifier_rejects"), because the ones
+  // above it carry another kind ("wrong_kind", per class), or to NMS ("suppressed").
+  std::map<std::string, int> fate;
 };
 
 struct CascadeSceneReport {
@@ -80,6 +104,12 @@ struct CascadeSceneReport {
   std::map<double, vision::MatchCounts> sweep;  // headline at other confidence thresholds
   std::map<std::string, CascadeSlice> by_class, by_light, by_distance;
   double mean_ms_per_frame = 0, mean_proposals = 0;
+  // With fuse: 0.5–2 m litter inside the LRF's reach, camera only and fused, and the error of
+  // the fused detections' 3-D centres (those matched to the truth and confirmed by a body).
+  std::optional<CascadeSlice> camera_in_reach, fused_in_reach;
+  std::vector<double> centre_errors_mm;  // sorted
+  std::optional<double> centre_error_mm_median, centre_error_mm_p90;
+  int centres_within_30_mm = 0;
 };
 
 CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& model,
@@ -87,5 +117,11 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
                                               const CascadeEvalOptions& options);
 
 nlohmann::json to_json(const CascadeSceneReport& report);
+
+// The bodies a tilt scan (Σr) measures: cloud::measure_scan with the scan evaluation's
+// settings, the viewpoint at the head's tilt pivot.
+std::vector<vision::LrfBody> measured_bodies(const PointGrid& scan,
+                                             const geometry::HeadGeometry& geo,
+                                             std::uint64_t seed = 1);
 
 }  // namespace osr::eval

@@ -53,7 +53,8 @@ std::string SceneEvalOptions::validate() const {
   return {};
 }
 
-StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo) {
+StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo,
+                                   bool with_scan) {
   sim::SceneOptions so;
   so.light = seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast;
   sim::SimulatedHeadOptions ho;
@@ -66,6 +67,7 @@ StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeome
                                head.last_render());
   c.bgr = frame.left;
   cv::cvtColor(frame.left, c.gray, cv::COLOR_BGR2GRAY);
+  if (with_scan) c.scan = sim::simulate_tilt_scan(head, {}).grid;
   return c;
 }
 

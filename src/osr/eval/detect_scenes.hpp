@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/core/point_grid.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/sim/truth.hpp"
 #include "osr/vision/detection_metrics.hpp"
@@ -66,8 +67,10 @@ inline constexpr const char* kStreetSceneData =
 struct StreetCapture {
   cv::Mat bgr, gray;
   sim::SceneTruth truth;
+  std::optional<PointGrid> scan;  // with_scan: the default tilt sweep after the stereo pair (Σr)
 };
-StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo);
+StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo,
+                                   bool with_scan = false);
 
 // The report's JSON (`osr eval detect --scenes N --json`).
 nlohmann::json to_json(const SceneDetectionReport& report);

@@ -51,7 +51,9 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
             {"work_width", p.work_width},
             {"min_side", p.min_side},
             {"max_side_fraction", p.max_side_fraction},
-            {"dedupe_iou", p.dedupe_iou}}},
+            {"dedupe_iou", p.dedupe_iou},
+            {"stack_overlap", p.stack_overlap},
+            {"stack_gap", p.stack_gap}}},
           {"cascade",
            {{"min_confidence", m.options.min_confidence},
             {"nms_iou", m.options.nms_iou},
@@ -128,6 +130,9 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     po.min_side = p.at("min_side").get<int>();
     po.max_side_fraction = p.at("max_side_fraction").get<double>();
     po.dedupe_iou = p.at("dedupe_iou").get<double>();
+    // Files written before the stacked unions have none.
+    po.stack_overlap = p.value("stack_overlap", 0.0);
+    po.stack_gap = p.value("stack_gap", po.stack_gap);
     const auto& c = j.at("cascade");
     m.options.min_confidence = c.at("min_confidence").get<double>();
     m.options.nms_iou = c.at("nms_iou").get<double>();

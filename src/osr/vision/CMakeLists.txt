@@ -11,12 +11,13 @@ osr_add_library(vision
     litter_proposals.cpp
     litter_verifier.cpp
     litter_cascade.cpp
+    lrf_fusion.cpp
     hue_model.cpp
     camshift_tracker.cpp
     track_loss.cpp
     object_identities.cpp
     track_loop.cpp
-  DEPS osr_core Eigen3::Eigen opencv_core opencv_imgproc opencv_ml opencv_objdetect opencv_video
+  DEPS osr_core osr_geometry Eigen3::Eigen opencv_core opencv_imgproc opencv_ml opencv_objdetect opencv_video
   PRIVATE_DEPS ${OSR_FFTW3F_THREADS_LIBRARY} ${OSR_FFTW3F_LIBRARY} Threads::Threads)
 target_include_directories(osr_vision PRIVATE ${OSR_FFTW3_INCLUDE_DIR})
 # Its Impl holds FFTW buffers whose deleters live in an anonymous namespace, which GCC rejects

@@ -15,15 +15,22 @@ std::string CascadeOptions::validate() const {
   return {};
 }
 
-std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                           const CascadeOptions& o) {
-  require_valid(o, "detect_litter");
-  OSR_CHECK(verifier.trained(), "detect_litter: the verifier must be trained");
+std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
+                                   const LitterVerifier& verifier) {
+  OSR_CHECK(verifier.trained(), "score_boxes: the verifier must be trained");
+  std::vector<ScoredBox> out;
+  out.reserve(boxes.size());
+  for (const cv::Rect& box : boxes) out.push_back({box, verifier.classify(bgr, box)});
+  return out;
+}
+
+std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
+                                               const CascadeOptions& o) {
+  require_valid(o, "select_detections");
   std::vector<LitterDetection> scored;
-  for (const cv::Rect& box : litter_proposals(bgr, o.proposals)) {
-    const Verdict v = verifier.classify(bgr, box);
-    if (v.confidence >= o.min_confidence) scored.push_back({box, v.kind, v.confidence});
-  }
+  for (const ScoredBox& s : in)
+    if (s.verdict.confidence >= o.min_confidence)
+      scored.push_back({s.box, s.verdict.kind, s.verdict.confidence});
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
   std::vector<cv::Rect2d> boxes;
@@ -31,6 +38,12 @@ std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerif
   std::vector<LitterDetection> kept;
   for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) kept.push_back(scored[i]);
   return kept;
+}
+
+std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                           const CascadeOptions& o) {
+  require_valid(o, "detect_litter");
+  return select_detections(score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier), o);
 }
 
 }  // namespace osr::vision

@@ -35,6 +35,20 @@ struct LitterCascadeModel {
   std::string trained_on;   // for a person: which data made it
 };
 
+// One proposal and the verifier's verdict on it.
+struct ScoredBox {
+  cv::Rect box;
+  Verdict verdict;
+};
+
+// The verifier's verdict on each box of a CV_8UC3 BGR frame, in the boxes' order.
+std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
+                                   const LitterVerifier& verifier);
+
+// The scored boxes at min_confidence or more, most confident first, after NMS.
+std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,
+                                               const CascadeOptions& options);
+
 // Detections in a CV_8UC3 BGR frame, most confident first. The verifier must be trained.
 std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
                                            const CascadeOptions& options);

@@ -55,6 +55,20 @@ TEST(LitterProposalsTest, EveryObjectOfAFixedSceneGetsATightBox) {
   EXPECT_LT(boxes.size(), 60u);               // proposals, not a sliding window
 }
 
+TEST(LitterProposalsTest, AStandingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
+  ToyScene s = toy_scene(4);
+  // A red cap over a clear body that is only a little brighter than the ground, and a gap of
+  // ground-coloured neck between them: two blobs of two masks.
+  const cv::Rect cap(150, 40, 12, 8), body(146, 54, 20, 50);
+  cv::rectangle(s.bgr, cap, cv::Scalar(30, 30, 210), cv::FILLED);
+  cv::rectangle(s.bgr, body, cv::Scalar(150, 155, 160), cv::FILLED);
+  const cv::Rect whole = cap | body;
+  ProposalOptions without;
+  without.stack_overlap = 0;
+  EXPECT_LT(best_iou(litter_proposals(s.bgr, without), whole), 0.8);
+  EXPECT_GT(best_iou(litter_proposals(s.bgr), whole), 0.85);
+}
+
 TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
   ToyScene s = toy_scene(2);
   std::mt19937_64 rng(3);

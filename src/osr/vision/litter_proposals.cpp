@@ -20,6 +20,8 @@ std::string ProposalOptions::validate() const {
   if (!(max_side_fraction > 0 && max_side_fraction <= 1))
     return "max_side_fraction must lie in (0, 1]";
   if (!(dedupe_iou > 0 && dedupe_iou <= 1)) return "dedupe_iou must lie in (0, 1]";
+  if (!(stack_overlap >= 0 && stack_overlap <= 1)) return "stack_overlap must lie in [0, 1]";
+  if (!(stack_gap >= 0)) return "stack_gap must be >= 0";
   return {};
 }
 
@@ -44,6 +46,28 @@ void add_regions(const cv::Mat& mask, double to_frame, cv::Size frame, const Pro
     if (clipped.width > max_w || clipped.height > max_h) continue;
     out.push_back(clipped);
   }
+}
+
+// Unions of boxes stacked one above the other (ProposalOptions::stack_overlap).
+std::vector<cv::Rect> stacked_unions(const std::vector<cv::Rect>& boxes, cv::Size frame,
+                                     const ProposalOptions& o) {
+  std::vector<cv::Rect> out;
+  if (o.stack_overlap <= 0) return out;
+  const int max_w = static_cast<int>(o.max_side_fraction * frame.width);
+  const int max_h = static_cast<int>(o.max_side_fraction * frame.height);
+  for (size_t i = 0; i < boxes.size(); ++i)
+    for (size_t j = i + 1; j < boxes.size(); ++j) {
+      const cv::Rect& a = boxes[i];
+      const cv::Rect& b = boxes[j];
+      const int cols = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+      if (cols < o.stack_overlap * std::min(a.width, b.width)) continue;
+      const int gap = std::max(a.y, b.y) - std::min(a.y + a.height, b.y + b.height);
+      if (gap > o.stack_gap * std::max(a.height, b.height)) continue;
+      const cv::Rect u = a | b;
+      if (u == a || u == b || u.width > max_w || u.height > max_h) continue;
+      out.push_back(u);
+    }
+  return out;
 }
 
 }  // namespace
@@ -92,6 +116,7 @@ std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions
       add_regions(m, 1.0 / to_work, bgr.size(), o, boxes);
     }
   }
+  for (const cv::Rect& u : stacked_unions(boxes, bgr.size(), o)) boxes.push_back(u);
   // Drop repeats (the same blob seen by several masks or windows).
   std::vector<cv::Rect> unique;
   for (const cv::Rect& b : boxes) {

@@ -24,6 +24,12 @@ struct ProposalOptions {
   int min_side = 6;               // frame pixels: smaller boxes are dropped
   double max_side_fraction = 0.6;  // boxes wider or taller than this share of the frame: dropped
   double dedupe_iou = 0.85;        // a box overlapping an earlier one this much is a repeat
+  // A standing bottle or a can often splits into blobs stacked one above the other (a bright
+  // cap or label over a darker or clear body): two boxes whose columns overlap by this share
+  // of the narrower one and whose rows lie at most stack_gap × the taller one's height apart
+  // also give their union (0 = no unions).
+  double stack_overlap = 0.5;
+  double stack_gap = 0.3;
   std::string validate() const;
 };
 

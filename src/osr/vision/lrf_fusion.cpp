@@ -1,0 +1,148 @@
+#include "osr/vision/lrf_fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "osr/core/error.hpp"
+#include "osr/geometry/transform.hpp"
+#include "osr/vision/subspace_detector.hpp"
+
+namespace osr::vision {
+
+std::string FusionOptions::validate() const {
+  if (!(lrf_min_confidence >= 0 && lrf_min_confidence <= 1))
+    return "lrf_min_confidence must lie in [0, 1]";
+  if (!(grow >= 0 && grow <= 1)) return "grow must lie in [0, 1]";
+  if (!(match_iou > 0 && match_iou <= 1)) return "match_iou must lie in (0, 1]";
+  if (!(keep_unconfirmed >= 0 && keep_unconfirmed <= 1))
+    return "keep_unconfirmed must lie in [0, 1]";
+  return {};
+}
+
+namespace {
+
+// The pixel of a Σr point in the left image, in front of the camera (unbounded).
+std::optional<cv::Point2d> left_pixel_of(const geometry::Transform& camera_from_robot,
+                                         const geometry::PinholeCamera& camera,
+                                         const Eigen::Vector3d& p_robot) {
+  const geometry::Projection p = camera.project_unbounded(camera_from_robot * p_robot);
+  if (p.status != geometry::ProjectionStatus::kOk) return std::nullopt;
+  return cv::Point2d(p.pixel.x(), p.pixel.y());
+}
+
+cv::Rect grown(const cv::Rect2d& b, double share, cv::Size image) {
+  const cv::Rect2d g(b.x - share * b.width, b.y - share * b.height, b.width * (1 + 2 * share),
+                     b.height * (1 + 2 * share));
+  return cv::Rect(g) & cv::Rect(0, 0, image.width, image.height);
+}
+
+bool inside(const std::vector<cv::Point2f>& hull, const cv::Rect2d& box) {
+  if (hull.size() < 3) return false;
+  const cv::Point2f foot(static_cast<float>(box.x + box.width / 2),
+                         static_cast<float>(box.y + box.height));
+  return cv::pointPolygonTest(hull, foot, false) >= 0;
+}
+
+}  // namespace
+
+std::optional<cv::Rect2d> body_box_in_left_image(const LrfBody& body,
+                                                 const geometry::HeadGeometry& head,
+                                                 const geometry::MotorAngles& angles,
+                                                 cv::Size image) {
+  const geometry::Transform camera_from_robot =
+      geometry::inverse(head.robot_from_left_camera(angles));
+  const geometry::PinholeCamera camera(head.left_intrinsics);
+  const Eigen::Vector3d axis = body.axis.normalized();
+  // Two directions across the axis.
+  const Eigen::Vector3d any =
+      std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d e1 = axis.cross(any).normalized(), e2 = axis.cross(e1);
+  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+  int seen = 0;
+  constexpr int kRimPoints = 24;
+  for (double end : {-0.5, 0.5})
+    for (int k = 0; k < kRimPoints; ++k) {
+      const double a = 2 * std::numbers::pi * k / kRimPoints;
+      const Eigen::Vector3d p = body.centre + end * body.length * axis +
+                                body.radius * (std::cos(a) * e1 + std::sin(a) * e2);
+      const auto px = left_pixel_of(camera_from_robot, camera, p);
+      if (!px) continue;
+      ++seen;
+      u0 = std::min(u0, px->x), u1 = std::max(u1, px->x);
+      v0 = std::min(v0, px->y), v1 = std::max(v1, px->y);
+    }
+  if (seen == 0) return std::nullopt;
+  // Pixel centres at integers: the box spans half a pixel beyond them.
+  const cv::Rect2d box(u0 - 0.5, v0 - 0.5, u1 - u0 + 1, v1 - v0 + 1);
+  if ((box & cv::Rect2d(0, 0, image.width, image.height)).area() <= 0) return std::nullopt;
+  return box;
+}
+
+std::vector<cv::Point2f> scan_reach_in_left_image(const PointGrid& scan,
+                                                  const geometry::HeadGeometry& head,
+                                                  const geometry::MotorAngles& angles,
+                                                  cv::Size image) {
+  const geometry::Transform camera_from_robot =
+      geometry::inverse(head.robot_from_left_camera(angles));
+  const geometry::PinholeCamera camera(head.left_intrinsics);
+  std::vector<cv::Point2f> pixels;
+  for (const Eigen::Vector3f& p : scan.points) {
+    if (!p.allFinite()) continue;
+    const auto px = left_pixel_of(camera_from_robot, camera, p.cast<double>());
+    if (px && px->x >= 0 && px->y >= 0 && px->x < image.width && px->y < image.height)
+      pixels.emplace_back(static_cast<float>(px->x), static_cast<float>(px->y));
+  }
+  std::vector<cv::Point2f> hull;
+  if (pixels.size() >= 3) cv::convexHull(pixels, hull);
+  return hull;
+}
+
+std::vector<FusedDetection> detect_litter_fused(
+    const cv::Mat& bgr, const LitterVerifier& verifier, const CascadeOptions& cascade,
+    const std::vector<LrfBody>& bodies, const PointGrid& scan, const geometry::HeadGeometry& head,
+    const geometry::MotorAngles& angles, const FusionOptions& o) {
+  require_valid(o, "detect_litter_fused");
+  require_valid(cascade, "detect_litter_fused");
+  const cv::Size image = bgr.size();
+  const std::vector<cv::Point2f> reach = scan_reach_in_left_image(scan, head, angles, image);
+  // Each body's box, scored as the verifier scores a proposal (and grown copies of it).
+  std::vector<std::optional<cv::Rect2d>> body_boxes;
+  std::vector<ScoredBox> lrf_scored;
+  std::vector<int> lrf_owner;
+  for (size_t k = 0; k < bodies.size(); ++k) {
+    body_boxes.push_back(body_box_in_left_image(bodies[k], head, angles, image));
+    if (!body_boxes.back()) continue;
+    for (double share : {0.0, o.grow}) {
+      const cv::Rect box = grown(*body_boxes.back(), share, image);
+      if (box.width < 4 || box.height < 4) continue;
+      lrf_scored.push_back({box, verifier.classify(bgr, box)});
+      lrf_owner.push_back(static_cast<int>(k));
+    }
+  }
+  std::vector<ScoredBox> all = score_boxes(bgr, litter_proposals(bgr, cascade.proposals), verifier);
+  // The LRF's boxes pass at the lower threshold: lift them to the camera's where they do.
+  for (ScoredBox s : lrf_scored) {
+    if (s.verdict.confidence >= o.lrf_min_confidence)
+      s.verdict.confidence = std::max(s.verdict.confidence, cascade.min_confidence);
+    all.push_back(s);
+  }
+  std::vector<FusedDetection> out;
+  for (const LitterDetection& d : select_detections(all, cascade)) {
+    FusedDetection f;
+    f.detection = d;
+    f.inside_reach = inside(reach, d.box);
+    double best = o.match_iou;
+    for (size_t k = 0; k < bodies.size(); ++k) {
+      if (!body_boxes[k]) continue;
+      const double iou = intersection_over_union(d.box, *body_boxes[k]);
+      if (iou >= best) best = iou, f.centre_robot = bodies[k].centre;
+    }
+    if (f.inside_reach && !f.centre_robot && d.confidence < o.keep_unconfirmed) continue;
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace osr::vision
