@@ -31,6 +31,7 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.cascade.proposals.stack_overlap = a.stack_overlap;
   for (size_t k = 0; k < 3 && k < a.copies.size(); ++k) o.copies_per_kind[k + 1] = a.copies[k];
   o.cascade.min_confidence = a.min_confidence;
+  o.cascade.nms_cover = a.nms_cover;
   o.verifier.trees = a.trees;
   o.verifier.max_depth = a.max_depth;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);

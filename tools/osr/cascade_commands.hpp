@@ -24,6 +24,7 @@ struct CascadeTrainArgs {
   double stack_overlap = vision::ProposalOptions{}.stack_overlap;
   std::vector<int> copies = {3, 3, 3};  // lying, standing, can (CascadeTrainingOptions)
   double min_confidence = vision::CascadeOptions{}.min_confidence;
+  double nms_cover = vision::CascadeOptions{}.nms_cover;
   int trees = vision::VerifierOptions{}.trees;
   int max_depth = vision::VerifierOptions{}.max_depth;
 };

@@ -245,6 +245,11 @@ void add_train_command(CLI::App& app) {
                   "cascade: the verifier's litter vote share to keep a detection")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--nms-cover", o->cascade.nms_cover,
+                  "cascade: a detection lying inside a more confident one (or it inside the "
+                  "detection) by this share of the smaller box is dropped (1 = off)")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
   cmd->add_option("--trees", o->cascade.trees, "cascade verifier: trees in the forest")
       ->check(CLI::Range(1, 2000))
       ->capture_default_str();

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 
@@ -312,14 +311,12 @@ void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
   OSR_CHECK(cv::norm(c.bgr, cached.bgr, cv::NORM_INF) == 0,
             "score_fused: the scene rendered again differs from the cached one");
   const auto bodies = measured_bodies(*c.scan, geo, cached.seed);
-  const auto fused = vision::detect_litter_fused(c.bgr, model.verifier, model.options, bodies,
-                                                 *c.scan, geo, c.truth.angles, o.fusion);
-  const auto reach = vision::scan_reach_in_left_image(*c.scan, geo, c.truth.angles, c.bgr.size());
+  const vision::FusionScores fs = vision::score_with_bodies(
+      c.bgr, model.verifier, model.options, bodies, *c.scan, geo, c.truth.angles, o.fusion);
+  const auto fused = vision::confirm_with_bodies(fs, bodies, model.options, o.fusion);
+  const std::vector<cv::Point2f>& reach = fs.reach;
   auto in_reach = [&](const LitterTruth& t) {
-    if (!near(t) || reach.size() < 3) return false;
-    const cv::Point2f foot(static_cast<float>(t.box.x + t.box.width / 2),
-                           static_cast<float>(t.box.y + t.box.height));
-    return cv::pointPolygonTest(reach, foot, false) >= 0;
+    return near(t) && vision::foot_inside_reach(reach, t.box);
   };
   std::vector<vision::Detection> fused_dets;
   for (const auto& f : fused) {
@@ -330,7 +327,8 @@ void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
   }
   if (!r.camera_in_reach) r.camera_in_reach.emplace(), r.fused_in_reach.emplace();
   score(*r.camera_in_reach, cached, camera, scored, model.options.min_confidence, o, in_reach);
-  score(*r.fused_in_reach, cached, fused_dets, {}, model.options.min_confidence, o, in_reach);
+  score(*r.fused_in_reach, cached, fused_dets, fs.scored, model.options.min_confidence, o,
+        in_reach);
   for (const LitterTruth& t : cached.litter) {
     if (!in_reach(t)) continue;
     for (const auto& f : fused)
@@ -399,6 +397,8 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   finish(r.headline);
   for (auto* m : {&r.by_class, &r.by_light, &r.by_distance})
     for (auto& [name, c] : *m) finish(c);
+  for (auto* c : {&r.camera_in_reach, &r.fused_in_reach})
+    if (*c) finish(**c);
   std::vector<double>& e = r.centre_errors_mm;
   std::sort(e.begin(), e.end());
   if (!e.empty()) {

@@ -57,6 +57,7 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
           {"cascade",
            {{"min_confidence", m.options.min_confidence},
             {"nms_iou", m.options.nms_iou},
+            {"nms_cover", m.options.nms_cover},
             {"max_detections", m.options.max_detections}}},
           {"verifier_options",
            {{"crop_size", v.crop_size},
@@ -136,6 +137,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     const auto& c = j.at("cascade");
     m.options.min_confidence = c.at("min_confidence").get<double>();
     m.options.nms_iou = c.at("nms_iou").get<double>();
+    m.options.nms_cover = c.value("nms_cover", 1.0);
     m.options.max_detections = c.at("max_detections").get<int>();
     const auto& v = j.at("verifier_options");
     vision::VerifierOptions vo;

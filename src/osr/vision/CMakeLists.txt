@@ -32,6 +32,7 @@ osr_add_test(vision_test
     subspace_detector_test.cpp
     template_cutting_test.cpp
     litter_cascade_test.cpp
+    lrf_fusion_test.cpp
     hue_model_test.cpp
     camshift_tracker_test.cpp
     track_loop_test.cpp

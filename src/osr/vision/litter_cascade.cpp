@@ -11,6 +11,7 @@ std::string CascadeOptions::validate() const {
   if (std::string bad = proposals.validate(); !bad.empty()) return "proposals: " + bad;
   if (!(min_confidence >= 0 && min_confidence <= 1)) return "min_confidence must lie in [0, 1]";
   if (!(nms_iou > 0 && nms_iou <= 1)) return "nms_iou must lie in (0, 1]";
+  if (!(nms_cover > 0 && nms_cover <= 1)) return "nms_cover must lie in (0, 1]";
   if (max_detections < 1) return "max_detections must be >= 1";
   return {};
 }
@@ -36,7 +37,14 @@ std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
   std::vector<cv::Rect2d> boxes;
   for (const LitterDetection& d : scored) boxes.push_back(d.box);
   std::vector<LitterDetection> kept;
-  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) kept.push_back(scored[i]);
+  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) {
+    const cv::Rect2d& b = scored[i].box;
+    const bool piece =
+        o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
+          return (b & k.box).area() >= o.nms_cover * std::min(b.area(), k.box.area());
+        });
+    if (!piece) kept.push_back(scored[i]);
+  }
   return kept;
 }
 

@@ -18,6 +18,10 @@ struct CascadeOptions {
   // 500–539 (0.5: P 0.743 R 0.722; 0.6: P 0.887 R 0.632).
   double min_confidence = 0.6;
   double nms_iou = 0.3;  // a detection overlapping a more confident one by more: dropped
+  // A detection whose box, or a more confident one's, lies inside the other by this share of
+  // the smaller box's area is a piece of the same object (a cap, a label, a bottle without its
+  // shadow): dropped (1 = off; files written before it have 1).
+  double nms_cover = 0.7;
   int max_detections = 50;
   std::string validate() const;
 };

@@ -128,6 +128,22 @@ TEST(LitterVerifierTest, RejectsTheHardNegativesOfAFixedSceneAndKeepsTheLitter) 
   EXPECT_EQ(cans, 1);
 }
 
+// A cap or a label scored on its own lies inside the whole bottle's box: one detection, the
+// more confident; a neighbour that only touches it stays.
+TEST(LitterCascadeTest, APieceInsideAMoreConfidentBoxIsDropped) {
+  const Verdict v{LitterKind::kBottleStanding, 0.9};
+  const std::vector<ScoredBox> scored = {{{100, 100, 40, 120}, v},
+                                         {{105, 100, 30, 30}, {v.kind, 0.8}},   // its cap
+                                         {{138, 180, 40, 40}, {v.kind, 0.7}}};  // a can beside
+  CascadeOptions o;
+  const auto kept = select_detections(scored, o);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].box, cv::Rect2d(100, 100, 40, 120));
+  EXPECT_EQ(kept[1].box, cv::Rect2d(138, 180, 40, 40));
+  o.nms_cover = 1;  // off: the cap (IoU 0.19 with the bottle) stays
+  EXPECT_EQ(select_detections(scored, o).size(), 3u);
+}
+
 TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
   EXPECT_THROW(LitterVerifier::deserialise("%YAML:1.0\nnothing: 1\n", {}), std::runtime_error);
   VerifierOptions bad;
@@ -135,6 +151,9 @@ TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
   EXPECT_FALSE(bad.validate().empty());
   CascadeOptions c;
   c.min_confidence = 2;
+  EXPECT_FALSE(c.validate().empty());
+  c = {};
+  c.nms_cover = 0;
   EXPECT_FALSE(c.validate().empty());
   ProposalOptions p;
   p.ground_windows.clear();

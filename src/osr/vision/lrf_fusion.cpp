@@ -24,13 +24,21 @@ std::string FusionOptions::validate() const {
 namespace {
 
 // The pixel of a Σr point in the left image, in front of the camera (unbounded).
-std::optional<cv::Point2d> left_pixel_of(const geometry::Transform& camera_from_robot,
-                                         const geometry::PinholeCamera& camera,
-                                         const Eigen::Vector3d& p_robot) {
-  const geometry::Projection p = camera.project_unbounded(camera_from_robot * p_robot);
-  if (p.status != geometry::ProjectionStatus::kOk) return std::nullopt;
-  return cv::Point2d(p.pixel.x(), p.pixel.y());
-}
+class LeftProjector {
+ public:
+  LeftProjector(const geometry::HeadGeometry& head, const geometry::MotorAngles& angles)
+      : camera_from_robot_(geometry::inverse(head.robot_from_left_camera(angles))),
+        camera_(head.left_intrinsics) {}
+  std::optional<cv::Point2d> operator()(const Eigen::Vector3d& p_robot) const {
+    const geometry::Projection p = camera_.project_unbounded(camera_from_robot_ * p_robot);
+    if (p.status != geometry::ProjectionStatus::kOk) return std::nullopt;
+    return cv::Point2d(p.pixel.x(), p.pixel.y());
+  }
+
+ private:
+  geometry::Transform camera_from_robot_;
+  geometry::PinholeCamera camera_;
+};
 
 cv::Rect grown(const cv::Rect2d& b, double share, cv::Size image) {
   const cv::Rect2d g(b.x - share * b.width, b.y - share * b.height, b.width * (1 + 2 * share),
@@ -38,22 +46,20 @@ cv::Rect grown(const cv::Rect2d& b, double share, cv::Size image) {
   return cv::Rect(g) & cv::Rect(0, 0, image.width, image.height);
 }
 
-bool inside(const std::vector<cv::Point2f>& hull, const cv::Rect2d& box) {
-  if (hull.size() < 3) return false;
+}  // namespace
+
+bool foot_inside_reach(const std::vector<cv::Point2f>& reach, const cv::Rect2d& box) {
+  if (reach.size() < 3) return false;
   const cv::Point2f foot(static_cast<float>(box.x + box.width / 2),
                          static_cast<float>(box.y + box.height));
-  return cv::pointPolygonTest(hull, foot, false) >= 0;
+  return cv::pointPolygonTest(reach, foot, false) >= 0;
 }
-
-}  // namespace
 
 std::optional<cv::Rect2d> body_box_in_left_image(const LrfBody& body,
                                                  const geometry::HeadGeometry& head,
                                                  const geometry::MotorAngles& angles,
                                                  cv::Size image) {
-  const geometry::Transform camera_from_robot =
-      geometry::inverse(head.robot_from_left_camera(angles));
-  const geometry::PinholeCamera camera(head.left_intrinsics);
+  const LeftProjector left_pixel_of(head, angles);
   const Eigen::Vector3d axis = body.axis.normalized();
   // Two directions across the axis.
   const Eigen::Vector3d any =
@@ -67,7 +73,7 @@ std::optional<cv::Rect2d> body_box_in_left_image(const LrfBody& body,
       const double a = 2 * std::numbers::pi * k / kRimPoints;
       const Eigen::Vector3d p = body.centre + end * body.length * axis +
                                 body.radius * (std::cos(a) * e1 + std::sin(a) * e2);
-      const auto px = left_pixel_of(camera_from_robot, camera, p);
+      const auto px = left_pixel_of(p);
       if (!px) continue;
       ++seen;
       u0 = std::min(u0, px->x), u1 = std::max(u1, px->x);
@@ -84,13 +90,11 @@ std::vector<cv::Point2f> scan_reach_in_left_image(const PointGrid& scan,
                                                   const geometry::HeadGeometry& head,
                                                   const geometry::MotorAngles& angles,
                                                   cv::Size image) {
-  const geometry::Transform camera_from_robot =
-      geometry::inverse(head.robot_from_left_camera(angles));
-  const geometry::PinholeCamera camera(head.left_intrinsics);
+  const LeftProjector left_pixel_of(head, angles);
   std::vector<cv::Point2f> pixels;
   for (const Eigen::Vector3f& p : scan.points) {
     if (!p.allFinite()) continue;
-    const auto px = left_pixel_of(camera_from_robot, camera, p.cast<double>());
+    const auto px = left_pixel_of(p.cast<double>());
     if (px && px->x >= 0 && px->y >= 0 && px->x < image.width && px->y < image.height)
       pixels.emplace_back(static_cast<float>(px->x), static_cast<float>(px->y));
   }
@@ -99,50 +103,61 @@ std::vector<cv::Point2f> scan_reach_in_left_image(const PointGrid& scan,
   return hull;
 }
 
-std::vector<FusedDetection> detect_litter_fused(
-    const cv::Mat& bgr, const LitterVerifier& verifier, const CascadeOptions& cascade,
-    const std::vector<LrfBody>& bodies, const PointGrid& scan, const geometry::HeadGeometry& head,
-    const geometry::MotorAngles& angles, const FusionOptions& o) {
-  require_valid(o, "detect_litter_fused");
-  require_valid(cascade, "detect_litter_fused");
+FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifier,
+                               const CascadeOptions& cascade, const std::vector<LrfBody>& bodies,
+                               const PointGrid& scan, const geometry::HeadGeometry& head,
+                               const geometry::MotorAngles& angles, const FusionOptions& o) {
+  require_valid(o, "score_with_bodies");
+  require_valid(cascade, "score_with_bodies");
   const cv::Size image = bgr.size();
-  const std::vector<cv::Point2f> reach = scan_reach_in_left_image(scan, head, angles, image);
-  // Each body's box, scored as the verifier scores a proposal (and grown copies of it).
-  std::vector<std::optional<cv::Rect2d>> body_boxes;
-  std::vector<ScoredBox> lrf_scored;
-  std::vector<int> lrf_owner;
-  for (size_t k = 0; k < bodies.size(); ++k) {
-    body_boxes.push_back(body_box_in_left_image(bodies[k], head, angles, image));
-    if (!body_boxes.back()) continue;
+  FusionScores out;
+  out.reach = scan_reach_in_left_image(scan, head, angles, image);
+  out.scored = score_boxes(bgr, litter_proposals(bgr, cascade.proposals), verifier);
+  for (const LrfBody& body : bodies) {
+    out.body_boxes.push_back(body_box_in_left_image(body, head, angles, image));
+    if (!out.body_boxes.back()) continue;
     for (double share : {0.0, o.grow}) {
-      const cv::Rect box = grown(*body_boxes.back(), share, image);
+      const cv::Rect box = grown(*out.body_boxes.back(), share, image);
       if (box.width < 4 || box.height < 4) continue;
-      lrf_scored.push_back({box, verifier.classify(bgr, box)});
-      lrf_owner.push_back(static_cast<int>(k));
+      ScoredBox s{box, verifier.classify(bgr, box)};
+      if (s.verdict.confidence >= o.lrf_min_confidence)
+        s.verdict.confidence = std::max(s.verdict.confidence, cascade.min_confidence);
+      out.scored.push_back(s);
     }
   }
-  std::vector<ScoredBox> all = score_boxes(bgr, litter_proposals(bgr, cascade.proposals), verifier);
-  // The LRF's boxes pass at the lower threshold: lift them to the camera's where they do.
-  for (ScoredBox s : lrf_scored) {
-    if (s.verdict.confidence >= o.lrf_min_confidence)
-      s.verdict.confidence = std::max(s.verdict.confidence, cascade.min_confidence);
-    all.push_back(s);
-  }
+  return out;
+}
+
+std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
+                                                const std::vector<LrfBody>& bodies,
+                                                const CascadeOptions& cascade,
+                                                const FusionOptions& o) {
+  require_valid(o, "confirm_with_bodies");
+  OSR_CHECK(scores.body_boxes.size() == bodies.size(),
+            "confirm_with_bodies: the scores are of other bodies");
   std::vector<FusedDetection> out;
-  for (const LitterDetection& d : select_detections(all, cascade)) {
+  for (const LitterDetection& d : select_detections(scores.scored, cascade)) {
     FusedDetection f;
     f.detection = d;
-    f.inside_reach = inside(reach, d.box);
+    f.inside_reach = foot_inside_reach(scores.reach, d.box);
     double best = o.match_iou;
     for (size_t k = 0; k < bodies.size(); ++k) {
-      if (!body_boxes[k]) continue;
-      const double iou = intersection_over_union(d.box, *body_boxes[k]);
+      if (!scores.body_boxes[k]) continue;
+      const double iou = intersection_over_union(d.box, *scores.body_boxes[k]);
       if (iou >= best) best = iou, f.centre_robot = bodies[k].centre;
     }
     if (f.inside_reach && !f.centre_robot && d.confidence < o.keep_unconfirmed) continue;
     out.push_back(f);
   }
   return out;
+}
+
+std::vector<FusedDetection> detect_litter_fused(
+    const cv::Mat& bgr, const LitterVerifier& verifier, const CascadeOptions& cascade,
+    const std::vector<LrfBody>& bodies, const PointGrid& scan, const geometry::HeadGeometry& head,
+    const geometry::MotorAngles& angles, const FusionOptions& o) {
+  return confirm_with_bodies(
+      score_with_bodies(bgr, verifier, cascade, bodies, scan, head, angles, o), bodies, cascade, o);
 }
 
 }  // namespace osr::vision

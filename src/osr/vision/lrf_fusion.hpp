@@ -36,6 +36,10 @@ std::vector<cv::Point2f> scan_reach_in_left_image(const PointGrid& scan,
                                                   const geometry::MotorAngles& angles,
                                                   cv::Size image);
 
+// Whether the middle of a box's lower edge (where an object meets the ground) lies inside the
+// reach (a hull of at least 3 points).
+bool foot_inside_reach(const std::vector<cv::Point2f>& reach, const cv::Rect2d& box);
+
 struct FusionOptions {
   // An LRF body's box (and its copies grown by `grow` on each side) is kept as litter at this
   // vote share: the scan already says something stands on the floor there.
@@ -53,6 +57,28 @@ struct FusedDetection {
   std::optional<Eigen::Vector3d> centre_robot;  // Σr, m: the confirming body's centre
   bool inside_reach = false;
 };
+
+// The fusion's two steps, for callers that score what came between them.
+// (1) Every box the verifier scores: the camera's proposals, then each body's box and a copy
+// grown by options.grow; a body's box at lrf_min_confidence or more is lifted to the camera's
+// threshold (the scan already says something stands on the floor there).
+struct FusionScores {
+  std::vector<ScoredBox> scored;
+  std::vector<std::optional<cv::Rect2d>> body_boxes;  // per body
+  std::vector<cv::Point2f> reach;                     // scan_reach_in_left_image
+};
+FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifier,
+                               const CascadeOptions& cascade, const std::vector<LrfBody>& bodies,
+                               const PointGrid& scan, const geometry::HeadGeometry& head,
+                               const geometry::MotorAngles& angles,
+                               const FusionOptions& options = {});
+// (2) The selected detections, each confirmed by the body whose box it overlaps most (at
+// match_iou or more; it takes that body's centre), or refuted: one inside the reach that no
+// body confirms is dropped below keep_unconfirmed.
+std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
+                                                const std::vector<LrfBody>& bodies,
+                                                const CascadeOptions& cascade,
+                                                const FusionOptions& options = {});
 
 // The cascade on `bgr` with the bodies as extra proposals, then confirmation and refutation.
 std::vector<FusedDetection> detect_litter_fused(
