@@ -13,7 +13,7 @@ namespace osr::tools {
 
 struct CascadeTrainArgs {
   std::string out;
-  int scenes = 80;
+  int scenes = 200;
   std::uint64_t first_seed = 1;
   std::string cache;  // rendered scenes kept here
   bool json = false;
@@ -22,7 +22,7 @@ struct CascadeTrainArgs {
   double colour_contrast = vision::ProposalOptions{}.colour_contrast;
   std::vector<int> ground_windows = vision::ProposalOptions{}.ground_windows;
   double stack_overlap = vision::ProposalOptions{}.stack_overlap;
-  std::vector<int> copies = {3, 3, 3};  // lying, standing, can (CascadeTrainingOptions)
+  std::vector<int> copies = {3, 8, 6};  // lying, standing, can (CascadeTrainingOptions)
   double min_confidence = vision::CascadeOptions{}.min_confidence;
   double nms_cover = vision::CascadeOptions{}.nms_cover;
   int trees = vision::VerifierOptions{}.trees;
@@ -42,7 +42,7 @@ struct CascadeEvalArgs {
   std::string model;  // "" = train one on seeds 1 … train_scenes
   int scenes = 50;
   std::uint64_t first_seed = 1000;
-  int train_scenes = 80;
+  int train_scenes = 200;
   std::string cache;
   bool json = false;
   bool fuse = false;  // also score the cascade fused with a simulated tilt scan

@@ -32,8 +32,8 @@ struct EvalOptions {
   double upscale = 2.0;
   int k = 20;
   bool json = false;
-  std::string method;     // "" : the model file's, else cascade for --scenes, eigenspace for --voc
-  int train_scenes = 80;  // cascade without --model: trained on seeds 1 … this
+  std::string method;      // "" : the model file's, else cascade for --scenes, eigenspace for --voc
+  int train_scenes = 200;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
   bool fuse = false;
 };

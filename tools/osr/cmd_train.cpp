@@ -230,9 +230,10 @@ void add_train_command(CLI::App& app) {
                   "cascade proposals: median windows (pixels) of the ground estimates")
       ->delimiter(',')
       ->check(CLI::Range(3, 4096));
-  cmd->add_option("--stack-overlap", o->cascade.stack_overlap,
-                  "cascade proposals: column overlap of two stacked boxes that also gives their "
-                  "union (0 = no unions)")
+  cmd->add_option(
+         "--stack-overlap", o->cascade.stack_overlap,
+         "cascade proposals: overlap of two stacked (or side-by-side) boxes that also gives their "
+         "union (0 = no unions)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--copies", o->cascade.copies,

@@ -48,7 +48,7 @@ LabelledScene labelled_scene(std::uint64_t seed, const StreetCapture& capture);
 LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir = "");
 
 struct CascadeTrainingOptions {
-  int scenes = 80;  // training scenes, seeds first_seed … (keep below 1000: tuning seeds)
+  int scenes = 200;  // training scenes, seeds first_seed … (keep below 1000: tuning seeds)
   std::uint64_t first_seed = 1;
   std::string cache_dir;  // rendered scenes kept here ("" = none)
   vision::VerifierOptions verifier;
@@ -57,7 +57,7 @@ struct CascadeTrainingOptions {
   // Samples per truth box, by kind (background, lying, standing, can): the box and jittered
   // copies. The street holds fewer standing bottles and cans than lying bottles, and the
   // forest votes by counts, so the rarer kinds get more copies.
-  std::array<int, vision::kLitterLabels> copies_per_kind = {0, 3, 3, 3};
+  std::array<int, vision::kLitterLabels> copies_per_kind = {0, 3, 8, 6};
   double max_distance_m = 4.5;  // litter farther away is not a positive
   std::string validate() const;
 };

@@ -53,7 +53,8 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
             {"max_side_fraction", p.max_side_fraction},
             {"dedupe_iou", p.dedupe_iou},
             {"stack_overlap", p.stack_overlap},
-            {"stack_gap", p.stack_gap}}},
+            {"stack_gap", p.stack_gap},
+            {"join_sideways", p.join_sideways}}},
           {"cascade",
            {{"min_confidence", m.options.min_confidence},
             {"nms_iou", m.options.nms_iou},
@@ -134,6 +135,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     // Files written before the stacked unions have none.
     po.stack_overlap = p.value("stack_overlap", 0.0);
     po.stack_gap = p.value("stack_gap", po.stack_gap);
+    po.join_sideways = p.value("join_sideways", false);
     const auto& c = j.at("cascade");
     m.options.min_confidence = c.at("min_confidence").get<double>();
     m.options.nms_iou = c.at("nms_iou").get<double>();

@@ -69,6 +69,18 @@ TEST(LitterProposalsTest, AStandingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
   EXPECT_GT(best_iou(litter_proposals(s.bgr), whole), 0.85);
 }
 
+TEST(LitterProposalsTest, ALyingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
+  ToyScene s = toy_scene(4);
+  const cv::Rect cap(150, 205, 8, 12), body(164, 201, 50, 20);
+  cv::rectangle(s.bgr, cap, cv::Scalar(30, 30, 210), cv::FILLED);
+  cv::rectangle(s.bgr, body, cv::Scalar(150, 155, 160), cv::FILLED);
+  const cv::Rect whole = cap | body;
+  ProposalOptions with;
+  with.join_sideways = true;
+  EXPECT_LT(best_iou(litter_proposals(s.bgr), whole), 0.8);
+  EXPECT_GT(best_iou(litter_proposals(s.bgr, with), whole), 0.85);
+}
+
 TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
   ToyScene s = toy_scene(2);
   std::mt19937_64 rng(3);

@@ -48,7 +48,20 @@ void add_regions(const cv::Mat& mask, double to_frame, cv::Size frame, const Pro
   }
 }
 
-// Unions of boxes stacked one above the other (ProposalOptions::stack_overlap).
+// Whether b continues a along one axis: their spans across it (start, length) overlap by
+// `overlap` of the shorter and their spans along it lie at most `gap` × the longer apart.
+bool continues(int a_across, int a_across_len, int b_across, int b_across_len, int a_along,
+               int a_along_len, int b_along, int b_along_len, double overlap, double gap) {
+  const int shared =
+      std::min(a_across + a_across_len, b_across + b_across_len) - std::max(a_across, b_across);
+  if (shared < overlap * std::min(a_across_len, b_across_len)) return false;
+  const int apart =
+      std::max(a_along, b_along) - std::min(a_along + a_along_len, b_along + b_along_len);
+  return apart <= gap * std::max(a_along_len, b_along_len);
+}
+
+// Unions of boxes stacked one above the other, or side by side (ProposalOptions::stack_overlap,
+// join_sideways).
 std::vector<cv::Rect> stacked_unions(const std::vector<cv::Rect>& boxes, cv::Size frame,
                                      const ProposalOptions& o) {
   std::vector<cv::Rect> out;
@@ -59,10 +72,12 @@ std::vector<cv::Rect> stacked_unions(const std::vector<cv::Rect>& boxes, cv::Siz
     for (size_t j = i + 1; j < boxes.size(); ++j) {
       const cv::Rect& a = boxes[i];
       const cv::Rect& b = boxes[j];
-      const int cols = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
-      if (cols < o.stack_overlap * std::min(a.width, b.width)) continue;
-      const int gap = std::max(a.y, b.y) - std::min(a.y + a.height, b.y + b.height);
-      if (gap > o.stack_gap * std::max(a.height, b.height)) continue;
+      const bool stacked = continues(a.x, a.width, b.x, b.width, a.y, a.height, b.y, b.height,
+                                     o.stack_overlap, o.stack_gap);
+      const bool sideways =
+          o.join_sideways && continues(a.y, a.height, b.y, b.height, a.x, a.width, b.x, b.width,
+                                       o.stack_overlap, o.stack_gap);
+      if (!stacked && !sideways) continue;
       const cv::Rect u = a | b;
       if (u == a || u == b || u.width > max_w || u.height > max_h) continue;
       out.push_back(u);

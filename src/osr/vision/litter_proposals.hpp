@@ -30,6 +30,10 @@ struct ProposalOptions {
   // also give their union (0 = no unions).
   double stack_overlap = 0.5;
   double stack_gap = 0.3;
+  // The same for boxes side by side (a lying bottle's cap or label beside its clear body):
+  // rows overlapping by stack_overlap, columns at most stack_gap × the wider one apart. Off:
+  // on tuning seeds 500–539 it cost P 0.845 → 0.793 and R 0.722 → 0.689 (more pieces).
+  bool join_sideways = false;
   std::string validate() const;
 };
 
