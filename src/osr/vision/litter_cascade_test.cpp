@@ -55,30 +55,30 @@ TEST(LitterProposalsTest, EveryObjectOfAFixedSceneGetsATightBox) {
   EXPECT_LT(boxes.size(), 60u);               // proposals, not a sliding window
 }
 
-TEST(LitterProposalsTest, AStandingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
+// A red cap and a clear body that is only a little brighter than the ground, with a gap of
+// ground-coloured neck between them (two blobs of two masks): the best proposal's IoU with
+// the whole bottle.
+double whole_bottle_iou(cv::Rect cap, cv::Rect body, const ProposalOptions& o) {
   ToyScene s = toy_scene(4);
-  // A red cap over a clear body that is only a little brighter than the ground, and a gap of
-  // ground-coloured neck between them: two blobs of two masks.
-  const cv::Rect cap(150, 40, 12, 8), body(146, 54, 20, 50);
   cv::rectangle(s.bgr, cap, cv::Scalar(30, 30, 210), cv::FILLED);
   cv::rectangle(s.bgr, body, cv::Scalar(150, 155, 160), cv::FILLED);
-  const cv::Rect whole = cap | body;
-  ProposalOptions without;
-  without.stack_overlap = 0;
-  EXPECT_LT(best_iou(litter_proposals(s.bgr, without), whole), 0.8);
-  EXPECT_GT(best_iou(litter_proposals(s.bgr), whole), 0.85);
+  return best_iou(litter_proposals(s.bgr, o), cap | body);
 }
 
-TEST(LitterProposalsTest, ALyingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
-  ToyScene s = toy_scene(4);
+TEST(LitterProposalsTest, AStandingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
+  const cv::Rect cap(150, 40, 12, 8), body(146, 54, 20, 50);
+  ProposalOptions without;
+  without.stack_overlap = 0;
+  EXPECT_LT(whole_bottle_iou(cap, body, without), 0.8);
+  EXPECT_GT(whole_bottle_iou(cap, body, {}), 0.85);
+}
+
+TEST(LitterProposalsTest, ALyingBottleSplitIntoCapAndBodyGetsItsWholeBoxSideways) {
   const cv::Rect cap(150, 205, 8, 12), body(164, 201, 50, 20);
-  cv::rectangle(s.bgr, cap, cv::Scalar(30, 30, 210), cv::FILLED);
-  cv::rectangle(s.bgr, body, cv::Scalar(150, 155, 160), cv::FILLED);
-  const cv::Rect whole = cap | body;
   ProposalOptions with;
   with.join_sideways = true;
-  EXPECT_LT(best_iou(litter_proposals(s.bgr), whole), 0.8);
-  EXPECT_GT(best_iou(litter_proposals(s.bgr, with), whole), 0.85);
+  EXPECT_LT(whole_bottle_iou(cap, body, {}), 0.8);
+  EXPECT_GT(whole_bottle_iou(cap, body, with), 0.85);
 }
 
 TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
