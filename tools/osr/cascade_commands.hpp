@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "osr/eval/detect_cascade.hpp"
 #include "osr/vision/litter_cascade.hpp"
 
 namespace osr::tools {
 
 struct CascadeTrainArgs {
   std::string out;
-  int scenes = 80;
+  int scenes = 200;
   std::uint64_t first_seed = 1;
   std::string cache;  // rendered scenes kept here
   bool json = false;
@@ -20,7 +21,10 @@ struct CascadeTrainArgs {
   double lightness_contrast = vision::ProposalOptions{}.lightness_contrast;
   double colour_contrast = vision::ProposalOptions{}.colour_contrast;
   std::vector<int> ground_windows = vision::ProposalOptions{}.ground_windows;
+  double stack_overlap = vision::ProposalOptions{}.stack_overlap;
+  std::vector<int> copies = {3, 8, 6};  // lying, standing, can (CascadeTrainingOptions)
   double min_confidence = vision::CascadeOptions{}.min_confidence;
+  double nms_cover = vision::CascadeOptions{}.nms_cover;
   int trees = vision::VerifierOptions{}.trees;
   int max_depth = vision::VerifierOptions{}.max_depth;
 };
@@ -28,6 +32,7 @@ void run_train_cascade(const CascadeTrainArgs& a);
 
 struct CascadeDetectArgs {
   std::string model, image, out;
+  std::string scan;  // a tilt scan (PCD, Σr) taken at the image's head angles: fuse with it
   bool json = false;
   bool force = false;  // replace --out
 };
@@ -37,9 +42,10 @@ struct CascadeEvalArgs {
   std::string model;  // "" = train one on seeds 1 … train_scenes
   int scenes = 50;
   std::uint64_t first_seed = 1000;
-  int train_scenes = 80;
+  int train_scenes = 200;
   std::string cache;
   bool json = false;
+  bool fuse = false;  // also score the cascade fused with a simulated tilt scan
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

@@ -11,26 +11,47 @@ std::string CascadeOptions::validate() const {
   if (std::string bad = proposals.validate(); !bad.empty()) return "proposals: " + bad;
   if (!(min_confidence >= 0 && min_confidence <= 1)) return "min_confidence must lie in [0, 1]";
   if (!(nms_iou > 0 && nms_iou <= 1)) return "nms_iou must lie in (0, 1]";
+  if (!(nms_cover > 0 && nms_cover <= 1)) return "nms_cover must lie in (0, 1]";
   if (max_detections < 1) return "max_detections must be >= 1";
   return {};
 }
 
-std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                           const CascadeOptions& o) {
-  require_valid(o, "detect_litter");
-  OSR_CHECK(verifier.trained(), "detect_litter: the verifier must be trained");
+std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
+                                   const LitterVerifier& verifier) {
+  OSR_CHECK(verifier.trained(), "score_boxes: the verifier must be trained");
+  std::vector<ScoredBox> out;
+  out.reserve(boxes.size());
+  for (const cv::Rect& box : boxes) out.push_back({box, verifier.classify(bgr, box)});
+  return out;
+}
+
+std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
+                                               const CascadeOptions& o) {
+  require_valid(o, "select_detections");
   std::vector<LitterDetection> scored;
-  for (const cv::Rect& box : litter_proposals(bgr, o.proposals)) {
-    const Verdict v = verifier.classify(bgr, box);
-    if (v.confidence >= o.min_confidence) scored.push_back({box, v.kind, v.confidence});
-  }
+  for (const ScoredBox& s : in)
+    if (s.verdict.confidence >= o.min_confidence)
+      scored.push_back({s.box, s.verdict.kind, s.verdict.confidence});
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
   std::vector<cv::Rect2d> boxes;
   for (const LitterDetection& d : scored) boxes.push_back(d.box);
   std::vector<LitterDetection> kept;
-  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) kept.push_back(scored[i]);
+  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) {
+    const cv::Rect2d& b = scored[i].box;
+    const bool piece =
+        o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
+          return (b & k.box).area() >= o.nms_cover * std::min(b.area(), k.box.area());
+        });
+    if (!piece) kept.push_back(scored[i]);
+  }
   return kept;
+}
+
+std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                           const CascadeOptions& o) {
+  require_valid(o, "detect_litter");
+  return select_detections(score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier), o);
 }
 
 }  // namespace osr::vision

@@ -18,6 +18,10 @@ struct CascadeOptions {
   // 500–539 (0.5: P 0.743 R 0.722; 0.6: P 0.887 R 0.632).
   double min_confidence = 0.6;
   double nms_iou = 0.3;  // a detection overlapping a more confident one by more: dropped
+  // A detection whose box, or a more confident one's, lies inside the other by this share of
+  // the smaller box's area is a piece of the same object (a cap, a label, a bottle without its
+  // shadow): dropped (1 = off; files written before it have 1).
+  double nms_cover = 0.7;
   int max_detections = 50;
   std::string validate() const;
 };
@@ -34,6 +38,20 @@ struct LitterCascadeModel {
   LitterVerifier verifier;  // trained, with its VerifierOptions
   std::string trained_on;   // for a person: which data made it
 };
+
+// One proposal and the verifier's verdict on it.
+struct ScoredBox {
+  cv::Rect box;
+  Verdict verdict;
+};
+
+// The verifier's verdict on each box of a CV_8UC3 BGR frame, in the boxes' order.
+std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
+                                   const LitterVerifier& verifier);
+
+// The scored boxes at min_confidence or more, most confident first, after NMS.
+std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,
+                                               const CascadeOptions& options);
 
 // Detections in a CV_8UC3 BGR frame, most confident first. The verifier must be trained.
 std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,

@@ -55,6 +55,32 @@ TEST(LitterProposalsTest, EveryObjectOfAFixedSceneGetsATightBox) {
   EXPECT_LT(boxes.size(), 60u);               // proposals, not a sliding window
 }
 
+// A red cap and a clear body that is only a little brighter than the ground, with a gap of
+// ground-coloured neck between them (two blobs of two masks): the best proposal's IoU with
+// the whole bottle.
+double whole_bottle_iou(cv::Rect cap, cv::Rect body, const ProposalOptions& o) {
+  ToyScene s = toy_scene(4);
+  cv::rectangle(s.bgr, cap, cv::Scalar(30, 30, 210), cv::FILLED);
+  cv::rectangle(s.bgr, body, cv::Scalar(150, 155, 160), cv::FILLED);
+  return best_iou(litter_proposals(s.bgr, o), cap | body);
+}
+
+TEST(LitterProposalsTest, AStandingBottleSplitIntoCapAndBodyGetsItsWholeBox) {
+  const cv::Rect cap(150, 40, 12, 8), body(146, 54, 20, 50);
+  ProposalOptions without;
+  without.stack_overlap = 0;
+  EXPECT_LT(whole_bottle_iou(cap, body, without), 0.8);
+  EXPECT_GT(whole_bottle_iou(cap, body, {}), 0.85);
+}
+
+TEST(LitterProposalsTest, ALyingBottleSplitIntoCapAndBodyGetsItsWholeBoxSideways) {
+  const cv::Rect cap(150, 205, 8, 12), body(164, 201, 50, 20);
+  ProposalOptions with;
+  with.join_sideways = true;
+  EXPECT_LT(whole_bottle_iou(cap, body, {}), 0.8);
+  EXPECT_GT(whole_bottle_iou(cap, body, with), 0.85);
+}
+
 TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
   ToyScene s = toy_scene(2);
   std::mt19937_64 rng(3);
@@ -114,6 +140,22 @@ TEST(LitterVerifierTest, RejectsTheHardNegativesOfAFixedSceneAndKeepsTheLitter) 
   EXPECT_EQ(cans, 1);
 }
 
+// A cap or a label scored on its own lies inside the whole bottle's box: one detection, the
+// more confident; a neighbour that only touches it stays.
+TEST(LitterCascadeTest, APieceInsideAMoreConfidentBoxIsDropped) {
+  const Verdict v{LitterKind::kBottleStanding, 0.9};
+  const std::vector<ScoredBox> scored = {{{100, 100, 40, 120}, v},
+                                         {{105, 100, 30, 30}, {v.kind, 0.8}},   // its cap
+                                         {{138, 180, 40, 40}, {v.kind, 0.7}}};  // a can beside
+  CascadeOptions o;
+  const auto kept = select_detections(scored, o);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].box, cv::Rect2d(100, 100, 40, 120));
+  EXPECT_EQ(kept[1].box, cv::Rect2d(138, 180, 40, 40));
+  o.nms_cover = 1;  // off: the cap (IoU 0.19 with the bottle) stays
+  EXPECT_EQ(select_detections(scored, o).size(), 3u);
+}
+
 TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
   EXPECT_THROW(LitterVerifier::deserialise("%YAML:1.0\nnothing: 1\n", {}), std::runtime_error);
   VerifierOptions bad;
@@ -121,6 +163,9 @@ TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
   EXPECT_FALSE(bad.validate().empty());
   CascadeOptions c;
   c.min_confidence = 2;
+  EXPECT_FALSE(c.validate().empty());
+  c = {};
+  c.nms_cover = 0;
   EXPECT_FALSE(c.validate().empty());
   ProposalOptions p;
   p.ground_windows.clear();

@@ -20,6 +20,8 @@ std::string ProposalOptions::validate() const {
   if (!(max_side_fraction > 0 && max_side_fraction <= 1))
     return "max_side_fraction must lie in (0, 1]";
   if (!(dedupe_iou > 0 && dedupe_iou <= 1)) return "dedupe_iou must lie in (0, 1]";
+  if (!(stack_overlap >= 0 && stack_overlap <= 1)) return "stack_overlap must lie in [0, 1]";
+  if (!(stack_gap >= 0)) return "stack_gap must be >= 0";
   return {};
 }
 
@@ -44,6 +46,43 @@ void add_regions(const cv::Mat& mask, double to_frame, cv::Size frame, const Pro
     if (clipped.width > max_w || clipped.height > max_h) continue;
     out.push_back(clipped);
   }
+}
+
+// Whether b continues a along one axis: their spans across it (start, length) overlap by
+// `overlap` of the shorter and their spans along it lie at most `gap` × the longer apart.
+bool continues(int a_across, int a_across_len, int b_across, int b_across_len, int a_along,
+               int a_along_len, int b_along, int b_along_len, double overlap, double gap) {
+  const int shared =
+      std::min(a_across + a_across_len, b_across + b_across_len) - std::max(a_across, b_across);
+  if (shared < overlap * std::min(a_across_len, b_across_len)) return false;
+  const int apart =
+      std::max(a_along, b_along) - std::min(a_along + a_along_len, b_along + b_along_len);
+  return apart <= gap * std::max(a_along_len, b_along_len);
+}
+
+// Unions of boxes stacked one above the other, or side by side (ProposalOptions::stack_overlap,
+// join_sideways).
+std::vector<cv::Rect> stacked_unions(const std::vector<cv::Rect>& boxes, cv::Size frame,
+                                     const ProposalOptions& o) {
+  std::vector<cv::Rect> out;
+  if (o.stack_overlap <= 0) return out;
+  const int max_w = static_cast<int>(o.max_side_fraction * frame.width);
+  const int max_h = static_cast<int>(o.max_side_fraction * frame.height);
+  for (size_t i = 0; i < boxes.size(); ++i)
+    for (size_t j = i + 1; j < boxes.size(); ++j) {
+      const cv::Rect& a = boxes[i];
+      const cv::Rect& b = boxes[j];
+      const bool stacked = continues(a.x, a.width, b.x, b.width, a.y, a.height, b.y, b.height,
+                                     o.stack_overlap, o.stack_gap);
+      const bool sideways =
+          o.join_sideways && continues(a.y, a.height, b.y, b.height, a.x, a.width, b.x, b.width,
+                                       o.stack_overlap, o.stack_gap);
+      if (!stacked && !sideways) continue;
+      const cv::Rect u = a | b;
+      if (u == a || u == b || u.width > max_w || u.height > max_h) continue;
+      out.push_back(u);
+    }
+  return out;
 }
 
 }  // namespace
@@ -92,6 +131,7 @@ std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions
       add_regions(m, 1.0 / to_work, bgr.size(), o, boxes);
     }
   }
+  for (const cv::Rect& u : stacked_unions(boxes, bgr.size(), o)) boxes.push_back(u);
   // Drop repeats (the same blob seen by several masks or windows).
   std::vector<cv::Rect> unique;
   for (const cv::Rect& b : boxes) {

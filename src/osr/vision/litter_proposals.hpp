@@ -24,6 +24,16 @@ struct ProposalOptions {
   int min_side = 6;               // frame pixels: smaller boxes are dropped
   double max_side_fraction = 0.6;  // boxes wider or taller than this share of the frame: dropped
   double dedupe_iou = 0.85;        // a box overlapping an earlier one this much is a repeat
+  // A standing bottle or a can often splits into blobs stacked one above the other (a bright
+  // cap or label over a darker or clear body): two boxes whose columns overlap by this share
+  // of the narrower one and whose rows lie at most stack_gap × the taller one's height apart
+  // also give their union (0 = no unions).
+  double stack_overlap = 0.5;
+  double stack_gap = 0.3;
+  // The same for boxes side by side (a lying bottle's cap or label beside its clear body):
+  // rows overlapping by stack_overlap, columns at most stack_gap × the wider one apart. Off:
+  // on tuning seeds 500–539 it cost P 0.845 → 0.793 and R 0.722 → 0.689 (more pieces).
+  bool join_sideways = false;
   std::string validate() const;
 };
 
