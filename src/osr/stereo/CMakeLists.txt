@@ -21,6 +21,8 @@ osr_add_test(stereo_test
     bt_cost_test.cpp
     bt_matcher_test.cpp
     rectification_test.cpp
+    scanline_dp_test.cpp
+    scanline_reference.cpp
     stereo_bad_options_test.cpp
     stereo_test_util.cpp
     target_position_test.cpp

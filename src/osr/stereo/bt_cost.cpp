@@ -4,26 +4,41 @@
 
 #include "osr/core/error.hpp"
 #include "osr/stereo/detail/parallel_rows.hpp"
+#include "osr/stereo/detail/vector_clones.hpp"
 
 namespace osr::stereo {
 namespace {
 
-// Raw (window 1) costs of one row into out[x·D1 + d].
-void row_costs(const std::uint8_t* left, const std::uint8_t* right, int width, int d1,
-               std::vector<std::uint8_t>& lo_l, std::vector<std::uint8_t>& hi_l,
-               std::vector<std::uint8_t>& lo_r, std::vector<std::uint8_t>& hi_r,
-               std::uint8_t* out) {
-  half_pixel_ranges(left, width, lo_l.data(), hi_l.data());
-  half_pixel_ranges(right, width, lo_r.data(), hi_r.data());
+// a − b, or 0 when b ≥ a (unsigned saturating, one instruction per 16/32 lanes).
+inline std::uint8_t bt_saturating_sub(std::uint8_t a, std::uint8_t b) {
+  return static_cast<std::uint8_t>(a > b ? a - b : 0);
+}
+
+// Raw (window 1) costs of one row into out[x·D1 + d]. The right scanline and its ranges are
+// read reversed (index w−1−(x−d)) so that the loop over d reads them contiguously.
+OSR_STEREO_VECTOR_CLONES void row_costs(
+    const std::uint8_t* __restrict left, const std::uint8_t* __restrict right, int width, int d1,
+    std::uint8_t* __restrict lo_l, std::uint8_t* __restrict hi_l, std::uint8_t* __restrict lo_rv,
+    std::uint8_t* __restrict hi_rv, std::uint8_t* __restrict rv, std::uint8_t* __restrict out) {
+  half_pixel_ranges(left, width, lo_l, hi_l);
+  half_pixel_ranges(right, width, lo_rv, hi_rv);
+  std::reverse_copy(right, right + width, rv);
+  std::reverse(lo_rv, lo_rv + width);
+  std::reverse(hi_rv, hi_rv + width);
   for (int x = 0; x < width; ++x) {
-    const int il = left[x], ll = lo_l[x], hl = hi_l[x];
-    std::uint8_t* c = out + static_cast<std::size_t>(x) * d1;
-    for (int d = 0; d < d1; ++d) {
-      const int xr = std::max(0, x - d);
-      const int a = bt_outside(il, lo_r[xr], hi_r[xr]);
-      const int b = bt_outside(right[xr], ll, hl);
-      c[d] = static_cast<std::uint8_t>(std::min(a, b));
+    const std::uint8_t il = left[x], ll = lo_l[x], hl = hi_l[x];
+    std::uint8_t* __restrict c = out + static_cast<std::size_t>(x) * d1;
+    const int k0 = width - 1 - x;  // reversed index of right pixel x − 0
+    const int valid = std::min(d1, x + 1);
+    for (int d = 0; d < valid; ++d) {
+      const std::uint8_t a =
+          std::max(bt_saturating_sub(lo_rv[k0 + d], il), bt_saturating_sub(il, hi_rv[k0 + d]));
+      const std::uint8_t b =
+          std::max(bt_saturating_sub(ll, rv[k0 + d]), bt_saturating_sub(rv[k0 + d], hl));
+      c[d] = std::min(a, b);
     }
+    // x − d < 0: right pixel 0, as bt_cost_volume documents.
+    if (valid < d1) std::fill(c + valid, c + d1, c[valid - 1]);
   }
 }
 
@@ -81,6 +96,7 @@ CostRowStream::CostRowStream(const cv::Mat& left, const cv::Mat& right, const Co
       hi_l_(left.cols),
       lo_r_(left.cols),
       hi_r_(left.cols),
+      right_rev_(left.cols),
       column_sum_(static_cast<std::size_t>(left.cols) * d1_),
       out_(static_cast<std::size_t>(left.cols) * d1_) {}
 
@@ -88,8 +104,8 @@ const std::uint8_t* CostRowStream::raw_row(int y) {
   const int slot = y % (2 * r_ + 1);
   std::uint8_t* dst = raw_.data() + static_cast<std::size_t>(slot) * w_ * d1_;
   if (slot_row_[static_cast<std::size_t>(slot)] != y) {
-    row_costs(left_.ptr<std::uint8_t>(y), right_.ptr<std::uint8_t>(y), w_, d1_, lo_l_, hi_l_, lo_r_,
-              hi_r_, dst);
+    row_costs(left_.ptr<std::uint8_t>(y), right_.ptr<std::uint8_t>(y), w_, d1_, lo_l_.data(),
+              hi_l_.data(), lo_r_.data(), hi_r_.data(), right_rev_.data(), dst);
     slot_row_[static_cast<std::size_t>(slot)] = y;
   }
   return dst;
@@ -117,15 +133,6 @@ const std::uint16_t* CostRowStream::row(int y) {
   return out_.data();
 }
 
-void mirror_cost_row(const std::uint16_t* src, int w, int d1, std::uint16_t* dst) {
-  for (int xm = 0; xm < w; ++xm)
-    for (int d = 0; d < d1; ++d) {
-      // Right pixel xr = W−1−xm matched with left pixel xr + d; beyond the image: clamp.
-      const int xl = std::min(w - 1, w - 1 - xm + d);
-      dst[static_cast<std::size_t>(xm) * d1 + d] = src[static_cast<std::size_t>(xl) * d1 + d];
-    }
-}
-
 CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostOptions& options) {
   require_valid(options, "bt_cost_volume");
   OSR_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1,
@@ -149,17 +156,6 @@ CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostO
     }
   });
   return v;
-}
-
-CostVolume mirrored_right_view(const CostVolume& left_view, int threads) {
-  CostVolume m = left_view;
-  const int w = left_view.width, d1 = left_view.disparities;
-  detail::parallel_bands(left_view.height, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      mirror_cost_row(left_view.row(y), w, d1,
-                      m.cost.data() + static_cast<std::size_t>(y) * w * d1);
-  });
-  return m;
 }
 
 }  // namespace osr::stereo

@@ -65,21 +65,12 @@ class CostRowStream {
   int w_, h_, d1_, r_;
   std::vector<std::uint8_t> raw_;  // 2r+1 slots of w·d1
   std::vector<int> slot_row_;      // which image row each slot holds (−1: none)
-  std::vector<std::uint8_t> lo_l_, hi_l_, lo_r_, hi_r_;
+  std::vector<std::uint8_t> lo_l_, hi_l_, lo_r_, hi_r_, right_rev_;  // right ones reversed
   std::vector<std::uint16_t> column_sum_, out_;
 };
-
-// One row of mirrored_right_view from the same row of the left view.
-void mirror_cost_row(const std::uint16_t* left_view_row, int width, int disparities,
-                     std::uint16_t* out);
 
 // The volume of a rectified CV_8UC1 pair of equal size. Throws osr::InvalidOptions on bad
 // options, osr::ContractViolation when the images are not CV_8UC1 of one size or D ≥ width.
 CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostOptions& options);
-
-// The same costs seen from the right image with both images mirrored left↔right, so that the
-// left-view matcher runs unchanged on (flip(right), flip(left)): entry (x', y, d) is left pixel
-// W−1−x'+d against right pixel W−1−x'.
-CostVolume mirrored_right_view(const CostVolume& left_view, int threads);
 
 }  // namespace osr::stereo

@@ -53,9 +53,15 @@ TEST(BtCostVolumeTest, EntriesAreTheDissimilarityOfLeftXAndRightXMinusD) {
     for (int x = 9; x < 40; ++x)
       for (int d = 0; d <= 9; ++d)
         EXPECT_EQ(v.at(x, y, d), bt_dissimilarity(l.ptr(y), r.ptr(y), 40, x, x - d));
-  // Seen from the right, mirrored: (x', d) is right pixel W−1−x' against left W−1−x'+d.
-  const CostVolume m = mirrored_right_view(v, 2);
-  EXPECT_EQ(m.at(39 - 20, 2, 4), v.at(24, 2, 4));
+  // The mirrored pair (flip(right), flip(left)) sees the same costs from the right image:
+  // (x', d) is right pixel W−1−x' against left pixel W−1−x'+d (the left–right check's view).
+  cv::Mat lf, rf;
+  cv::flip(r, lf, 1);
+  cv::flip(l, rf, 1);
+  const CostVolume m = bt_cost_volume(lf, rf, {.max_disparity = 9, .radius = 0, .threads = 1});
+  for (int y = 0; y < 6; ++y)
+    for (int xm = 9; xm < 40; ++xm)
+      for (int d = 0; d <= 9; ++d) EXPECT_EQ(m.at(xm, y, d), v.at(39 - xm + d, y, d));
   // A window sums its pixels.
   const CostVolume s = bt_cost_volume(l, r, {.max_disparity = 9, .radius = 1, .threads = 1});
   int sum = 0;

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <vector>
 
 #include "osr/core/error.hpp"
 #include "osr/stereo/bt_cost.hpp"
@@ -37,28 +39,34 @@ Views match_views(const cv::Mat& l, const cv::Mat& r, const MatcherOptions& o) {
   Views v;
   v.left.create(h, w, CV_16SC1);
   cv::Mat right_mirrored(h, w, CV_16SC1);
-  cv::Mat matched(h, w, CV_8UC1), matched_right(h, w, CV_8UC1);
   detail::parallel_bands(h, o.threads, [&](int y0, int y1) {
     CostRowStream stream(l, r, co);
+    // The right view's costs straight from the mirrored pair: BT's dissimilarity is symmetric,
+    // so these are the left view's re-indexed (but computed contiguously, not gathered).
+    std::optional<CostRowStream> mirrored;
+    if (o.left_right_check) mirrored.emplace(lf, rf, co);
     ScanlineWorkspace ws;
-    std::vector<std::uint16_t> mirrored(static_cast<std::size_t>(w) * stream.disparities());
+    std::vector<std::uint8_t> matched(static_cast<std::size_t>(w));  // not needed here
     for (int y = y0; y < y1; ++y) {
-      const std::uint16_t* row = stream.row(y);
-      match_scanline(row, w, stream.disparities(), stream.window_area(), l.ptr<std::uint8_t>(y),
-                     r.ptr<std::uint8_t>(y), o.scanline, ws, v.left.ptr<std::int16_t>(y),
-                     matched.ptr<std::uint8_t>(y));
-      if (!o.left_right_check) continue;
-      mirror_cost_row(row, w, stream.disparities(), mirrored.data());
-      match_scanline(mirrored.data(), w, stream.disparities(), stream.window_area(),
+      match_scanline(stream.row(y), w, stream.disparities(), stream.window_area(),
+                     l.ptr<std::uint8_t>(y), r.ptr<std::uint8_t>(y), o.scanline, ws,
+                     v.left.ptr<std::int16_t>(y), matched.data());
+      if (!mirrored) continue;
+      match_scanline(mirrored->row(y), w, mirrored->disparities(), mirrored->window_area(),
                      lf.ptr<std::uint8_t>(y), rf.ptr<std::uint8_t>(y), o.scanline, ws,
-                     right_mirrored.ptr<std::int16_t>(y), matched_right.ptr<std::uint8_t>(y));
+                     right_mirrored.ptr<std::int16_t>(y), matched.data());
     }
   });
-  if (o.postprocess) propagate_reliable_disparities(v.left, l, o.reliability);
-  if (o.left_right_check) {
-    if (o.postprocess) propagate_reliable_disparities(right_mirrored, lf, o.reliability);
-    cv::flip(right_mirrored, v.right, 1);
-  }
+  // The two views' post-processing, one thread each.
+  const int views = o.left_right_check ? 2 : 1;
+  detail::parallel_bands(views, o.threads, [&](int first, int last) {
+    for (int view = first; view < last; ++view) {
+      cv::Mat& disparity = view == 0 ? v.left : right_mirrored;
+      if (o.postprocess)
+        propagate_reliable_disparities(disparity, view == 0 ? l : lf, o.reliability);
+      if (view == 1) cv::flip(right_mirrored, v.right, 1);
+    }
+  });
   return v;
 }
 
@@ -110,7 +118,8 @@ cv::Mat match_stereo(const cv::Mat& left, const cv::Mat& right, const MatcherOpt
       }
     }
   }
-  if (options.subpixel) return refine_subpixel(disparity, l, r, options.subpixel_options);
+  if (options.subpixel)
+    return refine_subpixel(disparity, l, r, options.subpixel_options, options.threads);
   cv::Mat out;
   disparity.convertTo(out, CV_32F);
   return out;

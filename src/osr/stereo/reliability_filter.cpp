@@ -60,31 +60,34 @@ void propagate_line(const Line& line, const ReliabilityOptions& o, std::vector<s
 // where both neighbours along the other direction have one too.
 cv::Mat gradient_map(const cv::Mat& image, int threshold, bool vertical) {
   const int w = image.cols, h = image.rows;
-  cv::Mat raw(h, w, CV_8UC1), kept(h, w, CV_8UC1, cv::Scalar(0));
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      int a, b, c;
-      if (vertical) {
-        a = image.at<std::uint8_t>(std::max(0, y - 1), x);
-        b = image.at<std::uint8_t>(y, x);
-        c = image.at<std::uint8_t>(std::min(h - 1, y + 1), x);
-      } else {
-        a = image.at<std::uint8_t>(y, std::max(0, x - 1));
-        b = image.at<std::uint8_t>(y, x);
-        c = image.at<std::uint8_t>(y, std::min(w - 1, x + 1));
-      }
-      raw.at<std::uint8_t>(y, x) =
-          static_cast<std::uint8_t>(std::max({a, b, c}) - std::min({a, b, c}) >= threshold);
+  cv::Mat raw(h, w, CV_8UC1), kept(h, w, CV_8UC1);
+  auto varies = [threshold](int a, int b, int c) {
+    return static_cast<std::uint8_t>(std::max({a, b, c}) - std::min({a, b, c}) >= threshold);
+  };
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* up = image.ptr<std::uint8_t>(std::max(0, y - 1));
+    const std::uint8_t* mid = image.ptr<std::uint8_t>(y);
+    const std::uint8_t* down = image.ptr<std::uint8_t>(std::min(h - 1, y + 1));
+    std::uint8_t* out = raw.ptr<std::uint8_t>(y);
+    if (vertical) {
+      for (int x = 0; x < w; ++x) out[x] = varies(up[x], mid[x], down[x]);
+    } else {
+      for (int x = 0; x < w; ++x)
+        out[x] = varies(mid[std::max(0, x - 1)], mid[x], mid[std::min(w - 1, x + 1)]);
     }
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (!raw.at<std::uint8_t>(y, x)) continue;
-      const bool before = vertical ? raw.at<std::uint8_t>(y, std::max(0, x - 1))
-                                   : raw.at<std::uint8_t>(std::max(0, y - 1), x);
-      const bool after = vertical ? raw.at<std::uint8_t>(y, std::min(w - 1, x + 1))
-                                  : raw.at<std::uint8_t>(std::min(h - 1, y + 1), x);
-      kept.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(before && after);
+  }
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* mid = raw.ptr<std::uint8_t>(y);
+    const std::uint8_t* up = raw.ptr<std::uint8_t>(std::max(0, y - 1));
+    const std::uint8_t* down = raw.ptr<std::uint8_t>(std::min(h - 1, y + 1));
+    std::uint8_t* out = kept.ptr<std::uint8_t>(y);
+    if (vertical) {
+      for (int x = 0; x < w; ++x)
+        out[x] = mid[x] & mid[std::max(0, x - 1)] & mid[std::min(w - 1, x + 1)];
+    } else {
+      for (int x = 0; x < w; ++x) out[x] = mid[x] & up[x] & down[x];
     }
+  }
   return kept;
 }
 
@@ -109,11 +112,12 @@ void propagate_reliable_disparities(cv::Mat& disparity, const cv::Mat& left,
   const int w = disparity.cols, h = disparity.rows;
   // Step 1: isolated errors, where the pixels above and below agree.
   const cv::Mat before = disparity.clone();
-  for (int y = 1; y + 1 < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const auto up = before.at<std::int16_t>(y - 1, x), down = before.at<std::int16_t>(y + 1, x);
-      if (up == down) disparity.at<std::int16_t>(y, x) = up;
-    }
+  for (int y = 1; y + 1 < h; ++y) {
+    const std::int16_t* up = before.ptr<std::int16_t>(y - 1);
+    const std::int16_t* down = before.ptr<std::int16_t>(y + 1);
+    std::int16_t* d = disparity.ptr<std::int16_t>(y);
+    for (int x = 0; x < w; ++x) d[x] = up[x] == down[x] ? up[x] : d[x];
+  }
   std::vector<std::int16_t> src;
   std::vector<int> reliability;
   const cv::Mat vertical = gradient_map(left, options.gradient_threshold, true);

@@ -20,16 +20,21 @@ struct ScanlineOptions {
   std::string validate() const;
 };
 
-// Scratch memory of match_scanline, reused between rows of one thread.
+// Scratch memory of match_scanline, reused between rows of one thread (no allocation per row
+// once it has grown to the widest row).
 struct ScanlineWorkspace {
-  std::vector<std::int32_t> m_prev, m_prev2, m_cur, diag_prev, diag_cur;
-  std::vector<std::int32_t> diag_src_prev, diag_src_cur, suffix, suffix_d;
-  std::vector<std::uint8_t> move, right_src, var_left, var_right;
-  std::vector<std::int16_t> diag_src;
+  std::vector<std::int32_t> m;  // M(x, d) of the whole row, [x·disparities + d]
+  std::vector<std::int32_t> infinite, diag_prev, diag_cur, gated, suffix;
+  std::vector<std::uint8_t> var_left, var_right_reversed;
 };
 
 // True where the 3 pixels around x vary by at least `threshold` grey levels.
 void intensity_variations(const std::uint8_t* row, int width, int threshold, std::uint8_t* out);
+
+// Gives the unmatched pixels (matched[x] = 0) between matches the smaller disparity of the two
+// (the background), those before the first match the first match's, those after the last the
+// last one's; a row without matches gets 0.
+void fill_occlusions(int width, std::int16_t* disparity, const std::uint8_t* matched);
 
 // Matches one row. `cost` is [x·disparities + d] of the left view (the dissimilarity of left
 // pixel x and right pixel x − d, summed over `window_area` pixels); disparities ≤ 256.

@@ -18,7 +18,8 @@ struct SubpixelOptions {
 // `disparity` CV_16SC1 whole pixels (0 = unknown, left alone), `left`/`right` CV_8UC1 of the
 // same size. Returns CV_32FC1 disparities, each moved by at most half a pixel (the scanline
 // matcher chose the whole pixel; a fit that wants more is not trusted beyond it).
+// Rows are split between `threads` threads.
 cv::Mat refine_subpixel(const cv::Mat& disparity, const cv::Mat& left, const cv::Mat& right,
-                        const SubpixelOptions& options);
+                        const SubpixelOptions& options, int threads = 1);
 
 }  // namespace osr::stereo
