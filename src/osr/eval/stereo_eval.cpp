@@ -7,13 +7,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "osr/cloud/scan_measurement.hpp"
 #include "osr/core/error.hpp"
+#include "osr/eval/scan_eval.hpp"
+#include "osr/eval/scan_evaluation.hpp"
 #include "osr/eval/sim_stereo_pair.hpp"
 #include "osr/eval/stereo_baselines.hpp"
 #include "osr/geometry/standard_pose.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/io/image_files.hpp"
+#include "osr/sim/simulated_head.hpp"
 #include "osr/stereo/bt_matcher.hpp"
 #include "osr/stereo/target_position.hpp"
 
@@ -71,6 +75,23 @@ sim::Scene target_scene(std::uint64_t seed) {
   return sim::make_street_scene(seed, o);
 }
 
+// The LRF's measurement of every litter object of the scene: the head's tilt sweep (osr sim
+// scene's) and osr eval scan's path, each true object scored against the measured ones.
+SceneScore lrf_scores(const sim::Scene& scene, const geometry::HeadGeometry& head,
+                      std::uint64_t seed) {
+  sim::SimulatedHeadOptions ho;
+  ho.seed = seed;
+  sim::SimulatedHead sim_head(scene, head, {}, ho);
+  const PointGrid grid = sim::simulate_tilt_scan(sim_head, head::TiltSweep{}).grid;
+  cloud::ScanMeasurementOptions measure;
+  measure.psf.viewpoint = measure.rht.viewpoint = head.kinematics.pivot_in_robot;
+  measure.seed = seed;
+  ScoreOptions score;
+  score.max_distance = 4.0;
+  return score_scan(scan_truth(sim_head.scene(), sim_head.world_from_robot()), grid,
+                    cloud::measure_scan(grid, measure), score);
+}
+
 double upper_median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -81,6 +102,30 @@ double lower_rank_quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+// The errors of the targets from_m ≤ distance < to_m: medians and p90 of those measured.
+DepthBin depth_bin(const std::vector<TargetResult>& targets, double from_m, double to_m) {
+  DepthBin bin{from_m, to_m};
+  std::vector<double> depth, centre, lrf_centre;
+  for (const auto& t : targets) {
+    if (t.distance_m < bin.from_m || t.distance_m >= bin.to_m) continue;
+    ++bin.targets;
+    if (t.lrf_measured) {
+      ++bin.lrf_measured;
+      lrf_centre.push_back(t.lrf_centre_error_mm);
+    }
+    if (!t.measured) continue;
+    ++bin.measured;
+    depth.push_back(t.depth_error_mm);
+    centre.push_back(t.centre_error_mm);
+  }
+  bin.median_depth_error_mm = upper_median(depth);
+  bin.median_centre_error_mm = upper_median(centre);
+  bin.p90_centre_error_mm = lower_rank_quantile(centre, 0.9);
+  bin.lrf_median_centre_error_mm = upper_median(lrf_centre);
+  bin.lrf_p90_centre_error_mm = lower_rank_quantile(lrf_centre, 0.9);
+  return bin;
 }
 
 }  // namespace
@@ -108,7 +153,9 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
     for (std::uint64_t s = 1000; s < 1012; ++s) seeds.push_back(s);
   const geometry::Transform robot_from_left = head.robot_from_left_camera(angles);
   for (std::uint64_t seed : seeds) {
-    const SimStereoPair p = simulate_stereo_pair(target_scene(seed), head, angles, seed);
+    const sim::Scene scene = target_scene(seed);
+    const SimStereoPair p = simulate_stereo_pair(scene, head, angles, seed);
+    const SceneScore lrf = lrf_scores(scene, head, seed);
     stereo::MatcherOptions o;
     o.max_disparity = kSimMaxDisparity;
     o.threads = options.threads;
@@ -132,32 +179,36 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
         t.measured = true;
         const Eigen::Vector3d truth_cam = robot_from_left.inverse() * ob.centre_robot;
         t.depth_error_mm = 1e3 * std::abs(m->centre_left_camera.z() - truth_cam.z());
-        t.centre_error_mm = 1e3 * (m->centre_robot - ob.centre_robot).norm();
+        t.centre_offset_mm = 1e3 * (m->centre_robot - ob.centre_robot);
+        t.centre_error_mm = t.centre_offset_mm.norm();
       }
+      const BottleScore& by_lrf = lrf.bottles.at(static_cast<std::size_t>(ob.index));
+      t.lrf_measured = by_lrf.detected;
+      t.lrf_points = by_lrf.points;
+      t.lrf_centre_error_mm = 1e3 * by_lrf.center_error;
       result.targets.push_back(t);
     }
   }
   const double edges[] = {0.5, 1.0, 1.5, 2.0, 3.0, 4.0};
-  for (int i = 0; i + 1 < 6; ++i) {
-    DepthBin bin{edges[i], edges[i + 1]};
-    std::vector<double> depth, centre;
-    for (const auto& t : result.targets) {
-      if (t.distance_m < bin.from_m || t.distance_m >= bin.to_m) continue;
-      ++bin.targets;
-      if (!t.measured) continue;
-      ++bin.measured;
-      depth.push_back(t.depth_error_mm);
-      centre.push_back(t.centre_error_mm);
-    }
-    bin.median_depth_error_mm = upper_median(depth);
-    bin.median_centre_error_mm = upper_median(centre);
-    bin.p90_centre_error_mm = lower_rank_quantile(centre, 0.9);
-    result.depth_error.push_back(bin);
-  }
+  for (int i = 0; i + 1 < 6; ++i)
+    result.depth_error.push_back(depth_bin(result.targets, edges[i], edges[i + 1]));
+  result.within_2m = depth_bin(result.targets, 0.5, 2.0);
   return result;
 }
 
 namespace {
+nlohmann::json bin_json(const DepthBin& b) {
+  return {{"range_m", {b.from_m, b.to_m}},
+          {"targets", b.targets},
+          {"measured", b.measured},
+          {"median_depth_error_mm", b.median_depth_error_mm},
+          {"median_centre_error_mm", b.median_centre_error_mm},
+          {"p90_centre_error_mm", b.p90_centre_error_mm},
+          {"lrf",
+           {{"measured", b.lrf_measured},
+            {"median_centre_error_mm", b.lrf_median_centre_error_mm},
+            {"p90_centre_error_mm", b.lrf_p90_centre_error_mm}}}};
+}
 nlohmann::json score_json(const stereo::DisparityScore& s) {
   return {{"bad1", s.bad1}, {"bad2", s.bad2}, {"coverage", s.coverage}};
 }
@@ -177,13 +228,7 @@ nlohmann::json to_json(const StereoEvalResult& r) {
                      {"opencv_bm", score_json(p.bm)},
                      {"opencv_sgbm", score_json(p.sgbm)}});
   nlohmann::json bins = nlohmann::json::array();
-  for (const auto& b : r.depth_error)
-    bins.push_back({{"range_m", {b.from_m, b.to_m}},
-                    {"targets", b.targets},
-                    {"measured", b.measured},
-                    {"median_depth_error_mm", b.median_depth_error_mm},
-                    {"median_centre_error_mm", b.median_centre_error_mm},
-                    {"p90_centre_error_mm", b.p90_centre_error_mm}});
+  for (const auto& b : r.depth_error) bins.push_back(bin_json(b));
   nlohmann::json targets = nlohmann::json::array();
   for (const auto& t : r.targets)
     targets.push_back(
@@ -194,8 +239,20 @@ nlohmann::json to_json(const StereoEvalResult& r) {
          {"distance_m", t.distance_m},
          {"measured", t.measured},
          {"depth_error_mm", t.measured ? nlohmann::json(t.depth_error_mm) : nullptr},
-         {"centre_error_mm", t.measured ? nlohmann::json(t.centre_error_mm) : nullptr}});
-  return {{"pairs", pairs}, {"depth_error", bins}, {"targets", targets}};
+         {"centre_error_mm", t.measured ? nlohmann::json(t.centre_error_mm) : nullptr},
+         {"centre_offset_mm", t.measured
+                                  ? nlohmann::json({t.centre_offset_mm.x(), t.centre_offset_mm.y(),
+                                                    t.centre_offset_mm.z()})
+                                  : nlohmann::json(nullptr)},
+         {"lrf",
+          {{"measured", t.lrf_measured},
+           {"points", t.lrf_points},
+           {"centre_error_mm",
+            t.lrf_measured ? nlohmann::json(t.lrf_centre_error_mm) : nullptr}}}});
+  return {{"pairs", pairs},
+          {"depth_error", bins},
+          {"within_2m", bin_json(r.within_2m)},
+          {"targets", targets}};
 }
 
 std::string to_text(const StereoEvalResult& r) {
@@ -212,14 +269,24 @@ std::string to_text(const StereoEvalResult& r) {
         100 * p.sgbm.bad2);
     s += line;
   }
-  s += "target distance  targets measured  median depth err  median centre err  p90 centre err\n";
+  s += "target distance  targets | stereo: measured  median depth  median centre  p90 centre "
+       "| LRF: measured  median centre  p90 centre\n";
   for (const auto& b : r.depth_error) {
     std::snprintf(line, sizeof line,
-                  "%.1f-%.1f m        %4d    %4d     %8.1f mm      %8.1f mm     %8.1f mm\n",
+                  "%.1f-%.1f m        %4d    |         %4d    %7.1f mm    %7.1f mm  %7.1f mm "
+                  "|      %4d      %7.1f mm  %7.1f mm\n",
                   b.from_m, b.to_m, b.targets, b.measured, b.median_depth_error_mm,
-                  b.median_centre_error_mm, b.p90_centre_error_mm);
+                  b.median_centre_error_mm, b.p90_centre_error_mm, b.lrf_measured,
+                  b.lrf_median_centre_error_mm, b.lrf_p90_centre_error_mm);
     s += line;
   }
+  const DepthBin& near = r.within_2m;
+  std::snprintf(line, sizeof line,
+                "within 2 m (%d targets): stereo median centre %.1f mm (%d measured), LRF %.1f mm "
+                "(%d measured)\n",
+                near.targets, near.median_centre_error_mm, near.measured,
+                near.lrf_median_centre_error_mm, near.lrf_measured);
+  s += line;
   return s;
 }
 

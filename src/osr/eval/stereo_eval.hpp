@@ -4,6 +4,7 @@
 // (held-out seeds), bad1/bad2 over non-occluded pixels with holes counted as bad; and the
 // target centre's error from its box against distance on simulated streets.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -35,20 +36,29 @@ struct TargetResult {
   bool standing = false;
   double distance_m = 0;  // horizontal distance of the true centre from Σr's origin
   bool measured = false;
-  double depth_error_mm = 0;   // |Z| error of the centre in Σcl
-  double centre_error_mm = 0;  // 3-D distance to the true centre
+  double depth_error_mm = 0;                                   // |Z| error of the centre in Σcl
+  double centre_error_mm = 0;                                  // 3-D distance to the true centre
+  Eigen::Vector3d centre_offset_mm = Eigen::Vector3d::Zero();  // Σr: measured − true
+  // The LRF on the same target: the tilt sweep of the same scene measured by PSF,
+  // segmentation and the bottle posture (osr eval scan's path), matched within 100 mm.
+  bool lrf_measured = false;
+  std::size_t lrf_points = 0;      // the object's points in the tilt scan
+  double lrf_centre_error_mm = 0;  // 3-D distance to the true centre
 };
 
 struct DepthBin {
   double from_m = 0, to_m = 0;
   int targets = 0, measured = 0;
   double median_depth_error_mm = 0, median_centre_error_mm = 0, p90_centre_error_mm = 0;
+  int lrf_measured = 0;
+  double lrf_median_centre_error_mm = 0, lrf_p90_centre_error_mm = 0;
 };
 
 struct StereoEvalResult {
   std::vector<PairResult> pairs;
   std::vector<TargetResult> targets;
   std::vector<DepthBin> depth_error;
+  DepthBin within_2m;  // 0.5–2 m: the goal's range
 };
 
 StereoEvalResult evaluate_stereo(const StereoEvalOptions& options);

@@ -24,6 +24,7 @@ osr_add_test(stereo_test
     scanline_dp_test.cpp
     scanline_reference.cpp
     stereo_bad_options_test.cpp
+    subpixel_test.cpp
     stereo_test_util.cpp
     target_position_test.cpp
   DEPS osr_stereo osr_sim osr_io)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "osr/core/error.hpp"
@@ -13,6 +14,7 @@ namespace osr::stereo {
 std::string SubpixelOptions::validate() const {
   if (radius < 0 || radius > 10) return "radius must be in [0, 10]";
   if (iterations < 1 || iterations > 10) return "iterations must be in [1, 10]";
+  if (max_window_range < 0) return "max_window_range must be >= 0";
   return "";
 }
 
@@ -27,6 +29,15 @@ cv::Mat refine_subpixel(const cv::Mat& disparity, const cv::Mat& left, const cv:
   disparity.convertTo(out, CV_32F);
   cv::Mat eg(h, w, CV_32F), gg(h, w, CV_32F);
   const cv::Size window(2 * options.radius + 1, 2 * options.radius + 1);
+  // The fit assumes one shift over its window; where the whole-pixel disparities inside it
+  // span more than max_window_range (a depth edge, or holes) the pixel keeps its whole pixel.
+  cv::Mat known_as_high = disparity.clone();
+  known_as_high.setTo(std::numeric_limits<std::int16_t>::max(), disparity == 0);
+  cv::Mat lowest, highest;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, window);
+  cv::erode(known_as_high, lowest, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::dilate(disparity, highest, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  const cv::Mat refinable = (highest - lowest) <= options.max_window_range;
   for (int it = 0; it < options.iterations; ++it) {
     detail::parallel_bands(h, threads, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
@@ -57,11 +68,12 @@ cv::Mat refine_subpixel(const cv::Mat& disparity, const cv::Mat& left, const cv:
     detail::parallel_bands(h, threads, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         auto* d = out.ptr<float>(y);
+        const auto* ok = refinable.ptr<std::uint8_t>(y);
         const auto* base = disparity.ptr<std::int16_t>(y);
         const auto* peg = eg.ptr<float>(y);
         const auto* pgg = gg.ptr<float>(y);
         for (int x = 0; x < w; ++x) {
-          if (!(d[x] > 0) || !(pgg[x] > 1e-3f)) continue;
+          if (!ok[x] || !(d[x] > 0) || !(pgg[x] > 1e-3f)) continue;
           // I_R(x − d − Δ) ≈ I_R(x − d) − Δ·g, so the least-squares Δ of e + Δ·g = 0 over the
           // window is −Σeg / Σgg.
           const float step = peg[x] / pgg[x];

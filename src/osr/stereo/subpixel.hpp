@@ -12,6 +12,9 @@ namespace osr::stereo {
 struct SubpixelOptions {
   int radius = 2;      // window (2r+1)² of the least-squares fit
   int iterations = 2;  // Gauss–Newton steps
+  // Only pixels whose window's whole-pixel disparities span at most this many pixels are
+  // refined (a slanted surface spans 1; a depth edge more, and there one shift fits neither).
+  int max_window_range = 1;
   std::string validate() const;
 };
 
