@@ -181,6 +181,7 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
         t.depth_error_mm = 1e3 * std::abs(m->centre_left_camera.z() - truth_cam.z());
         t.centre_offset_mm = 1e3 * (m->centre_robot - ob.centre_robot);
         t.centre_error_mm = t.centre_offset_mm.norm();
+        t.radius_mm = 1e3 * m->radius_m;
       }
       const BottleScore& by_lrf = lrf.bottles.at(static_cast<std::size_t>(ob.index));
       t.lrf_measured = by_lrf.detected;
@@ -244,6 +245,7 @@ nlohmann::json to_json(const StereoEvalResult& r) {
                                   ? nlohmann::json({t.centre_offset_mm.x(), t.centre_offset_mm.y(),
                                                     t.centre_offset_mm.z()})
                                   : nlohmann::json(nullptr)},
+         {"radius_mm", t.measured ? nlohmann::json(t.radius_mm) : nullptr},
          {"lrf",
           {{"measured", t.lrf_measured},
            {"points", t.lrf_points},

@@ -39,6 +39,7 @@ struct TargetResult {
   double depth_error_mm = 0;                                   // |Z| error of the centre in Σcl
   double centre_error_mm = 0;                                  // 3-D distance to the true centre
   Eigen::Vector3d centre_offset_mm = Eigen::Vector3d::Zero();  // Σr: measured − true
+  double radius_mm = 0;                                        // the measured radius
   // The LRF on the same target: the tilt sweep of the same scene measured by PSF,
   // segmentation and the bottle posture (osr eval scan's path), matched within 100 mm.
   bool lrf_measured = false;

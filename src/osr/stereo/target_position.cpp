@@ -57,6 +57,8 @@ std::string TargetOptions::validate() const {
   if (!(min_height_m >= 0)) return "min_height_m must be >= 0";
   if (!(cluster_depth_m > 0)) return "cluster_depth_m must be > 0";
   if (min_points < 3) return "min_points must be >= 3";
+  if (!(upright_depth_factor >= 0 && upright_depth_factor <= 1))
+    return "upright_depth_factor must be in [0, 1]";
   return "";
 }
 
@@ -132,14 +134,27 @@ std::optional<TargetMeasurement> measure_target(const cv::Mat& disparity,
     along.push_back((p - c).dot(axis));
     across.push_back((p - c).dot(side));
   }
-  c += axis * 0.5 * (quantile(along, 0.02) + quantile(along, 0.98));
-  c += side * 0.5 * (quantile(across, 0.02) + quantile(across, 0.98));
+  double low = quantile(along, 0.02), high = quantile(along, 0.98);
+  // A standing object's base lies on the floor, whose lowest millimetres were dropped above:
+  // its lower end is where the axis meets the fitted floor.
+  const Eigen::Vector3d axis_robot = robot_from_left_camera.linear() * axis;
+  const bool upright = std::abs(floor.normal.dot(axis_robot)) > 0.9;
+  if (fitted && upright) {
+    const double t = -floor.height(robot_from_left_camera * c) / floor.normal.dot(axis_robot);
+    if (std::abs(t - low) < std::abs(t - high)) {
+      low = std::min(low, t);
+    } else {
+      high = std::max(high, t);
+    }
+  }
+  const double side_mid = 0.5 * (quantile(across, 0.02) + quantile(across, 0.98));
+  c += axis * 0.5 * (low + high) + side * side_mid;
   m.surface_left_camera = c;
   if (options.cylinder_correction) {
     // 2 %–98 % of a uniform width is 0.96 of it.
     m.radius_m = 0.5 * (quantile(across, 0.98) - quantile(across, 0.02)) / 0.96;
-    Eigen::Vector3d back = elongated ? (sight - sight.dot(axis) * axis).normalized() : sight;
-    c += back * (std::numbers::pi / 4.0) * m.radius_m;
+    const Eigen::Vector3d back = elongated ? (sight - sight.dot(axis) * axis).normalized() : sight;
+    c += back * (upright ? options.upright_depth_factor : std::numbers::pi / 4.0) * m.radius_m;
   }
   m.centre_left_camera = c;
   m.centre_robot = robot_from_left_camera * c;

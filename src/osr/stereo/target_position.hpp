@@ -5,7 +5,8 @@
 // nearest dense depth cluster is kept — the object's pixels, not the box's median. Litter is
 // near-cylindrical and stereo sees only its front, so the centre is the visible surface's
 // centre pushed back along the line of sight by the mean depth of a cylinder's visible half,
-// π/4 of the radius, with the radius measured from the points' width across the axis.
+// π/4 of the radius (less for upright objects, see upright_depth_factor), with the radius
+// measured from the points' width across the axis. An upright object's base is on the floor.
 
 #include <Eigen/Core>
 #include <array>
@@ -24,6 +25,11 @@ struct TargetOptions {
   double cluster_depth_m = 0.15;  // kept points lie within this of the densest depth
   int min_points = 30;            // fewer object points: no measurement
   bool cylinder_correction = true;
+  // An upright object's push back, × r, in place of π/4: the scanline DP flattens its rows,
+  // which cross the curvature, toward the depth of its silhouette (the rows' strongest edges,
+  // at the axis' depth), so its visible surface is measured behind the cylinder's mean.
+  // Tuned on simulator seeds 10–49 (18 upright targets within 2 m: π/4 pushed 0.36·r too far).
+  double upright_depth_factor = 0.43;
   std::string validate() const;
 };
 

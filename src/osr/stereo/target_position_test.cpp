@@ -18,14 +18,14 @@
 namespace osr::stereo {
 namespace {
 
-// A street with one lying bottle `near`–`far` m ahead and nothing else loose.
-sim::Scene one_bottle(std::uint64_t seed, double near, double far) {
+// A street with one bottle `near`–`far` m ahead (lying unless `standing`), nothing else loose.
+sim::Scene one_bottle(std::uint64_t seed, double near, double far, bool standing = false) {
   sim::SceneOptions o;
   o.bottles = 1;
   o.cans = 0;
   o.pedestrians = 0;
   o.clutter = 0;
-  o.standing_fraction = 0;
+  o.standing_fraction = standing ? 1 : 0;
   o.litter_near_m = near;
   o.litter_far_m = far;
   o.litter_half_angle = 0.25;
@@ -64,6 +64,39 @@ TEST(TargetPositionTest, BottleCentreWithinTenMillimetresFromHalfAMetreToTwo) {
                 t.head<2>().norm(), 1e3 * error, m->object_points, 1e3 * m->radius_m);
     EXPECT_LT(error, 0.010) << "seed " << c.seed;
   }
+}
+
+TEST(TargetPositionTest, UprightBottleIsPushedBackLessThanALyingOne) {
+  const geometry::HeadGeometry head = io::default_head_geometry();
+  const geometry::MotorAngles angles = geometry::kStandardHeadAngles;
+  const Rectifier rectifier(head.stereo_rig());
+  const std::uint64_t seed = 7;  // a tuning seed
+  const sim::Scene scene = one_bottle(seed, 1.1, 1.4, true);
+  const sim::StereoImages images = sim::render_stereo(scene, head, geometry::Transform::Identity(),
+                                                      angles, sim::CameraOptions{}, seed);
+  const sim::SceneTruth truth =
+      sim::compute_truth(scene, head, angles, geometry::Transform::Identity(), images);
+  ASSERT_EQ(truth.objects.size(), 1u);
+  ASSERT_TRUE(truth.objects[0].standing && truth.objects[0].box_left.has_value());
+  const RectifiedPair pair = rectifier.rectify(images.left.bgr, images.right.bgr);
+  MatcherOptions o;
+  o.max_disparity = 63;
+  const cv::Mat disparity = match_stereo(pair.left, pair.right, o);
+  const Eigen::Vector3d& t = truth.objects[0].centre_robot;
+  auto error = [&](const TargetOptions& to) {
+    const auto m =
+        measure_target(disparity, rectifier.geometry(), head.robot_from_left_camera(angles),
+                       *truth.objects[0].box_left, to);
+    EXPECT_TRUE(m.has_value());
+    return m ? (m->centre_robot - t).norm() : 1.0;
+  };
+  const double tuned = error({});
+  const double pi_over_four = error({.upright_depth_factor = 0.785398});
+  std::printf("upright bottle at %.2f m: centre error %.1f mm (π/4: %.1f mm)\n", t.head<2>().norm(),
+              1e3 * tuned, 1e3 * pi_over_four);
+  // Not within 10 mm (22.5 mm here; the upright targets' median within 2 m is in
+  // docs/stereo.md), but nearer than with the lying objects' π/4.
+  EXPECT_LT(tuned, pi_over_four);
 }
 
 }  // namespace
