@@ -30,6 +30,7 @@ osr_add_test(eval_test
     scan_bench_test.cpp
     scan_eval_test.cpp
     scan_evaluation_test.cpp
+    stereo_eval_test.cpp
   DEPS osr_eval)
 
 # The track loop's detector adapter, its JSON, and the tracking evaluation (issue 12).

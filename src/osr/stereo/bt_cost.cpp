@@ -42,6 +42,24 @@ OSR_STEREO_VECTOR_CLONES void row_costs(
   }
 }
 
+// out[i] = in[i] (8 → 16 bits).
+OSR_STEREO_VECTOR_CLONES void widen_costs(const std::uint8_t* __restrict in, std::size_t n,
+                                          std::uint16_t* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = in[i];
+}
+
+// out[i] += in[i].
+OSR_STEREO_VECTOR_CLONES void add_costs(const std::uint8_t* __restrict in, std::size_t n,
+                                        std::uint16_t* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint16_t>(out[i] + in[i]);
+}
+
+// out[i] += in[i], both 16 bits.
+OSR_STEREO_VECTOR_CLONES void add_sums(const std::uint16_t* __restrict in, std::size_t n,
+                                       std::uint16_t* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint16_t>(out[i] + in[i]);
+}
+
 }  // namespace
 
 std::string CostOptions::validate() const {
@@ -97,7 +115,7 @@ CostRowStream::CostRowStream(const cv::Mat& left, const cv::Mat& right, const Co
       lo_r_(left.cols),
       hi_r_(left.cols),
       right_rev_(left.cols),
-      column_sum_(static_cast<std::size_t>(left.cols) * d1_),
+      column_sum_(static_cast<std::size_t>(left.cols + 2 * options.radius) * d1_),
       out_(static_cast<std::size_t>(left.cols) * d1_) {}
 
 const std::uint8_t* CostRowStream::raw_row(int y) {
@@ -112,25 +130,22 @@ const std::uint8_t* CostRowStream::raw_row(int y) {
 }
 
 const std::uint16_t* CostRowStream::row(int y) {
-  const std::size_t n = column_sum_.size();
-  // Vertical sum of 2r+1 rows (clamped at the borders), then horizontal.
-  std::fill(column_sum_.begin(), column_sum_.end(), 0);
-  for (int k = -r_; k <= r_; ++k) {
-    const std::uint8_t* src = raw_row(std::clamp(y + k, 0, h_ - 1));
-    for (std::size_t i = 0; i < n; ++i)
-      column_sum_[i] = static_cast<std::uint16_t>(column_sum_[i] + src[i]);
+  // Vertical sum of 2r+1 raw rows (clamped at the borders) into the middle of a buffer with r
+  // replicated columns each side, then the horizontal sum as 2r+1 whole-row shifted adds: long
+  // loops without clamps, which the compiler vectorises.
+  const std::size_t n = static_cast<std::size_t>(w_) * d1_, step = d1_;
+  std::uint16_t* sum = column_sum_.data() + r_ * step;
+  widen_costs(raw_row(std::clamp(y - r_, 0, h_ - 1)), n, sum);
+  for (int k = -r_ + 1; k <= r_; ++k) add_costs(raw_row(std::clamp(y + k, 0, h_ - 1)), n, sum);
+  if (r_ == 0) return sum;
+  for (int j = 1; j <= r_; ++j) {
+    std::copy(sum, sum + step, sum - j * step);
+    std::copy(sum + n - step, sum + n, sum + n + (j - 1) * step);
   }
-  if (r_ == 0) return column_sum_.data();
-  for (int x = 0; x < w_; ++x) {
-    std::uint16_t* o = out_.data() + static_cast<std::size_t>(x) * d1_;
-    std::fill(o, o + d1_, 0);
-    for (int j = -r_; j <= r_; ++j) {
-      const std::uint16_t* s =
-          column_sum_.data() + static_cast<std::size_t>(std::clamp(x + j, 0, w_ - 1)) * d1_;
-      for (int d = 0; d < d1_; ++d) o[d] = static_cast<std::uint16_t>(o[d] + s[d]);
-    }
-  }
-  return out_.data();
+  std::uint16_t* out = out_.data();
+  std::copy(column_sum_.data(), column_sum_.data() + n, out);
+  for (int j = 1; j <= 2 * r_; ++j) add_sums(column_sum_.data() + j * step, n, out);
+  return out;
 }
 
 CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostOptions& options) {

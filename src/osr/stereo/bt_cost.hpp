@@ -66,7 +66,8 @@ class CostRowStream {
   std::vector<std::uint8_t> raw_;  // 2r+1 slots of w·d1
   std::vector<int> slot_row_;      // which image row each slot holds (−1: none)
   std::vector<std::uint8_t> lo_l_, hi_l_, lo_r_, hi_r_, right_rev_;  // right ones reversed
-  std::vector<std::uint16_t> column_sum_, out_;
+  std::vector<std::uint16_t> column_sum_;  // (w + 2r)·d1: r replicated columns each side
+  std::vector<std::uint16_t> out_;
 };
 
 // The volume of a rectified CV_8UC1 pair of equal size. Throws osr::InvalidOptions on bad
