@@ -72,11 +72,18 @@ bins:                              # release points over the bins on the robot's
   other: [-0.05, 0.30, 0.45]
 
 safety:
-  distance_m: 0.8                  # anything nearer the scanner stops drive and arms
+  distance_m: 0.8                  # anything nearer a scanner stops drive and arms
   scanner_height_m: 0.30
-  scanner_position: [0.30, 0.0]    # Σr
+  scanner_position: [0.30, 0.0]    # Σr, the front scanner, its field centred on +x
   scanner_fov_deg: 270
   scanner_beams: 541
   scanner_max_range_m: 4.0
+  # The rear scanner (same field, facing -x): with it the two see all round the body, so a
+  # person coming from behind stops the robot too. Leave it out for the front scanner only.
+  rear_scanner_position: [-0.35, 0.0]
+  # The safety controller halts every motion (base, arms, hands) within this time of a scanner
+  # seeing anything within distance_m, and resumes when clear; 0 or left out: only the
+  # pipeline's own stops before each motion.
+  stop_response_s: 0.05
 
 grip_force_threshold_n: 2.0        # strain gauge above this: something is held

@@ -31,14 +31,18 @@ void run(const BenchPipelineOptions& o) {
   eval::PickSceneResult r;
   report.time_case("street_" + std::to_string(o.seed),
                    [&] { r = eval::run_pick_scene(o.seed, model.model, po); });
-  double worst = 0;
+  double worst = 0, worst_compute = 0;
   for (const auto& [state, t] : r.run.timing) {
     const std::string name = pipeline::to_string(state);
     report.add_figure(name + "_wall_s", t.wall_s);
     report.add_figure(name + "_sim_s", t.sim_s);
+    report.add_figure(name + "_sensor_wall_s", t.sensor_wall_s);
     if (t.sim_s > 0) {
       report.add_figure(name + "_wall_per_sim", t.wall_s / t.sim_s);
+      // Without the simulated head's rendering and ray casting: the pipeline's own work.
+      report.add_figure(name + "_compute_per_sim", (t.wall_s - t.sensor_wall_s) / t.sim_s);
       worst = std::max(worst, t.wall_s / t.sim_s);
+      worst_compute = std::max(worst_compute, (t.wall_s - t.sensor_wall_s) / t.sim_s);
     }
   }
   const int cycles = std::max(1, r.summary.collected);
@@ -47,6 +51,7 @@ void run(const BenchPipelineOptions& o) {
   report.add_figure("sim_s_per_pick_cycle", r.run.sim_s / cycles);
   report.add_figure("wall_per_sim_whole_run", r.run.sim_s > 0 ? r.run.wall_s / r.run.sim_s : 0);
   report.add_figure("worst_stage_wall_per_sim", worst);
+  report.add_figure("worst_stage_compute_per_sim", worst_compute);
   report.add_figure("tracking_frames", r.run.tracking_frames);
   report.add_figure("tracking_frames_per_s_wall",
                     r.run.tracking_wall_s > 0 ? r.run.tracking_frames / r.run.tracking_wall_s : 0);

@@ -101,8 +101,10 @@ class DemoRecorder {
         (object ? in.object_points : in.scan_points).push_back(p.head<2>());
       }
     if (v.safety) {
-      const Eigen::Vector2d at = config_.safety_scanner.position_in_robot;
       for (std::size_t i = 0; i < v.safety->range_m.size(); ++i) {
+        const Eigen::Vector2d at = i < v.safety->origin_in_robot.size()
+                                       ? v.safety->origin_in_robot[i]
+                                       : config_.safety_scanner.position_in_robot;
         const double r = v.safety->range_m[i], b = v.safety->bearing_rad[i];
         if (std::isfinite(r))
           in.safety_points.emplace_back(at.x() + r * std::cos(b), at.y() + r * std::sin(b));
@@ -156,9 +158,10 @@ void print_table(const eval::PickSceneResult& r) {
   const eval::PickSummary& s = r.summary;
   std::printf(
       "\ncollected %d of %d (%.0f %%), grasp success %.2f (%d of %d), mis-sorted %d, "
-      "safety stops %d, pedestrian contacts %d\n",
+      "safety stops %d (%d protective), pedestrian contacts %d (%d while moving)\n",
       s.collected, s.present, 100.0 * s.collected_ratio, s.grasp_success_rate, s.grasps_held,
-      s.grasp_attempts, s.mis_sorted, s.safety_stops, s.pedestrian_contacts);
+      s.grasp_attempts, s.mis_sorted, s.safety_stops, s.protective_stops, s.pedestrian_contacts,
+      s.contacts_while_moving);
   std::printf("%.1f s simulated (%.1f s per item collected), %.1f s wall, %d frames%s\n",
               s.sim_seconds, s.mean_seconds_per_item, s.wall_seconds, r.run.frames,
               r.run.time_limit ? "; stopped at the time limit" : "");

@@ -26,7 +26,9 @@ void print_pick(const eval::PickEvalReport& r) {
               s.collected_ratio);
   std::printf("  grasp_success_rate %.3f (%d held of %d grasps), mis_sorted %d\n",
               s.grasp_success_rate, s.grasps_held, s.grasp_attempts, s.mis_sorted);
-  std::printf("  safety_stops %d, pedestrian_contacts %d\n", s.safety_stops, s.pedestrian_contacts);
+  std::printf(
+      "  safety_stops %d, protective_stops %d, pedestrian_contacts %d (%d while the robot moved)\n",
+      s.safety_stops, s.protective_stops, s.pedestrian_contacts, s.contacts_while_moving);
   std::printf("  mean_seconds_per_item %.1f s simulated (%.0f s simulated, %.0f s wall in all)\n",
               s.mean_seconds_per_item, s.sim_seconds, s.wall_seconds);
   std::printf(

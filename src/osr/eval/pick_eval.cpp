@@ -37,7 +37,7 @@ Eigen::Vector3d world_from_robot(const robot::Pose2d& pose, const Eigen::Vector3
   return {pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y(), p.z()};
 }
 
-PickSummary summarise(const PickSceneResult& r, int contacts) {
+PickSummary summarise(const PickSceneResult& r, const sim::SimulatedRobot& body) {
   PickSummary s;
   s.scenes = 1;
   s.present = static_cast<int>(r.items.size());
@@ -65,7 +65,11 @@ PickSummary summarise(const PickSceneResult& r, int contacts) {
   s.mean_position_error_m = s.measured ? pos_sum / s.measured : 0.0;
   s.mean_yaw_error_deg = yaws ? yaw_sum / yaws : 0.0;
   s.safety_stops = r.run.safety_stops;
-  s.pedestrian_contacts = contacts;
+  for (const sim::PedestrianContact& c : body.pedestrian_contacts()) {
+    ++s.pedestrian_contacts;
+    s.contacts_while_moving += c.robot_moving;
+  }
+  s.protective_stops = body.protective_stops();
   s.sim_seconds = r.run.sim_s;
   s.wall_seconds = r.run.wall_s;
   s.collected_ratio = s.present ? static_cast<double>(s.collected) / s.present : 1.0;
@@ -192,7 +196,8 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
   }
   for (PickItem& it : r.items)
     if (!it.collected && it.target < 0) it.failure = "not_detected";
-  r.summary = summarise(r, static_cast<int>(body.pedestrian_contacts().size()));
+  r.summary = summarise(r, body);
+  r.contacts = body.pedestrian_contacts();
   return r;
 }
 
@@ -216,6 +221,8 @@ void accumulate(PickSummary& t, const PickSummary& s) {
   t.mis_sorted += s.mis_sorted;
   t.safety_stops += s.safety_stops;
   t.pedestrian_contacts += s.pedestrian_contacts;
+  t.contacts_while_moving += s.contacts_while_moving;
+  t.protective_stops += s.protective_stops;
   t.sim_seconds += s.sim_seconds;
   t.wall_seconds += s.wall_seconds;
   for (const auto& [cause, n] : s.failures) t.failures[cause] += n;
@@ -255,6 +262,8 @@ nlohmann::json to_json(const PickSummary& s) {
           {"mis_sorted", s.mis_sorted},
           {"safety_stops", s.safety_stops},
           {"pedestrian_contacts", s.pedestrian_contacts},
+          {"contacts_while_moving", s.contacts_while_moving},
+          {"protective_stops", s.protective_stops},
           {"mean_seconds_per_item", s.mean_seconds_per_item},
           {"sim_seconds", s.sim_seconds},
           {"wall_seconds", s.wall_seconds},
@@ -321,7 +330,15 @@ nlohmann::json to_json(const PickSceneResult& r) {
         {"runs", t.runs},
         {"wall_s", t.wall_s},
         {"sim_s", t.sim_s},
+        {"sensor_wall_s", t.sensor_wall_s},
         {"wall_per_sim", t.sim_s > 0 ? nlohmann::json(t.wall_s / t.sim_s) : nlohmann::json()}};
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const sim::PedestrianContact& c : r.contacts)
+    contacts.push_back({{"pedestrian", c.pedestrian},
+                        {"t_s", c.time_s},
+                        {"distance_m", c.distance_m},
+                        {"robot_moving", c.robot_moving}});
+  j["contacts"] = contacts;
   j["targets"] = items;
   j["stages"] = stages;
   j["frames"] = r.run.frames;

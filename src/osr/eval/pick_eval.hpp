@@ -12,6 +12,7 @@
 
 #include "osr/pipeline/pipeline.hpp"
 #include "osr/pipeline/robot_methods.hpp"
+#include "osr/sim/simulated_robot.hpp"
 #include "osr/vision/litter_cascade.hpp"
 
 namespace osr::eval {
@@ -56,7 +57,10 @@ struct PickSummary {
   double collected_ratio = 0.0;
   int grasp_attempts = 0, grasps_held = 0;
   double grasp_success_rate = 0.0;
-  int mis_sorted = 0, safety_stops = 0, pedestrian_contacts = 0;
+  int mis_sorted = 0, safety_stops = 0;
+  // Every time a pedestrian's body touched the robot's footprint (sim::SimulatedRobot), of
+  // which while the robot moved; motions the safety controller halted.
+  int pedestrian_contacts = 0, contacts_while_moving = 0, protective_stops = 0;
   double sim_seconds = 0.0, wall_seconds = 0.0;
   double mean_seconds_per_item = 0.0;  // simulated
   int measured = 0;
@@ -70,6 +74,7 @@ struct PickSceneResult {
   pipeline::PipelineRun run;
   std::vector<PickItem> items;
   PickSummary summary;
+  std::vector<sim::PedestrianContact> contacts;  // the truth: who touched the robot, when
 };
 
 // Views of a scene's run while it goes (the demo's monitor and clouds).

@@ -105,13 +105,18 @@ robot::RobotConfig parse_robot_config(const std::string& yaml_text, const std::s
   c.other_bin_in_robot = bins.vector3("other");
   const YamlNode safety = root.child("safety");
   safety.only_keys({"distance_m", "scanner_height_m", "scanner_position", "scanner_fov_deg",
-                    "scanner_beams", "scanner_max_range_m"});
+                    "scanner_beams", "scanner_max_range_m", "rear_scanner_position",
+                    "stop_response_s"});
   c.safety_distance_m = safety.positive("distance_m");
   c.safety_scanner_height_m = safety.positive("scanner_height_m");
   c.safety_scanner.position_in_robot = vector2(safety, "scanner_position");
   c.safety_scanner.fov_rad = safety.positive("scanner_fov_deg") * kDeg;
   c.safety_scanner.beams = static_cast<int>(safety.integer_in("scanner_beams", 2, kMaxBeams));
   c.safety_scanner.max_range_m = safety.positive("scanner_max_range_m");
+  c.safety_scanner.rear_position_in_robot.reset();
+  if (safety.has("rear_scanner_position"))
+    c.safety_scanner.rear_position_in_robot = vector2(safety, "rear_scanner_position");
+  c.safety_stop_response_s = safety.number_or("stop_response_s", 0.0);
   c.grip_force_threshold_n = root.positive("grip_force_threshold_n");
   if (const std::string why = c.validate(); !why.empty()) root.fail("", why);
   return c;

@@ -75,7 +75,15 @@ struct Pipeline::Impl {
   // SEARCH
   std::size_t view = 0;
   int drives = 0;
-  std::vector<Eigen::Vector2d> ignored;  // odometry frame
+  // Targets dealt with: where (odometry frame), whether collected, when it ended, how often
+  // it was pursued.
+  struct DealtWith {
+    Eigen::Vector2d at;
+    bool collected = false;
+    double ended_s = 0.0;
+    int pursuits = 1;
+  };
+  std::vector<DealtWith> dealt_with;
   // CONFIRM / TRACK
   std::unique_ptr<vision::TrackLoop> loop;
   int confirm_frames = 0;
@@ -135,9 +143,26 @@ struct Pipeline::Impl {
     return true;
   }
 
+  // A target that ended: a place not to pursue again (or not before revisit_after_s).
+  void remember(const TargetRecord& t) {
+    for (DealtWith& d : dealt_with)
+      if ((d.at - t.centre_odom).norm() < o.ignore_radius_m) {
+        d = {t.centre_odom, d.collected || t.collected, now_s(), d.pursuits + 1};
+        return;
+      }
+    dealt_with.push_back({t.centre_odom, t.collected, now_s(), 1});
+  }
+
   // --- frames and detections -----------------------------------------------------------
+  double sensor_wall_s = 0.0;  // in the head's grabs and scans so far
+  double since(WallClock::time_point t0) const {
+    return std::chrono::duration<double>(WallClock::now() - t0).count();
+  }
+
   cv::Mat grab() {
+    const auto t0 = WallClock::now();
     head::StereoFrame f = head.grab_stereo();
+    sensor_wall_s += since(t0);
     ++run.frames;
     left = f.left;
     return f.left;
@@ -157,8 +182,10 @@ struct Pipeline::Impl {
       const auto g = ground_odom(b);
       if (!g) continue;
       if (robot_from_odom(pose, *g).norm() > o.max_target_range_m) continue;
-      const bool seen = std::any_of(ignored.begin(), ignored.end(), [&](const Eigen::Vector2d& q) {
-        return (q - *g).norm() < o.ignore_radius_m;
+      const double now = now_s();
+      const bool seen = std::any_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
+        if ((d.at - *g).norm() >= o.ignore_radius_m) return false;
+        return d.collected || d.pursuits > o.max_revisits || now - d.ended_s < o.revisit_after_s;
       });
       if (!seen) keep.push_back(b);
     }
@@ -283,7 +310,9 @@ struct Pipeline::Impl {
     start.beta = sweep.beta_start;
     start.gamma = 0.0;
     head.move_to(start);
+    const auto t0 = WallClock::now();
     const lrf::RawTiltScan raw = head::tilt_scan(head, sweep);
+    sensor_wall_s += since(t0);
     grid = lrf::assemble_tilt_scan(raw, head.geometry().kinematics, head.urg());
     labels.clear();
     return timed_out() ? Outcome::kTimeout : Outcome::kScanned;
@@ -433,9 +462,11 @@ struct Pipeline::Impl {
     const State s = state;
     const auto t_wall = WallClock::now();
     const double t_sim = now_s();
+    const double sensor0 = sensor_wall_s;
     const Outcome out = work();
     StageTiming& timing = run.timing[s];
-    timing.wall_s += std::chrono::duration<double>(WallClock::now() - t_wall).count();
+    timing.wall_s += since(t_wall);
+    timing.sensor_wall_s += sensor_wall_s - sensor0;
     timing.sim_s += now_s() - t_sim;
     ++timing.runs;
     const Decision d = decide(s, out, attempts, o.retries);
@@ -447,7 +478,7 @@ struct Pipeline::Impl {
       t->cause = d.gave_up;
       t->rescans = attempts.rescans;
       t->ended_s = now_s();
-      ignored.push_back(t->centre_odom);
+      remember(*t);
     }
     notify(s, out);
     if (target_ends) {
@@ -504,6 +535,8 @@ std::string PipelineOptions::validate() const {
   if (search_pans.empty() || search_tilts.empty())
     return "search_pans and search_tilts must not be empty";
   if (search_drives < 0) return "search_drives must be >= 0";
+  if (max_revisits < 0 || !(revisit_after_s >= 0))
+    return "max_revisits and revisit_after_s must be >= 0";
   if (confirm_max_frames < 1) return "confirm_max_frames must be >= 1";
   if (max_centring_moves < 0) return "max_centring_moves must be >= 0";
   if (scan_lines < 2) return "scan_lines must be >= 2";

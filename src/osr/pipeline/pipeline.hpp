@@ -83,6 +83,9 @@ struct TargetRecord {
 
 struct StageTiming {
   double wall_s = 0.0, sim_s = 0.0;
+  // Of wall_s, the time inside the head's frame grabs and scans: on a simulated head the
+  // rendering and ray casting of the world, not the pipeline's own computation.
+  double sensor_wall_s = 0.0;
   int runs = 0;
 };
 

@@ -29,8 +29,11 @@ struct PipelineOptions {
   int search_drives = 1;
   double search_drive_m = 0.8;
   // Detections whose ground point lies this close to a target already collected or given up
-  // are not that target again (m, odometry frame).
+  // are not that target again (m, odometry frame) — except that a target given up is looked
+  // at again once revisit_after_s have passed, at most max_revisits times.
   double ignore_radius_m = 0.30;
+  double revisit_after_s = 30.0;
+  int max_revisits = 1;
   double max_target_range_m = 3.2;  // m: detections farther away are not pursued
   // CONFIRM / TRACK (the vision loop's confirmation and CAMSHIFT).
   vision::TrackLoopOptions track;
@@ -56,9 +59,10 @@ struct PipelineOptions {
   double leg_stop_m = 0.8;
   // SAFETY: a motion takes time, so nothing starts while someone is within
   // RobotConfig::safety_distance_m + safety_margin_m; once stopped, the robot waits in steps of
-  // safety_wait_s until nobody is within that + resume_margin_m for resume_hold_s (the
-  // scanner does not see behind the robot, where a person who walked past still is), at
-  // most max_safety_wait_s, then the state times out.
+  // safety_wait_s until nobody is within that + resume_margin_m for resume_hold_s (a person
+  // who just walked past may still be near), at most max_safety_wait_s, then the state times
+  // out. The body's own safety controller (RobotConfig::safety_stop_response_s) halts a
+  // motion already under way.
   double safety_margin_m = 0.3;
   double resume_margin_m = 0.3;
   double resume_hold_s = 1.0;

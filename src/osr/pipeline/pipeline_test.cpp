@@ -20,6 +20,7 @@ struct Rig {
   std::optional<cv::Rect2d> phantom;  // the detector reports this box instead
   int grasp_calls = 0;
   double yaw_error_first_attempt = 0.0;  // added to the measured yaw on the first grasp
+  bool yaw_error_always = false;         // … and on every later one
 
   explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
 
@@ -55,7 +56,7 @@ struct Rig {
     m.grasp = [this](robot::RobotBody& b, const cloud::BottlePosture& measured,
                      const SafetyGate& gate) {
       cloud::BottlePosture p = measured;
-      if (grasp_calls++ == 0) p.yaw += yaw_error_first_attempt;
+      if (grasp_calls++ == 0 || yaw_error_always) p.yaw += yaw_error_first_attempt;
       for (int i = 0; i < 3; ++i) {
         if (!gate()) return GraspResult{};
         b.move_arm(robot::Side::kRight, {0.1 * i, 0, 0, 0, 0});
@@ -138,6 +139,35 @@ TEST(Pipeline, GraspThatNeverHoldsGivesUpAfterTheBound) {
   ASSERT_EQ(r.targets.size(), 1u);
   EXPECT_FALSE(r.targets[0].collected);
   EXPECT_EQ(r.targets[0].cause, FailureCause::kGraspMissed);
+}
+
+TEST(Pipeline, GivenUpTargetIsLookedAtAgainLater) {
+  Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
+  rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;
+  PipelineOptions o;
+  o.retries.max_grasp_attempts = 1;
+  o.revisit_after_s = 0.0;
+  const PipelineRun r = rig.run(o);
+  ASSERT_EQ(r.targets.size(), 2u);
+  EXPECT_EQ(r.targets[0].cause, FailureCause::kGraspMissed);
+  EXPECT_TRUE(r.targets[1].collected);  // the second look, with the right yaw
+  ASSERT_EQ(rig.body.binned.size(), 1u);
+}
+
+TEST(Pipeline, RevisitsOfAGivenUpTargetAreBounded) {
+  for (int revisits : {0, 2}) {
+    Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
+    rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;
+    rig.yaw_error_always = true;
+    PipelineOptions o;
+    o.retries.max_grasp_attempts = 1;
+    o.revisit_after_s = 0.0;
+    o.max_revisits = revisits;
+    const PipelineRun r = rig.run(o);
+    EXPECT_EQ(r.targets.size(), 1u + revisits);
+    for (const TargetRecord& t : r.targets) EXPECT_FALSE(t.collected);
+    EXPECT_EQ(r.events.back().to, State::kDone);
+  }
 }
 
 TEST(Pipeline, SteelCanGoesToTheCanBin) {
@@ -351,6 +381,8 @@ TEST(PipelineOnSimulatedRobot, PedestrianSteppingInStopsTheArm) {
     walker.y_min = -100;
     walker.y_max = 100;
     walker.y0 = pose.y - 1.0 - walker.speed * v.time_s;  // 1 m to the side now, walking in
+    walker.walked = walker.anchor_s = walker.sidestep = 0.0;  // a fresh walk from here
+    walker.pace = 1.0;
     rig.head.scene().set_time(v.time_s);
   });
   const PipelineRun r = p.run();

@@ -9,11 +9,13 @@
 
 namespace osr::robot {
 
-// One sweep of the safety scanner, in Σr on its horizontal plane (RobotConfig's height):
-// bearing and range of each beam from the scanner, NaN where nothing returned.
+// One sweep of the safety scanners, in Σr on their horizontal plane (RobotConfig's height):
+// bearing (Σr) and range of each beam from its scanner, NaN where nothing returned.
 struct SafetyScan {
   std::vector<double> bearing_rad;
   std::vector<double> range_m;
+  // Each beam's scanner position, Σr; empty: every beam from the front scanner.
+  std::vector<Eigen::Vector2d> origin_in_robot;
 };
 
 // The strain gauge confirms a grasp above RobotConfig::grip_force_threshold_n.

@@ -99,6 +99,8 @@ std::string SafetyScannerConfig::validate() const {
     return "safety_scanner: fov must be in (0, 360] deg";
   if (beams < 2 || beams > 100000) return "safety_scanner: beams must be in 2 … 100000";
   if (!positive(max_range_m)) return "safety_scanner: max_range_m must be > 0";
+  if (rear_position_in_robot && !rear_position_in_robot->allFinite())
+    return "safety_scanner: rear position must be finite";
   return {};
 }
 
@@ -112,6 +114,8 @@ std::string RobotConfig::validate() const {
   if (!positive(safety_distance_m) || safety_distance_m < base.footprint_radius_m)
     return "safety_distance_m must be >= base.footprint_radius_m";
   if (!positive(safety_scanner_height_m)) return "safety_scanner_height_m must be > 0";
+  if (!(safety_stop_response_s >= 0 && safety_stop_response_s <= 0.5))
+    return "safety_stop_response_s must be in [0, 0.5] s";
   if (!positive(grip_force_threshold_n)) return "grip_force_threshold_n must be > 0";
   for (double v : {body.height_m, body.width_m, body.depth_m, body.weight_kg})
     if (!positive(v)) return "body: every dimension must be > 0";

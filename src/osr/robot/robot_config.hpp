@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 
 #include "osr/geometry/pinhole_camera.hpp"
@@ -57,12 +58,15 @@ struct BaseConfig {
   std::string validate() const;
 };
 
-// The low laser scanner that watches for people (a second URG-class sensor), at the front.
+// The low laser scanners that watch for people (URG-class sensors): one at the front and,
+// when set, one at the back facing −x with the same field, so that together they see all
+// round the body.
 struct SafetyScannerConfig {
   Eigen::Vector2d position_in_robot{0.30, 0.0};  // m, Σr, on the plane safety_scanner_height_m
   double fov_rad = 270.0 * 3.14159265358979323846 / 180.0;  // centred on +x
   int beams = 541;                                          // 0.5° apart
   double max_range_m = 4.0;
+  std::optional<Eigen::Vector2d> rear_position_in_robot = Eigen::Vector2d(-0.35, 0.0);  // Σr
   std::string validate() const;
 };
 
@@ -83,6 +87,10 @@ struct RobotConfig {
   double safety_distance_m = 0.8;  // people closer than this (to the scanner) stop drive and arms
   double safety_scanner_height_m = 0.30;
   SafetyScannerConfig safety_scanner;
+  // The safety controller: while a scanner sees anything within safety_distance_m, every
+  // motion of base, arms and hands halts within this response time (checked this often) and
+  // goes on when clear; 0: only the pipeline's own stops (pipeline_options.hpp).
+  double safety_stop_response_s = 0.05;
   double grip_force_threshold_n = 2.0;  // strain gauge above this: something is held
 
   const ArmConfig& arm(Side side) const { return side == Side::kRight ? right_arm : left_arm; }

@@ -4,6 +4,7 @@ osr_add_library(sim
     detail/appearance.cpp
     litter_catalog.cpp
     lrf_simulator.cpp
+    pedestrian_avoidance.cpp
     ray_cast.cpp
     scene.cpp
     sequence.cpp

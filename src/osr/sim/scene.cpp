@@ -7,6 +7,7 @@
 
 #include "osr/core/error.hpp"
 #include "osr/core/point_grid.hpp"
+#include "osr/sim/pedestrian_avoidance.hpp"
 
 namespace osr::sim {
 namespace {
@@ -333,7 +334,7 @@ Eigen::Vector3d LitterObject::centre_world() const {
 
 Eigen::Vector2d Pedestrian::position(double t_s, int* direction) const {
   const double span = y_max - y_min;
-  const double s = (y0 - y_min) + speed * t_s;
+  const double s = (y0 - y_min) + walked + pace * speed * (t_s - anchor_s);
   double m = std::fmod(s, 2 * span);
   if (m < 0) m += 2 * span;
   const int sign = speed >= 0 ? 1 : -1;
@@ -347,7 +348,7 @@ Eigen::Vector2d Pedestrian::position(double t_s, int* direction) const {
     dir = -sign;
   }
   if (direction) *direction = dir;
-  return {x, y};
+  return {x + sidestep, y};
 }
 
 std::string SceneOptions::validate() const {
@@ -365,6 +366,7 @@ std::string SceneOptions::validate() const {
 }
 
 void Scene::set_time(double t_s) {
+  if (obstacle) walk_around_obstacle(*this, t_s);
   time_s = t_s;
   for (std::size_t p = 0; p < pedestrians.size(); ++p)
     pose_pedestrian(pedestrians[p], t_s, &primitives[first_dynamic + p * kPedestrianParts]);

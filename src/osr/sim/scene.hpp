@@ -85,8 +85,29 @@ struct Pedestrian {
   double y_min = -2.0, y_max = 2.5;  // m, the path's ends (turns back there)
   double height = 1.70;              // m
   Eigen::Vector3f shirt{0.3f, 0.3f, 0.5f}, trousers{0.1f, 0.1f, 0.15f}, skin{0.55f, 0.4f, 0.3f};
+  // How the walk deviates from the plain to-and-fro when the scene has an obstacle
+  // (pedestrian_avoidance.hpp): from anchor_s on the walker goes at pace × speed, `walked`
+  // metres (signed like speed) past the plain walk's start, `sidestep` m off the path along x.
+  double anchor_s = 0.0, walked = 0.0, pace = 1.0, sidestep = 0.0;
   // Position (x, y) at time t and the walking direction (+1 or −1 along y).
   Eigen::Vector2d position(double t_s, int* direction = nullptr) const;
+};
+
+// Something on the street the pedestrians walk around as people do (the robot's body): a
+// circle in Σw. `moving` tells the contact record whether it was moving at the time.
+struct Obstacle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.45;  // m
+  bool moving = false;
+  bool avoided = true;  // false: the pedestrians walk their plain paths (contacts still recorded)
+};
+
+// A pedestrian's body touching the obstacle (the moment it began).
+struct ObstacleContact {
+  int pedestrian = -1;
+  double time_s = 0.0;
+  double distance_m = 0.0;  // between the pedestrian's centre and the obstacle's
+  bool obstacle_moving = false;
 };
 
 struct SceneOptions {
@@ -123,6 +144,12 @@ struct Scene {
   static constexpr int kNoiseSize = 256;
   double wall_left_y = 2.8;    // m, copied from the options (shop fronts)
   double kerb_right_y = -1.9;  // m, copied from the options (road beyond it)
+  // Unset: the pedestrians walk their plain paths (a pure function of time). Set: set_time
+  // walks them forward in steps of pedestrian_avoidance.hpp, around it, and records contacts.
+  std::optional<Obstacle> obstacle;
+  double walked_to_s = 0.0;  // the time the avoiding walk has been stepped to
+  std::vector<ObstacleContact> contacts;
+  std::vector<bool> touching;  // per pedestrian: in contact at walked_to_s
   // Poses the pedestrians at time t (s): moves only the dynamic primitives.
   void set_time(double t_s);
 };

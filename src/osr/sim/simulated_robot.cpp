@@ -5,7 +5,9 @@
 
 #include "osr/core/error.hpp"
 #include "osr/robot/arm_kinematics.hpp"
+#include "osr/robot/grasp_sort_safety.hpp"
 #include "osr/sim/detail/appearance.hpp"
+#include "osr/sim/pedestrian_avoidance.hpp"
 #include "osr/sim/ray_cast.hpp"
 
 namespace osr::sim {
@@ -14,10 +16,11 @@ namespace {
 using robot::Side;
 
 constexpr int kSteelCanKind = kBottleKinds + 1;  // litter_catalog(): 12 aluminium, 13 steel
-constexpr double kContactCheckS = 0.05;          // arm motions are checked this often
+constexpr double kMotionStepS = 0.05;            // arm and hand motions advance in these steps
+constexpr double kMaxProtectiveHoldS = 60.0;     // a halted motion waits at most this long
 constexpr double kPointingDownCos = 0.94;        // ≈ 20°: the hand must point down to grasp
 
-robot::Duration from_seconds(double s) {
+robot::Duration robot_duration(double s) {
   return std::chrono::duration_cast<robot::Duration>(std::chrono::duration<double>(s));
 }
 
@@ -87,7 +90,24 @@ SimulatedRobot::SimulatedRobot(SimulatedHead& head, const robot::RobotConfig& co
   }
   std::normal_distribution<double> bias(0.0, options_.wheel_bias_sigma);
   wheel_bias_ = {bias(rng_), bias(rng_)};
-  in_contact_.assign(head_.scene().pedestrians.size(), false);
+  Obstacle body;
+  body.centre = {world_pose_.x, world_pose_.y};
+  body.radius = config_.base.footprint_radius_m;
+  body.avoided = options_.pedestrians_avoid;
+  head_.scene().obstacle = body;
+}
+
+void SimulatedRobot::update_obstacle(bool moving) {
+  Obstacle& o = *head_.scene().obstacle;
+  o.centre = {world_pose_.x, world_pose_.y};
+  o.moving = moving;
+}
+
+std::vector<PedestrianContact> SimulatedRobot::pedestrian_contacts() const {
+  std::vector<PedestrianContact> out;
+  for (const ObstacleContact& c : head_.scene().contacts)
+    out.push_back({c.pedestrian, c.time_s, c.distance_m, c.obstacle_moving});
+  return out;
 }
 
 geometry::Transform SimulatedRobot::world_from_robot() const {
@@ -103,30 +123,56 @@ geometry::Transform SimulatedRobot::world_from_hand(Side side) const {
          robot::forward_kinematics(config_.arm(side), arm(side).q).robot_from_hand();
 }
 
-void SimulatedRobot::check_contacts() {
-  const double t = head::to_seconds(head_.now());
-  const auto& peds = head_.scene().pedestrians;
-  in_contact_.resize(peds.size(), false);
-  for (std::size_t i = 0; i < peds.size(); ++i) {
-    const Eigen::Vector2d p = peds[i].position(t);
-    const double d = std::hypot(p.x() - world_pose_.x, p.y() - world_pose_.y);
-    const bool close = d < config_.base.footprint_radius_m;
-    if (close && !in_contact_[i]) contacts_.push_back({static_cast<int>(i), t, d});
-    in_contact_[i] = close;
+// The safety controller's look, at most once per response time: anything within the safety
+// distance of a scanner.
+bool SimulatedRobot::person_in_safety_field() {
+  const double period = config_.safety_stop_response_s;
+  if (!(period > 0)) return false;
+  const double now = head::to_seconds(head_.now());
+  if (now + 1e-9 < next_guard_check_s_) return base_halted_;
+  next_guard_check_s_ = now + period;
+  base_halted_ = robot::safety_stop(config_, safety_scan());
+  return base_halted_;
+}
+
+// A halted arm or hand waits, standing, until the field is clear (at most kMaxProtectiveHoldS).
+void SimulatedRobot::hold_while_person_near() {
+  if (!person_in_safety_field()) return;
+  ++protective_stops_;
+  update_obstacle(false);
+  for (double held = 0.0; held < kMaxProtectiveHoldS && person_in_safety_field();) {
+    const double dt = std::max(config_.safety_stop_response_s, kMotionStepS);
+    head_.wait(robot_duration(dt));
+    head_.scene().set_time(head::to_seconds(head_.now()));
+    held += dt;
+    protective_stop_s_ += dt;
   }
 }
 
 void SimulatedRobot::advance(double seconds, bool moving) {
   while (seconds > 0) {
-    const double dt = std::min(seconds, kContactCheckS);
-    head_.wait(from_seconds(dt));
-    if (moving) check_contacts();
+    if (moving) hold_while_person_near();
+    const double dt = std::min(seconds, kMotionStepS);
+    update_obstacle(moving);
+    head_.wait(robot_duration(dt));
+    head_.scene().set_time(head::to_seconds(head_.now()));
     seconds -= dt;
   }
+  update_obstacle(false);
 }
 
 void SimulatedRobot::step_base(double v_cmd, double omega_cmd, double dt) {
   const robot::BaseConfig& b = config_.base;
+  // The safety controller brakes the base at once while someone is in the field.
+  const bool commanded = v_cmd != 0.0 || omega_cmd != 0.0;
+  if (commanded && person_in_safety_field()) {
+    if (!base_stop_counted_) ++protective_stops_;
+    base_stop_counted_ = true;
+    protective_stop_s_ += dt;
+    v_cmd = omega_cmd = 0.0;
+  } else if (commanded) {
+    base_stop_counted_ = false;
+  }
   v_cmd = std::clamp(v_cmd, -b.max_speed_m_s, b.max_speed_m_s);
   omega_cmd = std::clamp(omega_cmd, -b.max_turn_rad_s, b.max_turn_rad_s);
   v_ += std::clamp(v_cmd - v_, -b.max_accel_m_s2 * dt, b.max_accel_m_s2 * dt);
@@ -144,7 +190,11 @@ void SimulatedRobot::step_base(double v_cmd, double omega_cmd, double dt) {
             (true_right - true_left) / b.wheel_separation_m, dt);
   head_.set_world_from_robot(world_from_robot());
   for (Side side : {Side::kRight, Side::kLeft}) carry_held(side);
-  advance(dt, v_ != 0.0 || omega_ != 0.0);
+  const bool moving = v_ != 0.0 || omega_ != 0.0;
+  update_obstacle(moving);
+  head_.wait(robot_duration(dt));
+  head_.scene().set_time(head::to_seconds(head_.now()));
+  update_obstacle(false);
 }
 
 void SimulatedRobot::brake() {
@@ -187,7 +237,7 @@ std::optional<robot::Duration> SimulatedRobot::move_arm(Side side, const robot::
   advance(t, t > 0);
   arm(side).q = q;
   carry_held(side);
-  return from_seconds(t);
+  return robot_duration(t);
 }
 
 // The object the closing claws of `side` would hold, with the diameter they close on there.
@@ -270,8 +320,8 @@ robot::Duration SimulatedRobot::set_hand_opening(Side side, double opening_m) {
   }
   const double t = std::abs(reached - a.opening) / cfg.hand_speed_m_s;
   a.opening = reached;
-  advance(t, false);
-  return from_seconds(t);
+  advance(t, t > 0);
+  return robot_duration(t);
 }
 
 cv::Mat SimulatedRobot::grab_hand_eye(Side side) {
@@ -337,7 +387,6 @@ robot::SafetyScan SimulatedRobot::safety_scan() {
   Scene& scene = head_.scene();
   scene.set_time(head::to_seconds(head_.now()));
   const robot::SafetyScannerConfig& s = config_.safety_scanner;
-  const Eigen::Vector2d at = robot::to_outer(world_pose_, s.position_in_robot);
   int skip = kNoPrimitive;  // a held object hangs in front of the scanner: not a person
   for (const ArmState& a : arms_)
     if (a.held)
@@ -345,18 +394,22 @@ robot::SafetyScan SimulatedRobot::safety_scan() {
         if (scene.primitives[i].shape == Shape::kRevolution && scene.primitives[i].owner == *a.held)
           skip = static_cast<int>(i);
   robot::SafetyScan scan;
-  scan.bearing_rad.resize(static_cast<std::size_t>(s.beams));
-  scan.range_m.resize(scan.bearing_rad.size());
-  for (int k = 0; k < s.beams; ++k) {
-    const double bearing = -0.5 * s.fov_rad + s.fov_rad * k / (s.beams - 1);
-    const double heading = world_pose_.theta + bearing;
-    const Ray ray{{at.x(), at.y(), config_.safety_scanner_height_m},
-                  {std::cos(heading), std::sin(heading), 0.0}};
-    const Hit hit = cast_ray(scene, ray, s.max_range_m, {}, false, skip);
-    scan.bearing_rad[static_cast<std::size_t>(k)] = bearing;
-    scan.range_m[static_cast<std::size_t>(k)] =
-        hit.hit() ? hit.t : std::numeric_limits<double>::quiet_NaN();
-  }
+  // The front scanner's field is centred on +x, the rear one's (when fitted) on −x.
+  auto sweep = [&](const Eigen::Vector2d& in_robot, double facing) {
+    const Eigen::Vector2d at = robot::to_outer(world_pose_, in_robot);
+    for (int k = 0; k < s.beams; ++k) {
+      const double bearing = robot::wrap_angle(facing - 0.5 * s.fov_rad + s.fov_rad * k / (s.beams - 1));
+      const double heading = world_pose_.theta + bearing;
+      const Ray ray{{at.x(), at.y(), config_.safety_scanner_height_m},
+                    {std::cos(heading), std::sin(heading), 0.0}};
+      const Hit hit = cast_ray(scene, ray, s.max_range_m, {}, false, skip);
+      scan.bearing_rad.push_back(bearing);
+      scan.range_m.push_back(hit.hit() ? hit.t : std::numeric_limits<double>::quiet_NaN());
+      scan.origin_in_robot.push_back(in_robot);
+    }
+  };
+  sweep(s.position_in_robot, 0.0);
+  if (s.rear_position_in_robot) sweep(*s.rear_position_in_robot, M_PI);
   return scan;
 }
 

@@ -32,6 +32,9 @@ struct SimulatedRobotOptions {
   double bottle_grip_n = 4.0, aluminium_can_grip_n = 6.0, steel_can_grip_n = 8.0;
   double strain_noise_n = 0.15;
   CameraOptions hand_eye_camera = hand_eye_defaults();
+  // Pedestrians walk around the robot as people do (pedestrian_avoidance.hpp); false: they
+  // walk their plain paths, through it.
+  bool pedestrians_avoid = true;
   std::uint64_t seed = 1;
   std::string validate() const;
   static CameraOptions hand_eye_defaults();
@@ -44,11 +47,13 @@ struct CollectedItem {
   double time_s = 0.0;
 };
 
-// A pedestrian nearer to Σr's origin than the footprint radius while the base or an arm moved.
+// A pedestrian's body touching the robot's footprint circle (its centre nearer to Σr's origin
+// than the footprint radius + sim::kPedestrianBodyRadiusM), whether the robot moved or not.
 struct PedestrianContact {
   int pedestrian = -1;
   double time_s = 0.0;
   double distance_m = 0.0;
+  bool robot_moving = false;  // the base, an arm or a hand was moving at the time
 };
 
 class SimulatedRobot : public robot::RobotBody {
@@ -76,7 +81,11 @@ class SimulatedRobot : public robot::RobotBody {
   // --- truth, for tests and eval ------------------------------------------------------
   robot::Pose2d true_pose() const { return world_pose_; }  // Σr in Σw
   const std::vector<CollectedItem>& collected() const { return collected_; }
-  const std::vector<PedestrianContact>& pedestrian_contacts() const { return contacts_; }
+  std::vector<PedestrianContact> pedestrian_contacts() const;
+  // Motions the safety controller halted (RobotConfig::safety_stop_response_s), and for how
+  // long in all (s).
+  int protective_stops() const { return protective_stops_; }
+  double protective_stop_s() const { return protective_stop_s_; }
   std::optional<int> held_object(robot::Side side) const { return arm(side).held; }
   geometry::Transform world_from_hand(robot::Side side) const;
   // The last hand-eye frame of `side` with its per-pixel primitive map (empty before any grab).
@@ -98,8 +107,10 @@ class SimulatedRobot : public robot::RobotBody {
   const ArmState& arm(robot::Side side) const { return arms_[side == robot::Side::kRight ? 0 : 1]; }
   void step_base(double v_cmd, double omega_cmd, double dt);
   void brake();
-  void advance(double seconds, bool moving);  // the clock, with the contact check
-  void check_contacts();
+  void advance(double seconds, bool moving);  // the clock; a motion halts for people
+  bool person_in_safety_field();
+  void hold_while_person_near();
+  void update_obstacle(bool moving);
   void carry_held(robot::Side side);
   std::optional<int> fitting_object(robot::Side side, double* diameter) const;
   void remove_from_street(int object);
@@ -117,8 +128,11 @@ class SimulatedRobot : public robot::RobotBody {
   mutable std::mt19937_64 rng_;
   std::uint64_t frames_ = 0;
   std::vector<CollectedItem> collected_;
-  std::vector<PedestrianContact> contacts_;
-  std::vector<bool> in_contact_;
+  int protective_stops_ = 0;
+  double protective_stop_s_ = 0.0;
+  double next_guard_check_s_ = 0.0;  // the safety controller's next look (head clock)
+  bool base_halted_ = false;       // the last look saw someone
+  bool base_stop_counted_ = false;  // the base's halt is counted once
 };
 
 }  // namespace osr::sim

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "osr/core/units.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/robot/arm_kinematics.hpp"
 #include "osr/robot/hand_eye_servo.hpp"
+#include "osr/sim/pedestrian_avoidance.hpp"
 
 namespace osr::sim {
 namespace {
@@ -220,7 +222,8 @@ TEST(SimulatedRobotTest, PedestrianInFrontShowsInTheSafetyScan) {
   scene.set_time(0.0);
   Fixture f(scene);
   const robot::SafetyScan scan = f.robot.safety_scan();
-  ASSERT_EQ(scan.range_m.size(), 541u);
+  ASSERT_EQ(scan.range_m.size(), 2u * 541u);  // front and rear scanner
+  ASSERT_EQ(scan.origin_in_robot.size(), scan.range_m.size());
   const auto nearest = robot::nearest_return(scan);
   ASSERT_TRUE(nearest);
   // The nearer leg: 0.10 m before the pedestrian's centre, 6.5 cm radius.
@@ -228,10 +231,99 @@ TEST(SimulatedRobotTest, PedestrianInFrontShowsInTheSafetyScan) {
   EXPECT_TRUE(robot::people_within(scan, 1.2));
   EXPECT_FALSE(robot::safety_stop(f.robot.config(), scan));  // 0.8 m: not yet
   EXPECT_TRUE(f.robot.pedestrian_contacts().empty());
-  // Driving into the pedestrian is a contact in the truth.
+  // Told to drive on, the safety controller halts the base before it reaches the person.
   f.robot.drive(0.5, 0.0, std::chrono::seconds(3));
   f.robot.stop();
-  EXPECT_EQ(f.robot.pedestrian_contacts().size(), 1u);
+  EXPECT_TRUE(f.robot.pedestrian_contacts().empty());
+  EXPECT_GE(f.robot.protective_stops(), 1);
+  EXPECT_GT(f.robot.true_pose().x, 0.05);  // it did drive some way first
+}
+
+TEST(SimulatedRobotTest, WithoutTheSafetyControllerDrivingIntoAPersonIsAContact) {
+  Scene scene = litter_scene(5, 0, 0, 1);
+  scene.pedestrians[0].speed = 0.0;  // standing still: nothing to avoid along a path
+  scene.pedestrians[0].x = 1.5;
+  scene.pedestrians[0].y0 = 0.0;
+  scene.set_time(0.0);
+  robot::RobotConfig config;
+  config.safety_stop_response_s = 0.0;
+  SimulatedHead head(scene, io::default_head_geometry());
+  SimulatedRobot body(head, config);
+  body.drive(0.5, 0.0, std::chrono::seconds(3));
+  body.stop();
+  ASSERT_EQ(body.pedestrian_contacts().size(), 1u);
+  EXPECT_TRUE(body.pedestrian_contacts()[0].robot_moving);
+}
+
+// A pedestrian walking up behind the robot (heading +y, the walker along +y from 3 m behind,
+// faster than the robot) who does not avoid it: the rear scanner halts the base before they
+// meet; with the front scanner only, the robot drives on and is run into while moving.
+struct FromBehind {
+  explicit FromBehind(bool rear_scanner) {
+    Scene scene = litter_scene(5, 0, 0, 1);
+    Pedestrian& p = scene.pedestrians[0];
+    p.x = 0.0;
+    p.y_min = -100;
+    p.y_max = 100;
+    p.y0 = -3.0;
+    p.speed = 1.0;
+    scene.set_time(0.0);
+    geometry::Transform pose = geometry::Transform::Identity();
+    pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    robot::RobotConfig config;
+    if (!rear_scanner) config.safety_scanner.rear_position_in_robot.reset();
+    SimulatedRobotOptions o;
+    o.pedestrians_avoid = false;
+    head = std::make_unique<SimulatedHead>(scene, io::default_head_geometry(),
+                                           UrgParameters{}, SimulatedHeadOptions{}, pose);
+    body = std::make_unique<SimulatedRobot>(*head, config, o);
+    for (int k = 0; k < 16; ++k) body->drive(0.2, 0.0, std::chrono::milliseconds(250));
+    body->stop();
+  }
+  int contacts_while_moving() const {
+    int n = 0;
+    for (const PedestrianContact& c : body->pedestrian_contacts()) n += c.robot_moving;
+    return n;
+  }
+  std::unique_ptr<SimulatedHead> head;
+  std::unique_ptr<SimulatedRobot> body;
+};
+
+TEST(SimulatedRobotTest, PedestrianWalkingAtTheRobotFromBehindStopsIt) {
+  const FromBehind with_rear(true);
+  EXPECT_GE(with_rear.body->protective_stops(), 1);
+  EXPECT_EQ(with_rear.contacts_while_moving(), 0);
+  // It walked on into the halted robot: a contact, counted, with the robot standing.
+  ASSERT_FALSE(with_rear.body->pedestrian_contacts().empty());
+  const FromBehind front_only(false);
+  EXPECT_GE(front_only.contacts_while_moving(), 1);
+}
+
+TEST(SimulatedRobotTest, PedestriansWalkAroundTheRobot) {
+  Scene scene = litter_scene(5, 0, 0, 1);
+  Pedestrian& p = scene.pedestrians[0];
+  p.x = 0.1;  // the path crosses the robot's footprint
+  p.y_min = -100;
+  p.y_max = 100;
+  p.y0 = -4.0;
+  p.speed = 1.2;
+  scene.set_time(0.0);
+  SimulatedHead head(scene, io::default_head_geometry());
+  SimulatedRobotOptions o;
+  robot::RobotConfig config;
+  config.safety_stop_response_s = 0.0;
+  SimulatedRobot body(head, config, o);
+  double nearest = 1e9;
+  for (int k = 0; k < 200; ++k) {  // 10 s, standing
+    head.wait(std::chrono::milliseconds(50));
+    head.scene().set_time(head::to_seconds(head.now()));
+    nearest = std::min(nearest, head.scene().pedestrians[0].position(head.scene().time_s).norm());
+  }
+  EXPECT_TRUE(body.pedestrian_contacts().empty());
+  EXPECT_GT(nearest, config.base.footprint_radius_m + kPedestrianBodyRadiusM);
+  const Eigen::Vector2d end = head.scene().pedestrians[0].position(head.scene().time_s);
+  EXPECT_GT(end.y(), 2.0);                // past the robot
+  EXPECT_LT(std::abs(end.x() - 0.1), 0.2);  // and back on the path
 }
 
 // The hand 0.25 m above a lying bottle, grip axis along it: the bottle is centred in x in the
