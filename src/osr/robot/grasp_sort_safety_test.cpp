@@ -23,7 +23,7 @@ TEST(GraspSortSafetyTest, MagneticGoesToTheSteelCanBin) {
 
 TEST(GraspSortSafetyTest, PeopleWithinTheSafetyDistance) {
   const RobotConfig config;
-  SafetyScan scan{{-0.1, 0.0, 0.1}, {NAN, 2.5, 3.0}};
+  SafetyScan scan{{-0.1, 0.0, 0.1}, {NAN, 2.5, 3.0}, {}};
   EXPECT_FALSE(people_within(scan, 0.8));
   EXPECT_NEAR(*nearest_return(scan), 2.5, 1e-12);
   scan.range_m[0] = 0.6;
