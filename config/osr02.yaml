@@ -73,7 +73,9 @@ bins:                              # release points over the bins on the robot's
 
 safety:
   distance_m: 0.8                  # anything nearer a scanner stops drive and arms
-  scanner_height_m: 0.30
+  # The scan plane: above the tallest litter standing up (a 2 L bottle, 0.31 m) and below a
+  # person's knees, so the scanners see legs, not the litter the robot has come for.
+  scanner_height_m: 0.40
   scanner_position: [0.30, 0.0]    # Σr, the front scanner, its field centred on +x
   scanner_fov_deg: 270
   scanner_beams: 541

@@ -154,20 +154,29 @@ TEST(Pipeline, GivenUpTargetIsLookedAtAgainLater) {
   ASSERT_EQ(rig.body.binned.size(), 1u);
 }
 
+// A target whose every grasp fails: pursued once and then max_revisits times more.
+PipelineRun run_never_held(int revisits) {
+  Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
+  rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;
+  rig.yaw_error_always = true;
+  PipelineOptions o;
+  o.retries.max_grasp_attempts = 1;
+  o.revisit_after_s = 0.0;
+  o.max_revisits = revisits;
+  return rig.run(o);
+}
+
 TEST(Pipeline, RevisitsOfAGivenUpTargetAreBounded) {
-  for (int revisits : {0, 2}) {
-    Rig rig(testing::one_item_scene(0, 1.4, -0.2, -0.4));
-    rig.yaw_error_first_attempt = 70.0 * M_PI / 180.0;
-    rig.yaw_error_always = true;
-    PipelineOptions o;
-    o.retries.max_grasp_attempts = 1;
-    o.revisit_after_s = 0.0;
-    o.max_revisits = revisits;
-    const PipelineRun r = rig.run(o);
-    EXPECT_EQ(r.targets.size(), 1u + revisits);
-    for (const TargetRecord& t : r.targets) EXPECT_FALSE(t.collected);
-    EXPECT_EQ(r.events.back().to, State::kDone);
-  }
+  const PipelineRun r = run_never_held(2);
+  EXPECT_EQ(r.targets.size(), 3u);
+  for (const TargetRecord& t : r.targets) EXPECT_FALSE(t.collected);
+  EXPECT_EQ(r.events.back().to, State::kDone);
+}
+
+TEST(Pipeline, WithoutRevisitsAGivenUpTargetIsNotLookedAtAgain) {
+  const PipelineRun r = run_never_held(0);
+  EXPECT_EQ(r.targets.size(), 1u);
+  EXPECT_EQ(r.events.back().to, State::kDone);
 }
 
 TEST(Pipeline, SteelCanGoesToTheCanBin) {
@@ -380,7 +389,7 @@ TEST(PipelineOnSimulatedRobot, PedestrianSteppingInStopsTheArm) {
     walker.speed = 0.8;
     walker.y_min = -100;
     walker.y_max = 100;
-    walker.y0 = pose.y - 1.0 - walker.speed * v.time_s;  // 1 m to the side now, walking in
+    walker.y0 = pose.y - 1.0 - walker.speed * v.time_s;       // 1 m to the side now, walking in
     walker.walked = walker.anchor_s = walker.sidestep = 0.0;  // a fresh walk from here
     walker.pace = 1.0;
     rig.head.scene().set_time(v.time_s);

@@ -85,7 +85,8 @@ struct RobotConfig {
   Eigen::Vector3d steel_can_bin_in_robot{-0.05, -0.30, 0.45};
   Eigen::Vector3d other_bin_in_robot{-0.05, 0.30, 0.45};
   double safety_distance_m = 0.8;  // people closer than this (to the scanner) stop drive and arms
-  double safety_scanner_height_m = 0.30;
+  // Above the tallest litter standing up (0.31 m), below the knees: legs, not litter.
+  double safety_scanner_height_m = 0.40;
   SafetyScannerConfig safety_scanner;
   // The safety controller: while a scanner sees anything within safety_distance_m, every
   // motion of base, arms and hands halts within this response time (checked this often) and

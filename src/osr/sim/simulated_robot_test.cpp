@@ -239,6 +239,40 @@ TEST(SimulatedRobotTest, PedestrianInFrontShowsInTheSafetyScan) {
   EXPECT_GT(f.robot.true_pose().x, 0.05);  // it did drive some way first
 }
 
+// The tallest litter standing up (a 2 L bottle, 0.31 m) 0.4 m ahead of the front scanner: the
+// scan plane passes over it, so the robot may drive up to the litter it has come for; a plane
+// at the old 0.30 m saw it and stopped the robot for good.
+TEST(SimulatedRobotTest, SafetyScanPassesOverStandingLitter) {
+  const int tallest = 3;  // pet2000_cola
+  for (std::uint64_t seed = 1;; ++seed) {
+    ASSERT_LT(seed, 400u) << "no standing 2 L bottle in the scenes tried";
+    SceneOptions so;
+    so.bottles = 1;
+    so.cans = 0;
+    so.pedestrians = 0;
+    so.clutter = 0;
+    so.standing_fraction = 1.0;
+    const Scene scene = make_street_scene(seed, so);
+    if (scene.litter[0].kind != tallest || !scene.litter[0].standing) continue;
+    const Eigen::Vector3d c = scene.litter[0].centre_world();
+    geometry::Transform pose = geometry::Transform::Identity();
+    pose.translation() = Eigen::Vector3d(c.x() - 0.70, c.y(), 0.0);
+    auto hits_bottle = [&](double height) {
+      robot::RobotConfig config;
+      config.safety_scanner_height_m = height;
+      SimulatedHead head(scene, io::default_head_geometry(), {}, {}, pose);
+      SimulatedRobot body(head, config);
+      const robot::SafetyScan scan = body.safety_scan();
+      for (std::size_t i = 0; i < scan.range_m.size(); ++i)
+        if (scan.range_m[i] < 0.6 && scan.origin_in_robot[i].x() > 0) return true;
+      return false;
+    };
+    EXPECT_FALSE(hits_bottle(robot::RobotConfig{}.safety_scanner_height_m));
+    EXPECT_TRUE(hits_bottle(0.30));
+    return;
+  }
+}
+
 TEST(SimulatedRobotTest, WithoutTheSafetyControllerDrivingIntoAPersonIsAContact) {
   Scene scene = litter_scene(5, 0, 0, 1);
   scene.pedestrians[0].speed = 0.0;  // standing still: nothing to avoid along a path
@@ -274,8 +308,8 @@ struct FromBehind {
     if (!rear_scanner) config.safety_scanner.rear_position_in_robot.reset();
     SimulatedRobotOptions o;
     o.pedestrians_avoid = false;
-    head = std::make_unique<SimulatedHead>(scene, io::default_head_geometry(),
-                                           UrgParameters{}, SimulatedHeadOptions{}, pose);
+    head = std::make_unique<SimulatedHead>(scene, io::default_head_geometry(), UrgParameters{},
+                                           SimulatedHeadOptions{}, pose);
     body = std::make_unique<SimulatedRobot>(*head, config, o);
     for (int k = 0; k < 16; ++k) body->drive(0.2, 0.0, std::chrono::milliseconds(250));
     body->stop();
@@ -322,7 +356,7 @@ TEST(SimulatedRobotTest, PedestriansWalkAroundTheRobot) {
   EXPECT_TRUE(body.pedestrian_contacts().empty());
   EXPECT_GT(nearest, config.base.footprint_radius_m + kPedestrianBodyRadiusM);
   const Eigen::Vector2d end = head.scene().pedestrians[0].position(head.scene().time_s);
-  EXPECT_GT(end.y(), 2.0);                // past the robot
+  EXPECT_GT(end.y(), 2.0);                  // past the robot
   EXPECT_LT(std::abs(end.x() - 0.1), 0.2);  // and back on the path
 }
 
