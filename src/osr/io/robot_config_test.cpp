@@ -44,7 +44,8 @@ TEST(RobotConfigFileTest, ShippedFileIsTheInCodeDefault) {
   EXPECT_EQ(file.safety_distance_m, code.safety_distance_m);
   EXPECT_NEAR(file.safety_scanner.fov_rad, code.safety_scanner.fov_rad, 1e-12);
   EXPECT_EQ(file.safety_scanner.beams, code.safety_scanner.beams);
-  ASSERT_TRUE(file.safety_scanner.rear_position_in_robot && code.safety_scanner.rear_position_in_robot);
+  ASSERT_TRUE(file.safety_scanner.rear_position_in_robot &&
+              code.safety_scanner.rear_position_in_robot);
   EXPECT_TRUE(file.safety_scanner.rear_position_in_robot->isApprox(
       *code.safety_scanner.rear_position_in_robot));
   EXPECT_EQ(file.safety_stop_response_s, code.safety_stop_response_s);

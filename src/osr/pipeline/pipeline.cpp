@@ -129,7 +129,8 @@ struct Pipeline::Impl {
           body.stop();
           in_person_stop = true;
           ++run.safety_stops;
-          log(EventKind::kSafetyStop, Outcome::kTimeout, state, "person within the safety distance");
+          log(EventKind::kSafetyStop, Outcome::kTimeout, state,
+              "person within the safety distance");
         }
       }
       if (waited >= o.max_safety_wait_s) return false;

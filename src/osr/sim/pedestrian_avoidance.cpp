@@ -37,8 +37,8 @@ void step_pedestrian(Pedestrian& p, const Obstacle& ob, double t) {
   }
   if (p.sidestep == 0.0) return;
   // Back onto the path, unless that would bring them too near what is still ahead.
-  const double back = p.sidestep - std::clamp(p.sidestep, -kReturnSpeedM_S * dt,
-                                              kReturnSpeedM_S * dt);
+  const double back =
+      p.sidestep - std::clamp(p.sidestep, -kReturnSpeedM_S * dt, kReturnSpeedM_S * dt);
   const double lateral_after = ob.centre.x() - (p.x + back);
   if (coming && std::abs(lateral_after) < keep) return;
   p.sidestep = back;

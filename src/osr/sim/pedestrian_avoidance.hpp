@@ -10,11 +10,11 @@
 
 namespace osr::sim {
 
-inline constexpr double kAvoidanceStepS = 0.05;  // s
+inline constexpr double kAvoidanceStepS = 0.05;         // s
 inline constexpr double kPedestrianBodyRadiusM = 0.25;  // shoulders and swinging arms
 // The gap people keep from the obstacle's edge to their body when passing it (m).
 inline constexpr double kPassingGapM = 0.35;
-inline constexpr double kLookAheadM = 3.0;      // they react this far ahead along their path
+inline constexpr double kLookAheadM = 3.0;  // they react this far ahead along their path
 inline constexpr double kSidestepSpeedM_S = 0.5;
 inline constexpr double kReturnSpeedM_S = 0.3;  // back onto the path once past
 

@@ -398,7 +398,8 @@ robot::SafetyScan SimulatedRobot::safety_scan() {
   auto sweep = [&](const Eigen::Vector2d& in_robot, double facing) {
     const Eigen::Vector2d at = robot::to_outer(world_pose_, in_robot);
     for (int k = 0; k < s.beams; ++k) {
-      const double bearing = robot::wrap_angle(facing - 0.5 * s.fov_rad + s.fov_rad * k / (s.beams - 1));
+      const double bearing =
+          robot::wrap_angle(facing - 0.5 * s.fov_rad + s.fov_rad * k / (s.beams - 1));
       const double heading = world_pose_.theta + bearing;
       const Ray ray{{at.x(), at.y(), config_.safety_scanner_height_m},
                     {std::cos(heading), std::sin(heading), 0.0}};

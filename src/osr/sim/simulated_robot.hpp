@@ -131,8 +131,8 @@ class SimulatedRobot : public robot::RobotBody {
   int protective_stops_ = 0;
   double protective_stop_s_ = 0.0;
   double next_guard_check_s_ = 0.0;  // the safety controller's next look (head clock)
-  bool base_halted_ = false;       // the last look saw someone
-  bool base_stop_counted_ = false;  // the base's halt is counted once
+  bool base_halted_ = false;         // the last look saw someone
+  bool base_stop_counted_ = false;   // the base's halt is counted once
 };
 
 }  // namespace osr::sim

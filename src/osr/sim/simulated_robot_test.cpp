@@ -16,14 +16,15 @@ namespace {
 
 using robot::Side;
 
-// A street with `bottles` + `cans` lying litter and nothing else moving.
-Scene litter_scene(std::uint64_t seed, int bottles, int cans, int pedestrians = 0) {
+// A street with `bottles` + `cans` lying (or that share standing) litter and nothing else moving.
+Scene litter_scene(std::uint64_t seed, int bottles, int cans, int pedestrians = 0,
+                   double standing = 0.0) {
   SceneOptions o;
   o.bottles = bottles;
   o.cans = cans;
   o.pedestrians = pedestrians;
   o.clutter = 0;
-  o.standing_fraction = 0.0;
+  o.standing_fraction = standing;
   return make_street_scene(seed, o);
 }
 
@@ -246,13 +247,7 @@ TEST(SimulatedRobotTest, SafetyScanPassesOverStandingLitter) {
   const int tallest = 3;  // pet2000_cola
   for (std::uint64_t seed = 1;; ++seed) {
     ASSERT_LT(seed, 400u) << "no standing 2 L bottle in the scenes tried";
-    SceneOptions so;
-    so.bottles = 1;
-    so.cans = 0;
-    so.pedestrians = 0;
-    so.clutter = 0;
-    so.standing_fraction = 1.0;
-    const Scene scene = make_street_scene(seed, so);
+    const Scene scene = litter_scene(seed, 1, 0, 0, 1.0);
     if (scene.litter[0].kind != tallest || !scene.litter[0].standing) continue;
     const Eigen::Vector3d c = scene.litter[0].centre_world();
     geometry::Transform pose = geometry::Transform::Identity();
