@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -170,8 +171,13 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
     for (const auto& [n, c] : *group) print_slice(n.c_str(), c);
   if (r.fused_in_reach) {
     std::printf("  inside the LRF's reach (0.5-2 m):\n");
-    print_slice("camera only", *r.camera_in_reach);
-    print_slice("fused", *r.fused_in_reach);
+    auto with_classes = [](const char* name, const eval::CascadeSlice& total,
+                           const std::map<std::string, eval::CascadeSlice>& by_class) {
+      print_slice(name, total);
+      for (const auto& [n, c] : by_class) print_slice(("- " + n).c_str(), c);
+    };
+    with_classes("camera only", *r.camera_in_reach, r.camera_in_reach_by_class);
+    with_classes("fused", *r.fused_in_reach, r.fused_in_reach_by_class);
     if (r.centre_error_mm_median)
       std::printf(
           "  fused 3-D centres: %zu matched, median error %.1f mm, p90 %.1f mm, %d within "

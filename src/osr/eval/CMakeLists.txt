@@ -31,6 +31,7 @@ osr_add_test(eval_test
     scan_eval_test.cpp
     scan_evaluation_test.cpp
     detect_fusion_test.cpp
+    detect_split_test.cpp
   DEPS osr_eval)
 
 # The track loop's detector adapter, its JSON, and the tracking evaluation (issue 12).

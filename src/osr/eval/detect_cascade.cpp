@@ -284,6 +284,19 @@ std::vector<vision::Detection> as_detections(const std::vector<vision::LitterDet
 
 }  // namespace
 
+void score_split_by_class(CascadeSlice& total, std::map<std::string, CascadeSlice>& by_class,
+                          const LabelledScene& s, const std::vector<vision::LitterDetection>& found,
+                          const std::vector<vision::ScoredBox>& scored, double min_confidence,
+                          const CascadeEvalOptions& o,
+                          const std::function<bool(const LitterTruth&)>& wanted) {
+  score(total, s, as_detections(found, std::nullopt), scored, min_confidence, o, wanted);
+  for (const vision::LitterKind k : {vision::LitterKind::kBottleLying,
+                                     vision::LitterKind::kBottleStanding, vision::LitterKind::kCan})
+    score(
+        by_class[vision::to_string(k)], s, as_detections(found, k), scored, min_confidence, o,
+        [&](const LitterTruth& t) { return wanted(t) && t.kind == k; }, k);
+}
+
 std::vector<vision::LrfBody> measured_bodies(const PointGrid& scan,
                                              const geometry::HeadGeometry& geo,
                                              std::uint64_t seed) {
@@ -304,7 +317,7 @@ template <typename Near>
 void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
                  const vision::LitterCascadeModel& model,
                  const std::vector<vision::ScoredBox>& scored,
-                 const std::vector<vision::Detection>& camera, const CascadeEvalOptions& o,
+                 const std::vector<vision::LitterDetection>& camera, const CascadeEvalOptions& o,
                  Near near) {
   static const geometry::HeadGeometry geo = io::default_head_geometry();
   const StreetCapture c = capture_street_scene(cached.seed, geo, true);
@@ -318,17 +331,14 @@ void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
   auto in_reach = [&](const LitterTruth& t) {
     return near(t) && vision::foot_inside_reach(reach, t.box);
   };
-  std::vector<vision::Detection> fused_dets;
-  for (const auto& f : fused) {
-    vision::Detection d;
-    d.box = d.window = f.detection.box;
-    d.score = f.detection.confidence;
-    fused_dets.push_back(d);
-  }
+  std::vector<vision::LitterDetection> fused_dets;
+  for (const auto& f : fused) fused_dets.push_back(f.detection);
   if (!r.camera_in_reach) r.camera_in_reach.emplace(), r.fused_in_reach.emplace();
-  score(*r.camera_in_reach, cached, camera, scored, model.options.min_confidence, o, in_reach);
-  score(*r.fused_in_reach, cached, fused_dets, fs.scored, model.options.min_confidence, o,
-        in_reach);
+  const double th = model.options.min_confidence;
+  score_split_by_class(*r.camera_in_reach, r.camera_in_reach_by_class, cached, camera, scored, th,
+                       o, in_reach);
+  score_split_by_class(*r.fused_in_reach, r.fused_in_reach_by_class, cached, fused_dets, fs.scored,
+                       th, o, in_reach);
   for (const LitterTruth& t : cached.litter) {
     if (!in_reach(t)) continue;
     for (const auto& f : fused)
@@ -378,24 +388,19 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
     proposals_total += scored.size();
     const double th = model.options.min_confidence;
     const auto all = as_detections(found, std::nullopt);
-    score(r.headline, s, all, scored, th, o, near);
+    score_split_by_class(r.headline, r.by_class, s, found, scored, th, o, near);
     score(r.by_light[s.light], s, all, scored, th, o, near);
-    for (const vision::LitterKind k :
-         {vision::LitterKind::kBottleLying, vision::LitterKind::kBottleStanding,
-          vision::LitterKind::kCan})
-      score(
-          r.by_class[vision::to_string(k)], s, as_detections(found, k), scored, th, o,
-          [&](const LitterTruth& t) { return near(t) && t.kind == k; }, k);
     for (const Band& b : kBands)
       score(r.by_distance[b.name], s, all, scored, th, o,
             [&](const LitterTruth& t) { return t.distance_m >= b.lo && t.distance_m < b.hi; });
-    if (o.fuse) score_fused(r, s, model, scored, all, o, near);
+    if (o.fuse) score_fused(r, s, model, scored, found, o, near);
   }
   auto finish = [](CascadeSlice& c) {
     c.proposal_recall = c.to_find ? c.proposal_recall / c.to_find : 1.0;
   };
   finish(r.headline);
-  for (auto* m : {&r.by_class, &r.by_light, &r.by_distance})
+  for (auto* m : {&r.by_class, &r.by_light, &r.by_distance, &r.camera_in_reach_by_class,
+                  &r.fused_in_reach_by_class})
     for (auto& [name, c] : *m) finish(c);
   for (auto* c : {&r.camera_in_reach, &r.fused_in_reach})
     if (*c) finish(**c);
@@ -417,8 +422,8 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
 
 namespace {
 
-template <typename Slice>
-nlohmann::json fused_json(const CascadeSceneReport& r, Slice slice) {
+template <typename Slice, typename Group>
+nlohmann::json fused_json(const CascadeSceneReport& r, Slice slice, Group group) {
   if (!r.fused_in_reach) return nullptr;
   auto number = [](const std::optional<double>& x) -> nlohmann::json {
     return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
@@ -426,6 +431,8 @@ nlohmann::json fused_json(const CascadeSceneReport& r, Slice slice) {
   return {{"to_find", "0.5-2 m litter of the headline whose box foot lies inside the LRF's reach"},
           {"camera_only", slice(*r.camera_in_reach)},
           {"fused", slice(*r.fused_in_reach)},
+          {"camera_only_by_class", group(r.camera_in_reach_by_class)},
+          {"fused_by_class", group(r.fused_in_reach_by_class)},
           {"centres", r.centre_errors_mm.size()},
           {"centre_error_mm_median", number(r.centre_error_mm_median)},
           {"centre_error_mm_p90", number(r.centre_error_mm_p90)},
@@ -475,7 +482,7 @@ nlohmann::json to_json(const CascadeSceneReport& r) {
           {"min_confidence", r.min_confidence},
           {"mean_ms_per_frame", r.mean_ms_per_frame},
           {"mean_proposals", r.mean_proposals},
-          {"fused", fused_json(r, slice)}};
+          {"fused", fused_json(r, slice, group)}};
 }
 
 }  // namespace osr::eval

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -107,10 +108,23 @@ struct CascadeSceneReport {
   // With fuse: 0.5–2 m litter inside the LRF's reach, camera only and fused, and the error of
   // the fused detections' 3-D centres (those matched to the truth and confirmed by a body).
   std::optional<CascadeSlice> camera_in_reach, fused_in_reach;
+  std::map<std::string, CascadeSlice> camera_in_reach_by_class, fused_in_reach_by_class;
   std::vector<double> centre_errors_mm;  // sorted
   std::optional<double> centre_error_mm_median, centre_error_mm_p90;
   int centres_within_30_mm = 0;
 };
+
+// Scores one scene's detections against its objects to find that `wanted` accepts: every class
+// together into `total`, and each class alone (its detections against its objects, the other
+// classes don't care) into by_class. The classes' to_find sum to the total's; so do tp, fp and
+// fn while every detection carries its object's kind (one of the wrong kind finds its object in
+// the total only).
+void score_split_by_class(CascadeSlice& total, std::map<std::string, CascadeSlice>& by_class,
+                          const LabelledScene& scene,
+                          const std::vector<vision::LitterDetection>& detections,
+                          const std::vector<vision::ScoredBox>& scored, double min_confidence,
+                          const CascadeEvalOptions& options,
+                          const std::function<bool(const LitterTruth&)>& wanted);
 
 CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& model,
                                               const std::string& model_name,
