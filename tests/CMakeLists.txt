@@ -43,3 +43,11 @@ osr_add_test(replay_body_test
   SOURCES replay_body_test.cpp ${OSR_SOURCE_ROOT}/tools/osr/replay_body.cpp
   DEPS osr_robot osr_head osr_io)
 target_include_directories(replay_body_test PRIVATE ${OSR_SOURCE_ROOT}/tools/osr)
+
+# osr ros --pipeline's state lines and markers (tools/osr, issue 17).
+if(TARGET osr_ros)
+  osr_add_test(ros_pipeline_test
+    SOURCES ros_pipeline_test.cpp ${OSR_SOURCE_ROOT}/tools/osr/ros_pipeline.cpp
+    DEPS osr_pipeline osr_io nlohmann_json::nlohmann_json)
+  target_include_directories(ros_pipeline_test PRIVATE ${OSR_SOURCE_ROOT}/tools/osr)
+endif()

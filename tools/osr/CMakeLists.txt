@@ -51,7 +51,7 @@ target_link_libraries(osr_cli PRIVATE opencv_videoio)
 
 # ROS 1 (issue 17): osr ros, osr record, and bags as input.
 if(TARGET osr_ros)
-  target_sources(osr_cli PRIVATE cmd_ros.cpp cmd_bench_ros.cpp)
+  target_sources(osr_cli PRIVATE cmd_ros.cpp cmd_bench_ros.cpp ros_pipeline.cpp)
   target_link_libraries(osr_cli PRIVATE osr_ros)
   target_compile_definitions(osr_cli PRIVATE OSR_HAVE_ROS=1)
 endif()

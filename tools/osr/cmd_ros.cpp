@@ -9,6 +9,8 @@
 #include "commands.hpp"
 #include "hardware_heads.hpp"
 #include "head_options.hpp"
+#include "osr/eval/pick_eval.hpp"
+#include "osr/io/config_error.hpp"
 #include "osr/io/output_path.hpp"
 #include "osr/robot/body_frames.hpp"
 #include "osr/ros/bag_record.hpp"
@@ -16,6 +18,9 @@
 #include "osr/sim/scene.hpp"
 #include "osr/sim/simulated_head.hpp"
 #include "osr/sim/simulated_robot.hpp"
+#include "pick_model.hpp"
+#include "replay_body.hpp"
+#include "ros_pipeline.hpp"
 
 namespace osr::tools {
 namespace {
@@ -46,13 +51,14 @@ struct RosHeadOptions {
   struct Opened {
     std::unique_ptr<osr::head::SensorHead> head;
     std::function<Eigen::Isometry3d()> world_from_robot;
+    sim::SimulatedHead* sim = nullptr;  // the same head when simulated
   };
   Opened open() const {
     if (kind == "hw") return {open_hardware_head(head), {}};
     auto sim =
         std::make_unique<sim::SimulatedHead>(sim::make_street_scene(scene_seed), head.load_head());
-    const sim::SimulatedHead* view = sim.get();
-    return {std::move(sim), [view] { return view->world_from_robot(); }};
+    sim::SimulatedHead* view = sim.get();
+    return {std::move(sim), [view] { return view->world_from_robot(); }, view};
   }
   // On the simulated street the OSR-02's arms stand in the simulated robot's rest posture, so
   // its hands and hand-eye cameras go on tf; a real head streams alone (no arm joints known).
@@ -73,21 +79,90 @@ nlohmann::json counts_json(const ros::StreamCounts& c) {
       {"scans", c.scans}, {"frames", c.frames}, {"clouds", c.clouds}, {"transforms", c.transforms}};
 }
 
-void run_ros(const RosHeadOptions& o, double max_seconds) {
+// `osr ros`'s own options.
+struct NodeCommandOptions {
+  double max_seconds = 0;
+  bool pipeline = false;
+  std::string model;
+  bool no_wait = false;
+};
+
+// The Fig. 3 pipeline as the node's work: on the simulated street with the simulated OSR-02 (as
+// `osr demo`), on a real head sensing only (as `osr demo --replay`: a body that refuses to
+// move). Fills `summary` with what became of the targets.
+ros::NodeWork pipeline_work(const RosHeadOptions& o, const NodeCommandOptions& n,
+                            RosHeadOptions::Opened& opened, std::unique_ptr<robot::RobotBody>& body,
+                            nlohmann::json& summary) {
+  auto model = std::make_shared<PickModel>(pick_model(n.model));
+  const robot::RobotConfig config;
+  pipeline::PipelineOptions po = eval::PickOptions::default_pick_pipeline();
+  po.scan_lines = o.lines;
+  po.max_seconds = 3600.0;  // the node's own --max-seconds (wall) is the user's limit
+  if (!opened.sim) {
+    po.sensing_only = true;
+    po.search_drives = 0;
+  }
+  return [&opened, &body, &summary, model, config, po](ros::NodeSession& session) {
+    if (opened.sim) {
+      sim::SimulatedRobotOptions ro;
+      ro.seed = 1;
+      body = std::make_unique<sim::SimulatedRobot>(*opened.sim, config, ro);
+    } else {
+      body = std::make_unique<ReplayBody>(config, session.head(),
+                                          "osr ros --head hw: the head only, no robot to move");
+    }
+    pipeline::Methods m;
+    m.detect = eval::cascade_detector(model->model, eval::PickOptions{}.min_confidence);
+    m.approach = pipeline::approach_law(config);
+    m.grasp = pipeline::hand_eye_grasp();
+    m.person_near = pipeline::person_check();
+    const pipeline::PipelineRun run = run_pipeline_on_node(session, *body, std::move(m), po);
+    int measured = 0, collected = 0;
+    for (const pipeline::TargetRecord& t : run.targets) {
+      measured += t.posture.has_value();
+      collected += t.collected;
+    }
+    summary = {{"detector", model->name},     {"targets", run.targets.size()},
+               {"measured", measured},        {"collected", collected},
+               {"events", run.events.size()}, {"head_seconds", run.sim_s}};
+  };
+}
+
+void run_ros(const RosHeadOptions& o, const NodeCommandOptions& n) {
   auto opened = o.open();
   ros::NodeOptions options;
-  options.max_seconds = max_seconds;
+  options.max_seconds = n.max_seconds;
+  options.real_time = !n.no_wait;
   options.stream = o.stream();
+  std::unique_ptr<robot::RobotBody> body;
+  nlohmann::json summary;
+  if (n.pipeline) {
+    options.work = pipeline_work(o, n, opened, body, summary);
+    if (opened.sim) {  // the arms move: tf asks the body
+      const robot::RobotConfig config;
+      options.body_frames = [&body, config] {
+        if (!body) return std::vector<geometry::NamedFrame>{};
+        return robot::body_frames(config, body->arm_joints(robot::Side::kRight),
+                                  body->arm_joints(robot::Side::kLeft));
+      };
+    }
+  }
   const ros::NodeReport r = ros::run_node(*opened.head, options, opened.world_from_robot);
   nlohmann::json j = counts_json(r.counts);
   j["wall_seconds"] = r.wall_seconds;
   j["interrupted"] = r.interrupted;
-  if (o.json)
+  if (n.pipeline) j["pipeline"] = summary;
+  if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
-  else
-    std::printf("osr ros: %d scans, %d stereo frames, %d clouds in %.1f s%s\n", r.counts.scans,
-                r.counts.frames, r.counts.clouds, r.wall_seconds,
-                r.interrupted ? " (interrupted)" : "");
+    return;
+  }
+  std::printf("osr ros: %d scans, %d stereo frames, %d clouds in %.1f s%s\n", r.counts.scans,
+              r.counts.frames, r.counts.clouds, r.wall_seconds,
+              r.interrupted ? " (interrupted)" : "");
+  if (n.pipeline && !summary.empty())
+    std::printf("pipeline: %d targets, %d measured, %d collected in %.1f s of head time\n",
+                summary["targets"].get<int>(), summary["measured"].get<int>(),
+                summary["collected"].get<int>(), summary["head_seconds"].get<double>());
 }
 
 void run_record(const RosHeadOptions& o, const std::string& out, double duration, bool force) {
@@ -111,14 +186,26 @@ void run_record(const RosHeadOptions& o, const std::string& out, double duration
 void add_ros_commands(CLI::App& app) {
   {
     auto o = std::make_shared<RosHeadOptions>();
-    auto max_seconds = std::make_shared<double>(0.0);
+    auto n = std::make_shared<NodeCommandOptions>();
     CLI::App* cmd =
         app.add_subcommand("ros", "Publish the head on ROS 1 topics (ROS_MASTER_URI) until SIGINT");
     o->add_to(*cmd);
-    cmd->add_option("--max-seconds", *max_seconds, "stop after this many wall seconds (0: never)")
+    cmd->add_option("--max-seconds", n->max_seconds, "stop after this many wall seconds (0: never)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    cmd->callback([o, max_seconds] { run_ros(*o, *max_seconds); });
+    cmd->add_flag("--pipeline", n->pipeline,
+                  "run the Fig. 3 pipeline on the head (sim: with the simulated robot; hw: "
+                  "sensing only) and publish its states and markers; ends when it is done");
+    cmd->add_option("--model", n->model,
+                    std::string("with --pipeline: the cascade model (default: ") + kPickModelCache +
+                        ", trained there once)");
+    cmd->add_flag("--no-wait", n->no_wait,
+                  "do not hold the simulated head back to the wall clock (as fast as it runs)");
+    cmd->callback([o, n] {
+      if (!n->pipeline && !n->model.empty())
+        throw io::InputError("--model", n->model, "only with --pipeline");
+      run_ros(*o, *n);
+    });
   }
   {
     auto o = std::make_shared<RosHeadOptions>();

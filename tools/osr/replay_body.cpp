@@ -5,9 +5,9 @@
 namespace osr::tools {
 
 void ReplayBody::refuse(const std::string& what) {
-  char line[160];
-  std::snprintf(line, sizeof line, "t=%.2f s %s: refused (recorded data, no robot to move)",
-                head::to_seconds(clock_.now()), what.c_str());
+  char line[200];
+  std::snprintf(line, sizeof line, "t=%.2f s %s: refused (%s)", head::to_seconds(clock_.now()),
+                what.c_str(), why_.c_str());
   refusals_.push_back(line);
 }
 

@@ -14,8 +14,11 @@ namespace osr::tools {
 
 class ReplayBody : public robot::RobotBody {
  public:
-  ReplayBody(const robot::RobotConfig& config, head::SensorHead& clock)
-      : config_(config), clock_(clock) {}
+  // `why` ends every refusal: a recording by default; `osr ros --head hw --pipeline` runs the
+  // real head without a robot.
+  ReplayBody(const robot::RobotConfig& config, head::SensorHead& clock,
+             std::string why = "recorded data, no robot to move")
+      : config_(config), clock_(clock), why_(std::move(why)) {}
 
   const robot::RobotConfig& config() const override { return config_; }
   robot::Pose2d odometry() const override { return {}; }
@@ -40,6 +43,7 @@ class ReplayBody : public robot::RobotBody {
 
   robot::RobotConfig config_;
   head::SensorHead& clock_;
+  std::string why_;
   std::vector<std::string> refusals_;
 };
 

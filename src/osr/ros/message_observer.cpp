@@ -71,4 +71,8 @@ void MessageObserver::on_state(const std::string& state, double time_s) {
   writer_.write(Topics::kState, message, to_stamp(time_s, base_));
 }
 
+void MessageObserver::on_markers(const MarkerSet& markers, double time_s) {
+  writer_.write(Topics::kMarkers, to_markers(markers, frames_.robot, to_stamp(time_s, base_)));
+}
+
 }  // namespace osr::ros

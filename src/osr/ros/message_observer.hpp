@@ -33,6 +33,8 @@ class MessageObserver : public HeadObserver {
   // An assembled tilt scan in Σr at head time `time_s`, with its measurement when there is one.
   void on_cloud(const PointGrid& grid, const cloud::ScanMeasurement* measurement, double time_s);
   void on_state(const std::string& state, double time_s);
+  // What the work on the head shows (a pipeline's detections, target and measured bottles).
+  void on_markers(const MarkerSet& markers, double time_s);
 
   const StreamCounts& counts() const { return counts_; }
   const ::ros::Time& base() const { return base_; }

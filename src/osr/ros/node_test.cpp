@@ -10,13 +10,17 @@
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <signal.h>
+#include <std_msgs/String.h>
+#include <sys/wait.h>
 #include <tf2_msgs/TFMessage.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -41,23 +45,39 @@ class NodeTest : public ::testing::Test {
     dir_ = testing::make_test_dir();
   }
   void TearDown() override {
-    master_.reset();
     if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  static void TearDownTestSuite() {
+    if (::ros::isStarted()) ::ros::shutdown();
+    master_.reset();
+    if (!master_dir_.empty()) fs::remove_all(master_dir_);
+  }
+
+  // This process's ROS client on the suite's master: roscpp keeps the master of its first
+  // init for the whole process, so the tests share one; the node processes they start find it
+  // through ROS_MASTER_URI. True once the master answers.
+  static bool connect() {
+    if (!master_) {
+      master_dir_ = testing::make_test_dir();
+      master_ = std::make_unique<LocalMaster>(master_dir_.string());
+      int argc = 0;
+      ::ros::init(argc, nullptr, "osr_node_test",
+                  ::ros::init_options::AnonymousName | ::ros::init_options::NoSigintHandler);
+    }
+    ::setenv("ROS_MASTER_URI", master_->uri().c_str(), 1);
+    const auto end = Clock::now() + std::chrono::seconds(20);
+    while (!::ros::master::check() && Clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return ::ros::master::check();
   }
 
   fs::path dir_;
-  std::unique_ptr<LocalMaster> master_;
+  inline static std::unique_ptr<LocalMaster> master_;
+  inline static fs::path master_dir_;
 };
 
 TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
-  master_ = std::make_unique<LocalMaster>(dir_.string());
-  int argc = 0;
-  ::ros::init(argc, nullptr, "osr_node_test",
-              ::ros::init_options::AnonymousName | ::ros::init_options::NoSigintHandler);
-  const auto master_end = Clock::now() + std::chrono::seconds(20);
-  while (!::ros::master::check() && Clock::now() < master_end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(::ros::master::check());
+  ASSERT_TRUE(connect());
 
   const fs::path log = dir_ / "node.log";
   const pid_t node = spawn_process({OSR_PROGRAM, "ros", "--lines", "6", "--json"}, log.string());
@@ -96,7 +116,6 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
   ::kill(node, SIGINT);
   const int status = wait_process(node, 20);
   const std::string output = read_text(log);
-  ::ros::shutdown();
 
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("\"interrupted\": true"), std::string::npos) << output;
@@ -115,6 +134,69 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
   // The URG's 100 ms per scan: consecutive scans never closer on the head's clock.
   for (std::size_t k = 1; k < scan_stamps.size(); ++k)
     EXPECT_GE(scan_stamps[k] - scan_stamps[k - 1], 0.0999) << k;
+}
+
+// `osr ros --pipeline` on the simulated street, not held back to the wall clock: /osr/state
+// carries the pipeline's states as JSON lines, changes of state with the outcome that led to
+// them, and /osr/markers its markers in Σr.
+TEST_F(NodeTest, ThePipelinesStatesAndMarkersArrive) {
+  const fs::path model = dir_ / "cascade.osr";
+  const fs::path train_log = dir_ / "train.log";
+  const pid_t train = spawn_process(
+      {OSR_PROGRAM, "train", "--method", "cascade", "--scenes", "1", "--trees", "4", "--max-depth",
+       "6", "--cache", (dir_ / "scenes").string(), "--out", model.string()},
+      train_log.string());
+  ASSERT_GT(train, 0);
+  ASSERT_EQ(wait_process(train, 120), 0) << read_text(train_log);
+
+  ASSERT_TRUE(connect());
+
+  ::ros::NodeHandle nh;
+  std::vector<nlohmann::json> states;
+  std::set<std::string> marker_frames;
+  int changes = 0, marker_arrays = 0;
+  auto s1 = nh.subscribe<std_msgs::String>("/osr/state", 200, [&](const auto& m) {
+    states.push_back(nlohmann::json::parse(m->data, nullptr, false));
+    if (states.back().is_object() && states.back().contains("from")) ++changes;
+  });
+  auto s2 = nh.subscribe<visualization_msgs::MarkerArray>("/osr/markers", 20, [&](const auto& m) {
+    ++marker_arrays;
+    for (const auto& marker : m->markers) marker_frames.insert(marker.header.frame_id);
+  });
+  const fs::path log = dir_ / "node.log";
+  const pid_t node = spawn_process({OSR_PROGRAM, "ros", "--pipeline", "--model", model.string(),
+                                    "--no-wait", "--lines", "12", "--json"},
+                                   log.string());
+  ASSERT_GT(node, 0);
+  const auto end = Clock::now() + std::chrono::seconds(60);
+  const auto running = [node] {  // without reaping it: wait_process wants its status
+    siginfo_t info{};
+    return ::waitid(P_PID, node, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
+  };
+  while (Clock::now() < end && (changes < 2 || marker_arrays < 1) && running()) {
+    ::ros::spinOnce();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(node, SIGINT);
+  const int status = wait_process(node, 20);
+  const std::string output = read_text(log);
+
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("\"pipeline\": {"), std::string::npos) << output;
+  EXPECT_GE(changes, 2) << output;
+  EXPECT_GE(marker_arrays, 1);
+  EXPECT_EQ(marker_frames, std::set<std::string>{"robot"});
+  const std::set<std::string> names = {"search", "confirm", "track", "scan", "measure", "approach",
+                                       "grasp",  "check",   "sort",  "done", "stopped"};
+  for (const nlohmann::json& j : states) {
+    ASSERT_TRUE(j.is_object() && j.contains("state")) << j.dump();
+    EXPECT_EQ(names.count(j["state"].get<std::string>()), 1u) << j.dump();
+    EXPECT_TRUE(j["time_s"].is_number()) << j.dump();
+    if (j.contains("from")) {
+      EXPECT_TRUE(j.contains("outcome")) << j.dump();
+      EXPECT_TRUE(j["kind"] != "transition" || j["from"] != j["state"]) << j.dump();
+    }
+  }
 }
 
 TEST_F(NodeTest, AnUnreachableMasterIsOneErrorLineNotAHang) {

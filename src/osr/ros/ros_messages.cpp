@@ -216,9 +216,26 @@ std::vector<geometry_msgs::TransformStamped> frame_transforms(
   return out;
 }
 
-visualization_msgs::MarkerArray bottle_markers(const cloud::ScanMeasurement& measurement,
-                                               const std::string& frame_id,
-                                               const ::ros::Time& stamp) {
+namespace {
+
+visualization_msgs::Marker label_marker(const visualization_msgs::Marker& of, int id,
+                                        const std::string& label) {
+  visualization_msgs::Marker text = of;
+  text.id = id;
+  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  text.pose.position.z += 0.15;
+  text.pose.orientation = geometry_msgs::Quaternion();
+  text.pose.orientation.w = 1;
+  text.scale.x = text.scale.y = 0;
+  text.scale.z = 0.06;
+  text.text = label;
+  return text;
+}
+
+}  // namespace
+
+visualization_msgs::MarkerArray to_markers(const MarkerSet& set, const std::string& frame_id,
+                                           const ::ros::Time& stamp) {
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
   clear.header.frame_id = frame_id;
@@ -226,8 +243,8 @@ visualization_msgs::MarkerArray bottle_markers(const cloud::ScanMeasurement& mea
   clear.action = visualization_msgs::Marker::DELETEALL;
   array.markers.push_back(clear);
   int id = 0;
-  for (const cloud::ScanObject& object : measurement.objects) {
-    const cloud::BottlePosture& b = object.posture;
+  for (const MarkedBottle& bottle : set.bottles) {
+    const cloud::BottlePosture& b = bottle.posture;
     visualization_msgs::Marker m;
     m.header.frame_id = frame_id;
     m.header.stamp = stamp;
@@ -251,21 +268,45 @@ visualization_msgs::MarkerArray bottle_markers(const cloud::ScanMeasurement& mea
     m.color.b = 0.2f;
     m.color.a = 0.8f;
     array.markers.push_back(m);
-    visualization_msgs::Marker text = m;
-    text.id = id++;
-    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    text.pose.position.z += 0.15;
-    text.pose.orientation = geometry_msgs::Quaternion();
-    text.pose.orientation.w = 1;
-    text.scale.x = text.scale.y = 0;
-    text.scale.z = 0.06;
+    array.markers.push_back(label_marker(m, id++, bottle.label));
+  }
+  id = 0;
+  for (const MarkedPoint& point : set.points) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame_id;
+    m.header.stamp = stamp;
+    m.ns = "osr_points";
+    m.id = id++;
+    m.type = visualization_msgs::Marker::SPHERE;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = point.position.x();
+    m.pose.position.y = point.position.y();
+    m.pose.position.z = point.position.z();
+    m.pose.orientation.w = 1;
+    m.scale.x = m.scale.y = m.scale.z = 0.08;
+    const bool target = point.kind == MarkedPoint::Kind::kTarget;
+    m.color.r = 1.0f;
+    m.color.g = target ? 0.5f : 0.9f;
+    m.color.b = 0.0f;
+    m.color.a = 0.9f;
+    array.markers.push_back(m);
+    array.markers.push_back(label_marker(m, id++, point.label));
+  }
+  return array;
+}
+
+visualization_msgs::MarkerArray bottle_markers(const cloud::ScanMeasurement& measurement,
+                                               const std::string& frame_id,
+                                               const ::ros::Time& stamp) {
+  MarkerSet set;
+  for (const cloud::ScanObject& object : measurement.objects) {
+    const cloud::BottlePosture& b = object.posture;
     char label[96];
     std::snprintf(label, sizeof label, "%s r=%.0fmm l=%.0fmm", b.standing ? "standing" : "lying",
                   b.radius * 1e3, b.length * 1e3);
-    text.text = label;
-    array.markers.push_back(text);
+    set.bottles.push_back({b, label});
   }
-  return array;
+  return to_markers(set, frame_id, stamp);
 }
 
 }  // namespace osr::ros

@@ -23,6 +23,7 @@
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/geometry/named_frame.hpp"
 #include "osr/lrf/raw_tilt_scan.hpp"
+#include "osr/ros/marker_set.hpp"
 
 namespace osr::ros {
 
@@ -72,8 +73,14 @@ std::vector<geometry_msgs::TransformStamped> head_transforms(
 std::vector<geometry_msgs::TransformStamped> frame_transforms(
     const std::vector<geometry::NamedFrame>& frames, const ::ros::Time& stamp);
 
-// The measured floor-standing or lying bottles as cylinder markers in Σr (namespace
-// "osr_bottles"), each with a text label; a DELETEALL first so old ones vanish.
+// A marker set: a DELETEALL first so old ones vanish, then each bottle as a cylinder along its
+// axis (namespace "osr_bottles") and each point as a sphere (namespace "osr_points"; a
+// detection yellow, the pursued target orange), each followed by its text label.
+visualization_msgs::MarkerArray to_markers(const MarkerSet& set, const std::string& frame_id,
+                                           const ::ros::Time& stamp);
+
+// The measured floor-standing or lying bottles of a tilt scan as to_markers' cylinders in Σr,
+// labelled "standing|lying r=… l=…".
 visualization_msgs::MarkerArray bottle_markers(const cloud::ScanMeasurement& measurement,
                                                const std::string& frame_id,
                                                const ::ros::Time& stamp);

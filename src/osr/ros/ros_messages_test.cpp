@@ -153,5 +153,32 @@ TEST(RosMessagesTest, BottleMarkersClearOldOnesAndCarryThePosture) {
   EXPECT_TRUE((q * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX(), 1e-9));
 }
 
+TEST(RosMessagesTest, MarkerSetPointsAreLabelledSpheresAfterTheBottles) {
+  MarkerSet set;
+  cloud::BottlePosture b;
+  b.center = {1.0, 0.0, 0.03};
+  b.axis = Eigen::Vector3d::UnitY();
+  b.radius = 0.04;
+  b.length = 0.24;
+  set.bottles.push_back({b, "target 0"});
+  set.points.push_back({MarkedPoint::Kind::kDetection, {2.0, -0.5, 0.03}, "detection"});
+  set.points.push_back({MarkedPoint::Kind::kTarget, {1.5, 0.5, 0.03}, "target 1 track"});
+  const auto markers = to_markers(set, "robot", kStamp);
+  ASSERT_EQ(markers.markers.size(), 7u);  // DELETEALL, cylinder + text, 2 × (sphere + text)
+  EXPECT_EQ(markers.markers[2].text, "target 0");
+  const auto& detection = markers.markers[3];
+  EXPECT_EQ(detection.ns, "osr_points");
+  EXPECT_EQ(detection.type, visualization_msgs::Marker::SPHERE);
+  EXPECT_EQ(detection.header.frame_id, "robot");
+  EXPECT_DOUBLE_EQ(detection.pose.position.x, 2.0);
+  EXPECT_DOUBLE_EQ(detection.pose.position.y, -0.5);
+  EXPECT_EQ(markers.markers[4].type, visualization_msgs::Marker::TEXT_VIEW_FACING);
+  EXPECT_EQ(markers.markers[4].text, "detection");
+  const auto& target = markers.markers[5];
+  EXPECT_NE(target.id, detection.id);
+  EXPECT_LT(target.color.g, detection.color.g);  // orange, not yellow
+  EXPECT_EQ(markers.markers[6].text, "target 1 track");
+}
+
 }  // namespace
 }  // namespace osr::ros

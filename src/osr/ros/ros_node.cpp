@@ -4,9 +4,11 @@
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <map>
 #include <thread>
 
@@ -48,23 +50,56 @@ class NodeWriter : public MessageWriter {
     send(t, m, stamp);
   }
 
+  // Work run on the node is ended between two messages by a signal (NodeInterrupted).
+  void set_interruptible(bool on) { interruptible_ = on; }
+
  private:
   template <typename M>
   void send(const std::string& topic, const M& m, const ::ros::Time& stamp) {
     if (real_time_ && !stamp.isZero()) {
-      const double ahead = (stamp - ::ros::Time::now()).toSec();
-      if (ahead > 0 && ahead < 5.0) ::ros::WallDuration(ahead).sleep();
+      // In short sleeps, so that a signal is seen at once.
+      for (double ahead = (stamp - ::ros::Time::now()).toSec();
+           ahead > 0 && ahead < 60.0 && !g_stop; ahead = (stamp - ::ros::Time::now()).toSec())
+        ::ros::WallDuration(std::min(ahead, 0.05)).sleep();
     }
+    if (interruptible_ && g_stop) throw NodeInterrupted{};
     auto it = publishers_.find(topic);
-    if (it == publishers_.end())
-      it = publishers_.emplace(topic, node_.advertise<M>(topic, 10, topic == Topics::kState)).first;
+    if (it == publishers_.end()) {
+      const bool state = topic == Topics::kState;  // latched; state changes may come in bursts
+      it = publishers_.emplace(topic, node_.advertise<M>(topic, state ? 100 : 10, state)).first;
+    }
     it->second.publish(m);
     ::ros::spinOnce();  // commands arrive between messages
   }
 
   ::ros::NodeHandle& node_;
   bool real_time_;
+  bool interruptible_ = false;
   std::map<std::string, ::ros::Publisher> publishers_;
+};
+
+// The node's side of NodeSession: the observed head, and the state and markers through the
+// same observer as everything else.
+class Session : public NodeSession {
+ public:
+  Session(head::SensorHead& head, MessageObserver& observer, std::function<bool()> keep_going)
+      : observed_(head, observer), observer_(observer), keep_going_(std::move(keep_going)) {}
+  head::SensorHead& head() override { return observed_; }
+  bool keep_going() override { return keep_going_(); }
+  void publish_state(const std::string& text, double time_s) override {
+    observer_.on_state(text, time_s);
+  }
+  void publish_markers(const MarkerSet& markers, double time_s) override {
+    observer_.on_markers(markers, time_s);
+  }
+  void publish_cloud(const PointGrid& grid, double time_s) override {
+    observer_.on_cloud(grid, nullptr, time_s);
+  }
+
+ private:
+  ObservedHead observed_;
+  MessageObserver& observer_;
+  std::function<bool()> keep_going_;
 };
 
 }  // namespace
@@ -108,7 +143,9 @@ NodeReport run_node(head::SensorHead& head, const NodeOptions& options,
     NodeWriter writer(node, options.real_time);
     const ::ros::Time base = ::ros::Time::now() - ::ros::Duration(head::to_seconds(head.now()));
     MessageObserver observer(head, writer, base, {}, std::move(world_from_robot),
-                             MessageObserver::fixed_frames(options.stream.robot_frames));
+                             options.body_frames
+                                 ? options.body_frames
+                                 : MessageObserver::fixed_frames(options.stream.robot_frames));
     const auto start = std::chrono::steady_clock::now();
     const auto keep_going = [&] {
       while (paused && !g_stop && ::ros::ok()) {
@@ -119,9 +156,24 @@ NodeReport run_node(head::SensorHead& head, const NodeOptions& options,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return !g_stop && ::ros::ok() && (options.max_seconds == 0 || wall < options.max_seconds);
     };
-    StreamOptions stream = options.stream;
-    stream.duration_s = 0;
-    report.counts = stream_head(head, observer, stream, keep_going, [&] { return pose; });
+    if (options.work) {
+      Session session(head, observer, keep_going);
+      writer.set_interruptible(true);
+      try {
+        options.work(session);
+      } catch (const NodeInterrupted&) {
+      }
+      writer.set_interruptible(false);
+      char stopped[80];
+      std::snprintf(stopped, sizeof stopped, "{\"state\":\"stopped\",\"time_s\":%.3f}",
+                    head::to_seconds(head.now()));
+      observer.on_state(stopped, head::to_seconds(head.now()));
+      report.counts = observer.counts();
+    } else {
+      StreamOptions stream = options.stream;
+      stream.duration_s = 0;
+      report.counts = stream_head(head, observer, stream, keep_going, [&] { return pose; });
+    }
     report.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.interrupted = g_stop;
