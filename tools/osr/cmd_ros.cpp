@@ -87,6 +87,28 @@ struct NodeCommandOptions {
   bool no_wait = false;
 };
 
+// A session that also prints every /osr/state line on stderr (what the node is doing, for the
+// one who started it).
+class EchoedSession : public ros::NodeSession {
+ public:
+  explicit EchoedSession(ros::NodeSession& inner) : inner_(inner) {}
+  osr::head::SensorHead& head() override { return inner_.head(); }
+  bool keep_going() override { return inner_.keep_going(); }
+  void publish_state(const std::string& text, double time_s) override {
+    inner_.publish_state(text, time_s);  // first: it may end the work (NodeInterrupted)
+    std::fprintf(stderr, "/osr/state %s\n", text.c_str());
+  }
+  void publish_markers(const ros::MarkerSet& markers, double time_s) override {
+    inner_.publish_markers(markers, time_s);
+  }
+  void publish_cloud(const PointGrid& grid, double time_s) override {
+    inner_.publish_cloud(grid, time_s);
+  }
+
+ private:
+  ros::NodeSession& inner_;
+};
+
 // The Fig. 3 pipeline as the node's work: on the simulated street with the simulated OSR-02 (as
 // `osr demo`), on a real head sensing only (as `osr demo --replay`: a body that refuses to
 // move). Fills `summary` with what became of the targets.
@@ -102,13 +124,15 @@ ros::NodeWork pipeline_work(const RosHeadOptions& o, const NodeCommandOptions& n
     po.sensing_only = true;
     po.search_drives = 0;
   }
-  return [&opened, &body, &summary, model, config, po](ros::NodeSession& session) {
+  const std::uint64_t seed = o.scene_seed;  // the robot's wheel slip, as osr demo's
+  return [&opened, &body, &summary, model, config, po, seed](ros::NodeSession& node) {
+    EchoedSession session(node);
     if (opened.sim) {
       sim::SimulatedRobotOptions ro;
-      ro.seed = 1;
+      ro.seed = seed;
       body = std::make_unique<sim::SimulatedRobot>(*opened.sim, config, ro);
     } else {
-      body = std::make_unique<ReplayBody>(config, session.head(),
+      body = std::make_unique<ReplayBody>(config, *opened.head,
                                           "osr ros --head hw: the head only, no robot to move");
     }
     pipeline::Methods m;

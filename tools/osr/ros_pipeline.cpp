@@ -100,9 +100,9 @@ pipeline::PipelineRun run_pipeline_on_node(ros::NodeSession& session, robot::Rob
   };
   try {
     while (session.keep_going() && p.step()) publish_events();
-  } catch (const ros::NodeInterrupted&) {  // a signal, mid-step: the run so far
+    publish_events();
+  } catch (const ros::NodeInterrupted&) {  // stopped mid-step: the run so far
   }
-  publish_events();
   pipeline::PipelineRun run = p.result();
   run.sim_s = head::to_seconds(head.now());
   return run;

@@ -23,10 +23,12 @@ namespace {
 std::atomic<bool> g_stop{false};  // set by the signal handler only
 void request_stop(int) { g_stop = true; }
 
-// Publishes each message on its topic, holding back until the wall clock reaches the stamp.
+// Publishes each message on its topic, holding back until the wall clock reaches the stamp
+// (or `must_stop` says the node is to stop: a signal, its time is up).
 class NodeWriter : public MessageWriter {
  public:
-  NodeWriter(::ros::NodeHandle& node, bool real_time) : node_(node), real_time_(real_time) {}
+  NodeWriter(::ros::NodeHandle& node, bool real_time, std::function<bool()> must_stop)
+      : node_(node), real_time_(real_time), must_stop_(std::move(must_stop)) {}
 
   void write(const std::string& t, const sensor_msgs::LaserScan& m) override {
     send(t, m, m.header.stamp);
@@ -50,19 +52,20 @@ class NodeWriter : public MessageWriter {
     send(t, m, stamp);
   }
 
-  // Work run on the node is ended between two messages by a signal (NodeInterrupted).
+  // Work run on the node is ended between two messages when it must stop (NodeInterrupted).
   void set_interruptible(bool on) { interruptible_ = on; }
 
  private:
   template <typename M>
   void send(const std::string& topic, const M& m, const ::ros::Time& stamp) {
     if (real_time_ && !stamp.isZero()) {
-      // In short sleeps, so that a signal is seen at once.
-      for (double ahead = (stamp - ::ros::Time::now()).toSec();
-           ahead > 0 && ahead < 60.0 && !g_stop; ahead = (stamp - ::ros::Time::now()).toSec())
+      // In short sleeps, so that a signal is seen at once (a simulated safety wait or drive
+      // may put the next message a minute ahead).
+      for (double ahead = (stamp - ::ros::Time::now()).toSec(); ahead > 0 && !must_stop_();
+           ahead = (stamp - ::ros::Time::now()).toSec())
         ::ros::WallDuration(std::min(ahead, 0.05)).sleep();
     }
-    if (interruptible_ && g_stop) throw NodeInterrupted{};
+    if (interruptible_ && must_stop_()) throw NodeInterrupted{};
     auto it = publishers_.find(topic);
     if (it == publishers_.end()) {
       const bool state = topic == Topics::kState;  // latched; state changes may come in bursts
@@ -74,6 +77,7 @@ class NodeWriter : public MessageWriter {
 
   ::ros::NodeHandle& node_;
   bool real_time_;
+  std::function<bool()> must_stop_;
   bool interruptible_ = false;
   std::map<std::string, ::ros::Publisher> publishers_;
 };
@@ -140,21 +144,24 @@ NodeReport run_node(head::SensorHead& head, const NodeOptions& options,
     const ::ros::Subscriber run = node.subscribe<std_msgs::Bool>(
         Topics::kCmdRun, 1, [&](const std_msgs::Bool::ConstPtr& m) { paused = !m->data; });
 
-    NodeWriter writer(node, options.real_time);
+    const auto start = std::chrono::steady_clock::now();
+    const auto must_stop = [&] {
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return g_stop || !::ros::ok() || (options.max_seconds > 0 && wall >= options.max_seconds);
+    };
+    NodeWriter writer(node, options.real_time, must_stop);
     const ::ros::Time base = ::ros::Time::now() - ::ros::Duration(head::to_seconds(head.now()));
     MessageObserver observer(head, writer, base, {}, std::move(world_from_robot),
                              options.body_frames
                                  ? options.body_frames
                                  : MessageObserver::fixed_frames(options.stream.robot_frames));
-    const auto start = std::chrono::steady_clock::now();
     const auto keep_going = [&] {
       while (paused && !g_stop && ::ros::ok()) {
         ::ros::spinOnce();
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return !g_stop && ::ros::ok() && (options.max_seconds == 0 || wall < options.max_seconds);
+      return !must_stop();
     };
     if (options.work) {
       Session session(head, observer, keep_going);

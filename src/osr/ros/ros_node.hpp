@@ -22,13 +22,13 @@ class NodeSession {
   virtual ~NodeSession() = default;
   virtual head::SensorHead& head() = 0;
   // Waits while paused (/osr/cmd/run false); false once the node should stop (a signal,
-  // max_seconds). A signal also ends the work between two messages (NodeInterrupted).
+  // max_seconds); those also end the work between two messages (NodeInterrupted).
   virtual bool keep_going() = 0;
   virtual void publish_state(const std::string& text, double time_s) = 0;  // latched
   virtual void publish_markers(const MarkerSet& markers, double time_s) = 0;
   virtual void publish_cloud(const PointGrid& grid, double time_s) = 0;  // Σr, /osr/cloud
 };
-// Thrown out of the work's head calls when a signal stops the node; run_node catches it.
+// Thrown out of the work's head calls when the node must stop; run_node catches it.
 struct NodeInterrupted {};
 using NodeWork = std::function<void(NodeSession&)>;
 // The robot's own frames for every tf message, asked each time (arms that move).

@@ -67,7 +67,10 @@ std::string SimulatedRobotOptions::validate() const {
 }
 
 robot::ArmJoints SimulatedRobot::rest_posture(const robot::ArmConfig& arm) {
-  const robot::HandTarget rest{arm.shoulder_in_robot + Eigen::Vector3d(0.15, 0.0, -0.25)};
+  // Pointing down, the wrist lies 0.12 m above the grasp point; 0.15 m ahead of the shoulder
+  // it was 0.14 m from the shoulder pitch joint, which needs the elbow folded 160° (limit
+  // 150°). Here it is 0.27 m away: the elbow folds 138°, the upper arm stays level.
+  const robot::HandTarget rest{arm.shoulder_in_robot + Eigen::Vector3d(0.25, 0.0, -0.35)};
   const robot::ArmSolution s = robot::inverse_kinematics(arm, rest);
   return s.ok() ? s.q : robot::ArmJoints{};
 }

@@ -83,8 +83,8 @@ class SimulatedRobot : public robot::RobotBody {
   const RenderedImage& last_hand_eye(robot::Side side) const {
     return last_hand_eye_[side == robot::Side::kRight ? 0 : 1];
   }
-  // The rest posture the arms start in (hand 0.25 m below and 0.15 m ahead of the shoulder,
-  // pointing down).
+  // The rest posture the arms start in (hand 0.35 m below and 0.25 m ahead of the shoulder,
+  // pointing down; zero joints only if an arm's limits cannot fold that far).
   static robot::ArmJoints rest_posture(const robot::ArmConfig& arm);
 
  private:

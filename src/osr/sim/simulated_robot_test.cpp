@@ -139,6 +139,26 @@ TEST(SimulatedRobotTest, ArmMovesAtItsJointSpeedsAndRefusesLimits) {
   EXPECT_EQ(f.robot.arm_joints(Side::kRight)[0], from[0] + 30 * kDeg);
 }
 
+// The default arms (config/osr02.yaml) rest folded, hands down before the shoulders — not at
+// the zero joints IK used to fall back to (arms straight ahead, hands at shoulder height).
+TEST(SimulatedRobotTest, RestPostureIsFoldedWithinTheJointLimits) {
+  const robot::RobotConfig config;
+  Fixture f(litter_scene(3, 0, 0));
+  for (Side side : {Side::kRight, Side::kLeft}) {
+    const robot::ArmConfig& arm = config.arm(side);
+    const robot::ArmJoints q = SimulatedRobot::rest_posture(arm);
+    EXPECT_TRUE(robot::within_limits(arm, q));
+    EXPECT_GT(std::abs(q[2]), 90 * kDeg);  // the elbow folded
+    const robot::HandPose hand = robot::forward_kinematics(arm, q);
+    const Eigen::Vector3d d = hand.position - arm.shoulder_in_robot;
+    EXPECT_NEAR(d.x(), 0.25, 1e-9);
+    EXPECT_NEAR(d.y(), 0.0, 1e-9);
+    EXPECT_NEAR(d.z(), -0.35, 1e-9);
+    EXPECT_NEAR(hand.pitch_rad, M_PI / 2, 1e-9);  // pointing down
+    EXPECT_EQ(f.robot.arm_joints(side), q);       // the robot starts in it
+  }
+}
+
 TEST(SimulatedRobotTest, GraspAtTheTruePoseSucceedsAndTheBinTakesIt) {
   BottleAhead bottle;
   auto& [config, scene, pose, f, grasp, hand] = bottle;
