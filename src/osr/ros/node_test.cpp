@@ -58,7 +58,7 @@ class NodeTest : public ::testing::Test {
   // through ROS_MASTER_URI. True once the master answers.
   static bool connect() {
     if (!master_) {
-      master_dir_ = testing::make_test_dir();
+      master_dir_ = testing::make_test_dir("_master");  // not the test's own dir_
       master_ = std::make_unique<LocalMaster>(master_dir_.string());
       int argc = 0;
       ::ros::init(argc, nullptr, "osr_node_test",

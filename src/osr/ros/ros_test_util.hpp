@@ -34,11 +34,12 @@ inline std::unique_ptr<sim::SimulatedHead> small_simulated_head(std::uint64_t se
 
 // An empty folder for the running test under the temp directory (suite, name and pid in its
 // name, so tests running side by side do not share it).
-inline std::filesystem::path make_test_dir() {
+// `tag` keeps folders of one test apart (the test's own and a suite's master made during it).
+inline std::filesystem::path make_test_dir(const std::string& tag = "") {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("osr_" + std::string(info->test_suite_name()) + "_" +
-                                     info->name() + "_" + std::to_string(::getpid()));
+                                     info->name() + tag + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
