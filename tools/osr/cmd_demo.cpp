@@ -40,6 +40,8 @@ struct DemoOptions {
   bool force = false;
   std::string replay;  // a bag from `osr record`: the sensing part on recorded data
   std::string config;  // the head config it was recorded with (empty: the default head)
+  std::string lrf_search =
+      pipeline::to_string(eval::PickOptions::default_pick_pipeline().lrf_search);
 };
 
 constexpr std::uint64_t kDefaultStreetSeed = 1;  // a tuning seed: the README's street
@@ -212,6 +214,7 @@ void run(const DemoOptions& o) {
               static_cast<unsigned long long>(seed), model.name.c_str());
   eval::PickOptions po;
   po.max_seconds = o.max_seconds;
+  po.pipeline.lrf_search = pipeline::lrf_search_from_string(o.lrf_search).value();
   DemoRecorder recorder(dir, robot::RobotConfig{});
   const eval::PickSceneResult r = eval::run_pick_scene(
       seed, model.model, po, [&](const pipeline::StageView& v) { recorder(v); });
@@ -371,6 +374,11 @@ void add_demo_command(CLI::App& app) {
       "--model", o->model,
       std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
   cmd->add_flag("--force", o->force, "replace report.json when it exists");
+  cmd->add_option("--lrf-search", o->lrf_search,
+                  "the LRF in the search: off, empty_round (sweep each view once the camera found "
+                  "nothing in any) or every_view (sweep each view the camera finds nothing in)")
+      ->check(CLI::IsMember({"off", "empty_round", "every_view"}))
+      ->capture_default_str();
   cmd->add_option("--replay", o->replay,
                   "a bag from osr record: search, confirm, track, scan and measure on the "
                   "recorded data (no approach or grasp: a recording has no robot)");

@@ -16,6 +16,8 @@ struct EvalPickOptions {
   double max_seconds = 900.0;
   std::string model;
   bool json = false;
+  std::string lrf_search =
+      pipeline::to_string(eval::PickOptions::default_pick_pipeline().lrf_search);
 };
 
 void print_pick(const eval::PickEvalReport& r) {
@@ -49,6 +51,7 @@ void run(const EvalPickOptions& o) {
   eo.scenes = o.scenes;
   eo.first_seed = o.first_seed;
   eo.pick.max_seconds = o.max_seconds;
+  eo.pick.pipeline.lrf_search = pipeline::lrf_search_from_string(o.lrf_search).value();
   const eval::PickEvalReport r =
       eval::evaluate_pick(model.model, model.name, eo, [&](int i, const eval::PickSummary& s) {
         std::fprintf(stderr, "scene %llu: collected %d of %d, %.0f s simulated, %.0f s wall\n",
@@ -78,6 +81,11 @@ void add_eval_pick_command(CLI::App& eval) {
   cmd->add_option(
       "--model", o->model,
       std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
+  cmd->add_option("--lrf-search", o->lrf_search,
+                  "the LRF in the search: off, empty_round (sweep each view once the camera found "
+                  "nothing in any) or every_view (sweep each view the camera finds nothing in)")
+      ->check(CLI::IsMember({"off", "empty_round", "every_view"}))
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] { run(*o); });
 }

@@ -4,12 +4,14 @@
 #include <limits>
 
 #include "osr/core/error.hpp"
+#include "osr/eval/detect_cascade.hpp"
 #include "osr/geometry/standard_pose.hpp"
 #include "osr/io/head_config.hpp"
 #include "osr/sim/litter_catalog.hpp"
 #include "osr/sim/scene.hpp"
 #include "osr/sim/simulated_head.hpp"
 #include "osr/sim/simulated_robot.hpp"
+#include "osr/vision/lrf_fusion.hpp"
 
 namespace osr::eval {
 namespace {
@@ -81,11 +83,28 @@ vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
   };
 }
 
+pipeline::ScanDetector cascade_scan_detector(const vision::LitterCascadeModel& cascade,
+                                             double min_confidence,
+                                             const geometry::HeadGeometry& geometry) {
+  vision::CascadeOptions options = cascade.options;
+  options.min_confidence = min_confidence;
+  return [&cascade, &geometry, options](const cv::Mat& bgr, const PointGrid& scan,
+                                        const geometry::MotorAngles& angles) {
+    const auto bodies = measured_bodies(scan, geometry);
+    std::vector<pipeline::ScanDetection> out;
+    for (const vision::FusedDetection& f : vision::detect_litter_fused(
+             bgr, cascade.verifier, options, bodies, scan, geometry, angles))
+      out.push_back({f.detection.box, f.centre_robot});
+    return out;
+  };
+}
+
 pipeline::PipelineOptions PickOptions::default_pick_pipeline() {
   pipeline::PipelineOptions o;
   // The cascade works on whole frames (its proposals assume the frame's scale).
   o.track.detect_near_track = false;
   o.search_drives = 2;
+  o.lrf_search = pipeline::LrfSearch::kEmptyRound;
   return o;
 }
 
@@ -120,6 +139,7 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
 
   pipeline::Methods m;
   m.detect = cascade_detector(cascade, o.min_confidence);
+  m.detect_with_scan = cascade_scan_detector(cascade, o.min_confidence, geo);
   m.approach = pipeline::approach_law(body.config());
   m.grasp = pipeline::hand_eye_grasp(o.grasp);
   m.person_near = pipeline::person_check();

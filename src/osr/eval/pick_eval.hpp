@@ -112,6 +112,13 @@ void accumulate(PickSummary& total, const PickSummary& scene);
 vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
                                      double min_confidence);
 
+// The cascade fused with a tilt scan's bodies (measured_bodies, vision::detect_litter_fused) as
+// the pipeline's detector with the LRF, at `min_confidence` (the model and the geometry are kept
+// by reference).
+pipeline::ScanDetector cascade_scan_detector(const vision::LitterCascadeModel& cascade,
+                                             double min_confidence,
+                                             const geometry::HeadGeometry& geometry);
+
 nlohmann::json to_json(const PickSummary& summary);
 nlohmann::json to_json(const PickItem& item);
 nlohmann::json to_json(const pipeline::Event& event);

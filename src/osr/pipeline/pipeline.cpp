@@ -75,6 +75,7 @@ struct Pipeline::Impl {
   // SEARCH
   std::size_t view = 0;
   int drives = 0;
+  bool sweep_round = false;  // this round of the views is swept by the LRF too (kEmptyRound)
   // Targets dealt with: where (odometry frame), whether collected, when it ended, how often
   // it was pursued.
   struct DealtWith {
@@ -175,32 +176,79 @@ struct Pipeline::Impl {
     return odom_from_robot(body.odometry(), p->head<2>());
   }
 
+  // Whether a place (odometry frame) is within range and not a target already dealt with.
+  bool worth_pursuing(const Eigen::Vector2d& g) const {
+    if (robot_from_odom(body.odometry(), g).norm() > o.max_target_range_m) return false;
+    const double now = now_s();
+    return std::none_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
+      if ((d.at - g).norm() >= o.ignore_radius_m) return false;
+      return d.collected || d.pursuits > o.max_revisits || now - d.ended_s < o.revisit_after_s;
+    });
+  }
+
   // Detections on a frame that are not targets already dealt with, and within range.
   std::vector<cv::Rect2d> fresh(const std::vector<cv::Rect2d>& boxes) {
     std::vector<cv::Rect2d> keep;
-    const robot::Pose2d pose = body.odometry();
     for (const cv::Rect2d& b : boxes) {
       const auto g = ground_odom(b);
-      if (!g) continue;
-      if (robot_from_odom(pose, *g).norm() > o.max_target_range_m) continue;
-      const double now = now_s();
-      const bool seen = std::any_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
-        if ((d.at - *g).norm() >= o.ignore_radius_m) return false;
-        return d.collected || d.pursuits > o.max_revisits || now - d.ended_s < o.revisit_after_s;
-      });
-      if (!seen) keep.push_back(b);
+      if (g && worth_pursuing(*g)) keep.push_back(b);
     }
     return keep;
+  }
+
+  // A new target, pursued from now on.
+  void start_target() {
+    run.targets.emplace_back();
+    target = static_cast<int>(run.targets.size()) - 1;
+    current()->started_s = now_s();
+    approach_legs = 0;
+  }
+
+  // The LRF swept over the view `frame` was grabbed at (angles `a`); a fresh detection that a
+  // body of the sweep confirms becomes the target, at that body's centre.
+  bool found_by_sweep(const cv::Mat& frame, const geometry::MotorAngles& a) {
+    const auto& tilt = head.geometry().kinematics.tilt;
+    const double half = o.search_sweep_half_deg * kDeg;
+    head::TiltSweep sweep;
+    sweep.beta_start = std::clamp(a.beta - half, tilt.min_angle, tilt.max_angle);
+    sweep.beta_end = std::clamp(a.beta + half, tilt.min_angle, tilt.max_angle);
+    sweep.lines = o.search_sweep_lines;
+    geometry::MotorAngles start = a;
+    start.beta = sweep.beta_start;
+    start.gamma = 0.0;
+    head.move_to(start);
+    const auto t0 = WallClock::now();
+    const lrf::RawTiltScan raw = head::tilt_scan(head, sweep);
+    sensor_wall_s += since(t0);
+    grid = lrf::assemble_tilt_scan(raw, head.geometry().kinematics, head.urg());
+    labels.clear();
+    head.move_to(a);
+    for (const ScanDetection& d : methods.detect_with_scan(frame, grid, a)) {
+      if (!d.centre_robot) continue;
+      const Eigen::Vector2d g = odom_from_robot(body.odometry(), d.centre_robot->head<2>());
+      if (!worth_pursuing(g)) continue;
+      box = d.box;
+      start_target();
+      current()->track_point = *d.centre_robot;
+      current()->centre_odom = g;
+      return true;
+    }
+    return false;
   }
 
   // --- the states' work ----------------------------------------------------------------
   Outcome search() {
     const std::size_t views = o.search_pans.size() * o.search_tilts.size();
     if (view >= views) {
-      if (drives >= o.search_drives) return Outcome::kStreetClear;
-      ++drives;
       view = 0;
-      if (!drive_straight(o.search_drive_m)) return Outcome::kTimeout;
+      if (o.lrf_search == LrfSearch::kEmptyRound && methods.detect_with_scan && !sweep_round) {
+        sweep_round = true;  // every view came back empty to the camera: once more with the LRF
+      } else {
+        if (drives >= o.search_drives) return Outcome::kStreetClear;
+        ++drives;
+        sweep_round = false;
+        if (!drive_straight(o.search_drive_m)) return Outcome::kTimeout;
+      }
     }
     geometry::MotorAngles a = head.angles();
     a.alpha = o.search_pans[view % o.search_pans.size()];
@@ -210,7 +258,13 @@ struct Pipeline::Impl {
     const cv::Mat frame = grab();
     const auto boxes = fresh(methods.detect(frame));
     box.reset();
-    if (boxes.empty()) return Outcome::kNothingFound;
+    if (boxes.empty()) {
+      const bool sweep =
+          methods.detect_with_scan && (o.lrf_search == LrfSearch::kEveryView ||
+                                       (o.lrf_search == LrfSearch::kEmptyRound && sweep_round));
+      if (sweep && found_by_sweep(frame, a)) return Outcome::kFoundByScan;
+      return Outcome::kNothingFound;
+    }
     box = boxes.front();
     --view;  // look here again after a candidate that does not persist
     return Outcome::kDetected;
@@ -238,12 +292,7 @@ struct Pipeline::Impl {
     run.tracking_wall_s += std::chrono::duration<double>(WallClock::now() - t_wall).count();
     run.tracking_sim_s += now_s() - t_sim;
     if (out == Outcome::kNotPersistent) ++view;  // this view's candidate did not hold
-    if (out == Outcome::kConfirmed) {
-      run.targets.emplace_back();
-      target = static_cast<int>(run.targets.size()) - 1;
-      current()->started_s = now_s();
-      approach_legs = 0;
-    }
+    if (out == Outcome::kConfirmed) start_target();
     return out;
   }
 
@@ -495,6 +544,7 @@ struct Pipeline::Impl {
       // Searching starts over from the first view where the robot now stands.
       view = 0;
       drives = 0;
+      sweep_round = false;
     }
     if (d.next == State::kSearch && s != State::kSearch) box.reset();
     if (d.next != s) state_started_s = now_s();
@@ -529,6 +579,24 @@ void Pipeline::set_observer(StageObserver observer) { impl_->observer = std::mov
 State Pipeline::state() const { return impl_->state; }
 const PipelineRun& Pipeline::result() const { return impl_->run; }
 
+const char* to_string(LrfSearch mode) {
+  switch (mode) {
+    case LrfSearch::kOff:
+      return "off";
+    case LrfSearch::kEmptyRound:
+      return "empty_round";
+    case LrfSearch::kEveryView:
+      return "every_view";
+  }
+  return "?";
+}
+
+std::optional<LrfSearch> lrf_search_from_string(const std::string& name) {
+  for (LrfSearch m : {LrfSearch::kOff, LrfSearch::kEmptyRound, LrfSearch::kEveryView})
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
+
 std::string StateTimeouts::validate() const {
   for (double t : {search_s, confirm_s, track_s, scan_s, measure_s, approach_s, grasp_s})
     if (!(t > 0)) return "every state timeout must be > 0 s";
@@ -543,6 +611,8 @@ std::string PipelineOptions::validate() const {
   if (search_pans.empty() || search_tilts.empty())
     return "search_pans and search_tilts must not be empty";
   if (search_drives < 0) return "search_drives must be >= 0";
+  if (search_sweep_lines < 2 || !(search_sweep_half_deg > 0))
+    return "search_sweep_lines must be >= 2 and search_sweep_half_deg > 0";
   if (max_revisits < 0 || !(revisit_after_s >= 0))
     return "max_revisits and revisit_after_s must be >= 0";
   if (confirm_max_frames < 1) return "confirm_max_frames must be >= 1";

@@ -47,8 +47,22 @@ using GraspSequence = std::function<GraspResult(
 using PersonCheck =
     std::function<bool(const robot::SafetyScan& scan, const robot::RobotConfig& config)>;
 
+// A detection the LRF took part in (vision/lrf_fusion.hpp behind it): its box on the left
+// image and, when a body of the scan confirmed it, that body's centre (Σr, m).
+struct ScanDetection {
+  cv::Rect2d box;
+  std::optional<Eigen::Vector3d> centre_robot;
+};
+// From the left image, a tilt scan taken from where it was grabbed (Σr) and the head's angles
+// at the grab.
+using ScanDetector = std::function<std::vector<ScanDetection>(
+    const cv::Mat& left, const PointGrid& scan, const geometry::MotorAngles& angles)>;
+
 struct Methods {
   vision::BoxDetector detect;  // boxes on the left image
+  // Optional (PipelineOptions::lrf_search): detection with a sweep of the LRF, for the views
+  // where the camera alone finds nothing.
+  ScanDetector detect_with_scan;
   ApproachLaw approach;
   GraspSequence grasp;
   PersonCheck person_near;

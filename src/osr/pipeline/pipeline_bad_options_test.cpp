@@ -23,6 +23,12 @@ TEST(PipelineBadOptions, EachBadFieldIsNamed) {
   o.scan_lines = 1;
   EXPECT_NE(o.validate().find("scan_lines"), std::string::npos);
   o = {};
+  o.search_sweep_lines = 1;
+  EXPECT_NE(o.validate().find("search_sweep_lines"), std::string::npos);
+  o = {};
+  o.search_sweep_half_deg = 0;
+  EXPECT_NE(o.validate().find("search_sweep_half_deg"), std::string::npos);
+  o = {};
   o.max_seconds = -1;
   EXPECT_NE(o.validate().find("max_seconds"), std::string::npos);
 }

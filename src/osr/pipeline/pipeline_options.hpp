@@ -2,6 +2,7 @@
 // What the Fig. 3 pipeline can be tuned by: the search views, confirmation and centring, the
 // scan and measurement, the approach, safety, and a time limit for every state.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct StateTimeouts {
   std::string validate() const;
 };
 
+enum class LrfSearch { kOff, kEmptyRound, kEveryView };
+const char* to_string(LrfSearch mode);  // "off", "empty_round", "every_view"
+std::optional<LrfSearch> lrf_search_from_string(const std::string& name);  // nullopt: no such
+
 struct PipelineOptions {
   RetryLimits retries;
   StateTimeouts timeouts;
@@ -28,6 +33,15 @@ struct PipelineOptions {
   std::vector<double> search_tilts{0.436332, 0.872665};
   int search_drives = 1;
   double search_drive_m = 0.8;
+  // The LRF in the search (Methods::detect_with_scan): a view where the camera finds nothing is
+  // swept (search_sweep_lines lines over ±search_sweep_half_deg of tilt around the view's) and
+  // looked at again with the scan's bodies; a detection a body confirms has its centre in Σr, so
+  // the pipeline goes from SEARCH straight to SCAN. kEmptyRound sweeps only in a second round
+  // of the views, once every view came back empty to the camera (before driving on);
+  // kEveryView in every empty view; kOff (or no such method): camera only.
+  LrfSearch lrf_search = LrfSearch::kOff;
+  int search_sweep_lines = 50;
+  double search_sweep_half_deg = 12.0;
   // Detections whose ground point lies this close to a target already collected or given up
   // are not that target again (m, odometry frame) — except that a target given up is looked
   // at again once revisit_after_s have passed, at most max_revisits times.

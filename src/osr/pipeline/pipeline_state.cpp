@@ -38,6 +38,8 @@ const char* to_string(Outcome outcome) {
       return "street_clear";
     case Outcome::kDetected:
       return "detected";
+    case Outcome::kFoundByScan:
+      return "found_by_scan";
     case Outcome::kConfirmed:
       return "confirmed";
     case Outcome::kNotPersistent:
@@ -120,6 +122,10 @@ Decision decide(State state, Outcome outcome, TargetAttempts& a, const RetryLimi
     case State::kSearch:
       if (outcome == Outcome::kNothingFound) return go(State::kSearch, "no detection; next view");
       if (outcome == Outcome::kDetected) return go(State::kConfirm, "detection; confirm it");
+      if (outcome == Outcome::kFoundByScan) {
+        a = {};
+        return go(State::kScan, "the LRF's sweep confirmed a detection; scan it");
+      }
       if (outcome == Outcome::kStreetClear)
         return go(State::kDone, "every view searched, nothing left");
       if (timeout) return go(State::kDone, "search time limit");

@@ -28,6 +28,7 @@ enum class Outcome {
   kNothingFound,     // search: no detection in this view (more views to look at)
   kStreetClear,      // search: every view looked at, nothing (left) to pick up
   kDetected,         // search: a detection
+  kFoundByScan,      // search: the LRF's sweep confirmed a detection; its centre is known
   kConfirmed,        // confirm: the candidate persisted
   kNotPersistent,    // confirm: it did not
   kLocated,          // track: centred, ground position known, within LRF range

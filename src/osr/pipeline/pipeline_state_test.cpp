@@ -49,6 +49,18 @@ TEST(PipelineState, FullPickCycleEndsCollected) {
   EXPECT_EQ(a.grasp_attempts, 1);
 }
 
+TEST(PipelineState, TargetFoundByTheScanIsScannedWithFreshAttempts) {
+  TargetAttempts a;
+  a.rescans = 2;
+  a.grasp_attempts = 3;
+  a.fine_scan = true;
+  const Decision d = decide(State::kSearch, Outcome::kFoundByScan, a, {});
+  EXPECT_EQ(d.next, State::kScan);
+  EXPECT_EQ(a.rescans, 0);
+  EXPECT_EQ(a.grasp_attempts, 0);
+  EXPECT_FALSE(a.fine_scan);
+}
+
 TEST(PipelineState, SortMarksCollected) {
   TargetAttempts a;
   const Decision d = decide(State::kSort, Outcome::kSorted, a, {});

@@ -21,6 +21,8 @@ struct Rig {
   int grasp_calls = 0;
   double yaw_error_first_attempt = 0.0;  // added to the measured yaw on the first grasp
   bool yaw_error_always = false;         // … and on every later one
+  bool camera_blind = false;             // the camera's detector finds nothing
+  int sweeps = 0;                        // scans given to detect_with_scan
 
   explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
 
@@ -37,13 +39,28 @@ struct Rig {
     Methods m;
     m.detect = [this](const cv::Mat& bgr) {
       std::vector<cv::Rect2d> boxes;
-      if (picked || !body.binned.empty()) return boxes;
+      if (picked || !body.binned.empty() || camera_blind) return boxes;
       if (phantom) return std::vector<cv::Rect2d>{*phantom};
       const geometry::HeadPoint p =
           geometry::locate_robot_point(head.geometry(), head.angles(), truth_robot());
       if (p.left.ok() && bgr.cols == head.geometry().left_intrinsics.width)
         boxes.emplace_back(p.left.pixel.x() - 14, p.left.pixel.y() - 6, 28, 12);
       return boxes;
+    };
+    // The fusion's part, faked: the scan's points above the floor near the item, as its body.
+    m.detect_with_scan = [this](const cv::Mat&, const PointGrid& scan,
+                                const geometry::MotorAngles&) {
+      ++sweeps;
+      std::vector<ScanDetection> found;
+      if (!body.binned.empty()) return found;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (const Eigen::Vector3f& p : scan.points)
+        if (p.allFinite() && p.z() > 0.01 &&
+            (p.cast<double>().head<2>() - truth_robot().head<2>()).norm() < 0.15)
+          sum += p.cast<double>(), ++n;
+      if (n >= 5) found.push_back({cv::Rect2d(0, 0, 10, 10), Eigen::Vector3d(sum / n)});
+      return found;
     };
     m.approach = [](const Eigen::Vector2d& t, const Eigen::Vector2d& goal) {
       const Eigen::Vector2d e = t - goal;
@@ -113,6 +130,47 @@ TEST(Pipeline, FullPickCyclePicksUpTheBottle) {
   EXPECT_EQ(r.events.back().to, State::kDone);
   EXPECT_EQ(r.safety_stops, 0);
   EXPECT_GT(r.path.size(), 2u);  // it drove
+}
+
+TEST(Pipeline, TargetOnlyTheLrfFindsIsFoundAndCollected) {
+  for (LrfSearch mode : {LrfSearch::kEmptyRound, LrfSearch::kEveryView}) {
+    SCOPED_TRACE(to_string(mode));
+    Rig rig(testing::one_item_scene(0, 1.6, 0.3, 0.6));
+    rig.camera_blind = true;
+    PipelineOptions o;
+    o.lrf_search = mode;
+    const PipelineRun r = rig.run(o);
+    ASSERT_EQ(r.targets.size(), 1u);
+    EXPECT_TRUE(r.targets[0].collected);
+    ASSERT_EQ(rig.body.binned.size(), 1u);
+    EXPECT_FALSE(visits(r, State::kConfirm));  // the scan's body confirmed it
+    const auto found = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) {
+      return e.from == State::kSearch && e.outcome == Outcome::kFoundByScan && e.to == State::kScan;
+    });
+    ASSERT_NE(found, r.events.end());
+    // kEmptyRound: the three views went by empty to the camera before the first sweep.
+    const auto empty = std::count_if(r.events.begin(), found, [](const Event& e) {
+      return e.outcome == Outcome::kNothingFound;
+    });
+    EXPECT_GE(empty, mode == LrfSearch::kEmptyRound ? 3 : 0);
+    EXPECT_GT(rig.sweeps, 0);
+    EXPECT_EQ(r.events.back().to, State::kDone);
+  }
+}
+
+TEST(Pipeline, LrfSearchModesRoundTripTheirNames) {
+  for (LrfSearch m : {LrfSearch::kOff, LrfSearch::kEmptyRound, LrfSearch::kEveryView})
+    EXPECT_EQ(lrf_search_from_string(to_string(m)), m);
+  EXPECT_FALSE(lrf_search_from_string("sometimes"));
+}
+
+TEST(Pipeline, WithoutTheLrfSearchABlindCameraFindsNothing) {
+  Rig rig(testing::one_item_scene(0, 1.6, 0.3, 0.6));
+  rig.camera_blind = true;
+  const PipelineRun r = rig.run();  // lrf_search off by default
+  EXPECT_TRUE(r.targets.empty());
+  EXPECT_EQ(rig.sweeps, 0);
+  EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
 }
 
 TEST(Pipeline, SensingOnlyMeasuresTheTargetAndNeverDrivesOrGrasps) {
