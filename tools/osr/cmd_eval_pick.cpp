@@ -82,8 +82,9 @@ void add_eval_pick_command(CLI::App& eval) {
       "--model", o->model,
       std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
   cmd->add_option("--lrf-search", o->lrf_search,
-                  "the LRF in the search: off, empty_round (sweep each view once the camera found "
-                  "nothing in any) or every_view (sweep each view the camera finds nothing in)")
+                  "the LRF in the search: off, empty_round (sweep every view once more when the "
+                  "camera found nothing in any and the drives on are used up) or every_view "
+                  "(sweep each view the camera finds nothing in)")
       ->check(CLI::IsMember({"off", "empty_round", "every_view"}))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");

@@ -196,6 +196,25 @@ struct Pipeline::Impl {
     return keep;
   }
 
+  // A tilt sweep of `lines` lines over ±half (rad) around tilt `beta` at pan `alpha`, into grid.
+  void sweep_into_grid(double alpha, double beta, double half, int lines) {
+    const auto& tilt = head.geometry().kinematics.tilt;
+    head::TiltSweep sweep;
+    sweep.beta_start = std::clamp(beta - half, tilt.min_angle, tilt.max_angle);
+    sweep.beta_end = std::clamp(beta + half, tilt.min_angle, tilt.max_angle);
+    sweep.lines = lines;
+    geometry::MotorAngles start = head.angles();
+    start.alpha = alpha;
+    start.beta = sweep.beta_start;
+    start.gamma = 0.0;
+    head.move_to(start);
+    const auto t0 = WallClock::now();
+    const lrf::RawTiltScan raw = head::tilt_scan(head, sweep);
+    sensor_wall_s += since(t0);
+    grid = lrf::assemble_tilt_scan(raw, head.geometry().kinematics, head.urg());
+    labels.clear();
+  }
+
   // A new target, pursued from now on.
   void start_target() {
     run.targets.emplace_back();
@@ -207,21 +226,7 @@ struct Pipeline::Impl {
   // The LRF swept over the view `frame` was grabbed at (angles `a`); a fresh detection that a
   // body of the sweep confirms becomes the target, at that body's centre.
   bool found_by_sweep(const cv::Mat& frame, const geometry::MotorAngles& a) {
-    const auto& tilt = head.geometry().kinematics.tilt;
-    const double half = o.search_sweep_half_deg * kDeg;
-    head::TiltSweep sweep;
-    sweep.beta_start = std::clamp(a.beta - half, tilt.min_angle, tilt.max_angle);
-    sweep.beta_end = std::clamp(a.beta + half, tilt.min_angle, tilt.max_angle);
-    sweep.lines = o.search_sweep_lines;
-    geometry::MotorAngles start = a;
-    start.beta = sweep.beta_start;
-    start.gamma = 0.0;
-    head.move_to(start);
-    const auto t0 = WallClock::now();
-    const lrf::RawTiltScan raw = head::tilt_scan(head, sweep);
-    sensor_wall_s += since(t0);
-    grid = lrf::assemble_tilt_scan(raw, head.geometry().kinematics, head.urg());
-    labels.clear();
+    sweep_into_grid(a.alpha, a.beta, o.search_sweep_half_deg * kDeg, o.search_sweep_lines);
     head.move_to(a);
     for (const ScanDetection& d : methods.detect_with_scan(frame, grid, a)) {
       if (!d.centre_robot) continue;
@@ -241,8 +246,11 @@ struct Pipeline::Impl {
     const std::size_t views = o.search_pans.size() * o.search_tilts.size();
     if (view >= views) {
       view = 0;
-      if (o.lrf_search == LrfSearch::kEmptyRound && methods.detect_with_scan && !sweep_round) {
-        sweep_round = true;  // every view came back empty to the camera: once more with the LRF
+      if (o.lrf_search == LrfSearch::kEmptyRound && methods.detect_with_scan && !sweep_round &&
+          drives >= o.search_drives) {
+        // Every view came back empty to the camera and the drives on are used up: once more
+        // with the LRF before the street counts as clear.
+        sweep_round = true;
       } else {
         if (drives >= o.search_drives) return Outcome::kStreetClear;
         ++drives;
@@ -350,21 +358,7 @@ struct Pipeline::Impl {
     const Eigen::Vector3d p = target_in_robot();
     const geometry::MotorAngles aim = lrf_aim(head.geometry(), p);
     const double half = (attempts.fine_scan ? o.fine_half_deg : o.scan_half_deg) * kDeg;
-    const auto& tilt = head.geometry().kinematics.tilt;
-    head::TiltSweep sweep;
-    sweep.beta_start = std::clamp(aim.beta - half, tilt.min_angle, tilt.max_angle);
-    sweep.beta_end = std::clamp(aim.beta + half, tilt.min_angle, tilt.max_angle);
-    sweep.lines = o.scan_lines;
-    geometry::MotorAngles start = head.angles();
-    start.alpha = aim.alpha;
-    start.beta = sweep.beta_start;
-    start.gamma = 0.0;
-    head.move_to(start);
-    const auto t0 = WallClock::now();
-    const lrf::RawTiltScan raw = head::tilt_scan(head, sweep);
-    sensor_wall_s += since(t0);
-    grid = lrf::assemble_tilt_scan(raw, head.geometry().kinematics, head.urg());
-    labels.clear();
+    sweep_into_grid(aim.alpha, aim.beta, half, o.scan_lines);
     return timed_out() ? Outcome::kTimeout : Outcome::kScanned;
   }
 

@@ -36,8 +36,9 @@ struct PipelineOptions {
   // The LRF in the search (Methods::detect_with_scan): a view where the camera finds nothing is
   // swept (search_sweep_lines lines over ±search_sweep_half_deg of tilt around the view's) and
   // looked at again with the scan's bodies; a detection a body confirms has its centre in Σr, so
-  // the pipeline goes from SEARCH straight to SCAN. kEmptyRound sweeps only in a second round
-  // of the views, once every view came back empty to the camera (before driving on);
+  // the pipeline goes from SEARCH straight to SCAN. kEmptyRound sweeps only in one more round
+  // of the views, once every view came back empty to the camera and the drives on are used
+  // up (the street would count as clear);
   // kEveryView in every empty view; kOff (or no such method): camera only.
   LrfSearch lrf_search = LrfSearch::kOff;
   int search_sweep_lines = 50;
