@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,7 +50,11 @@ class ReplayDemoTest : public ::testing::Test {
              {"image_height: 480", "image_height: 120"},
              {"540.0, 0.0, 319.5", "135.0, 0.0, 79.5"},
              {"0.0, 540.0, 239.5", "0.0, 135.0, 59.5"}})
-      yaml = std::regex_replace(yaml, std::regex(from), to);
+      // Every occurrence (both cameras); plain text, not std::regex: GCC 12's regex trips
+      // -Wmaybe-uninitialized under the sanitizers.
+      for (std::size_t at = yaml.find(from); at != std::string::npos;
+           at = yaml.find(from, at + to.size()))
+        yaml.replace(at, from.size(), to);
     const std::string path = (dir_ / "small_head.yaml").string();
     std::ofstream(path) << yaml;
     return path;
