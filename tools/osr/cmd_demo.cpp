@@ -370,16 +370,8 @@ void add_demo_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit, s")
       ->capture_default_str();
-  cmd->add_option(
-      "--model", o->model,
-      std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
+  add_pick_options(cmd, o->model, o->lrf_search);
   cmd->add_flag("--force", o->force, "replace report.json when it exists");
-  cmd->add_option("--lrf-search", o->lrf_search,
-                  "the LRF in the search: off, empty_round (sweep every view once more when the "
-                  "camera found nothing in any and the drives on are used up) or every_view "
-                  "(sweep each view the camera finds nothing in)")
-      ->check(CLI::IsMember({"off", "empty_round", "every_view"}))
-      ->capture_default_str();
   cmd->add_option("--replay", o->replay,
                   "a bag from osr record: search, confirm, track, scan and measure on the "
                   "recorded data (no approach or grasp: a recording has no robot)");

@@ -78,15 +78,7 @@ void add_eval_pick_command(CLI::App& eval) {
   cmd->add_option("--max-seconds", o->max_seconds, "simulated time limit per scene, s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option(
-      "--model", o->model,
-      std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
-  cmd->add_option("--lrf-search", o->lrf_search,
-                  "the LRF in the search: off, empty_round (sweep every view once more when the "
-                  "camera found nothing in any and the drives on are used up) or every_view "
-                  "(sweep each view the camera finds nothing in)")
-      ->check(CLI::IsMember({"off", "empty_round", "every_view"}))
-      ->capture_default_str();
+  add_pick_options(cmd, o->model, o->lrf_search);
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] { run(*o); });
 }

@@ -41,4 +41,16 @@ PickModel pick_model(const std::string& path, const std::string& cache) {
   return m;
 }
 
+void add_pick_options(CLI::App* cmd, std::string& model, std::string& lrf_search) {
+  cmd->add_option(
+      "--model", model,
+      std::string("cascade model (default: ") + kPickModelCache + ", trained there once)");
+  cmd->add_option("--lrf-search", lrf_search,
+                  "the LRF in the search: off, empty_round (sweep every view once more when the "
+                  "camera found nothing in any and the drives on are used up) or every_view "
+                  "(sweep each view the camera finds nothing in)")
+      ->check(CLI::IsMember({"off", "empty_round", "every_view"}))
+      ->capture_default_str();
+}
+
 }  // namespace osr::tools

@@ -3,6 +3,7 @@
 // the one cached at `cache` (trained there on the first run: simulator seeds 1–40, 60 trees of
 // depth 12, about 20 s on two cores; the scenes it renders are kept beside it).
 
+#include <CLI/CLI.hpp>
 #include <string>
 
 #include "osr/vision/litter_cascade.hpp"
@@ -20,5 +21,8 @@ struct PickModel {
 
 // Throws io::InputError when `path` is given and cannot be read.
 PickModel pick_model(const std::string& path, const std::string& cache = kPickModelCache);
+
+// The options `osr demo` and `osr eval pick` share: --model and --lrf-search.
+void add_pick_options(CLI::App* cmd, std::string& model, std::string& lrf_search);
 
 }  // namespace osr::tools

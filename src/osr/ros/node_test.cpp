@@ -25,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "osr/ros/local_master.hpp"
@@ -71,6 +72,25 @@ class NodeTest : public ::testing::Test {
     return ::ros::master::check();
   }
 
+  // Spins this process's subscriptions until `done()`, the node's exit or 60 s, then stops the
+  // node with SIGINT: its exit status and its output.
+  template <typename Done>
+  static std::pair<int, std::string> spin_then_interrupt(pid_t node, const fs::path& log,
+                                                         Done done) {
+    const auto running = [node] {  // without reaping it: wait_process wants its status
+      siginfo_t info{};
+      return ::waitid(P_PID, node, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
+    };
+    const auto end = Clock::now() + std::chrono::seconds(60);
+    while (Clock::now() < end && !done() && running()) {
+      ::ros::spinOnce();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::kill(node, SIGINT);
+    const int status = wait_process(node, 20);
+    return {status, read_text(log)};
+  }
+
   fs::path dir_;
   inline static std::unique_ptr<LocalMaster> master_;
   inline static fs::path master_dir_;
@@ -108,14 +128,9 @@ TEST_F(NodeTest, ScansCloudsImagesAndTfArriveAndSigintStopsTheNode) {
   auto s5 = nh.subscribe<tf2_msgs::TFMessage>("/tf", 50, [&](const auto& m) {
     for (const auto& t : m->transforms) tf_children.insert(t.child_frame_id);
   });
-  const auto end = Clock::now() + std::chrono::seconds(60);
-  while (Clock::now() < end && (scan_stamps.size() < 8 || clouds < 1 || images < 2 || infos < 2)) {
-    ::ros::spinOnce();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(node, SIGINT);
-  const int status = wait_process(node, 20);
-  const std::string output = read_text(log);
+  const auto [status, output] = spin_then_interrupt(node, log, [&] {
+    return scan_stamps.size() >= 8 && clouds >= 1 && images >= 2 && infos >= 2;
+  });
 
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("\"interrupted\": true"), std::string::npos) << output;
@@ -168,18 +183,8 @@ TEST_F(NodeTest, ThePipelinesStatesAndMarkersArrive) {
                                     "--no-wait", "--lines", "12", "--json"},
                                    log.string());
   ASSERT_GT(node, 0);
-  const auto end = Clock::now() + std::chrono::seconds(60);
-  const auto running = [node] {  // without reaping it: wait_process wants its status
-    siginfo_t info{};
-    return ::waitid(P_PID, node, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
-  };
-  while (Clock::now() < end && (changes < 2 || marker_arrays < 1) && running()) {
-    ::ros::spinOnce();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(node, SIGINT);
-  const int status = wait_process(node, 20);
-  const std::string output = read_text(log);
+  const auto [status, output] =
+      spin_then_interrupt(node, log, [&] { return changes >= 2 && marker_arrays >= 1; });
 
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("\"pipeline\": {"), std::string::npos) << output;
