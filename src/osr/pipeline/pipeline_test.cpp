@@ -400,6 +400,39 @@ TEST(PipelineOnSimulatedRobot, WrongYawFailsTheGraspAndTheRetrySucceeds) {
   ASSERT_EQ(rig.body.collected().size(), 1u);
 }
 
+TEST(PipelineOnSimulatedRobot, StandingBottleIsPickedUp) {
+  SimRig rig(testing::one_item_scene(10, 1.4, 0.1, std::nan("")));  // hdpe500_milk, upright
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(rig.body.collected().size(), 1u);
+  EXPECT_EQ(rig.body.collected()[0].object, 0);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_TRUE(r.targets[0].collected);
+}
+
+// A standing 19 cm milk bottle at the grasp position: 20 cm above its centre is beyond the
+// arm's reach there, so the hover comes down (still above its top) and the grasp holds it.
+TEST(PipelineOnSimulatedRobot, StandingBottleAtTheGraspPositionIsGraspedFromALowerHover) {
+  const robot::RobotConfig config;
+  const Eigen::Vector2d g = config.grasp_position;
+  sim::Scene scene = testing::one_item_scene(10, 0, 0, std::nan(""));
+  SimRig probe(scene);
+  const Eigen::Vector3d at = probe.head.world_from_robot() * Eigen::Vector3d(g.x(), g.y(), 0);
+  SimRig rig(testing::one_item_scene(10, at.x(), at.y(), std::nan("")));
+  const sim::LitterKind& kind = sim::litter_catalog().at(10);
+  cloud::BottlePosture p;
+  p.center = {g.x(), g.y(), kind.length / 2};
+  p.length = kind.length;
+  p.radius = kind.radius;
+  p.standing = true;
+  p.yaw = std::nan("");
+  GraspSequenceOptions o;
+  robot::HandTarget high{p.center + Eigen::Vector3d(0, 0, o.hover_m)};
+  ASSERT_FALSE(robot::inverse_kinematics(config.right_arm, high).ok());  // what this is about
+  const GraspResult r = hand_eye_grasp(o)(rig.body, p, [] { return true; });
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(rig.body.held_object(robot::Side::kRight), std::optional<int>(0));
+}
+
 TEST(PipelineOnSimulatedRobot, SteelCanGoesToTheCanBin) {
   SimRig rig(testing::one_item_scene(sim::kBottleKinds + 1, 1.3, 0.1, 0.4));
   rig.run();

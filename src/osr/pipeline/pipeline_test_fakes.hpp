@@ -32,6 +32,7 @@ inline geometry::HeadGeometry small_head() {
 
 // A street with one item `kind` lying at (x, y) with axis yaw `yaw`, nobody walking (or one
 // pedestrian far away, for a test to move).
+// yaw NaN: the item stands upright on its base at (x, y).
 inline sim::Scene one_item_scene(int kind, double x, double y, double yaw, int pedestrians = 0) {
   sim::SceneOptions o;
   o.bottles = 1;
@@ -44,15 +45,18 @@ inline sim::Scene one_item_scene(int kind, double x, double y, double yaw, int p
   const double r = sim::litter_catalog().at(kind).radius;
   const double len = sim::litter_catalog().at(kind).length;
   ob.kind = kind;
-  ob.standing = false;
-  ob.axis_world = Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
-  ob.base_world = Eigen::Vector3d(x, y, r) - 0.5 * len * ob.axis_world;
+  ob.standing = std::isnan(yaw);
+  ob.axis_world = ob.standing ? Eigen::Vector3d::UnitZ()
+                              : Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
+  ob.base_world = ob.standing ? Eigen::Vector3d(x, y, 0.0)
+                              : Eigen::Vector3d(x, y, r) - 0.5 * len * ob.axis_world;
   // Re-pose its primitive.
   for (sim::Primitive& p : s.primitives)
     if (p.owner == 0 && p.shape == sim::Shape::kRevolution) {
       p.kind = kind;
       const Eigen::Vector3d z = ob.axis_world;
-      const Eigen::Vector3d xa = Eigen::Vector3d::UnitZ().cross(z).normalized();
+      const Eigen::Vector3d xa =
+          ob.standing ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ().cross(z).normalized();
       p.world_from_local_rotation.col(0) = xa;
       p.world_from_local_rotation.col(1) = z.cross(xa);
       p.world_from_local_rotation.col(2) = z;

@@ -19,6 +19,7 @@ std::string GraspSequenceOptions::validate() const {
   if (!(max_servo_shift_m >= 0)) return "max_servo_shift_m must be >= 0";
   if (!(max_slice_s > 0)) return "max_slice_s must be > 0";
   if (!(hover_m > 0)) return "hover_m must be > 0";
+  if (!(min_hover_clearance_m >= 0)) return "min_hover_clearance_m must be >= 0";
   if (max_servo_steps < 0) return "max_servo_steps must be >= 0";
   if (!(grip_margin_m >= 0)) return "grip_margin_m must be >= 0";
   if (!(standing_grip_fraction > 0 && standing_grip_fraction < 1))
@@ -81,11 +82,17 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
       }
       return true;
     };
-    // 1. Pre-position above the measured centre, the wrist turned to the item's yaw.
+    // 1. Pre-position above the measured centre, the wrist turned to the item's yaw; lower
+    // (in 1 cm steps) where the arm does not reach hover_m above it, down to the clearance.
     robot::HandTarget above;
-    above.position = target.center + Eigen::Vector3d(0, 0, o.hover_m);
-    const robot::ArmSolution first = robot::inverse_kinematics(arm, above);
-    if (!first.ok()) return result;
+    const double top = target.standing ? target.length : target.center.z() + target.radius;
+    robot::ArmSolution first;
+    for (double h = o.hover_m; !first.ok(); h -= 0.01) {
+      above.position = target.center + Eigen::Vector3d(0, 0, h);
+      if (above.position.z() < top + o.min_hover_clearance_m) return result;
+      first = robot::inverse_kinematics(arm, above);
+    }
+    const double hover_m = above.position.z() - target.center.z();
     double roll = body.arm_joints(side)[4];
     if (!target.standing && std::isfinite(target.yaw))
       if (auto r = robot::roll_for_object_yaw(arm, first.q[0], target.yaw, roll)) roll = *r;
@@ -95,7 +102,7 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
                           std::min(arm.hand_max_opening_m, 2 * target.radius + o.grip_margin_m));
     if (!move(above)) return result;
     // 2–4. Servo x_t → 0 in the hand-eye image and θ_hr5 → θ_h.
-    const double depth = o.hover_m + arm.hand_eye.hand_from_camera.translation().z() * -1.0;
+    const double depth = hover_m + arm.hand_eye.hand_from_camera.translation().z() * -1.0;
     for (int i = 0; i < o.max_servo_steps; ++i) {
       result.hand_eye = body.grab_hand_eye(side);
       const auto x_t = hand_eye_offset(result.hand_eye, arm.hand_eye.intrinsics, o.proposals);
@@ -120,7 +127,7 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
     result.reached = true;
     // Lift with whatever the claws hold.
     robot::HandTarget up = down;
-    up.position.z() += o.hover_m;
+    up.position.z() = above.position.z();  // back up to the hover height
     move(up);
     return result;
   };

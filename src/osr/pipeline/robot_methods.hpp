@@ -15,6 +15,9 @@ namespace osr::pipeline {
 
 struct GraspSequenceOptions {
   double hover_m = 0.20;     // the hand starts this far above the measured centre
+  // ... or lower where the arm does not reach that high (a standing item's centre is high),
+  // but with the grip point at least this far above the item's top.
+  double min_hover_clearance_m = 0.04;
   int max_servo_steps = 25;  // hand-eye servo steps at most
   // The LRF's posture is good to a few mm: the servo may move the hand at most this far from
   // it (a hand-eye view that shows only part of a large bottle must not pull the hand off).
