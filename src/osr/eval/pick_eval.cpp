@@ -7,6 +7,7 @@
 #include "osr/eval/detect_cascade.hpp"
 #include "osr/geometry/standard_pose.hpp"
 #include "osr/io/head_config.hpp"
+#include "osr/pipeline/stereo_check.hpp"
 #include "osr/sim/litter_catalog.hpp"
 #include "osr/sim/scene.hpp"
 #include "osr/sim/simulated_head.hpp"
@@ -104,6 +105,7 @@ pipeline::PipelineOptions PickOptions::default_pick_pipeline() {
   // The cascade works on whole frames (its proposals assume the frame's scale).
   o.track.detect_near_track = false;
   o.search_drives = 2;
+  o.search_turn_rad = M_PI;
   o.lrf_search = pipeline::LrfSearch::kEmptyRound;
   return o;
 }
@@ -140,6 +142,7 @@ PickSceneResult run_pick_scene(std::uint64_t seed, const vision::LitterCascadeMo
   pipeline::Methods m;
   m.detect = cascade_detector(cascade, o.min_confidence);
   m.detect_with_scan = cascade_scan_detector(cascade, o.min_confidence, geo);
+  if (o.stereo_check) m.stereo = pipeline::stereo_check(geo);
   m.approach = pipeline::approach_law(body.config());
   m.grasp = pipeline::hand_eye_grasp(o.grasp);
   m.person_near = pipeline::person_check();

@@ -25,6 +25,8 @@ struct PickOptions {
   // The cascade's confidence threshold while searching: below the model's own (recall first;
   // CONFIRM, the tracker and the LRF's measurement weed out false detections).
   double min_confidence = 0.3;
+  // Stereo looks at a located target within 2 m before the LRF (pipeline/stereo_check.hpp).
+  bool stereo_check = true;
   std::string validate() const;
   // The pipeline options the pick evaluation and the demo use (tuned on seeds < 1000).
   static pipeline::PipelineOptions default_pick_pipeline();

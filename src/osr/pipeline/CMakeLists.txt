@@ -4,6 +4,7 @@ osr_add_library(pipeline
     target_geometry.cpp
     pipeline.cpp
     robot_methods.cpp
+    stereo_check.cpp
   DEPS osr_vision osr_stereo osr_cloud osr_robot osr_head osr_lrf osr_geometry)
 
 osr_add_test(pipeline_test

@@ -75,6 +75,8 @@ struct Pipeline::Impl {
   // SEARCH
   std::size_t view = 0;
   int drives = 0;
+  bool turned = false;                         // looked behind at this place
+  std::optional<Eigen::Vector2d> detected_at;  // the last detection's ground point (odometry)
   bool sweep_round = false;  // this round of the views is swept by the LRF too (kEmptyRound)
   // Targets dealt with: where (odometry frame), whether collected, when it ended, how often
   // it was pursued.
@@ -91,6 +93,8 @@ struct Pipeline::Impl {
   int target = -1;  // index into run.targets
   std::optional<cv::Rect2d> box;
   cv::Mat left, hand_eye;
+  head::StereoFrame pair;  // the last grab, for Methods::stereo
+  geometry::MotorAngles pair_angles;
   robot::SafetyScan safety;
   // SCAN / MEASURE
   PointGrid grid;
@@ -145,14 +149,21 @@ struct Pipeline::Impl {
     return true;
   }
 
-  // A target that ended: a place not to pursue again (or not before revisit_after_s).
+  // A target that ended: places not to pursue again (or not before revisit_after_s): where
+  // it was last known and, when the track led elsewhere (CAMSHIFT drifting onto a nearby
+  // item), where it was detected, or that detection would start the same pursuit again.
   void remember(const TargetRecord& t) {
+    remember_place(t.centre_odom, t.collected);
+    if (t.detected_odom && (*t.detected_odom - t.centre_odom).norm() >= o.ignore_radius_m)
+      remember_place(*t.detected_odom, false);
+  }
+  void remember_place(const Eigen::Vector2d& at, bool collected) {
     for (DealtWith& d : dealt_with)
-      if ((d.at - t.centre_odom).norm() < o.ignore_radius_m) {
-        d = {t.centre_odom, d.collected || t.collected, now_s(), d.pursuits + 1};
+      if ((d.at - at).norm() < o.ignore_radius_m) {
+        d = {at, d.collected || collected, now_s(), d.pursuits + 1};
         return;
       }
-    dealt_with.push_back({t.centre_odom, t.collected, now_s(), 1});
+    dealt_with.push_back({at, collected, now_s(), 1});
   }
 
   // --- frames and detections -----------------------------------------------------------
@@ -163,26 +174,41 @@ struct Pipeline::Impl {
 
   cv::Mat grab() {
     const auto t0 = WallClock::now();
-    head::StereoFrame f = head.grab_stereo();
+    pair = head.grab_stereo();
+    pair_angles = head.angles();
     sensor_wall_s += since(t0);
     ++run.frames;
-    left = f.left;
-    return f.left;
+    left = pair.left;
+    return pair.left;
   }
 
-  std::optional<Eigen::Vector2d> ground_odom(const cv::Rect2d& b) {
-    const auto p = ground_point(head.geometry(), head.angles(), box_centre(b), o.target_height_m);
+  std::optional<Eigen::Vector2d> ground_odom(const cv::Rect2d& b, double height_m) {
+    const auto p = ground_point(head.geometry(), head.angles(), box_centre(b), height_m);
     if (!p) return std::nullopt;
     return odom_from_robot(body.odometry(), p->head<2>());
   }
 
   // Whether a place (odometry frame) is within range and not a target already dealt with.
-  bool worth_pursuing(const Eigen::Vector2d& g) const {
+  // The place may be known only as a stretch [from, to] (a box's ray between the heights an
+  // item's centre can have: a box cut by the image's edge, or an upright item, has its
+  // centre higher than target_height_m); it is a target dealt with when any of it is near.
+  bool worth_pursuing(const Eigen::Vector2d& g, const Eigen::Vector2d& from,
+                      const Eigen::Vector2d& to) const {
     if (robot_from_odom(body.odometry(), g).norm() > o.max_target_range_m) return false;
+    return !dealt_with_near(from, to, true);
+  }
+  // Whether a place dealt with (collected ones only when `collected_too`), and not yet due
+  // for a revisit, lies near the stretch [from, to].
+  bool dealt_with_near(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                       bool collected_too) const {
     const double now = now_s();
-    return std::none_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
-      if ((d.at - g).norm() >= o.ignore_radius_m) return false;
-      return d.collected || d.pursuits > o.max_revisits || now - d.ended_s < o.revisit_after_s;
+    const Eigen::Vector2d s = to - from;
+    return std::any_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
+      const double u =
+          s.squaredNorm() > 0 ? std::clamp((d.at - from).dot(s) / s.squaredNorm(), 0.0, 1.0) : 0.0;
+      if ((d.at - (from + u * s)).norm() >= o.ignore_radius_m) return false;
+      if (d.collected) return collected_too;
+      return d.pursuits > o.max_revisits || now - d.ended_s < o.revisit_after_s;
     });
   }
 
@@ -190,8 +216,9 @@ struct Pipeline::Impl {
   std::vector<cv::Rect2d> fresh(const std::vector<cv::Rect2d>& boxes) {
     std::vector<cv::Rect2d> keep;
     for (const cv::Rect2d& b : boxes) {
-      const auto g = ground_odom(b);
-      if (g && worth_pursuing(*g)) keep.push_back(b);
+      const auto g = ground_odom(b, o.target_height_m);
+      const auto lo = ground_odom(b, 0.0), hi = ground_odom(b, o.max_item_height_m);
+      if (g && worth_pursuing(*g, lo.value_or(*g), hi.value_or(*g))) keep.push_back(b);
     }
     return keep;
   }
@@ -231,7 +258,7 @@ struct Pipeline::Impl {
     for (const ScanDetection& d : methods.detect_with_scan(frame, grid, a)) {
       if (!d.centre_robot) continue;
       const Eigen::Vector2d g = odom_from_robot(body.odometry(), d.centre_robot->head<2>());
-      if (!worth_pursuing(g)) continue;
+      if (!worth_pursuing(g, g, g)) continue;
       box = d.box;
       start_target();
       current()->track_point = *d.centre_robot;
@@ -251,9 +278,17 @@ struct Pipeline::Impl {
         // Every view came back empty to the camera and the drives on are used up: once more
         // with the LRF before the street counts as clear.
         sweep_round = true;
+      } else if (o.search_turn_rad != 0 && !turned) {
+        // Every view came back empty: look behind before the street counts as clear here
+        // (the views see about 210° around the heading; after the approaches the litter
+        // left may lie behind the robot).
+        turned = true;
+        sweep_round = false;
+        if (!turn_in_place(o.search_turn_rad)) return Outcome::kTimeout;
       } else {
         if (drives >= o.search_drives) return Outcome::kStreetClear;
         ++drives;
+        turned = false;
         sweep_round = false;
         if (!drive_straight(o.search_drive_m)) return Outcome::kTimeout;
       }
@@ -274,6 +309,7 @@ struct Pipeline::Impl {
       return Outcome::kNothingFound;
     }
     box = boxes.front();
+    detected_at = ground_odom(*box, o.target_height_m);
     --view;  // look here again after a candidate that does not persist
     return Outcome::kDetected;
   }
@@ -300,7 +336,10 @@ struct Pipeline::Impl {
     run.tracking_wall_s += std::chrono::duration<double>(WallClock::now() - t_wall).count();
     run.tracking_sim_s += now_s() - t_sim;
     if (out == Outcome::kNotPersistent) ++view;  // this view's candidate did not hold
-    if (out == Outcome::kConfirmed) start_target();
+    if (out == Outcome::kConfirmed) {
+      start_target();
+      current()->detected_odom = detected_at;
+    }
     return out;
   }
 
@@ -341,7 +380,12 @@ struct Pipeline::Impl {
     }
     run.tracking_wall_s += std::chrono::duration<double>(WallClock::now() - t_wall).count();
     run.tracking_sim_s += now_s() - t_sim;
-    if (out == Outcome::kLocated) {
+    // Within the stereo range the cameras look first: nothing standing out of the floor in
+    // the box (a leaf, a paper, a shadow) is not worth a tilt sweep.
+    if (out == Outcome::kLocated && methods.stereo && box &&
+        point->head<2>().norm() <= o.stereo_range_m && !methods.stereo(pair, pair_angles, *box))
+      out = Outcome::kNoObject;
+    if (out == Outcome::kLocated || out == Outcome::kNoObject) {
       current()->track_point = *point;
       current()->centre_odom = odom_from_robot(body.odometry(), point->head<2>());
     }
@@ -373,6 +417,10 @@ struct Pipeline::Impl {
       if (d < best_d) best_d = d, best = &ob.posture;
     }
     if (!best) return Outcome::kDisagrees;
+    // The track may have drifted onto an item given up a moment ago (collected places are
+    // not: what the LRF measures there now is another object).
+    const Eigen::Vector2d at = odom_from_robot(body.odometry(), best->center.head<2>());
+    if (dealt_with_near(at, at, false)) return Outcome::kDealtWith;
     TargetRecord& t = *current();
     t.posture = *best;
     t.measured_from = body.odometry();
@@ -381,6 +429,25 @@ struct Pipeline::Impl {
     if ((best->center.head<2>() - goal).norm() < o.in_reach_m) return Outcome::kMeasuredInReach;
     if (++approach_legs > o.max_approach_legs) return Outcome::kOutOfReach;
     return Outcome::kMeasuredFar;
+  }
+
+  // Turns in place by `angle` rad (SEARCH's look behind), stopping for people.
+  bool turn_in_place(double angle) {
+    const double deadline = now_s() + o.timeouts.approach_s;
+    double turned = 0.0, last = body.odometry().theta;
+    const double rate = std::copysign(0.5 * body.config().base.max_turn_rad_s, angle);
+    while (std::abs(turned) < std::abs(angle)) {
+      if (!wait_until_clear() || now_s() > deadline) return false;
+      const double left = std::abs(angle) - std::abs(turned);
+      const double step = std::min(o.approach_step_s, left / std::abs(rate));
+      body.drive(0.0, rate, seconds(std::max(step, 0.02)));
+      const double theta = body.odometry().theta;
+      turned += std::remainder(theta - last, 2 * M_PI);
+      last = theta;
+      run.path.push_back(body.odometry());
+    }
+    body.stop();
+    return true;
   }
 
   // Drives forward `distance` m (SEARCH's move on), stopping for people.
@@ -538,6 +605,7 @@ struct Pipeline::Impl {
       // Searching starts over from the first view where the robot now stands.
       view = 0;
       drives = 0;
+      turned = false;
       sweep_round = false;
     }
     if (d.next == State::kSearch && s != State::kSearch) box.reset();
@@ -605,6 +673,7 @@ std::string PipelineOptions::validate() const {
   if (search_pans.empty() || search_tilts.empty())
     return "search_pans and search_tilts must not be empty";
   if (search_drives < 0) return "search_drives must be >= 0";
+  if (!std::isfinite(search_turn_rad)) return "search_turn_rad must be finite";
   if (search_sweep_lines < 2 || !(search_sweep_half_deg > 0))
     return "search_sweep_lines must be >= 2 and search_sweep_half_deg > 0";
   if (max_revisits < 0 || !(revisit_after_s >= 0))
@@ -622,6 +691,9 @@ std::string PipelineOptions::validate() const {
     return "approach_step_s and safety_wait_s must be > 0";
   if (!(max_seconds > 0)) return "max_seconds must be > 0";
   if (max_approach_legs < 1) return "max_approach_legs must be >= 1";
+  if (!(stereo_range_m >= 0)) return "stereo_range_m must be >= 0";
+  if (!(target_height_m >= 0 && max_item_height_m >= target_height_m))
+    return "need 0 <= target_height_m <= max_item_height_m";
   return {};
 }
 

@@ -58,11 +58,20 @@ struct ScanDetection {
 using ScanDetector = std::function<std::vector<ScanDetection>(
     const cv::Mat& left, const PointGrid& scan, const geometry::MotorAngles& angles)>;
 
+// Stereo on a tracked target (pipeline/stereo_check.hpp behind it): from the stereo pair,
+// the head's angles at the grab and the target's box on the left image, the centre (Σr, m) of
+// an object standing out of the floor in the box; nullopt when there is none.
+using StereoCheck = std::function<std::optional<Eigen::Vector3d>(
+    const head::StereoFrame& frame, const geometry::MotorAngles& angles, const cv::Rect2d& box)>;
+
 struct Methods {
   vision::BoxDetector detect;  // boxes on the left image
   // Optional (PipelineOptions::lrf_search): detection with a sweep of the LRF, for the views
   // where the camera alone finds nothing.
   ScanDetector detect_with_scan;
+  // Optional: a located target within PipelineOptions::stereo_range_m is looked at by
+  // stereo first; one it finds nothing standing out of the floor at is given up unscanned.
+  StereoCheck stereo;
   ApproachLaw approach;
   GraspSequence grasp;
   PersonCheck person_near;
@@ -88,6 +97,7 @@ struct TargetRecord {
   std::optional<cloud::BottlePosture> posture;  // Σr at the last measurement
   robot::Pose2d measured_from;                  // odometry when it was measured
   Eigen::Vector2d centre_odom = Eigen::Vector2d::Zero();  // last known, odometry frame
+  std::optional<Eigen::Vector2d> detected_odom;           // where the camera's detection put it
   int grasp_attempts = 0;
   int rescans = 0;
   std::optional<robot::Bin> bin;

@@ -33,6 +33,9 @@ struct PipelineOptions {
   std::vector<double> search_tilts{0.436332, 0.872665};
   int search_drives = 1;
   double search_drive_m = 0.8;
+  // ... but first, at every place, the robot turns in place by search_turn_rad (0: never)
+  // and looks at the views again.
+  double search_turn_rad = 0.0;
   // The LRF in the search (Methods::detect_with_scan): a view where the camera finds nothing is
   // swept (search_sweep_lines lines over ±search_sweep_half_deg of tilt around the view's) and
   // looked at again with the scan's bodies; a detection a body confirms has its centre in Σr, so
@@ -50,12 +53,16 @@ struct PipelineOptions {
   double revisit_after_s = 30.0;
   int max_revisits = 1;
   double max_target_range_m = 3.2;  // m: detections farther away are not pursued
+  // m: a located target this near (Σr, horizontal) is checked by Methods::stereo, the range
+  // the chapter designed the cameras' stereo for.
+  double stereo_range_m = 2.0;
   // CONFIRM / TRACK (the vision loop's confirmation and CAMSHIFT).
   vision::TrackLoopOptions track;
-  int confirm_max_frames = 6;     // frames to wait for the loop's confirmation
-  double centred_px = 24.0;       // the target counts as centred within this of the image centre
-  int max_centring_moves = 3;     // head moves to centre it
-  double target_height_m = 0.03;  // the box centre's height above the floor (a lying bottle)
+  int confirm_max_frames = 6;       // frames to wait for the loop's confirmation
+  double centred_px = 24.0;         // the target counts as centred within this of the image centre
+  int max_centring_moves = 3;       // head moves to centre it
+  double target_height_m = 0.03;    // the box centre's height above the floor (a lying bottle)
+  double max_item_height_m = 0.20;  // ... at most (an upright 2 L bottle's centre is 15 cm up)
   // SCAN: a sweep of scan_lines lines over ±scan_half_deg of tilt around the target's
   // depression angle (±fine_half_deg close to the grasp).
   int scan_lines = 40;

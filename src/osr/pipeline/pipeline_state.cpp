@@ -46,6 +46,8 @@ const char* to_string(Outcome outcome) {
       return "not_persistent";
     case Outcome::kLocated:
       return "located";
+    case Outcome::kNoObject:
+      return "no_object";
     case Outcome::kLost:
       return "lost";
     case Outcome::kScanned:
@@ -56,6 +58,8 @@ const char* to_string(Outcome outcome) {
       return "measured_in_reach";
     case Outcome::kDisagrees:
       return "disagrees";
+    case Outcome::kDealtWith:
+      return "dealt_with";
     case Outcome::kArrived:
       return "arrived";
     case Outcome::kOutOfReach:
@@ -143,6 +147,8 @@ Decision decide(State state, Outcome outcome, TargetAttempts& a, const RetryLimi
       if (outcome == Outcome::kLocated) return go(State::kScan, "target centred and located");
       if (outcome == Outcome::kLost)
         return give_up(FailureCause::kLost, "target lost while tracking");
+      if (outcome == Outcome::kNoObject)
+        return give_up(FailureCause::kMisMeasured, "stereo: nothing stands out of the floor there");
       if (timeout) return give_up(FailureCause::kTimeout, "track time limit");
       break;
     case State::kScan:
@@ -166,6 +172,8 @@ Decision decide(State state, Outcome outcome, TargetAttempts& a, const RetryLimi
       if (outcome == Outcome::kOutOfReach)
         return give_up(FailureCause::kOutOfReach,
                        "still not at the grasp position after every leg");
+      if (outcome == Outcome::kDealtWith)
+        return give_up(FailureCause::kMisMeasured, "the track led to a target given up");
       if (timeout) return give_up(FailureCause::kTimeout, "measure time limit");
       break;
     case State::kApproach:

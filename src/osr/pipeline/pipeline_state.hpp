@@ -32,11 +32,13 @@ enum class Outcome {
   kConfirmed,        // confirm: the candidate persisted
   kNotPersistent,    // confirm: it did not
   kLocated,          // track: centred, ground position known, within LRF range
+  kNoObject,         // track: stereo sees nothing standing out of the floor there
   kLost,             // track / approach: the target is lost
   kScanned,          // scan: a tilt scan taken
   kMeasuredFar,      // measure: posture agrees with the track, not yet in reach
   kMeasuredInReach,  // measure: posture agrees, the target is at the grasp position
   kDisagrees,        // measure: no object where the track put it
+  kDealtWith,        // measure: the object is a target given up a moment ago
   kArrived,          // approach: at the stand-off for the fine scan
   kOutOfReach,       // approach / grasp: the arm cannot reach it
   kGraspDone,        // grasp: the hand closed on the target

@@ -95,6 +95,19 @@ TEST(PipelineState, DisagreementScansAgainThenGivesUp) {
   EXPECT_EQ(a.rescans, 2);
 }
 
+TEST(PipelineState, NoObjectByStereoAndATargetAlreadyGivenUpEndTheTargetAtOnce) {
+  TargetAttempts a;
+  for (const auto& [s, out] : {std::pair{State::kTrack, Outcome::kNoObject},
+                               std::pair{State::kMeasure, Outcome::kDealtWith}}) {
+    const Decision d = decide(s, out, a, {});
+    EXPECT_EQ(d.next, State::kSearch);
+    EXPECT_EQ(d.gave_up, FailureCause::kMisMeasured);
+  }
+  EXPECT_EQ(a.rescans, 0);
+  EXPECT_STREQ(to_string(Outcome::kNoObject), "no_object");
+  EXPECT_STREQ(to_string(Outcome::kDealtWith), "dealt_with");
+}
+
 TEST(PipelineState, FailedGraspReMeasuresAndRetriesBounded) {
   TargetAttempts a;
   RetryLimits limits;

@@ -7,6 +7,7 @@
 
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/pipeline/pipeline_test_fakes.hpp"
+#include "osr/pipeline/stereo_check.hpp"
 
 namespace osr::pipeline {
 namespace {
@@ -22,6 +23,11 @@ struct Rig {
   double yaw_error_first_attempt = 0.0;  // added to the measured yaw on the first grasp
   bool yaw_error_always = false;         // … and on every later one
   bool camera_blind = false;             // the camera's detector finds nothing
+  std::optional<Eigen::Vector3d> decoy;  // Σw: the detector reports this point instead
+  bool stereo = false;                   // Methods::stereo on the head's pair
+  bool out_of_reach = false;             // the grasp never reaches
+  cv::Size2d decoy_box{28, 12};          // px, the box around the decoy
+  std::vector<double> tilts{0.436332};   // the search views' tilts
   int sweeps = 0;                        // scans given to detect_with_scan
 
   explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
@@ -41,10 +47,14 @@ struct Rig {
       std::vector<cv::Rect2d> boxes;
       if (picked || !body.binned.empty() || camera_blind) return boxes;
       if (phantom) return std::vector<cv::Rect2d>{*phantom};
+      const Eigen::Vector3d at =
+          decoy ? geometry::inverse(head.world_from_robot()) * *decoy : truth_robot();
       const geometry::HeadPoint p =
-          geometry::locate_robot_point(head.geometry(), head.angles(), truth_robot());
+          geometry::locate_robot_point(head.geometry(), head.angles(), at);
+      const cv::Size2d size = decoy ? decoy_box : cv::Size2d(28, 12);
       if (p.left.ok() && bgr.cols == head.geometry().left_intrinsics.width)
-        boxes.emplace_back(p.left.pixel.x() - 14, p.left.pixel.y() - 6, 28, 12);
+        boxes.emplace_back(p.left.pixel.x() - size.width / 2, p.left.pixel.y() - size.height / 2,
+                           size.width, size.height);
       return boxes;
     };
     // The fusion's part, faked: the scan's points above the floor near the item, as its body.
@@ -73,6 +83,7 @@ struct Rig {
     m.grasp = [this](robot::RobotBody& b, const cloud::BottlePosture& measured,
                      const SafetyGate& gate) {
       cloud::BottlePosture p = measured;
+      if (out_of_reach) return GraspResult{};
       if (grasp_calls++ == 0 || yaw_error_always) p.yaw += yaw_error_first_attempt;
       for (int i = 0; i < 3; ++i) {
         if (!gate()) return GraspResult{};
@@ -86,12 +97,13 @@ struct Rig {
         if (r < c.safety_distance_m) return true;
       return false;
     };
+    if (stereo) m.stereo = stereo_check(head.geometry());
     return m;
   }
 
   PipelineRun run(PipelineOptions o = {}) {
     o.search_pans = {0.0, 0.5, -0.5};
-    o.search_tilts = {0.436332};
+    o.search_tilts = tilts;
     o.search_drives = 0;
     o.max_seconds = 300;
     o.scan_lines = 24;
@@ -306,6 +318,80 @@ TEST(Pipeline, DetectionThatTheTrackerCannotHoldIsNotPursued) {
         e.from == State::kConfirm && e.to == State::kSearch && e.outcome == Outcome::kNotPersistent;
   EXPECT_EQ(back, 3);  // once per view
   EXPECT_EQ(r.events.back().to, State::kDone);
+}
+
+// A flat orange leaf on the street (Σw), the kind of thing a camera detector mistakes for litter.
+sim::Scene with_leaf(sim::Scene s, const Eigen::Vector3d& at) {
+  sim::Primitive p;
+  p.shape = sim::Shape::kBox;
+  p.surface = sim::Surface::kLeaf;
+  p.world_from_local_translation = at + Eigen::Vector3d(0, 0, 0.0012);
+  p.size = {0.05, 0.03, 0.0012};
+  p.colour = {0.8f, 0.25f, 0.02f};
+  p.update_bound();
+  s.primitives.insert(s.primitives.begin() + static_cast<std::ptrdiff_t>(s.first_dynamic), p);
+  ++s.first_dynamic;
+  return s;
+}
+
+TEST(Pipeline, StereoDropsAFlatDecoyBeforeTheLrfScansIt) {
+  const Eigen::Vector3d leaf(1.4, 0.1, 0.0);
+  for (const bool stereo : {false, true}) {
+    Rig rig(with_leaf(testing::one_item_scene(0, 3.0, 1.5, 0.2), leaf));
+    rig.decoy = leaf;
+    rig.stereo = stereo;
+    const PipelineRun r = rig.run();
+    ASSERT_FALSE(r.targets.empty()) << "stereo " << stereo;  // the tracker holds the leaf
+    EXPECT_EQ(r.targets[0].cause, FailureCause::kMisMeasured);
+    int no_object = 0;
+    for (const Event& e : r.events) no_object += e.outcome == Outcome::kNoObject;
+    EXPECT_EQ(visits(r, State::kScan), !stereo) << "stereo " << stereo;
+    EXPECT_EQ(no_object > 0, stereo);
+  }
+}
+
+TEST(Pipeline, StereoLetsTheRealItemThrough) {
+  Rig rig(testing::one_item_scene(0, 1.5, 0.2, 0.5));
+  rig.stereo = true;
+  const PipelineRun r = rig.run();
+  ASSERT_EQ(rig.body.binned.size(), 1u);
+  for (const Event& e : r.events) EXPECT_NE(e.outcome, Outcome::kNoObject);
+}
+
+// A detection beside an item (its ground point 0.35 m to the side) whose track CAMSHIFT
+// takes onto the item, which the arm cannot reach: given up, neither the item's place nor the
+// detection's starts a pursuit again before the revisit is due.
+TEST(Pipeline, DetectionThatDriftsOntoAGivenUpItemIsNotPursuedAgainAndAgain) {
+  const Eigen::Vector2d g = robot::RobotConfig{}.grasp_position;  // Σr is Σw here, at the start
+  Rig rig(testing::one_item_scene(0, g.x(), g.y(), 0.3));
+  rig.tilts = {0.872665};
+  rig.decoy = rig.head.scene().litter[0].centre_world() + Eigen::Vector3d(0, 0.35, -0.03);
+  rig.decoy_box = {150, 40};
+  rig.out_of_reach = true;
+  PipelineOptions o;
+  o.max_revisits = 0;
+  const PipelineRun r = rig.run(o);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_EQ(r.targets[0].cause, FailureCause::kOutOfReach);
+  bool given_up = false;
+  int detected_again = 0;
+  for (const Event& e : r.events) {
+    given_up = given_up || e.outcome == Outcome::kOutOfReach;
+    detected_again += given_up && e.outcome == Outcome::kDetected;
+  }
+  EXPECT_EQ(detected_again, 0);  // without the detection's place remembered: 3, once per view
+  EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
+}
+
+TEST(Pipeline, ItemBehindTheRobotIsFoundAfterItTurns) {
+  for (const double turn : {0.0, M_PI}) {
+    Rig rig(testing::one_item_scene(0, -1.3, 0.2, 0.5));
+    PipelineOptions o;
+    o.search_turn_rad = turn;
+    const PipelineRun r = rig.run(o);
+    EXPECT_EQ(rig.body.binned.size(), turn != 0 ? 1u : 0u) << "turn " << turn;
+    EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
+  }
 }
 
 TEST(Pipeline, NothingToFindEndsDoneAfterEveryView) {

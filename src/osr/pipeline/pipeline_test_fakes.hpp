@@ -46,8 +46,8 @@ inline sim::Scene one_item_scene(int kind, double x, double y, double yaw, int p
   const double len = sim::litter_catalog().at(kind).length;
   ob.kind = kind;
   ob.standing = std::isnan(yaw);
-  ob.axis_world = ob.standing ? Eigen::Vector3d::UnitZ()
-                              : Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
+  ob.axis_world =
+      ob.standing ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
   ob.base_world = ob.standing ? Eigen::Vector3d(x, y, 0.0)
                               : Eigen::Vector3d(x, y, r) - 0.5 * len * ob.axis_world;
   // Re-pose its primitive.

@@ -73,8 +73,8 @@ GraspSequence hand_eye_grasp(const GraspSequenceOptions& options) {
       const robot::ArmSolution s = robot::inverse_kinematics(arm, t);
       if (!s.ok()) return false;
       const robot::ArmJoints from = body.arm_joints(side);
-      const int slices =
-          std::max(1, static_cast<int>(std::ceil(robot::move_seconds(arm, from, s.q) / o.max_slice_s)));
+      const int slices = std::max(
+          1, static_cast<int>(std::ceil(robot::move_seconds(arm, from, s.q) / o.max_slice_s)));
       for (int k = 1; k <= slices; ++k) {
         robot::ArmJoints q;
         for (std::size_t j = 0; j < q.size(); ++j) q[j] = from[j] + (s.q[j] - from[j]) * k / slices;

@@ -14,7 +14,7 @@
 namespace osr::pipeline {
 
 struct GraspSequenceOptions {
-  double hover_m = 0.20;     // the hand starts this far above the measured centre
+  double hover_m = 0.20;  // the hand starts this far above the measured centre
   // ... or lower where the arm does not reach that high (a standing item's centre is high),
   // but with the grip point at least this far above the item's top.
   double min_hover_clearance_m = 0.04;
@@ -22,7 +22,7 @@ struct GraspSequenceOptions {
   // The LRF's posture is good to a few mm: the servo may move the hand at most this far from
   // it (a hand-eye view that shows only part of a large bottle must not pull the hand off).
   double max_servo_shift_m = 0.02;
-  double max_slice_s = 0.25;  // an arm motion is cut into slices this short, gated each
+  double max_slice_s = 0.25;            // an arm motion is cut into slices this short, gated each
   double grip_margin_m = 0.03;          // the hand opens to the item's diameter plus this
   double standing_grip_fraction = 0.6;  // a standing item is gripped at this share of its height
   robot::HandEyeServoOptions servo;

@@ -1,0 +1,46 @@
+#include "osr/pipeline/stereo_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "osr/core/error.hpp"
+#include "osr/stereo/rectification.hpp"
+
+namespace osr::pipeline {
+
+std::string StereoCheckOptions::validate() const {
+  if (!(min_depth_m > 0)) return "min_depth_m must be > 0";
+  if (!(min_centre_height_m >= 0)) return "min_centre_height_m must be >= 0";
+  if (threads < 1) return "threads must be >= 1";
+  return target.validate();
+}
+
+StereoCheck stereo_check(const geometry::HeadGeometry& head, const StereoCheckOptions& options) {
+  require_valid(options, "stereo_check");
+  auto rectifier = std::make_shared<const stereo::Rectifier>(head.stereo_rig());
+  const stereo::RectifiedGeometry& rg = rectifier->geometry();
+  stereo::MatcherOptions matcher;
+  matcher.threads = options.threads;
+  matcher.max_disparity =
+      std::clamp(static_cast<int>(std::ceil(rg.focal_px * rg.baseline_m / options.min_depth_m)), 1,
+                 rg.width - 1);
+  return [rectifier, matcher, head, o = options](
+             const head::StereoFrame& frame, const geometry::MotorAngles& angles,
+             const cv::Rect2d& box) -> std::optional<Eigen::Vector3d> {
+    const stereo::RectifiedPair pair = rectifier->rectify(frame.left, frame.right);
+    const cv::Mat disparity = stereo::match_stereo(pair.left, pair.right, matcher);
+    const Eigen::Vector2d a = rectifier->to_rectified_left({box.x, box.y});
+    const Eigen::Vector2d b = rectifier->to_rectified_left({box.x + box.width, box.y + box.height});
+    const cv::Rect2d r = cv::Rect2d(cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y())) &
+                         cv::Rect2d(0, 0, disparity.cols, disparity.rows);
+    if (r.width < 2 || r.height < 2) return std::nullopt;
+    const auto m = stereo::measure_target(disparity, rectifier->geometry(),
+                                          head.robot_from_left_camera(angles),
+                                          {r.x, r.y, r.width, r.height}, o.target);
+    if (!m || m->centre_robot.z() < o.min_centre_height_m) return std::nullopt;
+    return m->centre_robot;
+  };
+}
+
+}  // namespace osr::pipeline
