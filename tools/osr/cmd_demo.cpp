@@ -21,6 +21,7 @@
 #include "osr/io/image_files.hpp"
 #include "osr/io/output_path.hpp"
 #include "osr/io/ply.hpp"
+#include "osr/pipeline/stereo_check.hpp"
 #include "osr/pipeline/target_geometry.hpp"
 #include "pick_model.hpp"
 #include "replay_body.hpp"
@@ -279,6 +280,7 @@ void run_replay(const DemoOptions& o) {
   po.max_seconds = std::min(o.max_seconds, head::to_seconds(head.duration()) + 1.0);
   pipeline::Methods methods;
   methods.detect = eval::cascade_detector(model.model, eval::PickOptions{}.min_confidence);
+  methods.stereo = pipeline::stereo_check(head.geometry());
   methods.approach = pipeline::approach_law(robot_config);
   methods.grasp = pipeline::hand_eye_grasp();
   methods.person_near = pipeline::person_check();

@@ -12,6 +12,7 @@
 #include "osr/eval/pick_eval.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/output_path.hpp"
+#include "osr/pipeline/stereo_check.hpp"
 #include "osr/robot/body_frames.hpp"
 #include "osr/ros/bag_record.hpp"
 #include "osr/ros/ros_node.hpp"
@@ -137,6 +138,7 @@ ros::NodeWork pipeline_work(const RosHeadOptions& o, const NodeCommandOptions& n
     }
     pipeline::Methods m;
     m.detect = eval::cascade_detector(model->model, eval::PickOptions{}.min_confidence);
+    m.stereo = pipeline::stereo_check(opened.head->geometry());
     m.approach = pipeline::approach_law(config);
     m.grasp = pipeline::hand_eye_grasp();
     m.person_near = pipeline::person_check();

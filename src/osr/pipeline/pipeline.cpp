@@ -278,7 +278,7 @@ struct Pipeline::Impl {
         // Every view came back empty to the camera and the drives on are used up: once more
         // with the LRF before the street counts as clear.
         sweep_round = true;
-      } else if (o.search_turn_rad != 0 && !turned) {
+      } else if (o.search_turn_rad != 0 && !turned && !o.sensing_only) {
         // Every view came back empty: look behind before the street counts as clear here
         // (the views see about 210° around the heading; after the approaches the litter
         // left may lie behind the robot).

@@ -33,8 +33,8 @@ struct PipelineOptions {
   std::vector<double> search_tilts{0.436332, 0.872665};
   int search_drives = 1;
   double search_drive_m = 0.8;
-  // ... but first, at every place, the robot turns in place by search_turn_rad (0: never)
-  // and looks at the views again.
+  // ... but first, at every place, the robot turns in place by search_turn_rad (0, or
+  // sensing_only: never) and looks at the views again.
   double search_turn_rad = 0.0;
   // The LRF in the search (Methods::detect_with_scan): a view where the camera finds nothing is
   // swept (search_sweep_lines lines over ±search_sweep_half_deg of tilt around the view's) and
