@@ -188,27 +188,29 @@ struct Pipeline::Impl {
     return odom_from_robot(body.odometry(), p->head<2>());
   }
 
-  // Whether a place (odometry frame) is within range and not a target already dealt with.
-  // The place may be known only as a stretch [from, to] (a box's ray between the heights an
-  // item's centre can have: a box cut by the image's edge, or an upright item, has its
-  // centre higher than target_height_m); it is a target dealt with when any of it is near.
+  // Whether a detection at `g` (odometry frame) is within range and not a target dealt with.
+  // An item given up is still there, and a box whose centre lies higher than target_height_m
+  // (an upright item, a box cut by the image's edge) puts `g` beyond it: the whole stretch
+  // [from, to] of the box's ray between the heights an item's centre can have is checked
+  // against those. A collected item is gone: only `g` is, or litter beside it would be missed.
   bool worth_pursuing(const Eigen::Vector2d& g, const Eigen::Vector2d& from,
                       const Eigen::Vector2d& to) const {
     if (robot_from_odom(body.odometry(), g).norm() > o.max_target_range_m) return false;
-    return !dealt_with_near(from, to, true);
-  }
-  // Whether a place dealt with (collected ones only when `collected_too`), and not yet due
-  // for a revisit, lies near the stretch [from, to].
-  bool dealt_with_near(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                       bool collected_too) const {
-    const double now = now_s();
     const Eigen::Vector2d s = to - from;
-    return std::any_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
+    return std::none_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
+      if (d.collected) return (d.at - g).norm() < o.ignore_radius_m;
       const double u =
           s.squaredNorm() > 0 ? std::clamp((d.at - from).dot(s) / s.squaredNorm(), 0.0, 1.0) : 0.0;
-      if ((d.at - (from + u * s)).norm() >= o.ignore_radius_m) return false;
-      if (d.collected) return collected_too;
-      return d.pursuits > o.max_revisits || now - d.ended_s < o.revisit_after_s;
+      return (d.at - (from + u * s)).norm() < o.ignore_radius_m && !due_again(d);
+    });
+  }
+  bool due_again(const DealtWith& d) const {
+    return d.pursuits <= o.max_revisits && now_s() - d.ended_s >= o.revisit_after_s;
+  }
+  // Whether `at` is a target given up and not yet due for a revisit.
+  bool given_up_at(const Eigen::Vector2d& at) const {
+    return std::any_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
+      return !d.collected && (d.at - at).norm() < o.ignore_radius_m && !due_again(d);
     });
   }
 
@@ -420,7 +422,7 @@ struct Pipeline::Impl {
     // The track may have drifted onto an item given up a moment ago (collected places are
     // not: what the LRF measures there now is another object).
     const Eigen::Vector2d at = odom_from_robot(body.odometry(), best->center.head<2>());
-    if (dealt_with_near(at, at, false)) return Outcome::kDealtWith;
+    if (given_up_at(at)) return Outcome::kDealtWith;
     TargetRecord& t = *current();
     t.posture = *best;
     t.measured_from = body.odometry();
