@@ -75,8 +75,7 @@ struct Pipeline::Impl {
   // SEARCH
   std::size_t view = 0;
   int drives = 0;
-  bool turned = false;                         // looked behind at this place
-  std::optional<Eigen::Vector2d> detected_at;  // the last detection's ground point (odometry)
+  bool turned = false;       // looked behind at this place
   bool sweep_round = false;  // this round of the views is swept by the LRF too (kEmptyRound)
   // Targets dealt with: where (odometry frame), whether collected, when it ended, how often
   // it was pursued.
@@ -149,21 +148,14 @@ struct Pipeline::Impl {
     return true;
   }
 
-  // A target that ended: places not to pursue again (or not before revisit_after_s): where
-  // it was last known and, when the track led elsewhere (CAMSHIFT drifting onto a nearby
-  // item), where it was detected, or that detection would start the same pursuit again.
+  // A target that ended: a place not to pursue again (or not before revisit_after_s).
   void remember(const TargetRecord& t) {
-    remember_place(t.centre_odom, t.collected);
-    if (t.detected_odom && (*t.detected_odom - t.centre_odom).norm() >= o.ignore_radius_m)
-      remember_place(*t.detected_odom, false);
-  }
-  void remember_place(const Eigen::Vector2d& at, bool collected) {
     for (DealtWith& d : dealt_with)
-      if ((d.at - at).norm() < o.ignore_radius_m) {
-        d = {at, d.collected || collected, now_s(), d.pursuits + 1};
+      if ((d.at - t.centre_odom).norm() < o.ignore_radius_m) {
+        d = {t.centre_odom, d.collected || t.collected, now_s(), d.pursuits + 1};
         return;
       }
-    dealt_with.push_back({at, collected, now_s(), 1});
+    dealt_with.push_back({t.centre_odom, t.collected, now_s(), 1});
   }
 
   // --- frames and detections -----------------------------------------------------------
@@ -182,26 +174,17 @@ struct Pipeline::Impl {
     return pair.left;
   }
 
-  std::optional<Eigen::Vector2d> ground_odom(const cv::Rect2d& b, double height_m) {
-    const auto p = ground_point(head.geometry(), head.angles(), box_centre(b), height_m);
+  std::optional<Eigen::Vector2d> ground_odom(const cv::Rect2d& b) {
+    const auto p = ground_point(head.geometry(), head.angles(), box_centre(b), o.target_height_m);
     if (!p) return std::nullopt;
     return odom_from_robot(body.odometry(), p->head<2>());
   }
 
-  // Whether a detection at `g` (odometry frame) is within range and not a target dealt with.
-  // An item given up is still there, and a box whose centre lies higher than target_height_m
-  // (an upright item, a box cut by the image's edge) puts `g` beyond it: the whole stretch
-  // [from, to] of the box's ray between the heights an item's centre can have is checked
-  // against those. A collected item is gone: only `g` is, or litter beside it would be missed.
-  bool worth_pursuing(const Eigen::Vector2d& g, const Eigen::Vector2d& from,
-                      const Eigen::Vector2d& to) const {
+  // Whether a place (odometry frame) is within range and not a target already dealt with.
+  bool worth_pursuing(const Eigen::Vector2d& g) const {
     if (robot_from_odom(body.odometry(), g).norm() > o.max_target_range_m) return false;
-    const Eigen::Vector2d s = to - from;
     return std::none_of(dealt_with.begin(), dealt_with.end(), [&](const DealtWith& d) {
-      if (d.collected) return (d.at - g).norm() < o.ignore_radius_m;
-      const double u =
-          s.squaredNorm() > 0 ? std::clamp((d.at - from).dot(s) / s.squaredNorm(), 0.0, 1.0) : 0.0;
-      return (d.at - (from + u * s)).norm() < o.ignore_radius_m && !due_again(d);
+      return (d.at - g).norm() < o.ignore_radius_m && (d.collected || !due_again(d));
     });
   }
   bool due_again(const DealtWith& d) const {
@@ -218,9 +201,8 @@ struct Pipeline::Impl {
   std::vector<cv::Rect2d> fresh(const std::vector<cv::Rect2d>& boxes) {
     std::vector<cv::Rect2d> keep;
     for (const cv::Rect2d& b : boxes) {
-      const auto g = ground_odom(b, o.target_height_m);
-      const auto lo = ground_odom(b, 0.0), hi = ground_odom(b, o.max_item_height_m);
-      if (g && worth_pursuing(*g, lo.value_or(*g), hi.value_or(*g))) keep.push_back(b);
+      const auto g = ground_odom(b);
+      if (g && worth_pursuing(*g)) keep.push_back(b);
     }
     return keep;
   }
@@ -260,7 +242,7 @@ struct Pipeline::Impl {
     for (const ScanDetection& d : methods.detect_with_scan(frame, grid, a)) {
       if (!d.centre_robot) continue;
       const Eigen::Vector2d g = odom_from_robot(body.odometry(), d.centre_robot->head<2>());
-      if (!worth_pursuing(g, g, g)) continue;
+      if (!worth_pursuing(g)) continue;
       box = d.box;
       start_target();
       current()->track_point = *d.centre_robot;
@@ -311,7 +293,6 @@ struct Pipeline::Impl {
       return Outcome::kNothingFound;
     }
     box = boxes.front();
-    detected_at = ground_odom(*box, o.target_height_m);
     --view;  // look here again after a candidate that does not persist
     return Outcome::kDetected;
   }
@@ -338,10 +319,7 @@ struct Pipeline::Impl {
     run.tracking_wall_s += std::chrono::duration<double>(WallClock::now() - t_wall).count();
     run.tracking_sim_s += now_s() - t_sim;
     if (out == Outcome::kNotPersistent) ++view;  // this view's candidate did not hold
-    if (out == Outcome::kConfirmed) {
-      start_target();
-      current()->detected_odom = detected_at;
-    }
+    if (out == Outcome::kConfirmed) start_target();
     return out;
   }
 
@@ -694,8 +672,7 @@ std::string PipelineOptions::validate() const {
   if (!(max_seconds > 0)) return "max_seconds must be > 0";
   if (max_approach_legs < 1) return "max_approach_legs must be >= 1";
   if (!(stereo_range_m >= 0)) return "stereo_range_m must be >= 0";
-  if (!(target_height_m >= 0 && max_item_height_m >= target_height_m))
-    return "need 0 <= target_height_m <= max_item_height_m";
+  if (!(target_height_m >= 0)) return "target_height_m must be >= 0";
   return {};
 }
 

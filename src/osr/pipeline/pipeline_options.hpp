@@ -58,11 +58,10 @@ struct PipelineOptions {
   double stereo_range_m = 2.0;
   // CONFIRM / TRACK (the vision loop's confirmation and CAMSHIFT).
   vision::TrackLoopOptions track;
-  int confirm_max_frames = 6;       // frames to wait for the loop's confirmation
-  double centred_px = 24.0;         // the target counts as centred within this of the image centre
-  int max_centring_moves = 3;       // head moves to centre it
-  double target_height_m = 0.03;    // the box centre's height above the floor (a lying bottle)
-  double max_item_height_m = 0.20;  // ... at most (an upright 2 L bottle's centre is 15 cm up)
+  int confirm_max_frames = 6;     // frames to wait for the loop's confirmation
+  double centred_px = 24.0;       // the target counts as centred within this of the image centre
+  int max_centring_moves = 3;     // head moves to centre it
+  double target_height_m = 0.03;  // the box centre's height above the floor (a lying bottle)
   // SCAN: a sweep of scan_lines lines over ±scan_half_deg of tilt around the target's
   // depression angle (±fine_half_deg close to the grasp).
   int scan_lines = 40;

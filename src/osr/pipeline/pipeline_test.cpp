@@ -26,8 +26,6 @@ struct Rig {
   std::optional<Eigen::Vector3d> decoy;  // Σw: the detector reports this point instead
   bool stereo = false;                   // Methods::stereo on the head's pair
   bool out_of_reach = false;             // the grasp never reaches
-  cv::Size2d decoy_box{28, 12};          // px, the box around the decoy
-  std::vector<double> tilts{0.436332};   // the search views' tilts
   int sweeps = 0;                        // scans given to detect_with_scan
 
   explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
@@ -51,10 +49,8 @@ struct Rig {
           decoy ? geometry::inverse(head.world_from_robot()) * *decoy : truth_robot();
       const geometry::HeadPoint p =
           geometry::locate_robot_point(head.geometry(), head.angles(), at);
-      const cv::Size2d size = decoy ? decoy_box : cv::Size2d(28, 12);
       if (p.left.ok() && bgr.cols == head.geometry().left_intrinsics.width)
-        boxes.emplace_back(p.left.pixel.x() - size.width / 2, p.left.pixel.y() - size.height / 2,
-                           size.width, size.height);
+        boxes.emplace_back(p.left.pixel.x() - 14, p.left.pixel.y() - 6, 28, 12);
       return boxes;
     };
     // The fusion's part, faked: the scan's points above the floor near the item, as its body.
@@ -103,7 +99,7 @@ struct Rig {
 
   PipelineRun run(PipelineOptions o = {}) {
     o.search_pans = {0.0, 0.5, -0.5};
-    o.search_tilts = tilts;
+    o.search_tilts = {0.436332};
     o.search_drives = 0;
     o.max_seconds = 300;
     o.scan_lines = 24;
@@ -356,31 +352,6 @@ TEST(Pipeline, StereoLetsTheRealItemThrough) {
   const PipelineRun r = rig.run();
   ASSERT_EQ(rig.body.binned.size(), 1u);
   for (const Event& e : r.events) EXPECT_NE(e.outcome, Outcome::kNoObject);
-}
-
-// A detection beside an item (its ground point 0.35 m to the side) whose track CAMSHIFT
-// takes onto the item, which the arm cannot reach: given up, neither the item's place nor the
-// detection's starts a pursuit again before the revisit is due.
-TEST(Pipeline, DetectionThatDriftsOntoAGivenUpItemIsNotPursuedAgainAndAgain) {
-  const Eigen::Vector2d g = robot::RobotConfig{}.grasp_position;  // Σr is Σw here, at the start
-  Rig rig(testing::one_item_scene(0, g.x(), g.y(), 0.3));
-  rig.tilts = {0.872665};
-  rig.decoy = rig.head.scene().litter[0].centre_world() + Eigen::Vector3d(0, 0.35, -0.03);
-  rig.decoy_box = {150, 40};
-  rig.out_of_reach = true;
-  PipelineOptions o;
-  o.max_revisits = 0;
-  const PipelineRun r = rig.run(o);
-  ASSERT_EQ(r.targets.size(), 1u);
-  EXPECT_EQ(r.targets[0].cause, FailureCause::kOutOfReach);
-  bool given_up = false;
-  int detected_again = 0;
-  for (const Event& e : r.events) {
-    given_up = given_up || e.outcome == Outcome::kOutOfReach;
-    detected_again += given_up && e.outcome == Outcome::kDetected;
-  }
-  EXPECT_EQ(detected_again, 0);  // without the detection's place remembered: 3, once per view
-  EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
 }
 
 TEST(Pipeline, ItemBehindTheRobotIsFoundAfterItTurns) {
