@@ -1,9 +1,9 @@
 #include "osr/stereo/bt_matcher.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
-#include <optional>
 #include <vector>
 
 #include "osr/core/error.hpp"
@@ -26,35 +26,44 @@ struct Views {
   cv::Mat left, right;  // CV_16SC1 whole-pixel disparities; `right` only with the check
 };
 
-// Streams the cost rows of each thread's band and matches every row in the left view and, for
-// the left–right check, in the mirrored right view; then the post-processing of each.
+// The right view of one row's matching in mirrored coordinates (x' = w−1−x_right): the DP
+// pairs the two scanlines symmetrically (BT's cost, the occlusion penalty and the intensity
+// variation gates treat both images alike), so the right image's matches are the left's read
+// from the other side, as OpenCV's SGBM reads its right view from the same cost volume; the
+// unmatched right pixels get the smaller neighbouring disparity, as in the left view.
+void mirrored_right_row(const std::int16_t* disparity, const std::uint8_t* matched, int w,
+                        std::int16_t* out, std::uint8_t* out_matched) {
+  std::fill(out_matched, out_matched + w, std::uint8_t{0});
+  for (int x = 0; x < w; ++x) {
+    if (!matched[x]) continue;
+    const int xm = w - 1 - (x - disparity[x]);
+    out[xm] = disparity[x];
+    out_matched[xm] = 1;
+  }
+  fill_occlusions(w, out, out_matched);
+}
+
+// Streams the cost rows of each thread's band and matches every row; the left–right check's
+// right view comes from the same matching. Then the post-processing of each view.
 Views match_views(const cv::Mat& l, const cv::Mat& r, const MatcherOptions& o) {
   const int w = l.cols, h = l.rows;
   const CostOptions co{.max_disparity = o.max_disparity, .radius = o.cost_radius, .threads = 1};
-  cv::Mat lf, rf;  // the mirrored pair: flip(right) as the left image, flip(left) as the right
-  if (o.left_right_check) {
-    cv::flip(r, lf, 1);
-    cv::flip(l, rf, 1);
-  }
+  cv::Mat lf;  // the mirrored right image, the right view's post-processing reads its gradients
+  if (o.left_right_check) cv::flip(r, lf, 1);
   Views v;
   v.left.create(h, w, CV_16SC1);
   cv::Mat right_mirrored(h, w, CV_16SC1);
   detail::parallel_bands(h, o.threads, [&](int y0, int y1) {
     CostRowStream stream(l, r, co);
-    // The right view's costs straight from the mirrored pair: BT's dissimilarity is symmetric,
-    // so these are the left view's re-indexed (but computed contiguously, not gathered).
-    std::optional<CostRowStream> mirrored;
-    if (o.left_right_check) mirrored.emplace(lf, rf, co);
     ScanlineWorkspace ws;
-    std::vector<std::uint8_t> matched(static_cast<std::size_t>(w));  // not needed here
+    std::vector<std::uint8_t> matched(static_cast<std::size_t>(w)), matched_right(matched);
     for (int y = y0; y < y1; ++y) {
       match_scanline(stream.row(y), w, stream.disparities(), stream.window_area(),
                      l.ptr<std::uint8_t>(y), r.ptr<std::uint8_t>(y), o.scanline, ws,
                      v.left.ptr<std::int16_t>(y), matched.data());
-      if (!mirrored) continue;
-      match_scanline(mirrored->row(y), w, mirrored->disparities(), mirrored->window_area(),
-                     lf.ptr<std::uint8_t>(y), rf.ptr<std::uint8_t>(y), o.scanline, ws,
-                     right_mirrored.ptr<std::int16_t>(y), matched.data());
+      if (o.left_right_check)
+        mirrored_right_row(v.left.ptr<std::int16_t>(y), matched.data(), w,
+                           right_mirrored.ptr<std::int16_t>(y), matched_right.data());
     }
   });
   // The two views' post-processing, one thread each.

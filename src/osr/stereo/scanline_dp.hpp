@@ -21,10 +21,18 @@ struct ScanlineOptions {
 };
 
 // Scratch memory of match_scanline, reused between rows of one thread (no allocation per row
-// once it has grown to the widest row).
+// once it has grown to the widest row). M is held in 16 bits where a row's γ provably fits
+// (twice the lanes per vector), else in 32.
 struct ScanlineWorkspace {
-  std::vector<std::int32_t> m;  // M(x, d) of the whole row, [x·disparities + d]
-  std::vector<std::int32_t> infinite, diag_prev, diag_cur, gated, suffix;
+  template <typename T>
+  struct Grid {
+    std::vector<T> m;  // M(x, d) of the whole row, [x·disparities + d]
+    std::vector<T> infinite, diag_prev, diag_cur, gated, suffix;
+    std::vector<T> right_gate;  // per reversed right pixel: lowest T where it varies, else ∞
+  };
+  Grid<std::int16_t> narrow;
+  Grid<std::int32_t> wide;
+  std::vector<std::int32_t> column_best;  // min over d of M(x, d)
   std::vector<std::uint8_t> var_left, var_right_reversed;
 };
 

@@ -49,6 +49,8 @@ TEST(ScanlineDpTest, VectorisedPassEqualsTheScalarReferenceOnTheLayeredPair) {
   expect_rows_equal(p.left, p.right, 40, 1, {});
   expect_rows_equal(p.left, p.right, 31, 0, {});
   expect_rows_equal(p.left, p.right, 63, 2, {.occlusion_penalty = 10, .match_reward = 2});
+  // A penalty too large for 16-bit γ: the 32-bit pass.
+  expect_rows_equal(p.left, p.right, 40, 1, {.occlusion_penalty = 2000});
 }
 
 TEST(ScanlineDpTest, VectorisedPassEqualsTheScalarReferenceOnNoiseAndFlatRows) {
@@ -80,7 +82,9 @@ TEST(ScanlineDpTest, VectorisedPassEqualsTheScalarReferenceOnRandomCostsWithMany
       left[x] = static_cast<std::uint8_t>(rng() % 3 == 0 ? rng() % 256 : 100);
       right[x] = static_cast<std::uint8_t>(rng() % 3 == 0 ? rng() % 256 : 100);
     }
-    const ScanlineOptions so{.occlusion_penalty = static_cast<double>(rng() % 6),
+    // Every fourth trial with a penalty too large for 16-bit γ (the 32-bit pass).
+    const double big = trial % 4 == 3 ? 12000 : 0;
+    const ScanlineOptions so{.occlusion_penalty = big + static_cast<double>(rng() % 6),
                              .match_reward = static_cast<double>(rng() % 3)};
     std::vector<std::int16_t> d(w), d_ref(w);
     std::vector<std::uint8_t> m(w), m_ref(w);
