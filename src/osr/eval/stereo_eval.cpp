@@ -159,6 +159,7 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
     stereo::MatcherOptions o;
     o.max_disparity = kSimMaxDisparity;
     o.threads = options.threads;
+    o.fill_holes = false;  // the target's points: checked pixels only, no guessed background
     const cv::Mat disparity = stereo::match_stereo(p.left, p.right, o);
     const auto geo =
         stereo::RectifiedGeometry::ideal(head.left_intrinsics, head.stereo_rig().baseline());

@@ -126,6 +126,17 @@ cv::Mat match_stereo(const cv::Mat& left, const cv::Mat& right, const MatcherOpt
         if (xr < 0 || std::abs(dr[xr] - dl[x]) > options.left_right_tolerance) dl[x] = 0;
       }
     }
+    // The holes take the smaller disparity of their row's nearest known pixels (the
+    // background), as the DP's occlusions do: a dense map, whose guesses the target's 3-D
+    // measurement may leave out (fill_holes = false).
+    if (options.fill_holes) {
+      std::vector<std::uint8_t> known(static_cast<std::size_t>(disparity.cols));
+      for (int y = 0; y < disparity.rows; ++y) {
+        auto* dl = disparity.ptr<std::int16_t>(y);
+        for (int x = 0; x < disparity.cols; ++x) known[x] = dl[x] != 0;
+        fill_occlusions(disparity.cols, dl, known.data());
+      }
+    }
   }
   if (options.subpixel)
     return refine_subpixel(disparity, l, r, options.subpixel_options, options.threads);

@@ -21,6 +21,7 @@ struct MatcherOptions {
   ReliabilityOptions reliability;
   bool left_right_check = true;  // match the right view too; disagreeing pixels → unknown
   int left_right_tolerance = 1;  // px
+  bool fill_holes = true;  // the check's holes → the smaller neighbouring disparity in the row
   bool subpixel = true;
   SubpixelOptions subpixel_options;
   int threads = 2;

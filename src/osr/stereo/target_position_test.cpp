@@ -53,6 +53,7 @@ TEST(TargetPositionTest, BottleCentreWithinTenMillimetresFromHalfAMetreToTwo) {
     const RectifiedPair pair = rectifier.rectify(images.left.bgr, images.right.bgr);
     MatcherOptions o;
     o.max_disparity = c.max_disparity;
+    o.fill_holes = false;  // as the target evaluation: checked pixels only
     const cv::Mat disparity = match_stereo(pair.left, pair.right, o);
 
     const auto m = measure_target(disparity, rectifier.geometry(),
@@ -81,6 +82,7 @@ TEST(TargetPositionTest, UprightBottleIsPushedBackLessThanALyingOne) {
   const RectifiedPair pair = rectifier.rectify(images.left.bgr, images.right.bgr);
   MatcherOptions o;
   o.max_disparity = 63;
+  o.fill_holes = false;
   const cv::Mat disparity = match_stereo(pair.left, pair.right, o);
   const Eigen::Vector3d& t = truth.objects[0].centre_robot;
   auto error = [&](const TargetOptions& to) {
