@@ -1,6 +1,7 @@
 #include "osr/stereo/bt_cost.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "osr/core/error.hpp"
 #include "osr/stereo/detail/parallel_rows.hpp"
@@ -8,6 +9,8 @@
 
 namespace osr::stereo {
 namespace {
+
+constexpr int kCostChunkRows = 32;  // rows a thread takes at a time
 
 // a − b, or 0 when b ≥ a (unsigned saturating, one instruction per 16/32 lanes).
 inline std::uint8_t bt_saturating_sub(std::uint8_t a, std::uint8_t b) {
@@ -163,10 +166,12 @@ CostVolume bt_cost_volume(const cv::Mat& left, const cv::Mat& right, const CostO
   v.disparities = d1;
   v.window_area = (2 * options.radius + 1) * (2 * options.radius + 1);
   v.cost.resize(row_size * h);
-  detail::parallel_bands(h, options.threads, [&](int y0, int y1) {
-    CostRowStream stream(left, right, options);
+  std::vector<std::optional<CostRowStream>> streams(static_cast<std::size_t>(options.threads));
+  detail::parallel_chunks(h, options.threads, kCostChunkRows, [&](int worker, int y0, int y1) {
+    auto& stream = streams[static_cast<std::size_t>(worker)];
+    if (!stream) stream.emplace(left, right, options);
     for (int y = y0; y < y1; ++y) {
-      const std::uint16_t* row = stream.row(y);
+      const std::uint16_t* row = stream->row(y);
       std::copy(row, row + row_size, v.cost.begin() + static_cast<std::ptrdiff_t>(row_size * y));
     }
   });

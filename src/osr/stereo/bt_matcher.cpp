@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <vector>
 
 #include "osr/core/error.hpp"
@@ -12,6 +13,8 @@
 
 namespace osr::stereo {
 namespace {
+
+constexpr int kMatchChunkRows = 24;  // rows a thread takes at a time
 
 cv::Mat to_gray(const cv::Mat& image) {
   OSR_CHECK(image.type() == CV_8UC1 || image.type() == CV_8UC3,
@@ -53,22 +56,32 @@ Views match_views(const cv::Mat& l, const cv::Mat& r, const MatcherOptions& o) {
   Views v;
   v.left.create(h, w, CV_16SC1);
   cv::Mat right_mirrored(h, w, CV_16SC1);
-  detail::parallel_bands(h, o.threads, [&](int y0, int y1) {
-    CostRowStream stream(l, r, co);
+  // Each thread's cost stream and scratch rows, made on its first chunk. A chunk starts its
+  // stream afresh (2r raw rows again), the price of the shared counter.
+  struct Scratch {
+    CostRowStream stream;
     ScanlineWorkspace ws;
-    std::vector<std::uint8_t> matched(static_cast<std::size_t>(w)), matched_right(matched);
+    std::vector<std::uint8_t> matched, matched_right;
+  };
+  std::vector<std::optional<Scratch>> scratch(static_cast<std::size_t>(o.threads));
+  detail::parallel_chunks(h, o.threads, kMatchChunkRows, [&](int worker, int y0, int y1) {
+    auto& s = scratch[static_cast<std::size_t>(worker)];
+    if (!s) {
+      s.emplace(Scratch{
+          CostRowStream(l, r, co), {}, std::vector<std::uint8_t>(w), std::vector<std::uint8_t>(w)});
+    }
     for (int y = y0; y < y1; ++y) {
-      match_scanline(stream.row(y), w, stream.disparities(), stream.window_area(),
-                     l.ptr<std::uint8_t>(y), r.ptr<std::uint8_t>(y), o.scanline, ws,
-                     v.left.ptr<std::int16_t>(y), matched.data());
+      match_scanline(s->stream.row(y), w, s->stream.disparities(), s->stream.window_area(),
+                     l.ptr<std::uint8_t>(y), r.ptr<std::uint8_t>(y), o.scanline, s->ws,
+                     v.left.ptr<std::int16_t>(y), s->matched.data());
       if (o.left_right_check)
-        mirrored_right_row(v.left.ptr<std::int16_t>(y), matched.data(), w,
-                           right_mirrored.ptr<std::int16_t>(y), matched_right.data());
+        mirrored_right_row(v.left.ptr<std::int16_t>(y), s->matched.data(), w,
+                           right_mirrored.ptr<std::int16_t>(y), s->matched_right.data());
     }
   });
   // The two views' post-processing, one thread each.
   const int views = o.left_right_check ? 2 : 1;
-  detail::parallel_bands(views, o.threads, [&](int first, int last) {
+  detail::parallel_chunks(views, o.threads, 1, [&](int, int first, int last) {
     for (int view = first; view < last; ++view) {
       cv::Mat& disparity = view == 0 ? v.left : right_mirrored;
       if (o.postprocess)

@@ -10,6 +10,11 @@
 #include "osr/stereo/detail/parallel_rows.hpp"
 
 namespace osr::stereo {
+namespace {
+
+constexpr int kSubpixelChunkRows = 32;  // rows a thread takes at a time
+
+}  // namespace
 
 std::string SubpixelOptions::validate() const {
   if (radius < 0 || radius > 10) return "radius must be in [0, 10]";
@@ -39,7 +44,7 @@ cv::Mat refine_subpixel(const cv::Mat& disparity, const cv::Mat& left, const cv:
   cv::dilate(disparity, highest, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   const cv::Mat refinable = (highest - lowest) <= options.max_window_range;
   for (int it = 0; it < options.iterations; ++it) {
-    detail::parallel_bands(h, threads, [&](int y0, int y1) {
+    detail::parallel_chunks(h, threads, kSubpixelChunkRows, [&](int, int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         const auto* l = left.ptr<std::uint8_t>(y);
         const auto* r = right.ptr<std::uint8_t>(y);
@@ -65,7 +70,7 @@ cv::Mat refine_subpixel(const cv::Mat& disparity, const cv::Mat& left, const cv:
     });
     cv::boxFilter(eg, eg, -1, window, cv::Point(-1, -1), false, cv::BORDER_REPLICATE);
     cv::boxFilter(gg, gg, -1, window, cv::Point(-1, -1), false, cv::BORDER_REPLICATE);
-    detail::parallel_bands(h, threads, [&](int y0, int y1) {
+    detail::parallel_chunks(h, threads, kSubpixelChunkRows, [&](int, int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
         auto* d = out.ptr<float>(y);
         const auto* ok = refinable.ptr<std::uint8_t>(y);
