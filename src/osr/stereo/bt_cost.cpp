@@ -72,17 +72,30 @@ std::string CostOptions::validate() const {
   return "";
 }
 
+namespace {
+
+// The range of pixel c between its neighbours a and b (see half_pixel_ranges).
+inline void half_pixel_range(int a, int c, int b, std::uint8_t& lo, std::uint8_t& hi) {
+  // I⁻ and I⁺ are the half-way values; with integer grey levels, round outward so the
+  // interval never shrinks.
+  const int minus_lo = (c + a) >> 1, minus_hi = (c + a + 1) >> 1;
+  const int plus_lo = (c + b) >> 1, plus_hi = (c + b + 1) >> 1;
+  lo = static_cast<std::uint8_t>(std::min(c, std::min(minus_lo, plus_lo)));
+  hi = static_cast<std::uint8_t>(std::max(c, std::max(minus_hi, plus_hi)));
+}
+
+}  // namespace
+
 void half_pixel_ranges(const std::uint8_t* row, int width, std::uint8_t* lo, std::uint8_t* hi) {
-  for (int x = 0; x < width; ++x) {
-    const int c = row[x];
-    const int left = x > 0 ? row[x - 1] : c, right = x + 1 < width ? row[x + 1] : c;
-    // I⁻ and I⁺ are the half-way values; with integer grey levels, round outward so the
-    // interval never shrinks.
-    const int minus_lo = (c + left) >> 1, minus_hi = (c + left + 1) >> 1;
-    const int plus_lo = (c + right) >> 1, plus_hi = (c + right + 1) >> 1;
-    lo[x] = static_cast<std::uint8_t>(std::min({c, minus_lo, plus_lo}));
-    hi[x] = static_cast<std::uint8_t>(std::max({c, minus_hi, plus_hi}));
+  if (width == 1) {
+    lo[0] = hi[0] = row[0];
+    return;
   }
+  // The ends repeat their own value outside the row; the interior loop has no clamps.
+  half_pixel_range(row[0], row[0], row[1], lo[0], hi[0]);
+  for (int x = 1; x + 1 < width; ++x)
+    half_pixel_range(row[x - 1], row[x], row[x + 1], lo[x], hi[x]);
+  half_pixel_range(row[width - 2], row[width - 1], row[width - 1], lo[width - 1], hi[width - 1]);
 }
 
 int bt_dissimilarity(const std::uint8_t* left, const std::uint8_t* right, int width, int xl,

@@ -62,8 +62,10 @@ cv::Mat gradient_map(const cv::Mat& image, int threshold, bool vertical) {
   const int w = image.cols, h = image.rows;
   cv::Mat raw(h, w, CV_8UC1), kept(h, w, CV_8UC1);
   auto varies = [threshold](int a, int b, int c) {
-    return static_cast<std::uint8_t>(std::max({a, b, c}) - std::min({a, b, c}) >= threshold);
+    return static_cast<std::uint8_t>(std::max(a, std::max(b, c)) - std::min(a, std::min(b, c)) >=
+                                     threshold);
   };
+  // Rows and columns past the image repeat its border; the interior loops have no clamps.
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* up = image.ptr<std::uint8_t>(std::max(0, y - 1));
     const std::uint8_t* mid = image.ptr<std::uint8_t>(y);
@@ -71,9 +73,12 @@ cv::Mat gradient_map(const cv::Mat& image, int threshold, bool vertical) {
     std::uint8_t* out = raw.ptr<std::uint8_t>(y);
     if (vertical) {
       for (int x = 0; x < w; ++x) out[x] = varies(up[x], mid[x], down[x]);
+    } else if (w == 1) {
+      out[0] = varies(mid[0], mid[0], mid[0]);
     } else {
-      for (int x = 0; x < w; ++x)
-        out[x] = varies(mid[std::max(0, x - 1)], mid[x], mid[std::min(w - 1, x + 1)]);
+      out[0] = varies(mid[0], mid[0], mid[1]);
+      for (int x = 1; x + 1 < w; ++x) out[x] = varies(mid[x - 1], mid[x], mid[x + 1]);
+      out[w - 1] = varies(mid[w - 2], mid[w - 1], mid[w - 1]);
     }
   }
   for (int y = 0; y < h; ++y) {
@@ -81,11 +86,14 @@ cv::Mat gradient_map(const cv::Mat& image, int threshold, bool vertical) {
     const std::uint8_t* up = raw.ptr<std::uint8_t>(std::max(0, y - 1));
     const std::uint8_t* down = raw.ptr<std::uint8_t>(std::min(h - 1, y + 1));
     std::uint8_t* out = kept.ptr<std::uint8_t>(y);
-    if (vertical) {
-      for (int x = 0; x < w; ++x)
-        out[x] = mid[x] & mid[std::max(0, x - 1)] & mid[std::min(w - 1, x + 1)];
-    } else {
+    if (!vertical) {
       for (int x = 0; x < w; ++x) out[x] = mid[x] & up[x] & down[x];
+    } else if (w == 1) {
+      out[0] = mid[0];
+    } else {
+      out[0] = mid[0] & mid[1];
+      for (int x = 1; x + 1 < w; ++x) out[x] = mid[x] & mid[x - 1] & mid[x + 1];
+      out[w - 1] = mid[w - 1] & mid[w - 2];
     }
   }
   return kept;

@@ -254,10 +254,17 @@ std::string ScanlineOptions::validate() const {
 }
 
 void intensity_variations(const std::uint8_t* row, int width, int threshold, std::uint8_t* out) {
-  for (int x = 0; x < width; ++x) {
-    const int a = row[std::max(0, x - 1)], b = row[x], c = row[std::min(width - 1, x + 1)];
-    out[x] = static_cast<std::uint8_t>(std::max({a, b, c}) - std::min({a, b, c}) >= threshold);
+  auto varies = [threshold](int a, int b, int c) {
+    return static_cast<std::uint8_t>(std::max(a, std::max(b, c)) - std::min(a, std::min(b, c)) >=
+                                     threshold);
+  };
+  if (width == 1) {
+    out[0] = varies(row[0], row[0], row[0]);
+    return;
   }
+  out[0] = varies(row[0], row[0], row[1]);  // the ends repeat themselves outside the row
+  for (int x = 1; x + 1 < width; ++x) out[x] = varies(row[x - 1], row[x], row[x + 1]);
+  out[width - 1] = varies(row[width - 2], row[width - 1], row[width - 1]);
 }
 
 void fill_occlusions(int width, std::int16_t* disparity, const std::uint8_t* matched) {
