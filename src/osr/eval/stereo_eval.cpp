@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -161,16 +160,6 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
     o.max_disparity = kSimMaxDisparity;
     o.threads = options.threads;
     o.fill_holes = false;  // the target's points: checked pixels only, no guessed background
-    if (const char* e = std::getenv("OSR_SPR")) o.subpixel_options.radius = std::atoi(e);
-    if (const char* e = std::getenv("OSR_SPI")) o.subpixel_options.iterations = std::atoi(e);
-    if (const char* e = std::getenv("OSR_SPW")) o.subpixel_options.max_window_range = std::atoi(e);
-    if (const char* e = std::getenv("OSR_CR")) o.cost_radius = std::atoi(e);
-    if (std::getenv("OSR_FILLT")) o.fill_holes = true;
-    stereo::TargetOptions to;
-    if (const char* e = std::getenv("OSR_CL")) to.cluster_depth_m = std::atof(e);
-    if (const char* e = std::getenv("OSR_MH")) to.min_height_m = std::atof(e);
-    if (const char* e = std::getenv("OSR_RING")) to.ring = std::atof(e);
-    if (const char* e = std::getenv("OSR_UP")) to.upright_depth_factor = std::atof(e);
     const cv::Mat disparity = stereo::match_stereo(p.left, p.right, o);
     const auto geo =
         stereo::RectifiedGeometry::ideal(head.left_intrinsics, head.stereo_rig().baseline());
@@ -186,7 +175,7 @@ StereoEvalResult evaluate_stereo(const StereoEvalOptions& options) {
       t.kind = ob.kind_name;
       t.standing = ob.standing;
       t.distance_m = ob.centre_robot.head<2>().norm();
-      const auto m = stereo::measure_target(disparity, geo, robot_from_left, b, to);
+      const auto m = stereo::measure_target(disparity, geo, robot_from_left, b);
       if (m) {
         t.measured = true;
         const Eigen::Vector3d truth_cam = robot_from_left.inverse() * ob.centre_robot;

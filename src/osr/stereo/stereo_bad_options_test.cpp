@@ -78,6 +78,11 @@ TEST(StereoBadOptionsTest, GeometryMismatchesAreContractViolations) {
   EXPECT_THROW(
       measure_target(d, rectifier.geometry(), geometry::Transform::Identity(), {0, 0, 10, 10}, t),
       InvalidOptions);
+  t = {};
+  t.lying_depth_factor = 1.5;
+  EXPECT_THROW(
+      measure_target(d, rectifier.geometry(), geometry::Transform::Identity(), {0, 0, 10, 10}, t),
+      InvalidOptions);
   EXPECT_FALSE(
       measure_target(d, rectifier.geometry(), geometry::Transform::Identity(), {0, 0, 10, 10})
           .has_value());

@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "osr/core/error.hpp"
@@ -59,6 +58,8 @@ std::string TargetOptions::validate() const {
   if (min_points < 3) return "min_points must be >= 3";
   if (!(upright_depth_factor >= 0 && upright_depth_factor <= 1))
     return "upright_depth_factor must be in [0, 1]";
+  if (!(lying_depth_factor >= 0 && lying_depth_factor <= 1))
+    return "lying_depth_factor must be in [0, 1]";
   return "";
 }
 
@@ -154,7 +155,7 @@ std::optional<TargetMeasurement> measure_target(const cv::Mat& disparity,
     // 2 %–98 % of a uniform width is 0.96 of it.
     m.radius_m = 0.5 * (quantile(across, 0.98) - quantile(across, 0.02)) / 0.96;
     const Eigen::Vector3d back = elongated ? (sight - sight.dot(axis) * axis).normalized() : sight;
-    c += back * (upright ? options.upright_depth_factor : std::numbers::pi / 4.0) * m.radius_m;
+    c += back * (upright ? options.upright_depth_factor : options.lying_depth_factor) * m.radius_m;
   }
   m.centre_left_camera = c;
   m.centre_robot = robot_from_left_camera * c;

@@ -5,8 +5,8 @@
 // nearest dense depth cluster is kept — the object's pixels, not the box's median. Litter is
 // near-cylindrical and stereo sees only its front, so the centre is the visible surface's
 // centre pushed back along the line of sight by the mean depth of a cylinder's visible half,
-// π/4 of the radius (less for upright objects, see upright_depth_factor), with the radius
-// measured from the points' width across the axis. An upright object's base is on the floor.
+// π/4 of the radius (less as measured, see upright_depth_factor and lying_depth_factor), with the
+// radius measured from the points' width across the axis. An upright object's base is on the floor.
 
 #include <Eigen/Core>
 #include <array>
@@ -30,6 +30,10 @@ struct TargetOptions {
   // at the axis' depth), so its visible surface is measured behind the cylinder's mean.
   // Tuned on simulator seeds 10–49 (18 upright targets within 2 m: π/4 pushed 0.36·r too far).
   double upright_depth_factor = 0.43;
+  // A lying object's push back, × r, in place of π/4: its rows are flattened too, less than an
+  // upright one's. Tuned on seeds 10–49 (108 lying targets within 2 m: π/4 put their centres a
+  // median 3.7 mm too far along the line of sight; 0.55–0.72 tried, 0.65–0.68 best).
+  double lying_depth_factor = 0.67;
   std::string validate() const;
 };
 

@@ -64,6 +64,9 @@ TEST(TargetPositionTest, BottleCentreWithinTenMillimetresFromHalfAMetreToTwo) {
     std::printf("bottle at %.2f m: centre error %.1f mm (%d points, r %.1f mm)\n",
                 t.head<2>().norm(), 1e3 * error, m->object_points, 1e3 * m->radius_m);
     EXPECT_LT(error, 0.010) << "seed " << c.seed;
+    // Lying: pushed back from the visible surface by lying_depth_factor·r.
+    EXPECT_NEAR((m->centre_left_camera - m->surface_left_camera).norm(),
+                TargetOptions{}.lying_depth_factor * m->radius_m, 1e-9);
   }
 }
 
@@ -97,7 +100,7 @@ TEST(TargetPositionTest, UprightBottleIsPushedBackLessThanALyingOne) {
   std::printf("upright bottle at %.2f m: centre error %.1f mm (π/4: %.1f mm)\n", t.head<2>().norm(),
               1e3 * tuned, 1e3 * pi_over_four);
   // Not within 10 mm (22.5 mm here; the upright targets' median within 2 m is in
-  // docs/stereo.md), but nearer than with the lying objects' π/4.
+  // docs/stereo.md), but nearer than with a cylinder's π/4.
   EXPECT_LT(tuned, pi_over_four);
 }
 
