@@ -38,8 +38,7 @@ void parallel_chunks(int n, int threads, int chunk, const Body& body) {
       if (++s.done == chunks) s.finished.notify_all();
     }
   };
-  for (int t = 1; t < workers; ++t)
-    std::thread([shared, work, t] { work(*shared, t); }).detach();
+  for (int t = 1; t < workers; ++t) std::thread([shared, work, t] { work(*shared, t); }).detach();
   work(*shared, 0);
   std::unique_lock lock(shared->mutex);
   shared->finished.wait(lock, [&] { return shared->done == chunks; });
