@@ -1,5 +1,6 @@
 #include "osr/stereo/bt_matcher.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
@@ -12,6 +13,8 @@
 
 namespace osr::stereo {
 namespace {
+
+constexpr int kMatchChunkRows = 24;  // rows a thread takes at a time
 
 cv::Mat to_gray(const cv::Mat& image) {
   OSR_CHECK(image.type() == CV_8UC1 || image.type() == CV_8UC3,
@@ -26,40 +29,59 @@ struct Views {
   cv::Mat left, right;  // CV_16SC1 whole-pixel disparities; `right` only with the check
 };
 
-// Streams the cost rows of each thread's band and matches every row in the left view and, for
-// the left–right check, in the mirrored right view; then the post-processing of each.
+// The right view of one row's matching in mirrored coordinates (x' = w−1−x_right): the DP
+// pairs the two scanlines symmetrically (BT's cost, the occlusion penalty and the intensity
+// variation gates treat both images alike), so the right image's matches are the left's read
+// from the other side, as OpenCV's SGBM reads its right view from the same cost volume; the
+// unmatched right pixels get the smaller neighbouring disparity, as in the left view.
+void mirrored_right_row(const std::int16_t* disparity, const std::uint8_t* matched, int w,
+                        std::int16_t* out, std::uint8_t* out_matched) {
+  std::fill(out_matched, out_matched + w, std::uint8_t{0});
+  for (int x = 0; x < w; ++x) {
+    if (!matched[x]) continue;
+    const int xm = w - 1 - (x - disparity[x]);
+    out[xm] = disparity[x];
+    out_matched[xm] = 1;
+  }
+  fill_occlusions(w, out, out_matched);
+}
+
+// Streams the cost rows of each thread's band and matches every row; the left–right check's
+// right view comes from the same matching. Then the post-processing of each view.
 Views match_views(const cv::Mat& l, const cv::Mat& r, const MatcherOptions& o) {
   const int w = l.cols, h = l.rows;
   const CostOptions co{.max_disparity = o.max_disparity, .radius = o.cost_radius, .threads = 1};
-  cv::Mat lf, rf;  // the mirrored pair: flip(right) as the left image, flip(left) as the right
-  if (o.left_right_check) {
-    cv::flip(r, lf, 1);
-    cv::flip(l, rf, 1);
-  }
+  cv::Mat lf;  // the mirrored right image, the right view's post-processing reads its gradients
+  if (o.left_right_check) cv::flip(r, lf, 1);
   Views v;
   v.left.create(h, w, CV_16SC1);
   cv::Mat right_mirrored(h, w, CV_16SC1);
-  detail::parallel_bands(h, o.threads, [&](int y0, int y1) {
-    CostRowStream stream(l, r, co);
-    // The right view's costs straight from the mirrored pair: BT's dissimilarity is symmetric,
-    // so these are the left view's re-indexed (but computed contiguously, not gathered).
-    std::optional<CostRowStream> mirrored;
-    if (o.left_right_check) mirrored.emplace(lf, rf, co);
+  // Each thread's cost stream and scratch rows, made on its first chunk. A chunk starts its
+  // stream afresh (2r raw rows again), the price of the shared counter.
+  struct Scratch {
+    CostRowStream stream;
     ScanlineWorkspace ws;
-    std::vector<std::uint8_t> matched(static_cast<std::size_t>(w));  // not needed here
+    std::vector<std::uint8_t> matched, matched_right;
+  };
+  std::vector<std::optional<Scratch>> scratch(static_cast<std::size_t>(o.threads));
+  detail::parallel_chunks(h, o.threads, kMatchChunkRows, [&](int worker, int y0, int y1) {
+    auto& s = scratch[static_cast<std::size_t>(worker)];
+    if (!s) {
+      s.emplace(Scratch{
+          CostRowStream(l, r, co), {}, std::vector<std::uint8_t>(w), std::vector<std::uint8_t>(w)});
+    }
     for (int y = y0; y < y1; ++y) {
-      match_scanline(stream.row(y), w, stream.disparities(), stream.window_area(),
-                     l.ptr<std::uint8_t>(y), r.ptr<std::uint8_t>(y), o.scanline, ws,
-                     v.left.ptr<std::int16_t>(y), matched.data());
-      if (!mirrored) continue;
-      match_scanline(mirrored->row(y), w, mirrored->disparities(), mirrored->window_area(),
-                     lf.ptr<std::uint8_t>(y), rf.ptr<std::uint8_t>(y), o.scanline, ws,
-                     right_mirrored.ptr<std::int16_t>(y), matched.data());
+      match_scanline(s->stream.row(y), w, s->stream.disparities(), s->stream.window_area(),
+                     l.ptr<std::uint8_t>(y), r.ptr<std::uint8_t>(y), o.scanline, s->ws,
+                     v.left.ptr<std::int16_t>(y), s->matched.data());
+      if (o.left_right_check)
+        mirrored_right_row(v.left.ptr<std::int16_t>(y), s->matched.data(), w,
+                           right_mirrored.ptr<std::int16_t>(y), s->matched_right.data());
     }
   });
   // The two views' post-processing, one thread each.
   const int views = o.left_right_check ? 2 : 1;
-  detail::parallel_bands(views, o.threads, [&](int first, int last) {
+  detail::parallel_chunks(views, o.threads, 1, [&](int, int first, int last) {
     for (int view = first; view < last; ++view) {
       cv::Mat& disparity = view == 0 ? v.left : right_mirrored;
       if (o.postprocess)
@@ -115,6 +137,17 @@ cv::Mat match_stereo(const cv::Mat& left, const cv::Mat& right, const MatcherOpt
       for (int x = 0; x < disparity.cols; ++x) {
         const int xr = x - dl[x];
         if (xr < 0 || std::abs(dr[xr] - dl[x]) > options.left_right_tolerance) dl[x] = 0;
+      }
+    }
+    // The holes take the smaller disparity of their row's nearest known pixels (the
+    // background), as the DP's occlusions do: a dense map, whose guesses the target's 3-D
+    // measurement may leave out (fill_holes = false).
+    if (options.fill_holes) {
+      std::vector<std::uint8_t> known(static_cast<std::size_t>(disparity.cols));
+      for (int y = 0; y < disparity.rows; ++y) {
+        auto* dl = disparity.ptr<std::int16_t>(y);
+        for (int x = 0; x < disparity.cols; ++x) known[x] = dl[x] != 0;
+        fill_occlusions(disparity.cols, dl, known.data());
       }
     }
   }
