@@ -22,6 +22,7 @@ StereoCheck stereo_check(const geometry::HeadGeometry& head, const StereoCheckOp
   const stereo::RectifiedGeometry& rg = rectifier->geometry();
   stereo::MatcherOptions matcher;
   matcher.threads = options.threads;
+  matcher.fill_holes = false;  // the target's points are checked pixels, not guesses
   matcher.max_disparity =
       std::clamp(static_cast<int>(std::ceil(rg.focal_px * rg.baseline_m / options.min_depth_m)), 1,
                  rg.width - 1);
