@@ -12,4 +12,5 @@ osr_add_test(pipeline_test
     pipeline_state_test.cpp
     pipeline_bad_options_test.cpp
     pipeline_test.cpp
+    stereo_check_test.cpp
   DEPS osr_pipeline osr_sim)
