@@ -266,15 +266,17 @@ struct Pipeline::Impl {
         // Every view came back empty: look behind before the street counts as clear here
         // (the views see about 210° around the heading; after the approaches the litter
         // left may lie behind the robot).
+        // A move that someone blocks past its time limit is cut short: the views are looked
+        // at from where the robot stopped (ending the run there lost the street's rest).
         turned = true;
         sweep_round = false;
-        if (!turn_in_place(o.search_turn_rad)) return Outcome::kTimeout;
+        turn_in_place(o.search_turn_rad);
       } else {
         if (drives >= o.search_drives) return Outcome::kStreetClear;
         ++drives;
         turned = false;
         sweep_round = false;
-        if (!drive_straight(o.search_drive_m)) return Outcome::kTimeout;
+        drive_straight(o.search_drive_m);
       }
     }
     geometry::MotorAngles a = head.angles();
@@ -411,7 +413,8 @@ struct Pipeline::Impl {
     return Outcome::kMeasuredFar;
   }
 
-  // Turns in place by `angle` rad (SEARCH's look behind), stopping for people.
+  // Turns in place by `angle` rad (SEARCH's look behind), stopping for people; false when cut
+  // short (someone near past max_safety_wait_s, or not done within the approach's limit).
   bool turn_in_place(double angle) {
     const double deadline = now_s() + o.timeouts.approach_s;
     double turned = 0.0, last = body.odometry().theta;

@@ -365,6 +365,21 @@ TEST(Pipeline, ItemBehindTheRobotIsFoundAfterItTurns) {
   }
 }
 
+// Someone standing by the robot for good: the turn and the drive are cut short after the
+// safety wait, the views are looked at from where it stopped, and the street ends clear.
+TEST(Pipeline, ABlockedSearchMoveIsCutShortNotTheRun) {
+  Rig rig(testing::one_item_scene(0, 1.4, 0.2, 0.2));
+  rig.picked = true;  // the detector sees nothing
+  rig.body.person_script = [](double t) { return t > 2.0; };
+  PipelineOptions o;
+  o.search_turn_rad = M_PI;
+  o.max_seconds = 1000;
+  const PipelineRun r = rig.run(o);
+  EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
+  EXPECT_EQ(r.frames, 6);  // the three views, and again after the (blocked) turn
+  EXPECT_GT(r.safety_stops, 0);
+}
+
 TEST(Pipeline, NothingToFindEndsDoneAfterEveryView) {
   Rig rig(testing::one_item_scene(0, 1.4, 0.2, 0.2));
   rig.picked = true;  // the detector sees nothing
