@@ -106,7 +106,6 @@ pipeline::PipelineOptions PickOptions::default_pick_pipeline() {
   o.track.detect_near_track = false;
   o.search_drives = 2;
   o.search_turn_rad = M_PI;
-  o.drive_on_along_start = true;
   o.lrf_search = pipeline::LrfSearch::kEmptyRound;
   return o;
 }

@@ -276,10 +276,6 @@ struct Pipeline::Impl {
         ++drives;
         turned = false;
         sweep_round = false;
-        // On along the street: the heading the run started with (the approaches and the turn
-        // left the robot facing anywhere, a shop front or the kerb among them).
-        if (o.drive_on_along_start)
-          turn_in_place(std::remainder(0.0 - body.odometry().theta, 2 * M_PI));
         drive_straight(o.search_drive_m);
       }
     }
@@ -421,15 +417,15 @@ struct Pipeline::Impl {
   // short (someone near past max_safety_wait_s, or not done within the approach's limit).
   bool turn_in_place(double angle) {
     const double deadline = now_s() + o.timeouts.approach_s;
-    double done = 0.0, last = body.odometry().theta;
+    double turned = 0.0, last = body.odometry().theta;
     const double rate = std::copysign(0.5 * body.config().base.max_turn_rad_s, angle);
-    while (std::abs(done) < std::abs(angle)) {
+    while (std::abs(turned) < std::abs(angle)) {
       if (!wait_until_clear() || now_s() > deadline) return false;
-      const double left = std::abs(angle) - std::abs(done);
+      const double left = std::abs(angle) - std::abs(turned);
       const double step = std::min(o.approach_step_s, left / std::abs(rate));
       body.drive(0.0, rate, seconds(std::max(step, 0.02)));
       const double theta = body.odometry().theta;
-      done += std::remainder(theta - last, 2 * M_PI);
+      turned += std::remainder(theta - last, 2 * M_PI);
       last = theta;
       run.path.push_back(body.odometry());
     }

@@ -36,9 +36,6 @@ struct PipelineOptions {
   // ... but first, at every place, the robot turns in place by search_turn_rad (0, or
   // sensing_only: never) and looks at the views again.
   double search_turn_rad = 0.0;
-  // Drive on along the heading the run started with (the odometry's x axis: the street, for a
-  // robot set down facing along it) rather than wherever the robot faces then.
-  bool drive_on_along_start = false;
   // The LRF in the search (Methods::detect_with_scan): a view where the camera finds nothing is
   // swept (search_sweep_lines lines over ±search_sweep_half_deg of tilt around the view's) and
   // looked at again with the scan's bodies; a detection a body confirms has its centre in Σr, so

@@ -26,7 +26,6 @@ struct Rig {
   std::optional<Eigen::Vector3d> decoy;  // Σw: the detector reports this point instead
   bool stereo = false;                   // Methods::stereo on the head's pair
   bool out_of_reach = false;             // the grasp never reaches
-  int drives = 0;                        // PipelineOptions::search_drives
   int sweeps = 0;                        // scans given to detect_with_scan
 
   explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
@@ -101,7 +100,7 @@ struct Rig {
   PipelineRun run(PipelineOptions o = {}) {
     o.search_pans = {0.0, 0.5, -0.5};
     o.search_tilts = {0.436332};
-    o.search_drives = drives;
+    o.search_drives = 0;
     o.max_seconds = 300;
     o.scan_lines = 24;
     Pipeline p(head, body, methods(), o);
@@ -379,26 +378,6 @@ TEST(Pipeline, ABlockedSearchMoveIsCutShortNotTheRun) {
   EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
   EXPECT_EQ(r.frames, 6);  // the three views, and again after the (blocked) turn
   EXPECT_GT(r.safety_stops, 0);
-}
-
-// After the look behind the robot faces back down the street; it drives on along the heading
-// it started with, not back the way it came.
-TEST(Pipeline, DriveOnGoesAlongTheStartHeading) {
-  for (const bool along : {false, true}) {
-    Rig rig(testing::one_item_scene(0, 1.4, 0.2, 0.2));
-    rig.picked = true;  // the detector sees nothing
-    rig.drives = 1;
-    PipelineOptions o;
-    o.search_turn_rad = M_PI;
-    o.drive_on_along_start = along;
-    const PipelineRun r = rig.run(o);
-    EXPECT_EQ(r.events.back().outcome, Outcome::kStreetClear);
-    const robot::Pose2d end = rig.body.odometry();
-    if (along)
-      EXPECT_GT(end.x, 0.7) << end.y;
-    else
-      EXPECT_LT(end.x, -0.7) << end.y;
-  }
 }
 
 TEST(Pipeline, NothingToFindEndsDoneAfterEveryView) {
