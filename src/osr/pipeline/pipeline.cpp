@@ -417,15 +417,15 @@ struct Pipeline::Impl {
   // short (someone near past max_safety_wait_s, or not done within the approach's limit).
   bool turn_in_place(double angle) {
     const double deadline = now_s() + o.timeouts.approach_s;
-    double turned = 0.0, last = body.odometry().theta;
+    double done = 0.0, last = body.odometry().theta;
     const double rate = std::copysign(0.5 * body.config().base.max_turn_rad_s, angle);
-    while (std::abs(turned) < std::abs(angle)) {
+    while (std::abs(done) < std::abs(angle)) {
       if (!wait_until_clear() || now_s() > deadline) return false;
-      const double left = std::abs(angle) - std::abs(turned);
+      const double left = std::abs(angle) - std::abs(done);
       const double step = std::min(o.approach_step_s, left / std::abs(rate));
       body.drive(0.0, rate, seconds(std::max(step, 0.02)));
       const double theta = body.odometry().theta;
-      turned += std::remainder(theta - last, 2 * M_PI);
+      done += std::remainder(theta - last, 2 * M_PI);
       last = theta;
       run.path.push_back(body.odometry());
     }
