@@ -57,6 +57,16 @@ TEST(HeadConfigTest, WrongTypeIsNamed) {
             "head.yaml: key 'motors.pan.gear_ratio': expected a finite number");
 }
 
+TEST(HeadConfigTest, KeysAreMatchedByTheirText) {
+  // As yaml-cpp's operator[] matches them: a quoted key is the same key, the first of two equal
+  // keys is the one read, and a list used as a key names nothing.
+  EXPECT_EQ(error_after("    microsteps: 16\n", "    \"microsteps\": 16\n"), "no error");
+  EXPECT_EQ(error_after("    microsteps: 16\n", "    microsteps: -1\n    microsteps: 16\n"),
+            "head.yaml: key 'motors.pan.microsteps': expected a number > 0, got -1");
+  EXPECT_EQ(error_after("    microsteps: 16\n", "    [microsteps]: 16\n"),
+            "head.yaml: key 'motors.pan.microsteps': missing (expected a number)");
+}
+
 TEST(HeadConfigTest, NegativeFocalLengthIsNamed) {
   EXPECT_EQ(error_after("focal_length: 0.004", "focal_length: -0.004"),
             "head.yaml: key 'cameras.left.focal_length': expected a number > 0, got -0.004");

@@ -1,6 +1,7 @@
 #include "osr/io/detail/yaml_reader.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "osr/io/config_error.hpp"
 
@@ -29,31 +30,37 @@ void YamlNode::fail(const std::string& key, const std::string& what) const {
   throw InputError(file_, key_path(key), what);
 }
 
-bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
-
-YamlNode YamlNode::child(const std::string& key) const {
-  if (!has(key)) fail(key, "missing");
-  const YAML::Node c = node_[key];
-  if (!c.IsMap()) fail(key, "expected a mapping");
-  return YamlNode(c, file_, key_path(key));
+namespace {
+// The first entry of a mapping whose key is `key`, as yaml-cpp's operator[] finds it, but
+// comparing each key's text in place: operator[] copies every key it passes into a string and
+// makes a node for a missing one (half the reader's own allocations, costly under ASan).
+std::optional<YAML::Node> lookup(const YAML::Node& map, const std::string& key) {
+  if (!map.IsMap()) return std::nullopt;
+  for (const auto& entry : map)
+    if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.second;
+  return std::nullopt;
 }
 
-namespace {
+// yaml-cpp's own conversion (as<double>() without the exception it throws on a bad value).
 bool parse_double(const YAML::Node& n, double* out) {
-  if (!n.IsScalar()) return false;
-  try {
-    *out = n.as<double>();
-  } catch (const YAML::Exception&) {
-    return false;
-  }
-  return std::isfinite(*out);
+  return n.IsScalar() && YAML::convert<double>::decode(n, *out) && std::isfinite(*out);
 }
 }  // namespace
 
+bool YamlNode::has(const std::string& key) const { return lookup(node_, key).has_value(); }
+
+YamlNode YamlNode::child(const std::string& key) const {
+  const auto c = lookup(node_, key);
+  if (!c) fail(key, "missing");
+  if (!c->IsMap()) fail(key, "expected a mapping");
+  return YamlNode(*c, file_, key_path(key));
+}
+
 double YamlNode::number(const std::string& key) const {
-  if (!has(key)) fail(key, "missing (expected a number)");
+  const auto n = lookup(node_, key);
+  if (!n) fail(key, "missing (expected a number)");
   double v = 0;
-  if (!parse_double(node_[key], &v)) fail(key, "expected a finite number");
+  if (!parse_double(*n, &v)) fail(key, "expected a finite number");
   return v;
 }
 
@@ -63,17 +70,16 @@ double YamlNode::number_or(const std::string& key, double fallback) const {
 
 double YamlNode::positive(const std::string& key) const {
   const double v = number(key);
-  if (!(v > 0)) fail(key, "expected a number > 0, got " + node_[key].as<std::string>());
+  if (!(v > 0)) fail(key, "expected a number > 0, got " + lookup(node_, key)->Scalar());
   return v;
 }
 
 long long YamlNode::integer(const std::string& key) const {
-  if (!has(key)) fail(key, "missing (expected an integer)");
-  try {
-    return node_[key].as<long long>();
-  } catch (const YAML::Exception&) {
-    fail(key, "expected an integer");
-  }
+  const auto n = lookup(node_, key);
+  if (!n) fail(key, "missing (expected an integer)");
+  long long v = 0;
+  if (!YAML::convert<long long>::decode(*n, v)) fail(key, "expected an integer");
+  return v;
 }
 
 long long YamlNode::integer_in(const std::string& key, long long min, long long max) const {
@@ -85,17 +91,19 @@ long long YamlNode::integer_in(const std::string& key, long long min, long long 
 }
 
 std::string YamlNode::text(const std::string& key) const {
-  if (!has(key)) fail(key, "missing (expected a string)");
-  if (!node_[key].IsScalar()) fail(key, "expected a string");
-  return node_[key].as<std::string>();
+  const auto n = lookup(node_, key);
+  if (!n) fail(key, "missing (expected a string)");
+  if (!n->IsScalar()) fail(key, "expected a string");
+  return n->Scalar();
 }
 
 std::vector<double> YamlNode::numbers_any(const std::string& key) const {
-  if (!has(key)) fail(key, "missing (expected a list of numbers)");
-  const YAML::Node list = node_[key];
-  if (!list.IsSequence()) fail(key, "expected a list of numbers");
+  const auto list = lookup(node_, key);
+  if (!list) fail(key, "missing (expected a list of numbers)");
+  if (!list->IsSequence()) fail(key, "expected a list of numbers");
   std::vector<double> out;
-  for (const auto& item : list) {
+  out.reserve(list->size());
+  for (const auto& item : *list) {
     double v = 0;
     if (!parse_double(item, &v)) fail(key, "expected a list of finite numbers");
     out.push_back(v);
@@ -124,7 +132,7 @@ std::vector<double> YamlNode::matrix(const std::string& key, int rows, int cols)
 
 void YamlNode::only_keys(std::initializer_list<const char*> known) const {
   for (const auto& entry : node_) {
-    const std::string key = entry.first.Scalar();
+    const std::string& key = entry.first.Scalar();
     bool ok = false;
     for (const char* k : known) ok = ok || key == k;
     if (ok) continue;
