@@ -92,8 +92,7 @@ struct Pipeline::Impl {
   int target = -1;  // index into run.targets
   std::optional<cv::Rect2d> box;
   cv::Mat left, hand_eye;
-  head::StereoFrame pair;  // the last grab, for Methods::stereo
-  geometry::MotorAngles pair_angles;
+  head::StereoFrame pair;  // the last grab (with its angles), for Methods::stereo
   robot::SafetyScan safety;
   // SCAN / MEASURE
   PointGrid grid;
@@ -167,7 +166,6 @@ struct Pipeline::Impl {
   cv::Mat grab() {
     const auto t0 = WallClock::now();
     pair = head.grab_stereo();
-    pair_angles = head.angles();
     sensor_wall_s += since(t0);
     ++run.frames;
     left = pair.left;
@@ -265,9 +263,9 @@ struct Pipeline::Impl {
       } else if (o.search_turn_rad != 0 && !turned && !o.sensing_only) {
         // Every view came back empty: look behind before the street counts as clear here
         // (the views see about 210° around the heading; after the approaches the litter
-        // left may lie behind the robot).
-        // A move that someone blocks past its time limit is cut short: the views are looked
-        // at from where the robot stopped (ending the run there lost the street's rest).
+        // left may lie behind the robot). This move and the drive on below may be cut short
+        // by someone near past the safety wait: the views are then looked at from where the
+        // robot stopped (ending the run there lost the street's rest).
         turned = true;
         sweep_round = false;
         turn_in_place(o.search_turn_rad);
@@ -365,7 +363,7 @@ struct Pipeline::Impl {
     // Within the stereo range the cameras look first: nothing standing out of the floor in
     // the box (a leaf, a paper, a shadow) is not worth a tilt sweep.
     if (out == Outcome::kLocated && methods.stereo && box &&
-        point->head<2>().norm() <= o.stereo_range_m && !methods.stereo(pair, pair_angles, *box))
+        point->head<2>().norm() <= o.stereo_range_m && !methods.stereo(pair, *box))
       out = Outcome::kNoObject;
     if (out == Outcome::kLocated || out == Outcome::kNoObject) {
       current()->track_point = *point;

@@ -58,11 +58,11 @@ struct ScanDetection {
 using ScanDetector = std::function<std::vector<ScanDetection>(
     const cv::Mat& left, const PointGrid& scan, const geometry::MotorAngles& angles)>;
 
-// Stereo on a tracked target (pipeline/stereo_check.hpp behind it): from the stereo pair,
-// the head's angles at the grab and the target's box on the left image, the centre (Σr, m) of
+// Stereo on a tracked target (pipeline/stereo_check.hpp behind it): from the stereo pair (with
+// the head's angles at the grab) and the target's box on the left image, the centre (Σr, m) of
 // an object standing out of the floor in the box; nullopt when there is none.
-using StereoCheck = std::function<std::optional<Eigen::Vector3d>(
-    const head::StereoFrame& frame, const geometry::MotorAngles& angles, const cv::Rect2d& box)>;
+using StereoCheck = std::function<std::optional<Eigen::Vector3d>(const head::StereoFrame& frame,
+                                                                 const cv::Rect2d& box)>;
 
 struct Methods {
   vision::BoxDetector detect;  // boxes on the left image

@@ -25,7 +25,6 @@ struct Rig {
   bool camera_blind = false;             // the camera's detector finds nothing
   std::optional<Eigen::Vector3d> decoy;  // Σw: the detector reports this point instead
   bool stereo = false;                   // Methods::stereo on the head's pair
-  bool out_of_reach = false;             // the grasp never reaches
   int sweeps = 0;                        // scans given to detect_with_scan
 
   explicit Rig(sim::Scene scene) : head(std::move(scene), testing::small_head()), body(head) {}
@@ -79,7 +78,6 @@ struct Rig {
     m.grasp = [this](robot::RobotBody& b, const cloud::BottlePosture& measured,
                      const SafetyGate& gate) {
       cloud::BottlePosture p = measured;
-      if (out_of_reach) return GraspResult{};
       if (grasp_calls++ == 0 || yaw_error_always) p.yaw += yaw_error_first_attempt;
       for (int i = 0; i < 3; ++i) {
         if (!gate()) return GraspResult{};

@@ -27,7 +27,7 @@ StereoCheck stereo_check(const geometry::HeadGeometry& head, const StereoCheckOp
       std::clamp(static_cast<int>(std::ceil(rg.focal_px * rg.baseline_m / options.min_depth_m)), 1,
                  rg.width - 1);
   return [rectifier, matcher, head, o = options](
-             const head::StereoFrame& frame, const geometry::MotorAngles& angles,
+             const head::StereoFrame& frame,
              const cv::Rect2d& box) -> std::optional<Eigen::Vector3d> {
     const stereo::RectifiedPair pair = rectifier->rectify(frame.left, frame.right);
     const stereo::RectifiedGeometry& g = rectifier->geometry();
@@ -55,8 +55,9 @@ StereoCheck stereo_check(const geometry::HeadGeometry& head, const StereoCheckOp
     cropped.height = crop.height;
     cropped.cx -= x0;
     cropped.cy -= y0;
-    const auto m = stereo::measure_target(disparity, cropped, head.robot_from_left_camera(angles),
-                                          {r.x - x0, r.y - y0, r.width, r.height}, o.target);
+    const auto m =
+        stereo::measure_target(disparity, cropped, head.robot_from_left_camera(frame.angles),
+                               {r.x - x0, r.y - y0, r.width, r.height}, o.target);
     if (!m || m->centre_robot.z() < o.min_centre_height_m) return std::nullopt;
     return m->centre_robot;
   };

@@ -28,7 +28,7 @@ struct Pair {
 
 TEST(StereoCheck, TheItemsBoxGivesItsCentre) {
   Pair p(testing::one_item_scene(0, 1.4, 0.1, 0.4));
-  const auto c = stereo_check(p.head.geometry())(p.frame, p.head.angles(), p.box);
+  const auto c = stereo_check(p.head.geometry())(p.frame, p.box);
   ASSERT_TRUE(c.has_value());
   EXPECT_LT((*c - p.truth).norm(), 0.03) << c->transpose() << " vs " << p.truth.transpose();
 }
@@ -36,7 +36,7 @@ TEST(StereoCheck, TheItemsBoxGivesItsCentre) {
 TEST(StereoCheck, ABoxOnTheBareStreetGivesNothing) {
   Pair p(testing::one_item_scene(0, 1.4, 0.1, 0.4));
   const cv::Rect2d bare = p.box + cv::Point2d(-70, 0);  // the street beside the item
-  EXPECT_FALSE(stereo_check(p.head.geometry())(p.frame, p.head.angles(), bare).has_value());
+  EXPECT_FALSE(stereo_check(p.head.geometry())(p.frame, bare).has_value());
 }
 
 TEST(StereoCheck, BadOptionsAreRefused) {
