@@ -25,6 +25,21 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
   return out;
 }
 
+std::vector<size_t> suppress_overlaps(const std::vector<cv::Rect2d>& boxes,
+                                      const CascadeOptions& o) {
+  require_valid(o, "suppress_overlaps");
+  std::vector<size_t> kept;
+  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) {
+    const cv::Rect2d& b = boxes[i];
+    const bool piece =
+        o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](size_t k) {
+          return (b & boxes[k]).area() >= o.nms_cover * std::min(b.area(), boxes[k].area());
+        });
+    if (!piece) kept.push_back(i);
+  }
+  return kept;
+}
+
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
                                                const CascadeOptions& o) {
   require_valid(o, "select_detections");
@@ -37,14 +52,7 @@ std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
   std::vector<cv::Rect2d> boxes;
   for (const LitterDetection& d : scored) boxes.push_back(d.box);
   std::vector<LitterDetection> kept;
-  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) {
-    const cv::Rect2d& b = scored[i].box;
-    const bool piece =
-        o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
-          return (b & k.box).area() >= o.nms_cover * std::min(b.area(), k.box.area());
-        });
-    if (!piece) kept.push_back(scored[i]);
-  }
+  for (size_t i : suppress_overlaps(boxes, o)) kept.push_back(scored[i]);
   return kept;
 }
 

@@ -49,6 +49,11 @@ struct ScoredBox {
 std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
                                    const LitterVerifier& verifier);
 
+// The boxes that survive NMS (IoU above nms_iou with a kept one) and the piece rule (nms_cover),
+// strongest first: their indices, at most max_detections.
+std::vector<size_t> suppress_overlaps(const std::vector<cv::Rect2d>& boxes_strongest_first,
+                                      const CascadeOptions& options);
+
 // The scored boxes at min_confidence or more, most confident first, after NMS.
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,
                                                const CascadeOptions& options);

@@ -18,7 +18,33 @@ std::string FusionOptions::validate() const {
   if (!(match_iou > 0 && match_iou <= 1)) return "match_iou must lie in (0, 1]";
   if (!(keep_unconfirmed >= 0 && keep_unconfirmed <= 1))
     return "keep_unconfirmed must lie in [0, 1]";
+  if (!(standing_angle_deg > 0 && standing_angle_deg < 90))
+    return "standing_angle_deg must lie in (0, 90)";
+  if (!(can_min_radius > 0 && can_max_radius >= can_min_radius))
+    return "can_min_radius must be > 0 and can_max_radius >= can_min_radius";
+  if (!(can_max_height > 0 && can_max_lying_length > 0 && bottle_min_length > 0))
+    return "can_max_height, can_max_lying_length and bottle_min_length must be > 0";
   return {};
+}
+
+BodyShapeKind body_shape_kind(const LrfBody& body, const FusionOptions& o) {
+  BodyShapeKind k;
+  const double up = std::abs(body.axis.normalized().z());
+  k.standing = up >= std::cos(o.standing_angle_deg * std::numbers::pi / 180);
+  const bool can_wide = body.radius >= o.can_min_radius && body.radius <= o.can_max_radius;
+  if (body.length >= o.bottle_min_length)
+    k.can = false;
+  else if (k.standing)
+    k.can = can_wide && body.length <= o.can_max_height;
+  else if (can_wide && body.length <= o.can_max_lying_length)
+    k.can = true;
+  return k;
+}
+
+LitterKind fused_kind(const LrfBody& body, LitterKind verifier_kind, const FusionOptions& o) {
+  const BodyShapeKind k = body_shape_kind(body, o);
+  if (k.can.value_or(verifier_kind == LitterKind::kCan)) return LitterKind::kCan;
+  return k.standing ? LitterKind::kBottleStanding : LitterKind::kBottleLying;
 }
 
 namespace {
@@ -122,6 +148,7 @@ FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifie
       ScoredBox s{box, verifier.classify(bgr, box)};
       if (s.verdict.confidence >= o.lrf_min_confidence)
         s.verdict.confidence = std::max(s.verdict.confidence, cascade.min_confidence);
+      s.verdict.kind = fused_kind(body, s.verdict.kind, o);
       out.scored.push_back(s);
     }
   }
@@ -133,22 +160,52 @@ std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
                                                 const CascadeOptions& cascade,
                                                 const FusionOptions& o) {
   require_valid(o, "confirm_with_bodies");
+  require_valid(cascade, "confirm_with_bodies");
   OSR_CHECK(scores.body_boxes.size() == bodies.size(),
             "confirm_with_bodies: the scores are of other bodies");
-  std::vector<FusedDetection> out;
-  for (const LitterDetection& d : select_detections(scores.scored, cascade)) {
+  std::vector<const ScoredBox*> above;  // at the camera's threshold, most confident first
+  for (const ScoredBox& s : scores.scored)
+    if (s.verdict.confidence >= cascade.min_confidence) above.push_back(&s);
+  std::stable_sort(above.begin(), above.end(), [](const ScoredBox* a, const ScoredBox* b) {
+    return a->verdict.confidence > b->verdict.confidence;
+  });
+  auto fused = [&](const cv::Rect2d& box, LitterKind kind, double confidence) {
     FusedDetection f;
-    f.detection = d;
-    f.inside_reach = foot_inside_reach(scores.reach, d.box);
-    double best = o.match_iou;
-    for (size_t k = 0; k < bodies.size(); ++k) {
-      if (!scores.body_boxes[k]) continue;
-      const double iou = intersection_over_union(d.box, *scores.body_boxes[k]);
-      if (iou >= best) best = iou, f.centre_robot = bodies[k].centre;
-    }
-    if (f.inside_reach && !f.centre_robot && d.confidence < o.keep_unconfirmed) continue;
-    out.push_back(f);
+    f.detection = {box, kind, confidence};
+    f.inside_reach = foot_inside_reach(scores.reach, box);
+    return f;
+  };
+  std::vector<FusedDetection> confirmed, unconfirmed;
+  std::vector<bool> confirms(above.size(), false);
+  for (size_t k = 0; k < bodies.size(); ++k) {
+    if (!scores.body_boxes[k]) continue;
+    const cv::Rect2d& body_box = *scores.body_boxes[k];
+    std::optional<size_t> best;  // the most confident box the body confirms
+    for (size_t i = 0; i < above.size(); ++i)
+      if (intersection_over_union(cv::Rect2d(above[i]->box), body_box) >= o.match_iou) {
+        confirms[i] = true;
+        if (!best) best = i;
+      }
+    if (!best) continue;
+    const ScoredBox& s = *above[*best];
+    confirmed.push_back(fused(o.box_from_body ? body_box : cv::Rect2d(s.box),
+                              fused_kind(bodies[k], s.verdict.kind, o), s.verdict.confidence));
+    confirmed.back().centre_robot = bodies[k].centre;
   }
+  for (size_t i = 0; i < above.size(); ++i) {
+    if (confirms[i]) continue;
+    FusedDetection f = fused(above[i]->box, above[i]->verdict.kind, above[i]->verdict.confidence);
+    if (!f.inside_reach || f.detection.confidence >= o.keep_unconfirmed) unconfirmed.push_back(f);
+  }
+  std::stable_sort(confirmed.begin(), confirmed.end(), [](const auto& a, const auto& b) {
+    return a.detection.confidence > b.detection.confidence;
+  });
+  std::vector<FusedDetection> ranked = std::move(confirmed);
+  ranked.insert(ranked.end(), unconfirmed.begin(), unconfirmed.end());
+  std::vector<cv::Rect2d> boxes;
+  for (const FusedDetection& f : ranked) boxes.push_back(f.detection.box);
+  std::vector<FusedDetection> out;
+  for (size_t i : suppress_overlaps(boxes, cascade)) out.push_back(ranked[i]);
   return out;
 }
 

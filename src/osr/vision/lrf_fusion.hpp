@@ -49,8 +49,35 @@ struct FusionOptions {
   double match_iou = 0.3;
   // A camera detection inside the reach that no body confirms is dropped unless this sure.
   double keep_unconfirmed = 0.85;
+  // A confirmed detection takes its body's box (tight, from the geometry) rather than the
+  // camera's (which may be a piece of the object, or the object with its shadow).
+  bool box_from_body = true;
+  // The kind from the body's shape (body_shape_kind). deg: an axis this close to the floor
+  // normal (Σr z) stands (cloud::BottlePostureOptions' 30°).
+  double standing_angle_deg = 30;
+  // m: the cans of sim/litter_catalog are 122 and 168 mm long, radius 33 mm; its bottles
+  // 135–310 mm, radius 27.5–53 mm. Measured on tuning seeds 500–539 (docs/vision.md): a
+  // standing body's height and radius tell a can from a bottle; a lying one's length is the
+  // extent of its points, so only a short one is surely a can and only a long one surely not.
+  double can_min_radius = 0.030, can_max_radius = 0.038;
+  double can_max_height = 0.18;         // standing: the top above the floor
+  double can_max_lying_length = 0.125;  // lying: shorter and as wide as a can: a can
+  double bottle_min_length = 0.20;      // longer: a bottle, standing or lying
   std::string validate() const;
 };
+
+// What a body's shape says of its kind: standing or lying from its axis, and a can or a bottle
+// from its length and radius where they tell (nullopt where they don't).
+struct BodyShapeKind {
+  bool standing = false;
+  std::optional<bool> can;
+};
+BodyShapeKind body_shape_kind(const LrfBody& body, const FusionOptions& options = {});
+
+// The kind of a detection its body confirms: a can or a bottle by the shape where it tells,
+// else by the verifier; a bottle standing or lying by the body's axis.
+LitterKind fused_kind(const LrfBody& body, LitterKind verifier_kind,
+                      const FusionOptions& options = {});
 
 struct FusedDetection {
   LitterDetection detection;
@@ -61,7 +88,8 @@ struct FusedDetection {
 // The fusion's two steps, for callers that score what came between them.
 // (1) Every box the verifier scores: the camera's proposals, then each body's box and a copy
 // grown by options.grow; a body's box at lrf_min_confidence or more is lifted to the camera's
-// threshold (the scan already says something stands on the floor there).
+// threshold (the scan already says something stands on the floor there) and takes the body's
+// fused_kind.
 struct FusionScores {
   std::vector<ScoredBox> scored;
   std::vector<std::optional<cv::Rect2d>> body_boxes;  // per body
@@ -72,9 +100,12 @@ FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifie
                                const PointGrid& scan, const geometry::HeadGeometry& head,
                                const geometry::MotorAngles& angles,
                                const FusionOptions& options = {});
-// (2) The selected detections, each confirmed by the body whose box it overlaps most (at
-// match_iou or more; it takes that body's centre), or refuted: one inside the reach that no
-// body confirms is dropped below keep_unconfirmed.
+// (2) The detections. A body whose box some scored box at the camera's threshold overlaps (at
+// match_iou or more) confirms it: one detection with the body's centre, fused_kind, the most
+// confident such box's confidence, and the body's box (box_from_body) or that box. The scored
+// boxes no body confirms are refuted inside the reach below keep_unconfirmed. NMS and the
+// piece rule then rank the confirmed before the unconfirmed (a piece of another object does
+// not suppress a body's object), each most confident first.
 std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
                                                 const std::vector<LrfBody>& bodies,
                                                 const CascadeOptions& cascade,

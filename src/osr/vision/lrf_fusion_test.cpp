@@ -25,16 +25,18 @@ TEST(LrfFusionConfirmTest, BodiesConfirmAndRefuteDetectionsInsideTheReach) {
   o.keep_unconfirmed = 0.85;
   const auto out = confirm_with_bodies(s, {body}, cascade, o);
   ASSERT_EQ(out.size(), 3u);
-  // Most confident first.
-  EXPECT_EQ(out[0].detection.box, cv::Rect2d(500, 300, 40, 60));
-  EXPECT_TRUE(out[0].inside_reach);
-  EXPECT_FALSE(out[0].centre_robot);
+  // The confirmed first, with the body's box; then the unconfirmed, most confident first.
+  EXPECT_EQ(out[0].detection.box, s.body_boxes[0]);
+  EXPECT_EQ(out[1].detection.box, cv::Rect2d(500, 300, 40, 60));
+  EXPECT_TRUE(out[1].inside_reach);
+  EXPECT_FALSE(out[1].centre_robot);
   bool confirmed = false, outside = false;
   for (const FusedDetection& f : out) {
-    if (f.detection.box == cv::Rect2d(102, 302, 40, 58)) {
+    if (f.detection.box == *s.body_boxes[0]) {
       confirmed = true;
       ASSERT_TRUE(f.centre_robot);
       EXPECT_EQ(*f.centre_robot, body.centre);
+      EXPECT_DOUBLE_EQ(f.detection.confidence, 0.7);
     }
     if (f.detection.box == cv::Rect2d(300, 50, 40, 60)) outside = !f.inside_reach;
     EXPECT_NE(f.detection.box, cv::Rect2d(400, 300, 40, 60));
@@ -46,6 +48,68 @@ TEST(LrfFusionConfirmTest, BodiesConfirmAndRefuteDetectionsInsideTheReach) {
   EXPECT_ANY_THROW(confirm_with_bodies(other, {body}, cascade, o));
 }
 
+// A body confirming a piece of its object (a cap, a label) reports the whole object with the
+// body's box, and a loose box around it that no body confirms, though more confident, does not
+// suppress it; with box_from_body off the confirmed detection keeps the camera's box.
+TEST(LrfFusionConfirmTest, AConfirmedDetectionTakesTheBodysBoxAndOutranksTheUnconfirmed) {
+  LrfBody body;
+  body.centre = Eigen::Vector3d(1.0, 0.0, 0.03);
+  body.axis = Eigen::Vector3d::UnitX();
+  body.length = 0.21;
+  body.radius = 0.033;
+  FusionScores s;
+  s.reach = {{0, 200}, {640, 200}, {640, 480}, {0, 480}};
+  s.body_boxes = {cv::Rect2d(100, 300, 80, 40)};
+  s.scored = {{{100, 300, 40, 38}, {LitterKind::kBottleStanding, 0.8}},  // a piece: IoU 0.475
+              {{60, 260, 200, 120}, {LitterKind::kBottleLying, 0.95}}};  // loose, IoU 0.13
+  CascadeOptions cascade;
+  cascade.min_confidence = 0.6;
+  const auto out = confirm_with_bodies(s, {body}, cascade);
+  ASSERT_EQ(out.size(), 1u);  // the loose box is the piece rule's now
+  EXPECT_EQ(out[0].detection.box, s.body_boxes[0]);
+  EXPECT_DOUBLE_EQ(out[0].detection.confidence, 0.8);
+  // The body lies and is a bottle's length: a lying bottle whatever the verifier said.
+  EXPECT_EQ(out[0].detection.kind, LitterKind::kBottleLying);
+  ASSERT_TRUE(out[0].centre_robot);
+  FusionOptions camera_box;
+  camera_box.box_from_body = false;
+  const auto kept = confirm_with_bodies(s, {body}, cascade, camera_box);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].detection.box, cv::Rect2d(100, 300, 40, 38));
+}
+
+LrfBody body_of(Eigen::Vector3d axis, double length, double radius) {
+  LrfBody b;
+  b.centre = Eigen::Vector3d(1.2, 0, axis.z() > 0.5 ? length / 2 : radius);
+  b.axis = axis.normalized();
+  b.length = length;
+  b.radius = radius;
+  return b;
+}
+
+// The catalogue's sizes (sim/litter_catalog): a can 122 × r 33 mm, a 500 ml bottle
+// 205 × r 32.5 mm, a 350 ml bottle 160 × r 29 mm.
+TEST(LrfFusionKindTest, TheBodysShapeGivesTheKindWhereItTells) {
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), along = Eigen::Vector3d(1, 1, 0);
+  const Eigen::Vector3d tilted(0.3, 0, 1);  // 17° from the floor normal: standing
+  // Standing: the height and radius tell a can from a bottle, whatever the verifier said.
+  EXPECT_EQ(fused_kind(body_of(up, 0.122, 0.033), LitterKind::kBottleLying), LitterKind::kCan);
+  EXPECT_EQ(fused_kind(body_of(tilted, 0.168, 0.034), LitterKind::kBottleStanding),
+            LitterKind::kCan);
+  EXPECT_EQ(fused_kind(body_of(up, 0.205, 0.0325), LitterKind::kCan), LitterKind::kBottleStanding);
+  EXPECT_EQ(fused_kind(body_of(up, 0.160, 0.026), LitterKind::kCan), LitterKind::kBottleStanding);
+  EXPECT_TRUE(body_shape_kind(body_of(tilted, 0.2, 0.03)).standing);
+  // Lying: short and can-wide is a can; long is a bottle; between, the verifier says.
+  EXPECT_EQ(fused_kind(body_of(along, 0.118, 0.032), LitterKind::kBottleLying), LitterKind::kCan);
+  EXPECT_EQ(fused_kind(body_of(along, 0.205, 0.0325), LitterKind::kCan), LitterKind::kBottleLying);
+  EXPECT_FALSE(body_shape_kind(body_of(along, 0.160, 0.031)).can.has_value());
+  EXPECT_EQ(fused_kind(body_of(along, 0.160, 0.031), LitterKind::kCan), LitterKind::kCan);
+  // The verifier's "standing" on a lying body: the axis says lying.
+  EXPECT_EQ(fused_kind(body_of(along, 0.160, 0.031), LitterKind::kBottleStanding),
+            LitterKind::kBottleLying);
+  EXPECT_FALSE(body_shape_kind(body_of(along, 0.160, 0.031)).standing);
+}
+
 TEST(LrfFusionConfirmTest, BadOptionsAreRejected) {
   FusionOptions o;
   EXPECT_TRUE(o.validate().empty());
@@ -53,6 +117,15 @@ TEST(LrfFusionConfirmTest, BadOptionsAreRejected) {
   EXPECT_FALSE(o.validate().empty());
   o = {};
   o.keep_unconfirmed = 1.5;
+  EXPECT_FALSE(o.validate().empty());
+  o = {};
+  o.standing_angle_deg = 90;
+  EXPECT_FALSE(o.validate().empty());
+  o = {};
+  o.can_max_radius = 0.02;  // below can_min_radius
+  EXPECT_FALSE(o.validate().empty());
+  o = {};
+  o.bottle_min_length = 0;
   EXPECT_FALSE(o.validate().empty());
 }
 
