@@ -45,8 +45,9 @@ struct FusionOptions {
   // vote share: the scan already says something stands on the floor there.
   double lrf_min_confidence = 0.3;
   double grow = 0.1;
-  // A detection and a body's box overlapping this much (IoU) are the same object.
-  double match_iou = 0.3;
+  // A detection and a body's box overlapping this much (IoU) are the same object. Tuning seeds
+  // 500–539: 0.3 fused P 0.955 R 0.915, 0.5 P 0.965 R 0.915 (fewer other objects confirmed).
+  double match_iou = 0.5;
   // A camera detection inside the reach that no body confirms is dropped unless this sure.
   double keep_unconfirmed = 0.85;
   // A confirmed detection takes its body's box (tight, from the geometry) rather than the

@@ -60,7 +60,7 @@ TEST(LrfFusionConfirmTest, AConfirmedDetectionTakesTheBodysBoxAndOutranksTheUnco
   FusionScores s;
   s.reach = {{0, 200}, {640, 200}, {640, 480}, {0, 480}};
   s.body_boxes = {cv::Rect2d(100, 300, 80, 40)};
-  s.scored = {{{100, 300, 40, 38}, {LitterKind::kBottleStanding, 0.8}},  // a piece: IoU 0.475
+  s.scored = {{{100, 300, 44, 38}, {LitterKind::kBottleStanding, 0.8}},  // a piece: IoU 0.52
               {{60, 260, 200, 120}, {LitterKind::kBottleLying, 0.95}}};  // loose, IoU 0.13
   CascadeOptions cascade;
   cascade.min_confidence = 0.6;
@@ -75,7 +75,7 @@ TEST(LrfFusionConfirmTest, AConfirmedDetectionTakesTheBodysBoxAndOutranksTheUnco
   camera_box.box_from_body = false;
   const auto kept = confirm_with_bodies(s, {body}, cascade, camera_box);
   ASSERT_EQ(kept.size(), 1u);
-  EXPECT_EQ(kept[0].detection.box, cv::Rect2d(100, 300, 40, 38));
+  EXPECT_EQ(kept[0].detection.box, cv::Rect2d(100, 300, 44, 38));
 }
 
 LrfBody body_of(Eigen::Vector3d axis, double length, double radius) {
