@@ -25,16 +25,25 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
   return out;
 }
 
-std::vector<size_t> suppress_overlaps(const std::vector<cv::Rect2d>& boxes,
-                                      const CascadeOptions& o) {
+std::vector<size_t> suppress_overlaps(const std::vector<cv::Rect2d>& boxes, const CascadeOptions& o,
+                                      const std::function<bool(size_t, size_t)>& distinct) {
   require_valid(o, "suppress_overlaps");
+  auto same = [&](size_t i, size_t k) { return !distinct || !distinct(i, k); };
+  std::vector<size_t> survivors;  // of NMS
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    if (static_cast<int>(survivors.size()) >= o.max_detections) break;
+    if (std::none_of(survivors.begin(), survivors.end(), [&](size_t k) {
+          return same(i, k) && intersection_over_union(boxes[i], boxes[k]) > o.nms_iou;
+        }))
+      survivors.push_back(i);
+  }
   std::vector<size_t> kept;
-  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections)) {
+  for (size_t i : survivors) {
     const cv::Rect2d& b = boxes[i];
-    const bool piece =
-        o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](size_t k) {
-          return (b & boxes[k]).area() >= o.nms_cover * std::min(b.area(), boxes[k].area());
-        });
+    const bool piece = o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](size_t k) {
+                         return same(i, k) && (b & boxes[k]).area() >=
+                                                  o.nms_cover * std::min(b.area(), boxes[k].area());
+                       });
     if (!piece) kept.push_back(i);
   }
   return kept;

@@ -3,6 +3,7 @@
 // the trained verifier (litter_verifier.hpp), then non-maximum suppression. Every detection
 // carries its kind, its box (the proposal's, tight around the blob) and a confidence.
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -49,10 +50,13 @@ struct ScoredBox {
 std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
                                    const LitterVerifier& verifier);
 
-// The boxes that survive NMS (IoU above nms_iou with a kept one) and the piece rule (nms_cover),
-// strongest first: their indices, at most max_detections.
-std::vector<size_t> suppress_overlaps(const std::vector<cv::Rect2d>& boxes_strongest_first,
-                                      const CascadeOptions& options);
+// The boxes that survive NMS (IoU above nms_iou with a stronger survivor) and then the piece
+// rule (nms_cover), strongest first: their indices, at most max_detections. Two boxes that
+// `distinct` says are different objects (it gets the weaker's index, then the stronger's) never
+// suppress each other.
+std::vector<size_t> suppress_overlaps(
+    const std::vector<cv::Rect2d>& boxes_strongest_first, const CascadeOptions& options,
+    const std::function<bool(size_t, size_t)>& distinct = nullptr);
 
 // The scored boxes at min_confidence or more, most confident first, after NMS.
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,

@@ -18,6 +18,8 @@ std::string FusionOptions::validate() const {
   if (!(match_iou > 0 && match_iou <= 1)) return "match_iou must lie in (0, 1]";
   if (!(keep_unconfirmed >= 0 && keep_unconfirmed <= 1))
     return "keep_unconfirmed must lie in [0, 1]";
+  if (!(same_object_m >= 0)) return "same_object_m must be >= 0";
+  if (!(camera_box_margin >= 0)) return "camera_box_margin must be >= 0";
   if (!(standing_angle_deg > 0 && standing_angle_deg < 90))
     return "standing_angle_deg must lie in (0, 90)";
   if (!(can_min_radius > 0 && can_max_radius >= can_min_radius))
@@ -141,11 +143,13 @@ FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifie
   out.scored = score_boxes(bgr, litter_proposals(bgr, cascade.proposals), verifier);
   for (const LrfBody& body : bodies) {
     out.body_boxes.push_back(body_box_in_left_image(body, head, angles, image));
+    out.body_confidence.push_back(0);
     if (!out.body_boxes.back()) continue;
     for (double share : {0.0, o.grow}) {
       const cv::Rect box = grown(*out.body_boxes.back(), share, image);
       if (box.width < 4 || box.height < 4) continue;
       ScoredBox s{box, verifier.classify(bgr, box)};
+      if (share == 0) out.body_confidence.back() = s.verdict.confidence;
       if (s.verdict.confidence >= o.lrf_min_confidence)
         s.verdict.confidence = std::max(s.verdict.confidence, cascade.min_confidence);
       s.verdict.kind = fused_kind(body, s.verdict.kind, o);
@@ -188,7 +192,10 @@ std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
       }
     if (!best) continue;
     const ScoredBox& s = *above[*best];
-    confirmed.push_back(fused(o.box_from_body ? body_box : cv::Rect2d(s.box),
+    const bool camera_surer =
+        k < scores.body_confidence.size() &&
+        s.verdict.confidence >= scores.body_confidence[k] + o.camera_box_margin;
+    confirmed.push_back(fused(o.box_from_body && !camera_surer ? body_box : cv::Rect2d(s.box),
                               fused_kind(bodies[k], s.verdict.kind, o), s.verdict.confidence));
     confirmed.back().centre_robot = bodies[k].centre;
   }
@@ -205,7 +212,11 @@ std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
   std::vector<cv::Rect2d> boxes;
   for (const FusedDetection& f : ranked) boxes.push_back(f.detection.box);
   std::vector<FusedDetection> out;
-  for (size_t i : suppress_overlaps(boxes, cascade)) out.push_back(ranked[i]);
+  auto distinct = [&](size_t i, size_t k) {
+    const auto &a = ranked[i].centre_robot, &b = ranked[k].centre_robot;
+    return a && b && (*a - *b).norm() > o.same_object_m;
+  };
+  for (size_t i : suppress_overlaps(boxes, cascade, distinct)) out.push_back(ranked[i]);
   return out;
 }
 

@@ -40,19 +40,25 @@ std::vector<cv::Point2f> scan_reach_in_left_image(const PointGrid& scan,
 // reach (a hull of at least 3 points).
 bool foot_inside_reach(const std::vector<cv::Point2f>& reach, const cv::Rect2d& box);
 
+// The defaults as tuned on seeds 500–539 (docs/vision.md, "Fusion with the LRF").
 struct FusionOptions {
   // An LRF body's box (and its copies grown by `grow` on each side) is kept as litter at this
   // vote share: the scan already says something stands on the floor there.
   double lrf_min_confidence = 0.3;
   double grow = 0.1;
-  // A detection and a body's box overlapping this much (IoU) are the same object. Tuning seeds
-  // 500–539: 0.3 fused P 0.955 R 0.915, 0.5 P 0.965 R 0.915 (fewer other objects confirmed).
-  double match_iou = 0.5;
+  // A detection and a body's box overlapping this much (IoU) are the same object.
+  double match_iou = 0.4;
   // A camera detection inside the reach that no body confirms is dropped unless this sure.
-  double keep_unconfirmed = 0.85;
+  double keep_unconfirmed = 0.75;
   // A confirmed detection takes its body's box (tight, from the geometry) rather than the
   // camera's (which may be a piece of the object, or the object with its shadow).
   bool box_from_body = true;
+  // m: detections confirmed by bodies whose centres lie farther apart than this are different
+  // objects, and neither suppresses the other (a bottle lying behind a standing one).
+  double same_object_m = 0.2;
+  // With box_from_body, a confirmed detection still takes the camera's box when the verifier
+  // is this much surer of it than of the body's box (a body fitted to part of its object).
+  double camera_box_margin = 0.1;
   // The kind from the body's shape (body_shape_kind). deg: an axis this close to the floor
   // normal (Σr z) stands (cloud::BottlePostureOptions' 30°).
   double standing_angle_deg = 30;
@@ -94,7 +100,9 @@ struct FusedDetection {
 struct FusionScores {
   std::vector<ScoredBox> scored;
   std::vector<std::optional<cv::Rect2d>> body_boxes;  // per body
-  std::vector<cv::Point2f> reach;                     // scan_reach_in_left_image
+  // Per body: the verifier's vote share on its box (0 without one); empty: not known.
+  std::vector<double> body_confidence;
+  std::vector<cv::Point2f> reach;  // scan_reach_in_left_image
 };
 FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifier,
                                const CascadeOptions& cascade, const std::vector<LrfBody>& bodies,
@@ -106,7 +114,8 @@ FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifie
 // confident such box's confidence, and the body's box (box_from_body) or that box. The scored
 // boxes no body confirms are refuted inside the reach below keep_unconfirmed. NMS and the
 // piece rule then rank the confirmed before the unconfirmed (a piece of another object does
-// not suppress a body's object), each most confident first.
+// not suppress a body's object), each most confident first; two confirmed by bodies farther
+// apart than same_object_m don't suppress each other.
 std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
                                                 const std::vector<LrfBody>& bodies,
                                                 const CascadeOptions& cascade,

@@ -78,6 +78,53 @@ TEST(LrfFusionConfirmTest, AConfirmedDetectionTakesTheBodysBoxAndOutranksTheUnco
   EXPECT_EQ(kept[0].detection.box, cv::Rect2d(100, 300, 44, 38));
 }
 
+// A body fitted to part of its object projects to a box off the object: the camera's box
+// is kept where the verifier is camera_box_margin surer of it than of the body's box.
+TEST(LrfFusionConfirmTest, TheCamerasBoxIsKeptWhereTheVerifierIsSurerOfIt) {
+  LrfBody body;
+  body.centre = Eigen::Vector3d(1.6, -0.8, 0.03);
+  FusionScores s;
+  s.reach = {{0, 0}, {640, 0}, {640, 480}, {0, 480}};
+  s.body_boxes = {cv::Rect2d(577, 109, 44, 25)};
+  s.scored = {{{580, 104, 36, 28}, {LitterKind::kBottleLying, 0.95}}};  // IoU 0.65
+  CascadeOptions cascade;
+  cascade.min_confidence = 0.6;
+  FusionOptions o;
+  o.camera_box_margin = 0.1;
+  s.body_confidence = {0.5};  // the verifier is 0.45 surer of the camera's box
+  auto out = confirm_with_bodies(s, {body}, cascade, o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].detection.box, cv::Rect2d(580, 104, 36, 28));
+  ASSERT_TRUE(out[0].centre_robot);  // still the body's centre
+  s.body_confidence = {0.9};
+  out = confirm_with_bodies(s, {body}, cascade, o);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].detection.box, s.body_boxes[0]);
+}
+
+// A lying bottle behind a standing one: its box lies inside the standing bottle's, but their
+// bodies are 1.2 m apart, so the piece rule keeps both; bodies closer than same_object_m are
+// one object and it drops the larger box as before.
+TEST(LrfFusionConfirmTest, DetectionsOfBodiesFarApartDontSuppressEachOther) {
+  LrfBody near, far;
+  near.centre = Eigen::Vector3d(0.63, 0.31, 0.16);
+  far.centre = Eigen::Vector3d(1.82, 0.62, 0.04);
+  FusionScores s;
+  s.reach = {{0, 0}, {640, 0}, {640, 480}, {0, 480}};
+  s.body_boxes = {cv::Rect2d(41, 67, 135, 265), cv::Rect2d(136, 91, 28, 28)};
+  s.scored = {{{41, 68, 135, 266}, {LitterKind::kBottleStanding, 0.78}},
+              {{136, 91, 28, 28}, {LitterKind::kBottleLying, 0.81}}};
+  CascadeOptions cascade;
+  cascade.min_confidence = 0.6;
+  FusionOptions o;
+  o.same_object_m = 0.2;
+  EXPECT_EQ(confirm_with_bodies(s, {near, far}, cascade, o).size(), 2u);
+  o.same_object_m = 2.0;
+  const auto one = confirm_with_bodies(s, {near, far}, cascade, o);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].detection.box, s.body_boxes[1]);
+}
+
 LrfBody body_of(Eigen::Vector3d axis, double length, double radius) {
   LrfBody b;
   b.centre = Eigen::Vector3d(1.2, 0, axis.z() > 0.5 ? length / 2 : radius);
@@ -126,6 +173,12 @@ TEST(LrfFusionConfirmTest, BadOptionsAreRejected) {
   EXPECT_FALSE(o.validate().empty());
   o = {};
   o.bottle_min_length = 0;
+  EXPECT_FALSE(o.validate().empty());
+  o = {};
+  o.same_object_m = -1;
+  EXPECT_FALSE(o.validate().empty());
+  o = {};
+  o.camera_box_margin = -0.1;
   EXPECT_FALSE(o.validate().empty());
 }
 
