@@ -24,8 +24,7 @@ std::string FusionOptions::validate() const {
     return "standing_angle_deg must lie in (0, 90)";
   if (!(can_min_radius > 0 && can_max_radius >= can_min_radius))
     return "can_min_radius must be > 0 and can_max_radius >= can_min_radius";
-  if (!(can_max_height > 0 && can_max_lying_length > 0 && bottle_min_length > 0))
-    return "can_max_height, can_max_lying_length and bottle_min_length must be > 0";
+  if (!(can_max_height > 0)) return "can_max_height must be > 0";
   return {};
 }
 
@@ -33,13 +32,9 @@ BodyShapeKind body_shape_kind(const LrfBody& body, const FusionOptions& o) {
   BodyShapeKind k;
   const double up = std::abs(body.axis.normalized().z());
   k.standing = up >= std::cos(o.standing_angle_deg * std::numbers::pi / 180);
-  const bool can_wide = body.radius >= o.can_min_radius && body.radius <= o.can_max_radius;
-  if (body.length >= o.bottle_min_length)
-    k.can = false;
-  else if (k.standing)
-    k.can = can_wide && body.length <= o.can_max_height;
-  else if (can_wide && body.length <= o.can_max_lying_length)
-    k.can = true;
+  if (k.standing)
+    k.can = body.radius >= o.can_min_radius && body.radius <= o.can_max_radius &&
+            body.length <= o.can_max_height;
   return k;
 }
 

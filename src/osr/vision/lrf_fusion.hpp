@@ -62,19 +62,18 @@ struct FusionOptions {
   // The kind from the body's shape (body_shape_kind). deg: an axis this close to the floor
   // normal (Σr z) stands (cloud::BottlePostureOptions' 30°).
   double standing_angle_deg = 30;
-  // m: the cans of sim/litter_catalog are 122 and 168 mm long, radius 33 mm; its bottles
-  // 135–310 mm, radius 27.5–53 mm. Measured on tuning seeds 500–539 (docs/vision.md): a
-  // standing body's height and radius tell a can from a bottle; a lying one's length is the
-  // extent of its points, so only a short one is surely a can and only a long one surely not.
+  // m: the cans of sim/litter_catalog are 122 and 168 mm tall, radius 33 mm; its bottles
+  // 135–310 mm, radius 27.5–53 mm. A standing body's height (its top above the floor) and
+  // radius tell a can from a bottle (tuning seeds 500–539: cans 117–124 and 168–169 mm, radius
+  // 31–36 mm; bottles from 135 mm, those below 185 mm of radius ≤ 29 mm). A lying body's length
+  // is the extent of its points, and lying cans and bottles overlap in both: the verifier says.
   double can_min_radius = 0.030, can_max_radius = 0.038;
-  double can_max_height = 0.18;         // standing: the top above the floor
-  double can_max_lying_length = 0.125;  // lying: shorter and as wide as a can: a can
-  double bottle_min_length = 0.20;      // longer: a bottle, standing or lying
+  double can_max_height = 0.18;
   std::string validate() const;
 };
 
-// What a body's shape says of its kind: standing or lying from its axis, and a can or a bottle
-// from its length and radius where they tell (nullopt where they don't).
+// What a body's shape says of its kind: standing or lying from its axis, and for a standing
+// body a can or a bottle from its height and radius (nullopt for a lying one).
 struct BodyShapeKind {
   bool standing = false;
   std::optional<bool> can;

@@ -134,7 +134,7 @@ LrfBody body_of(Eigen::Vector3d axis, double length, double radius) {
   return b;
 }
 
-// The catalogue's sizes (sim/litter_catalog): a can 122 × r 33 mm, a 500 ml bottle
+// The catalogue's sizes (sim/litter_catalog): cans 122 and 168 × r 33 mm, a 500 ml bottle
 // 205 × r 32.5 mm, a 350 ml bottle 160 × r 29 mm.
 TEST(LrfFusionKindTest, TheBodysShapeGivesTheKindWhereItTells) {
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), along = Eigen::Vector3d(1, 1, 0);
@@ -146,11 +146,14 @@ TEST(LrfFusionKindTest, TheBodysShapeGivesTheKindWhereItTells) {
   EXPECT_EQ(fused_kind(body_of(up, 0.205, 0.0325), LitterKind::kCan), LitterKind::kBottleStanding);
   EXPECT_EQ(fused_kind(body_of(up, 0.160, 0.026), LitterKind::kCan), LitterKind::kBottleStanding);
   EXPECT_TRUE(body_shape_kind(body_of(tilted, 0.2, 0.03)).standing);
-  // Lying: short and can-wide is a can; long is a bottle; between, the verifier says.
-  EXPECT_EQ(fused_kind(body_of(along, 0.118, 0.032), LitterKind::kBottleLying), LitterKind::kCan);
-  EXPECT_EQ(fused_kind(body_of(along, 0.205, 0.0325), LitterKind::kCan), LitterKind::kBottleLying);
-  EXPECT_FALSE(body_shape_kind(body_of(along, 0.160, 0.031)).can.has_value());
-  EXPECT_EQ(fused_kind(body_of(along, 0.160, 0.031), LitterKind::kCan), LitterKind::kCan);
+  // Lying: the verifier says can or bottle (lying cans and bottles overlap in length and
+  // radius), the axis says lying.
+  EXPECT_FALSE(body_shape_kind(body_of(along, 0.118, 0.032)).can.has_value());
+  EXPECT_EQ(fused_kind(body_of(along, 0.118, 0.032), LitterKind::kCan), LitterKind::kCan);
+  EXPECT_EQ(fused_kind(body_of(along, 0.118, 0.032), LitterKind::kBottleLying),
+            LitterKind::kBottleLying);
+  EXPECT_EQ(fused_kind(body_of(along, 0.205, 0.0325), LitterKind::kBottleLying),
+            LitterKind::kBottleLying);
   // The verifier's "standing" on a lying body: the axis says lying.
   EXPECT_EQ(fused_kind(body_of(along, 0.160, 0.031), LitterKind::kBottleStanding),
             LitterKind::kBottleLying);
@@ -172,7 +175,7 @@ TEST(LrfFusionConfirmTest, BadOptionsAreRejected) {
   o.can_max_radius = 0.02;  // below can_min_radius
   EXPECT_FALSE(o.validate().empty());
   o = {};
-  o.bottle_min_length = 0;
+  o.can_max_height = 0;
   EXPECT_FALSE(o.validate().empty());
   o = {};
   o.same_object_m = -1;
