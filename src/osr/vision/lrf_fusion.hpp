@@ -56,8 +56,9 @@ struct FusionOptions {
   // m: detections confirmed by bodies whose centres lie farther apart than this are different
   // objects, and neither suppresses the other (a bottle lying behind a standing one).
   double same_object_m = 0.2;
-  // With box_from_body, a confirmed detection still takes the camera's box when the verifier
-  // is this much surer of it than of the body's box (a body fitted to part of its object).
+  // With box_from_body, a confirmed detection still takes its most confident box (a camera
+  // proposal, or the body's grown box) when that box's vote share exceeds the body's box's by
+  // this much (a body fitted to part of its object).
   double camera_box_margin = 0.1;
   // The kind from the body's shape (body_shape_kind). deg: an axis this close to the floor
   // normal (Σr z) stands (cloud::BottlePostureOptions' 30°).
