@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "osr/draw/litter_view.hpp"
 #include "osr/eval/detect_cascade.hpp"
 #include "osr/eval/peak_memory.hpp"
 #include "osr/geometry/standard_pose.hpp"
@@ -35,6 +37,10 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.cascade.nms_cover = a.nms_cover;
   o.verifier.trees = a.trees;
   o.verifier.max_depth = a.max_depth;
+  o.verifier.chroma_hog = a.chroma_hog;
+  o.verifier.crop_size = a.crop_size;
+  o.cascade.proposals.work_width = a.work_width;
+  o.verifier.wide_context = a.wide_context;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
   io::write_cascade_model(r.model, a.out);
   const auto bytes = std::filesystem::file_size(a.out);
@@ -140,6 +146,31 @@ void print_slice(const char* name, const eval::CascadeSlice& c) {
 
 }  // namespace
 
+namespace {
+
+// Writes DIR/scene_<seed>.png per scene: truth, proposals and detections.
+std::function<void(const eval::LabelledScene&, const std::vector<vision::ScoredBox>&,
+                   const std::vector<vision::LitterDetection>&)>
+scene_drawer(const std::string& dir, bool force) {
+  std::filesystem::create_directories(dir);
+  return [dir, force](const eval::LabelledScene& s, const std::vector<vision::ScoredBox>& scored,
+                      const std::vector<vision::LitterDetection>& found) {
+    std::vector<draw::TruthBox> truth;
+    for (const eval::LitterTruth& t : s.litter) {
+      char label[64];
+      std::snprintf(label, sizeof label, "%s %.1fm", vision::to_string(t.kind), t.distance_m);
+      truth.push_back(
+          {t.box, label,
+           t.inside && t.visible_pixels >= 100 && t.distance_m >= 0.5 && t.distance_m <= 2.0});
+    }
+    const std::string path = dir + "/scene_" + std::to_string(s.seed) + ".png";
+    io::check_output_file(path, force, "--draw");
+    io::write_image(draw::draw_litter_scene(s.bgr, truth, scored, found), path);
+  };
+}
+
+}  // namespace
+
 void run_eval_cascade(const CascadeEvalArgs& a) {
   vision::LitterCascadeModel model;
   std::string name = a.model;
@@ -157,6 +188,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   o.first_seed = a.first_seed;
   o.cache_dir = a.cache;
   o.fuse = a.fuse;
+  if (!a.draw.empty()) o.on_scene = scene_drawer(a.draw, a.force);
   const eval::CascadeSceneReport r = eval::evaluate_cascade_on_scenes(model, name, o);
   if (a.json) {
     std::printf("%s\n", eval::to_json(r).dump(2).c_str());

@@ -27,6 +27,10 @@ struct CascadeTrainArgs {
   double nms_cover = vision::CascadeOptions{}.nms_cover;
   int trees = vision::VerifierOptions{}.trees;
   int max_depth = vision::VerifierOptions{}.max_depth;
+  bool chroma_hog = vision::VerifierOptions{}.chroma_hog;
+  int crop_size = vision::VerifierOptions{}.crop_size;
+  int work_width = vision::ProposalOptions{}.work_width;
+  double wide_context = vision::VerifierOptions{}.wide_context;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 
@@ -45,7 +49,9 @@ struct CascadeEvalArgs {
   int train_scenes = 200;
   std::string cache;
   bool json = false;
-  bool fuse = false;  // also score the cascade fused with a simulated tilt scan
+  bool fuse = false;   // also score the cascade fused with a simulated tilt scan
+  std::string draw;    // folder to write each scene's picture to (draw/litter_view.hpp)
+  bool force = false;  // replace pictures in --draw
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

@@ -36,6 +36,8 @@ struct EvalOptions {
   int train_scenes = 200;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
   bool fuse = false;
+  std::string draw;
+  bool force = false;
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -94,7 +96,8 @@ void run(const EvalOptions& o) {
           : o.method == "cascade";
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
-    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse});
+    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse,
+                      o.draw, o.force});
     return;
   }
   const bool given = !o.model.empty();
@@ -192,6 +195,10 @@ void add_eval_detect_command(CLI::App& eval) {
   cmd->add_flag("--fuse", o->fuse,
                 "cascade: also run a tilt scan per scene and score the fused detections inside "
                 "the LRF's reach");
+  cmd->add_option("--draw", o->draw,
+                  "cascade: folder to write each scene's picture to (truth green, proposals "
+                  "blue, detections yellow when right and red when false)");
+  cmd->add_flag("--force", o->force, "replace pictures in --draw");
   cmd->callback([o] { run(*o); });
 }
 

@@ -257,6 +257,22 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--max-depth", o->cascade.max_depth, "cascade verifier: depth of each tree")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  cmd->add_option("--chroma-hog", o->cascade.chroma_hog,
+                  "cascade verifier: also HOG of the crop's chroma (true/false)")
+      ->capture_default_str();
+  cmd->add_option("--crop-size", o->cascade.crop_size,
+                  "cascade verifier: side of the crop HOG describes (a multiple of 8)")
+      ->check(CLI::Range(16, 256))
+      ->capture_default_str();
+  cmd->add_option("--work-width", o->cascade.work_width,
+                  "cascade proposals: the frame is searched at this width")
+      ->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+  cmd->add_option("--wide-context", o->cascade.wide_context,
+                  "cascade verifier: also HOG of the box grown by this share on each side "
+                  "(0 = off)")
+      ->check(CLI::Range(0.0, 4.0))
+      ->capture_default_str();
   cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
     if (o->method == "cascade") {

@@ -3,6 +3,7 @@
 osr_add_library(draw
   SOURCES
     detections_view.cpp
+    litter_view.cpp
     eigen_montage.cpp
     geometry_demo_view.cpp
     quicklook.cpp

@@ -386,6 +386,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
       }
     }
     proposals_total += scored.size();
+    if (o.on_scene) o.on_scene(s, scored, found);
     const double th = model.options.min_confidence;
     const auto all = as_detections(found, std::nullopt);
     score_split_by_class(r.headline, r.by_class, s, found, scored, th, o, near);

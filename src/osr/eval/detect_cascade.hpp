@@ -80,6 +80,10 @@ struct CascadeEvalOptions {
   // (vision/lrf_fusion.hpp) inside the LRF's reach.
   bool fuse = false;
   vision::FusionOptions fusion;
+  // Called with each scene, its scored proposals and the camera's detections (to draw them).
+  std::function<void(const LabelledScene&, const std::vector<vision::ScoredBox>&,
+                     const std::vector<vision::LitterDetection>&)>
+      on_scene;
   std::string validate() const;
 };
 

@@ -19,6 +19,8 @@ vision::LitterCascadeModel tiny_model() {
   vision::VerifierOptions o;
   o.trees = 5;
   o.max_depth = 4;
+  o.chroma_hog = true;
+  o.wide_context = 0.5;
   const int n = 40, len = vision::LitterVerifier::feature_length(o);
   cv::Mat rows(n, len, CV_32F);
   cv::randu(rows, 0, 1);
@@ -58,6 +60,8 @@ TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
   EXPECT_EQ(back.options.min_confidence, 0.4);
   EXPECT_EQ(back.options.proposals.ground_windows, (std::vector<int>{40, 120}));
   EXPECT_EQ(back.verifier.options().trees, 5);
+  EXPECT_TRUE(back.verifier.options().chroma_hog);
+  EXPECT_EQ(back.verifier.options().wide_context, 0.5);
   cv::Mat row(1, vision::LitterVerifier::feature_length(m.verifier.options()), CV_32F);
   cv::randu(row, 0, 1);
   row.at<float>(0, 0) = 2;

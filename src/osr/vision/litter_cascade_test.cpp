@@ -156,10 +156,36 @@ TEST(LitterCascadeTest, APieceInsideAMoreConfidentBoxIsDropped) {
   EXPECT_EQ(select_detections(scored, o).size(), 3u);
 }
 
+// An orange patch of the ground's own grey level (0.299 R + 0.587 G + 0.114 B = 128: a faded
+// label, a cap in the shade) has no edge in the grey image: only the chroma HOG describes it.
+TEST(LitterVerifierTest, ChromaHogSeesAColourEdgeThatLightnessLacks) {
+  cv::Mat bgr(64, 64, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::rectangle(bgr, cv::Rect(24, 16, 16, 32), cv::Scalar(83, 100, 200), cv::FILLED);
+  VerifierOptions o;
+  o.wide_context = 0;
+  o.chroma_hog = true;
+  const cv::Mat row = LitterVerifier::features(bgr, cv::Rect(20, 12, 24, 40), o);
+  ASSERT_EQ(row.cols, LitterVerifier::feature_length(o));
+  const int hog = (row.cols - 9) / 2;  // lightness HOG, chroma HOG, 9 cues
+  const double lightness = cv::norm(row.colRange(0, hog));
+  const double chroma = cv::norm(row.colRange(hog, 2 * hog));
+  EXPECT_LT(lightness, 1e-3);
+  EXPECT_GT(chroma, 0.5);
+  o.chroma_hog = false;
+  EXPECT_EQ(LitterVerifier::feature_length(o), hog + 9);
+  o.wide_context = 1;  // the wide crop adds its own (smaller) HOG
+  EXPECT_GT(LitterVerifier::feature_length(o), hog + 9);
+  EXPECT_EQ(LitterVerifier::features(bgr, cv::Rect(20, 12, 24, 40), o).cols,
+            LitterVerifier::feature_length(o));
+}
+
 TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
   EXPECT_THROW(LitterVerifier::deserialise("%YAML:1.0\nnothing: 1\n", {}), std::runtime_error);
   VerifierOptions bad;
   bad.crop_size = 30;
+  EXPECT_FALSE(bad.validate().empty());
+  bad = {};
+  bad.wide_context = -1;
   EXPECT_FALSE(bad.validate().empty());
   CascadeOptions c;
   c.min_confidence = 2;

@@ -27,6 +27,7 @@ const char* to_string(LitterKind k) {
 std::string VerifierOptions::validate() const {
   if (crop_size < 16 || crop_size % 8 != 0) return "crop_size must be a multiple of 8, >= 16";
   if (!(context >= 0 && context <= 2)) return "context must lie in [0, 2]";
+  if (!(wide_context >= 0 && wide_context <= 4)) return "wide_context must lie in [0, 4]";
   if (trees < 1) return "trees must be >= 1";
   if (max_depth < 1) return "max_depth must be >= 1";
   if (min_sample_count < 1) return "min_sample_count must be >= 1";
@@ -42,6 +43,16 @@ cv::HOGDescriptor hog_for(int size) {
                            9);
 }
 
+// The wide crop's size: half the crop, at least HOG's 16-pixel block, a multiple of 8.
+int wide_size(const VerifierOptions& o) { return std::max(16, o.crop_size / 16 * 8); }
+
+// The box grown by `share` of its size on each side, clipped to the frame.
+cv::Rect grown_box(const cv::Rect& box, double share, const cv::Rect& frame) {
+  const int px = static_cast<int>(std::lround(share * box.width));
+  const int py = static_cast<int>(std::lround(share * box.height));
+  return cv::Rect(box.x - px, box.y - py, box.width + 2 * px, box.height + 2 * py) & frame;
+}
+
 }  // namespace
 
 struct LitterVerifier::Impl {
@@ -55,7 +66,10 @@ LitterVerifier::LitterVerifier(LitterVerifier&&) noexcept = default;
 LitterVerifier& LitterVerifier::operator=(LitterVerifier&&) noexcept = default;
 
 int LitterVerifier::feature_length(const VerifierOptions& o) {
-  return static_cast<int>(hog_for(o.crop_size).getDescriptorSize()) + kExtraFeatures;
+  const int hog = static_cast<int>(hog_for(o.crop_size).getDescriptorSize());
+  const int wide =
+      o.wide_context > 0 ? static_cast<int>(hog_for(wide_size(o)).getDescriptorSize()) : 0;
+  return hog * (o.chroma_hog ? 2 : 1) + wide + kExtraFeatures;
 }
 
 cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
@@ -64,15 +78,34 @@ cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   const cv::Rect inner = box & frame;
   OSR_CHECK(inner.area() > 0, "LitterVerifier::features: the box must overlap the frame");
-  const int px = static_cast<int>(std::lround(o.context * box.width));
-  const int py = static_cast<int>(std::lround(o.context * box.height));
-  const cv::Rect outer =
-      cv::Rect(box.x - px, box.y - py, box.width + 2 * px, box.height + 2 * py) & frame;
+  const cv::Rect outer = grown_box(box, o.context, frame);
   cv::Mat crop, gray;
   cv::resize(bgr(outer), crop, cv::Size(o.crop_size, o.crop_size), 0, 0, cv::INTER_AREA);
   cv::cvtColor(crop, gray, cv::COLOR_BGR2GRAY);
-  std::vector<float> hog;
-  hog_for(o.crop_size).compute(gray, hog);
+  const cv::HOGDescriptor hog_of_crop = hog_for(o.crop_size);
+  std::vector<float> hog, more;
+  hog_of_crop.compute(gray, hog);
+  if (o.chroma_hog) {
+    cv::Mat lab, chroma(crop.size(), CV_8UC1);
+    cv::cvtColor(crop, lab, cv::COLOR_BGR2Lab);
+    for (int y = 0; y < lab.rows; ++y)
+      for (int x = 0; x < lab.cols; ++x) {
+        const cv::Vec3b p = lab.at<cv::Vec3b>(y, x);
+        const double da = p[1] - 128.0, db = p[2] - 128.0;
+        chroma.at<uchar>(y, x) = cv::saturate_cast<uchar>(2 * std::sqrt(da * da + db * db));
+      }
+    hog_of_crop.compute(chroma, more);
+    hog.insert(hog.end(), more.begin(), more.end());
+  }
+  if (o.wide_context > 0) {
+    const int n = wide_size(o);
+    cv::Mat wide, wide_gray;
+    cv::resize(bgr(grown_box(box, o.wide_context, frame)), wide, cv::Size(n, n), 0, 0,
+               cv::INTER_AREA);
+    cv::cvtColor(wide, wide_gray, cv::COLOR_BGR2GRAY);
+    hog_for(n).compute(wide_gray, more);
+    hog.insert(hog.end(), more.begin(), more.end());
+  }
   // Colour of the box against the ring of context around it.
   cv::Mat lab;
   cv::cvtColor(bgr(outer), lab, cv::COLOR_BGR2Lab);

@@ -18,8 +18,14 @@ inline constexpr int kLitterLabels = 4;
 const char* to_string(LitterKind k);  // "background", "bottle_lying", "bottle_standing", "can"
 
 struct VerifierOptions {
-  int crop_size = 32;        // the crop (box + context) is resized to crop_size² for HOG
-  double context = 0.25;     // the crop extends the box by this share of its size on each side
+  int crop_size = 32;     // the crop (box + context) is resized to crop_size² for HOG
+  double context = 0.25;  // the crop extends the box by this share of its size on each side
+  // Also HOG of the crop's chroma ‖(a*, b*)‖: a coloured cap or label against a grey ground has
+  // edges that the lightness may lack (model files before it read as false).
+  bool chroma_hog = true;
+  // Also HOG of a crop extending the box by this share on each side, at half the crop size: a
+  // piece (a label, a cap) shows the rest of its object there (0 = off; older files: 0).
+  double wide_context = 1.0;
   int trees = 120;           // RTrees: trees in the forest
   int max_depth = 14;        // RTrees: depth of each tree
   int min_sample_count = 3;  // RTrees: fewest samples in a split node
