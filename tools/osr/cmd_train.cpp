@@ -268,14 +268,6 @@ void add_train_command(CLI::App& app) {
                   "cascade proposals: the frame is searched at this width")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
-  cmd->add_option("--dark-colour-mask", o->cascade.dark_colour_mask,
-                  "cascade proposals: also blobs of darker-or-more-colourful pixels (true/false)")
-      ->capture_default_str();
-  cmd->add_option("--strong-factor", o->cascade.strong_factor,
-                  "cascade proposals: also brighter and darker blobs at this many times the "
-                  "lightness contrast (0 = off)")
-      ->check(CLI::Range(0.0, 10.0))
-      ->capture_default_str();
   cmd->add_option("--wide-context", o->cascade.wide_context,
                   "cascade verifier: also HOG of the box grown by this share on each side "
                   "(0 = off)")

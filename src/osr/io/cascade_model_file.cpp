@@ -49,8 +49,6 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
             {"lightness_contrast", p.lightness_contrast},
             {"colour_contrast", p.colour_contrast},
             {"work_width", p.work_width},
-            {"dark_colour_mask", p.dark_colour_mask},
-            {"strong_factor", p.strong_factor},
             {"min_side", p.min_side},
             {"max_side_fraction", p.max_side_fraction},
             {"dedupe_iou", p.dedupe_iou},
@@ -133,8 +131,6 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     po.lightness_contrast = p.at("lightness_contrast").get<double>();
     po.colour_contrast = p.at("colour_contrast").get<double>();
     po.work_width = p.at("work_width").get<int>();
-    po.dark_colour_mask = p.value("dark_colour_mask", false);  // files before these masks
-    po.strong_factor = p.value("strong_factor", 0.0);
     po.min_side = p.at("min_side").get<int>();
     po.max_side_fraction = p.at("max_side_fraction").get<double>();
     po.dedupe_iou = p.at("dedupe_iou").get<double>();

@@ -81,38 +81,6 @@ TEST(LitterProposalsTest, ALyingBottleSplitIntoCapAndBodyGetsItsWholeBoxSideways
   EXPECT_GT(whole_bottle_iou(cap, body, with), 0.85);
 }
 
-// A dark lying bottle whose red label touches its body: darker pixels and colourful ones are
-// two blobs, their union one.
-TEST(LitterProposalsTest, ADarkBottleAndItsColouredLabelGetOneBox) {
-  const cv::Rect body(150, 201, 40, 20), label(190, 201, 24, 20);
-  auto whole = [&](const ProposalOptions& o) {
-    ToyScene s = toy_scene(4);
-    cv::rectangle(s.bgr, body, cv::Scalar(40, 45, 50), cv::FILLED);
-    cv::rectangle(s.bgr, label, cv::Scalar(60, 60, 190), cv::FILLED);
-    return best_iou(litter_proposals(s.bgr, o), body | label);
-  };
-  ProposalOptions without;
-  without.dark_colour_mask = false;
-  EXPECT_LT(whole(without), 0.8);
-  EXPECT_GT(whole({}), 0.85);
-}
-
-// A bright can against a pedestrian's faintly brighter trouser leg: the weak mask joins them,
-// the strong one keeps the can alone.
-TEST(LitterProposalsTest, AStrongBlobBesideAWeakOneGetsItsOwnBox) {
-  const cv::Rect leg(86, 110, 14, 80), can(100, 160, 22, 30);
-  auto alone = [&](const ProposalOptions& o) {
-    ToyScene s = toy_scene(4);
-    cv::rectangle(s.bgr, leg, cv::Scalar(155, 155, 155), cv::FILLED);
-    cv::rectangle(s.bgr, can, cv::Scalar(235, 235, 235), cv::FILLED);
-    return best_iou(litter_proposals(s.bgr, o), can);
-  };
-  ProposalOptions without;
-  without.strong_factor = 0;
-  EXPECT_LT(alone(without), 0.7);
-  EXPECT_GT(alone({}), 0.8);
-}
-
 TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
   ToyScene s = toy_scene(2);
   std::mt19937_64 rng(3);

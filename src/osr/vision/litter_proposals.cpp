@@ -16,8 +16,6 @@ std::string ProposalOptions::validate() const {
   if (!(lightness_contrast > 0) || !(colour_contrast > 0))
     return "lightness_contrast and colour_contrast must be > 0";
   if (work_width < 16) return "work_width must be >= 16";
-  if (!(strong_factor == 0 || (strong_factor > 1 && strong_factor <= 10)))
-    return "strong_factor must be 0 (off) or lie in (1, 10]";
   if (min_side < 1) return "min_side must be >= 1";
   if (!(max_side_fraction > 0 && max_side_fraction <= 1))
     return "max_side_fraction must lie in (0, 1]";
@@ -128,11 +126,6 @@ std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions
     std::vector<cv::Mat> masks = {dl >= l_th, dl <= -l_th, chroma >= o.colour_contrast};
     cv::Mat any = masks[0] | masks[2];  // object-like: brighter or more colourful
     masks.push_back(any);
-    if (o.dark_colour_mask) masks.push_back(masks[1] | masks[2]);
-    if (o.strong_factor > 0) {
-      masks.push_back(dl >= o.strong_factor * l_th);
-      masks.push_back(dl <= -o.strong_factor * l_th);
-    }
     for (cv::Mat& m : masks) {
       cv::morphologyEx(m, m, cv::MORPH_CLOSE, kernel);
       add_regions(m, 1.0 / to_work, bgr.size(), o, boxes);

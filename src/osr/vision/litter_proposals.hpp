@@ -21,13 +21,6 @@ struct ProposalOptions {
   double lightness_contrast = 9;  // |ΔL*| ≥ this (L* 0 … 100 scaled to 0 … 255) marks a pixel
   double colour_contrast = 8;     // ‖Δ(a*, b*)‖ ≥ this (8-bit Lab units) marks a pixel
   int work_width = 320;           // the frame is searched at this width (aspect kept)
-  // Also the darker-or-more-colourful pixels: a dark bottle's red label joins its body (files
-  // before it: false).
-  bool dark_colour_mask = true;
-  // Also the brighter and the darker pixels at this many times lightness_contrast: a strong
-  // blob stands out alone where the weak mask joins it to a leg or a shadow (0 = off; files
-  // before it: 0).
-  double strong_factor = 2;
   int min_side = 6;                // frame pixels: smaller boxes are dropped
   double max_side_fraction = 0.6;  // boxes wider or taller than this share of the frame: dropped
   double dedupe_iou = 0.85;        // a box overlapping an earlier one this much is a repeat
