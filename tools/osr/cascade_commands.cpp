@@ -40,7 +40,6 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.verifier.chroma_hog = a.chroma_hog;
   o.verifier.crop_size = a.crop_size;
   o.cascade.proposals.work_width = a.work_width;
-  o.verifier.wide_context = a.wide_context;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
   io::write_cascade_model(r.model, a.out);
   const auto bytes = std::filesystem::file_size(a.out);

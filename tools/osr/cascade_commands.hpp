@@ -30,7 +30,6 @@ struct CascadeTrainArgs {
   bool chroma_hog = vision::VerifierOptions{}.chroma_hog;
   int crop_size = vision::VerifierOptions{}.crop_size;
   int work_width = vision::ProposalOptions{}.work_width;
-  double wide_context = vision::VerifierOptions{}.wide_context;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 

@@ -268,11 +268,6 @@ void add_train_command(CLI::App& app) {
                   "cascade proposals: the frame is searched at this width")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
-  cmd->add_option("--wide-context", o->cascade.wide_context,
-                  "cascade verifier: also HOG of the box grown by this share on each side "
-                  "(0 = off)")
-      ->check(CLI::Range(0.0, 4.0))
-      ->capture_default_str();
   cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
     if (o->method == "cascade") {

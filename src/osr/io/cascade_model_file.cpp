@@ -64,7 +64,6 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
            {{"crop_size", v.crop_size},
             {"context", v.context},
             {"chroma_hog", v.chroma_hog},
-            {"wide_context", v.wide_context},
             {"trees", v.trees},
             {"max_depth", v.max_depth},
             {"min_sample_count", v.min_sample_count}}}};
@@ -148,7 +147,6 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     vo.crop_size = v.at("crop_size").get<int>();
     vo.context = v.at("context").get<double>();
     vo.chroma_hog = v.value("chroma_hog", false);  // files before these features lack them
-    vo.wide_context = v.value("wide_context", 0.0);
     vo.trees = v.at("trees").get<int>();
     vo.max_depth = v.at("max_depth").get<int>();
     vo.min_sample_count = v.at("min_sample_count").get<int>();

@@ -20,7 +20,6 @@ vision::LitterCascadeModel tiny_model() {
   o.trees = 5;
   o.max_depth = 4;
   o.chroma_hog = true;
-  o.wide_context = 0.5;
   const int n = 40, len = vision::LitterVerifier::feature_length(o);
   cv::Mat rows(n, len, CV_32F);
   cv::randu(rows, 0, 1);
@@ -61,7 +60,6 @@ TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
   EXPECT_EQ(back.options.proposals.ground_windows, (std::vector<int>{40, 120}));
   EXPECT_EQ(back.verifier.options().trees, 5);
   EXPECT_TRUE(back.verifier.options().chroma_hog);
-  EXPECT_EQ(back.verifier.options().wide_context, 0.5);
   cv::Mat row(1, vision::LitterVerifier::feature_length(m.verifier.options()), CV_32F);
   cv::randu(row, 0, 1);
   row.at<float>(0, 0) = 2;

@@ -162,7 +162,6 @@ TEST(LitterVerifierTest, ChromaHogSeesAColourEdgeThatLightnessLacks) {
   cv::Mat bgr(64, 64, CV_8UC3, cv::Scalar(128, 128, 128));
   cv::rectangle(bgr, cv::Rect(24, 16, 16, 32), cv::Scalar(83, 100, 200), cv::FILLED);
   VerifierOptions o;
-  o.wide_context = 0;
   o.chroma_hog = true;
   const cv::Mat row = LitterVerifier::features(bgr, cv::Rect(20, 12, 24, 40), o);
   ASSERT_EQ(row.cols, LitterVerifier::feature_length(o));
@@ -173,19 +172,12 @@ TEST(LitterVerifierTest, ChromaHogSeesAColourEdgeThatLightnessLacks) {
   EXPECT_GT(chroma, 0.5);
   o.chroma_hog = false;
   EXPECT_EQ(LitterVerifier::feature_length(o), hog + 9);
-  o.wide_context = 1;  // the wide crop adds its own (smaller) HOG
-  EXPECT_GT(LitterVerifier::feature_length(o), hog + 9);
-  EXPECT_EQ(LitterVerifier::features(bgr, cv::Rect(20, 12, 24, 40), o).cols,
-            LitterVerifier::feature_length(o));
 }
 
 TEST(LitterVerifierTest, BadTextAndBadOptionsAreRefused) {
   EXPECT_THROW(LitterVerifier::deserialise("%YAML:1.0\nnothing: 1\n", {}), std::runtime_error);
   VerifierOptions bad;
   bad.crop_size = 30;
-  EXPECT_FALSE(bad.validate().empty());
-  bad = {};
-  bad.wide_context = -1;
   EXPECT_FALSE(bad.validate().empty());
   CascadeOptions c;
   c.min_confidence = 2;

@@ -20,8 +20,8 @@ struct ProposalOptions {
   std::vector<int> ground_windows = {48, 144};
   double lightness_contrast = 9;  // |ΔL*| ≥ this (L* 0 … 100 scaled to 0 … 255) marks a pixel
   double colour_contrast = 8;     // ‖Δ(a*, b*)‖ ≥ this (8-bit Lab units) marks a pixel
-  int work_width = 320;           // the frame is searched at this width (aspect kept)
-  int min_side = 6;                // frame pixels: smaller boxes are dropped
+  int work_width = 480;           // the frame is searched at this width (aspect kept; 320 before)
+  int min_side = 6;               // frame pixels: smaller boxes are dropped
   double max_side_fraction = 0.6;  // boxes wider or taller than this share of the frame: dropped
   double dedupe_iou = 0.85;        // a box overlapping an earlier one this much is a repeat
   // A standing bottle or a can often splits into blobs stacked one above the other (a bright

@@ -27,7 +27,6 @@ const char* to_string(LitterKind k) {
 std::string VerifierOptions::validate() const {
   if (crop_size < 16 || crop_size % 8 != 0) return "crop_size must be a multiple of 8, >= 16";
   if (!(context >= 0 && context <= 2)) return "context must lie in [0, 2]";
-  if (!(wide_context >= 0 && wide_context <= 4)) return "wide_context must lie in [0, 4]";
   if (trees < 1) return "trees must be >= 1";
   if (max_depth < 1) return "max_depth must be >= 1";
   if (min_sample_count < 1) return "min_sample_count must be >= 1";
@@ -42,9 +41,6 @@ cv::HOGDescriptor hog_for(int size) {
   return cv::HOGDescriptor(cv::Size(size, size), cv::Size(16, 16), cv::Size(8, 8), cv::Size(8, 8),
                            9);
 }
-
-// The wide crop's size: half the crop, at least HOG's 16-pixel block, a multiple of 8.
-int wide_size(const VerifierOptions& o) { return std::max(16, o.crop_size / 16 * 8); }
 
 // The box grown by `share` of its size on each side, clipped to the frame.
 cv::Rect grown_box(const cv::Rect& box, double share, const cv::Rect& frame) {
@@ -67,9 +63,7 @@ LitterVerifier& LitterVerifier::operator=(LitterVerifier&&) noexcept = default;
 
 int LitterVerifier::feature_length(const VerifierOptions& o) {
   const int hog = static_cast<int>(hog_for(o.crop_size).getDescriptorSize());
-  const int wide =
-      o.wide_context > 0 ? static_cast<int>(hog_for(wide_size(o)).getDescriptorSize()) : 0;
-  return hog * (o.chroma_hog ? 2 : 1) + wide + kExtraFeatures;
+  return hog * (o.chroma_hog ? 2 : 1) + kExtraFeatures;
 }
 
 cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
@@ -95,15 +89,6 @@ cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
         chroma.at<uchar>(y, x) = cv::saturate_cast<uchar>(2 * std::sqrt(da * da + db * db));
       }
     hog_of_crop.compute(chroma, more);
-    hog.insert(hog.end(), more.begin(), more.end());
-  }
-  if (o.wide_context > 0) {
-    const int n = wide_size(o);
-    cv::Mat wide, wide_gray;
-    cv::resize(bgr(grown_box(box, o.wide_context, frame)), wide, cv::Size(n, n), 0, 0,
-               cv::INTER_AREA);
-    cv::cvtColor(wide, wide_gray, cv::COLOR_BGR2GRAY);
-    hog_for(n).compute(wide_gray, more);
     hog.insert(hog.end(), more.begin(), more.end());
   }
   // Colour of the box against the ring of context around it.

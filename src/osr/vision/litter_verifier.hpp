@@ -23,11 +23,8 @@ struct VerifierOptions {
   // Also HOG of the crop's chroma ‖(a*, b*)‖: a coloured cap or label against a grey ground has
   // edges that the lightness may lack (model files before it read as false).
   bool chroma_hog = true;
-  // Also HOG of a crop extending the box by this share on each side, at half the crop size: a
-  // piece (a label, a cap) shows the rest of its object there (0 = off; older files: 0).
-  double wide_context = 1.0;
   int trees = 120;           // RTrees: trees in the forest
-  int max_depth = 14;        // RTrees: depth of each tree
+  int max_depth = 18;        // RTrees: depth of each tree (14 before; docs/vision.md)
   int min_sample_count = 3;  // RTrees: fewest samples in a split node
   std::string validate() const;
 };
