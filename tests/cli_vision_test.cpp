@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -185,6 +186,71 @@ TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {
   EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 1.0);
   EXPECT_GT(j["precision"].get<double>(), 0.0);
   EXPECT_TRUE(j["models"].contains("given_model"));
+}
+
+TEST_F(CliVisionTest, TrainFromPhotosMakesACascadeThatEvalScores) {
+  // Two photos, one bright bottle-like blob each: train --from-voc makes a cascade by default
+  // (--method eigenspace the chapter's model), and eval detect --voc recognises it.
+  const std::string voc = dir_ + "/voc_cascade";
+  fs::create_directories(voc);
+  for (const char* name : {"a", "b"}) {
+    cv::Mat photo(160, 160, CV_8UC3, cv::Scalar(60, 80, 100));
+    const cv::Rect box(name[0] == 'a' ? 30 : 70, 50, 70, 30);
+    cv::rectangle(photo, box, cv::Scalar(235, 230, 225), cv::FILLED);
+    cv::rectangle(photo, cv::Rect(box.x, box.y + 8, 10, 14), cv::Scalar(0, 120, 255), cv::FILLED);
+    cv::Mat noise(photo.size(), CV_8UC3);
+    cv::randn(noise, cv::Scalar(0, 0, 0), cv::Scalar(10, 10, 10));
+    photo += noise;
+    cv::imwrite(voc + "/" + std::string(name) + ".png", photo);
+    std::ofstream(voc + "/" + std::string(name) + ".xml")
+        << "<annotation><filename>" << name << ".png</filename><size><width>160</width>"
+        << "<height>160</height></size><object><name>bottle</name><bndbox><xmin>" << box.x
+        << "</xmin><xmax>" << box.x + box.width << "</xmax><ymin>" << box.y << "</ymin><ymax>"
+        << box.y + box.height << "</ymax></bndbox></object></annotation>";
+  }
+  const std::string model = dir_ + "/photos.osr";
+  const auto t = run_osr("train --from-voc " + voc + " --out " + model +
+                         " --trees 10 --max-depth 6 --variants 2 --json");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_EQ(nlohmann::json::parse(t.out)["method"], "cascade");
+  const auto r = run_osr("eval detect --voc " + voc + " --model " + model + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["protocol"], "all_photos");
+  EXPECT_EQ(j["test_boxes"], 2);
+  EXPECT_EQ(j["models"]["given_model"]["method"], "cascade");
+  EXPECT_EQ(j["models"]["given_model"]["true_positives"].get<int>() +
+                j["models"]["given_model"]["false_negatives"].get<int>(),
+            2);
+  // The eigenspace model from the same photos, as before.
+  const auto e =
+      run_osr("train --from-voc " + voc + " --method eigenspace --k 3 --size 24,16 --out " + dir_ +
+              "/photos_eigen.osr --json");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_EQ(nlohmann::json::parse(e.out)["k"], 3);
+  // A corrupt or truncated cascade model where the photos are scored: one line, exit 1.
+  std::string bytes;
+  {
+    std::ifstream f(model, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  std::ofstream(dir_ + "/photos_trunc.osr", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  bytes[bytes.size() / 2] ^= 0x5a;
+  std::ofstream(dir_ + "/photos_flip.osr", std::ios::binary) << bytes;
+  for (const char* bad : {"/photos_trunc.osr", "/photos_flip.osr"}) {
+    const auto b = run_osr("eval detect --voc " + voc + " --model " + dir_ + bad);
+    EXPECT_EQ(b.exit_code, 1) << bad;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << bad << ": " << b.err;
+  }
+  // A cascade asked of an eigenspace model.
+  const auto w = run_osr("eval detect --voc " + voc + " --method cascade --model " + dir_ +
+                         "/photos_eigen.osr");
+  EXPECT_EQ(w.exit_code, 1);
+  EXPECT_NE(w.err.find("eigenspace"), std::string::npos) << w.err;
+  // The montage refuses to overwrite without --force.
+  std::ofstream(dir_ + "/montage.png") << "x";
+  EXPECT_EQ(run_osr("eval detect --voc " + voc + " --montage " + dir_ + "/montage.png").exit_code,
+            1);
 }
 
 TEST_F(CliVisionTest, EvalOnSimulatedScenesSplitsByLighting) {

@@ -17,6 +17,8 @@
 #include "osr/io/image_files.hpp"
 #include "osr/io/output_path.hpp"
 #include "osr/io/pcd.hpp"
+#include "osr/io/template_folder.hpp"
+#include "osr/io/voc_annotation.hpp"
 
 namespace osr::tools {
 
@@ -54,6 +56,72 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   for (const auto& [name, n] : r.samples) std::printf("  %-16s %6d samples\n", name.c_str(), n);
   std::printf("rendering %.1f s, training %.1f s, model %.1f KiB, peak memory %.0f MiB\n",
               r.render_s, r.train_s, bytes / 1024.0, eval::peak_memory_mib());
+}
+
+void run_train_photo_cascade(const PhotoTrainArgs& a) {
+  io::check_output_file(a.out, a.force, "--out");
+  eval::PhotoCascadeOptions o;
+  vision::ProposalOptions& p = o.cascade.proposals;
+  if (a.lightness_contrast) p.lightness_contrast = *a.lightness_contrast;
+  if (a.colour_contrast) p.colour_contrast = *a.colour_contrast;
+  if (a.stack_overlap) p.stack_overlap = *a.stack_overlap;
+  if (a.ground_windows) p.ground_windows = *a.ground_windows;
+  if (a.min_confidence) o.cascade.min_confidence = *a.min_confidence;
+  if (a.nms_cover) o.cascade.nms_cover = *a.nms_cover;
+  if (a.trees) o.verifier.trees = *a.trees;
+  if (a.max_depth) o.verifier.max_depth = *a.max_depth;
+  if (a.variants) o.variants = *a.variants;
+  if (a.negatives) o.negatives_per_photo = *a.negatives;
+  if (a.crop_size) o.verifier.crop_size = *a.crop_size;
+  if (a.context) o.verifier.context = *a.context;
+  if (a.max_detections) o.cascade.max_detections = *a.max_detections;
+  const auto all = io::read_voc_folder(a.voc_dir);
+  const auto photos = a.half < 0 ? all : io::voc_half(all, a.half);
+  eval::PhotoCascadeTraining r = eval::train_cascade_on_photos(photos, o);
+  r.model.trained_on = a.voc_dir +
+                       (a.half < 0 ? ""
+                        : a.half   ? " (odd half)"
+                                   : " (even half)") +
+                       ": " + r.model.trained_on;
+  io::write_cascade_model(r.model, a.out);
+  const auto bytes = std::filesystem::file_size(a.out);
+  if (a.json) {
+    nlohmann::json j = {{"model", a.out},
+                        {"method", "cascade"},
+                        {"trained_on", r.model.trained_on},
+                        {"samples", r.samples},
+                        {"train_s", r.train_s},
+                        {"model_bytes", bytes},
+                        {"peak_memory_mib", eval::peak_memory_mib()}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("trained %s (cascade): %s\n", a.out.c_str(), r.model.trained_on.c_str());
+  for (const auto& [name, n] : r.samples) std::printf("  %-16s %6d samples\n", name.c_str(), n);
+  std::printf("training %.1f s, model %.1f KiB, peak memory %.0f MiB\n", r.train_s, bytes / 1024.0,
+              eval::peak_memory_mib());
+}
+
+eval::PhotoDetectionReport photo_cascade_report(const PhotoEvalArgs& a) {
+  eval::PhotoEvalOptions o;
+  if (!a.model.empty()) {
+    o.given_half = a.half;
+    return eval::evaluate_on_photos(a.voc_dir, io::read_cascade_model(a.model), a.model, o);
+  }
+  o.train_half = a.train_half;
+  o.eigenspace_too = a.eigenspace_too;
+  std::optional<vision::LitterCascadeModel> sim;
+  std::string sim_name = a.sim_model;
+  if (!a.sim_model.empty()) {
+    sim = io::read_cascade_model(a.sim_model);
+  } else if (a.sim_scenes > 0) {
+    eval::CascadeTrainingOptions t;
+    t.scenes = a.sim_scenes;
+    t.cache_dir = a.cache;
+    sim = eval::train_cascade_on_scenes(t).model;
+    sim_name = "trained here";
+  }
+  return eval::evaluate_cascade_protocol(a.voc_dir, sim ? &*sim : nullptr, sim_name, o);
 }
 
 void run_detect_cascade(const CascadeDetectArgs& a) {

@@ -3,10 +3,12 @@
 // parses nothing, calls one function and prints from its typed result.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "osr/eval/detect_cascade.hpp"
+#include "osr/eval/detect_photos.hpp"
 #include "osr/vision/litter_cascade.hpp"
 
 namespace osr::tools {
@@ -29,6 +31,35 @@ struct CascadeTrainArgs {
   int max_depth = vision::VerifierOptions{}.max_depth;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
+
+// `osr train --from-voc DIR` (the default method): the cascade trained on annotated photos.
+// Unset options keep the photo defaults (eval::PhotoCascadeOptions).
+struct PhotoTrainArgs {
+  std::string out, voc_dir;
+  int half = -1;  // -1 every photo, 0 the even-numbered, 1 the odd
+  bool json = false;
+  bool force = false;
+  std::optional<double> lightness_contrast, colour_contrast, stack_overlap, min_confidence,
+      nms_cover;
+  std::optional<std::vector<int>> ground_windows;
+  std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections;
+  std::optional<double> context;
+};
+void run_train_photo_cascade(const PhotoTrainArgs& a);
+
+// `osr eval detect --voc DIR` with a cascade model, or without a model (the default method).
+struct PhotoEvalArgs {
+  std::string voc_dir, model;
+  int half = -1;          // with a model: the photos scored (-1 all, 0 even, 1 odd)
+  int train_half = 0;     // without: the half the cascade trains on
+  std::string sim_model;  // a street cascade model for the sim→real gap ("": train one)
+  int sim_scenes = 40;    // …on seeds 1 … this (0: no gap figure)
+  std::string cache;
+  bool eigenspace_too = true;
+  bool json = false;
+};
+// The report; the caller prints it as the eigenspace photo report.
+eval::PhotoDetectionReport photo_cascade_report(const PhotoEvalArgs& a);
 
 struct CascadeDetectArgs {
   std::string model, image, out;

@@ -1,6 +1,6 @@
-// osr eval detect: precision and recall (IoU ≥ 0.5) of the eigenspace detector on real
-// annotated photos (Pascal-VOC), for a model trained on the simulator's templates and for one
-// trained on real crops of the other half of the photos.
+// osr eval detect: precision and recall (IoU ≥ 0.5) of litter detection on simulated street
+// scenes or real annotated photos (Pascal-VOC): the cascade (the default) or the eigenspace
+// detector, for a given model or for models trained here on the other half of the photos.
 
 #include <cstdio>
 #include <memory>
@@ -11,9 +11,13 @@
 #include "commands.hpp"
 #include "osr/eval/detect_photos.hpp"
 #include "osr/eval/detect_scenes.hpp"
+#include "osr/eval/sim_real_montage.hpp"
 #include "osr/eval/simulator_templates.hpp"
 #include "osr/io/cascade_model_file.hpp"
 #include "osr/io/eigen_model_file.hpp"
+#include "osr/io/image_files.hpp"
+#include "osr/io/output_path.hpp"
+#include "osr/io/voc_annotation.hpp"
 
 namespace osr::tools {
 namespace {
@@ -36,6 +40,13 @@ struct EvalOptions {
   int train_scenes = 200;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
   bool fuse = false;
+  std::string half = "all";         // --voc with a cascade --model: the photos scored
+  std::string train_half = "even";  // --voc without --model: the half the cascade trains on
+  std::string sim_model;
+  int sim_scenes = 40;
+  bool no_eigenspace = false;
+  std::string montage;
+  bool force = false;
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -64,34 +75,78 @@ void print_scenes(const eval::SceneDetectionReport& r) {
 }
 
 void print_photos(const eval::PhotoDetectionReport& r) {
-  std::printf(
-      "osr eval detect on %s: %zu of %zu photos scored (%s), %zu boxes, IoU ≥ 0.5, "
-      "photos ×%.1f, both axes searched\n",
-      r.data.c_str(), r.test_photos, r.photos_in_folder,
-      r.protocol == "all_photos" ? "all: the model is given" : "odd-numbered; even ones train",
-      r.test_boxes, r.upscale);
+  const bool cascade_main = r.models.back().threshold.has_value();
+  const char* which = r.protocol == "all_photos"  ? "all: the model is given"
+                      : r.protocol == "odd_half"  ? "odd-numbered; even ones train"
+                      : r.protocol == "even_half" ? "even-numbered; odd ones train"
+                                                  : r.protocol.c_str();
+  if (cascade_main)
+    std::printf("osr eval detect on %s: %zu of %zu photos scored (%s), %zu boxes, IoU ≥ 0.5\n",
+                r.data.c_str(), r.test_photos, r.photos_in_folder, which, r.test_boxes);
+  else
+    std::printf(
+        "osr eval detect on %s: %zu of %zu photos scored (%s), %zu boxes, IoU ≥ 0.5, "
+        "photos ×%.1f, both axes searched\n",
+        r.data.c_str(), r.test_photos, r.photos_in_folder, which, r.test_boxes, r.upscale);
   for (const auto& m : r.models) {
-    std::printf("\n%s (%d templates: %s), %.0f ms per photo\n", m.name.c_str(), m.templates,
-                m.trained_on.c_str(), m.mean_ms);
-    std::printf("  %6s %9s %7s %5s %5s %5s\n", "R_th", "precision", "recall", "tp", "fp", "fn");
+    const bool cascade = m.threshold.has_value();
+    const double model_th = m.threshold.value_or(r.threshold);
+    if (cascade)
+      std::printf(
+          "\n%s (cascade: %s), %.0f ms per photo, %.0f proposals per photo covering %.3f of the "
+          "boxes%s\n",
+          m.name.c_str(), m.trained_on.c_str(), m.mean_ms, *m.mean_proposals, *m.proposal_recall,
+          m.train_s > 0 ? (", trained in " + std::to_string(m.train_s).substr(0, 5) + " s").c_str()
+                        : "");
+    else
+      std::printf("\n%s (%d templates: %s), %.0f ms per photo\n", m.name.c_str(), m.templates,
+                  m.trained_on.c_str(), m.mean_ms);
+    const char* th_name = cascade ? "conf" : "R_th";
+    std::printf("  %6s %9s %7s %5s %5s %5s\n", th_name, "precision", "recall", "tp", "fp", "fn");
     for (const auto& [th, c] : m.at)
       std::printf("  %6.2f %9.3f %7.3f %5d %5d %5d%s\n", th, c.precision(), c.recall(),
                   c.true_positives, c.false_positives, c.false_negatives,
-                  th == r.threshold ? "  ← R_th" : "");
+                  th == model_th ? (cascade ? "  ← the model's" : "  ← R_th") : "");
   }
   const eval::ModelResult& main = r.models.back();
-  const vision::MatchCounts& headline = main.at.at(r.threshold);
-  std::printf("\nprecision %.3f recall %.3f (%s, R_th %.2f)\n", headline.precision(),
-              headline.recall(), main.name.c_str(), r.threshold);
+  const double main_th = main.threshold.value_or(r.threshold);
+  const vision::MatchCounts& headline = main.at.at(main_th);
+  std::printf("\nprecision %.3f recall %.3f (%s, %s %.2f)\n", headline.precision(),
+              headline.recall(), main.name.c_str(), main.threshold ? "confidence" : "R_th",
+              main_th);
 }
 
 void run(const EvalOptions& o) {
-  // The method: as asked; else the model file's; else the default, the cascade, on scenes (the
-  // photos have the eigenspace method only so far).
-  const bool cascade =
-      o.method.empty()
-          ? (!o.model.empty() ? io::model_file_method(o.model) == "cascade" : o.scenes > 0)
-          : o.method == "cascade";
+  if (!o.montage.empty()) {
+    if (o.voc_dir.empty()) throw CLI::RequiredError("--voc (the montage's real crops)");
+    io::check_output_file(o.montage, o.force, "--montage");
+    eval::MontageOptions mo;
+    mo.cache_dir = o.cache;
+    io::write_image(eval::sim_vs_real_montage(io::read_voc_folder(o.voc_dir), mo), o.montage);
+    std::printf("montage: %s\n", o.montage.c_str());
+    return;
+  }
+  // The method: as asked; else the model file's; else the default, the cascade.
+  const bool cascade = o.method.empty()
+                           ? (!o.model.empty() ? io::model_file_method(o.model) == "cascade" : true)
+                           : o.method == "cascade";
+  if (cascade && o.scenes <= 0 && !o.voc_dir.empty()) {
+    PhotoEvalArgs a;
+    a.voc_dir = o.voc_dir;
+    a.model = o.model;
+    a.half = o.half == "all" ? -1 : o.half == "odd" ? 1 : 0;
+    a.train_half = o.train_half == "odd" ? 1 : 0;
+    a.sim_model = o.sim_model;
+    a.sim_scenes = o.sim_scenes;
+    a.cache = o.cache;
+    a.eigenspace_too = !o.no_eigenspace;
+    const eval::PhotoDetectionReport r = photo_cascade_report(a);
+    if (o.json)
+      std::printf("%s\n", eval::to_json(r).dump(2).c_str());
+    else
+      print_photos(r);
+    return;
+  }
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse});
@@ -182,7 +237,7 @@ void add_eval_detect_command(CLI::App& eval) {
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_option("--method", o->method,
                   "eigenspace (the chapter's R test) or cascade (proposals + trained verifier); "
-                  "default: --model's, else cascade with --scenes, eigenspace with --voc")
+                  "default: --model's, else cascade")
       ->check(CLI::IsMember({"eigenspace", "cascade"}));
   cmd->add_option("--train-scenes", o->train_scenes,
                   "cascade without --model: train on seeds 1 … this first")
@@ -192,6 +247,28 @@ void add_eval_detect_command(CLI::App& eval) {
   cmd->add_flag("--fuse", o->fuse,
                 "cascade: also run a tilt scan per scene and score the fused detections inside "
                 "the LRF's reach");
+  cmd->add_option("--half", o->half,
+                  "--voc with a cascade --model: score all photos, or the even or odd half")
+      ->check(CLI::IsMember({"all", "even", "odd"}))
+      ->capture_default_str();
+  cmd->add_option("--train-half", o->train_half,
+                  "--voc without --model: the half the cascade trains on (the other is scored)")
+      ->check(CLI::IsMember({"even", "odd"}))
+      ->capture_default_str();
+  cmd->add_option("--sim-model", o->sim_model,
+                  "--voc without --model: the street cascade model whose verifier gives the "
+                  "sim-to-real gap (default: one trained here on --sim-scenes)");
+  cmd->add_option("--sim-scenes", o->sim_scenes,
+                  "--voc without --model: street scenes (seeds 1 …) to train the sim-only "
+                  "cascade on (0: no gap figure)")
+      ->check(CLI::Range(0, 999))
+      ->capture_default_str();
+  cmd->add_flag("--no-eigenspace", o->no_eigenspace,
+                "--voc without --model: skip the eigenspace models");
+  cmd->add_option("--montage", o->montage,
+                  "with --voc: write a PNG of simulated litter crops beside the photos' crops "
+                  "(96×96, 8 each) instead of evaluating");
+  cmd->add_flag("--force", o->force, "replace --montage when it exists");
   cmd->callback([o] { run(*o); });
 }
 

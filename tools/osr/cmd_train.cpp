@@ -1,5 +1,6 @@
 // osr train: an eigenspace model (ALGORITHMS.md §3.2) from a folder of templates, from
-// annotated photos (Pascal-VOC), or from the built-in synthetic bottles.
+// annotated photos (Pascal-VOC), or from the built-in synthetic bottles; or a litter cascade
+// (issue 11) from simulated street scenes or, the default with --from-voc, from the photos.
 
 #include <cstdio>
 #include <memory>
@@ -31,8 +32,11 @@ struct TrainOptions {
   std::vector<int> size = {150, 110};
   double threshold = 0.7;
   bool json = false;
-  std::string method = "eigenspace";
+  std::string method;  // "": cascade with --from-voc, eigenspace with --templates, --synthetic
   CascadeTrainArgs cascade;  // --method cascade
+  std::string half = "all";  // --from-voc cascade: which photos train
+  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0;  // --from-voc (0: default)
+  double context = -1;
   bool force = false;
 };
 
@@ -178,7 +182,9 @@ void run(const TrainOptions& o) {
 void add_train_command(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "train", "Train the eigenspace bottle model (KL expansion, Eq. 11–16) from templates");
+      "train",
+      "Train a litter model: the cascade (proposals + verifier) from annotated photos or "
+      "street scenes, or the eigenspace model (KL expansion, Eq. 11–16) from templates");
   auto* tdir = cmd->add_option("--templates", o->templates_dirs,
                                "folder of template images (PNG/JPEG/…), resized to --size; "
                                "repeat to train on several folders together");
@@ -207,10 +213,29 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--montage", o->montage, "PNG of eigen-images and reconstructions to write");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_option("--method", o->method,
-                  "eigenspace (the chapter's KL model) or cascade (proposals + a verifier "
-                  "trained on simulated street scenes)")
-      ->check(CLI::IsMember({"eigenspace", "cascade"}))
+                  "eigenspace (the chapter's KL model) or cascade (proposals + a trained "
+                  "verifier: on the --from-voc photos, else on simulated street scenes); "
+                  "default: cascade with --from-voc, eigenspace with --templates / --synthetic")
+      ->check(CLI::IsMember({"eigenspace", "cascade"}));
+  cmd->add_option("--half", o->half,
+                  "--from-voc cascade: train on all photos, or the even- or odd-numbered half")
+      ->check(CLI::IsMember({"all", "even", "odd"}))
       ->capture_default_str();
+  cmd->add_option("--variants", o->variants,
+                  "--from-voc cascade: flips and quarter turns of each photo trained on (1 … 8)")
+      ->check(CLI::Range(1, 8));
+  cmd->add_option("--negatives", o->negatives,
+                  "--from-voc cascade: hard negatives (proposals missing every box) per photo copy")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--crop-size", o->crop_size,
+                  "--from-voc cascade: the verifier's HOG crop side (a multiple of 8)")
+      ->check(CLI::Range(16, 256));
+  cmd->add_option("--context", o->context,
+                  "--from-voc cascade: the verifier's crop margin, share of the box")
+      ->check(CLI::Range(0.0, 2.0));
+  cmd->add_option("--max-detections", o->max_detections,
+                  "--from-voc cascade: at most this many detections per photo")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--scenes", o->cascade.scenes, "cascade: training street scenes")
       ->check(CLI::Range(1, 999))
       ->capture_default_str();
@@ -259,10 +284,36 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
+    const bool photos = !o->voc_dir.empty();
+    if (photos && o->method != "eigenspace") {
+      PhotoTrainArgs a;
+      a.out = o->out;
+      a.voc_dir = o->voc_dir;
+      a.half = o->half == "all" ? -1 : o->half == "odd" ? 1 : 0;
+      a.json = o->json;
+      a.force = o->force;
+      auto given = [&](const char* name) { return cmd->get_option(name)->count() > 0; };
+      if (given("--lightness-contrast")) a.lightness_contrast = o->cascade.lightness_contrast;
+      if (given("--colour-contrast")) a.colour_contrast = o->cascade.colour_contrast;
+      if (given("--stack-overlap")) a.stack_overlap = o->cascade.stack_overlap;
+      if (given("--ground-windows")) a.ground_windows = o->cascade.ground_windows;
+      if (given("--min-confidence")) a.min_confidence = o->cascade.min_confidence;
+      if (given("--nms-cover")) a.nms_cover = o->cascade.nms_cover;
+      if (given("--trees")) a.trees = o->cascade.trees;
+      if (given("--max-depth")) a.max_depth = o->cascade.max_depth;
+      if (o->variants > 0) a.variants = o->variants;
+      if (o->negatives > 0) a.negatives = o->negatives;
+      if (o->crop_size > 0) a.crop_size = o->crop_size;
+      if (o->context >= 0) a.context = o->context;
+      if (o->max_detections > 0) a.max_detections = o->max_detections;
+      run_train_photo_cascade(a);
+      return;
+    }
     if (o->method == "cascade") {
       if (!o->templates_dirs.empty() || !o->voc_dir.empty() || o->synthetic)
         throw CLI::ValidationError("--method cascade",
-                                   "trains on simulated street scenes (--scenes), not templates");
+                                   "trains on photos (--from-voc) or simulated street scenes "
+                                   "(--scenes), not templates");
       o->cascade.out = o->out;
       o->cascade.json = o->json;
       o->cascade.force = o->force;
@@ -271,7 +322,6 @@ void add_train_command(CLI::App& app) {
     }
     if (o->templates_dirs.empty() && o->voc_dir.empty() && !o->synthetic)
       throw CLI::RequiredError("one of --templates, --from-voc, --synthetic");
-    (void)cmd;
     run(*o);
   });
 }

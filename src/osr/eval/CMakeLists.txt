@@ -7,6 +7,8 @@ osr_add_library(eval
     detect_cascade.cpp
     cascade_bench.cpp
     detect_photos.cpp
+    photo_cascade.cpp
+    sim_real_montage.cpp
     detect_scenes.cpp
     fft_lower_bound.cpp
     peak_memory.cpp
@@ -33,6 +35,7 @@ osr_add_test(eval_test
     detect_fusion_test.cpp
     stereo_eval_test.cpp
     detect_split_test.cpp
+    photo_cascade_test.cpp
   DEPS osr_eval)
 
 # The track loop's detector adapter, its JSON, and the tracking evaluation (issue 12).

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/eval/photo_cascade.hpp"
 #include "osr/eval/simulator_templates.hpp"
 #include "osr/vision/detection_metrics.hpp"
 #include "osr/vision/eigen_model.hpp"
@@ -24,6 +25,13 @@ struct PhotoEvalOptions {
   double upscale = 2.0;          // photos resized by this before searching
   int k = 20;                    // K of the models trained here
   SimulatorTemplates templates;  // which simulator templates the default model uses
+  // The cascade (issue 11). A given model scores the photos of given_half (-1 all, 0 the
+  // even-numbered, 1 the odd); without one, the default cascade trains on train_half and is
+  // scored on the other, beside the eigenspace models unless eigenspace_too is false.
+  int given_half = -1;
+  int train_half = 0;
+  PhotoCascadeOptions cascade;
+  bool eigenspace_too = true;
   std::string validate() const;
 };
 
@@ -33,6 +41,10 @@ struct ModelResult {
   int templates = 0;                         // L
   std::map<double, vision::MatchCounts> at;  // threshold → counts
   double mean_ms = 0;                        // detector time per photo
+  // Cascades: the model's confidence threshold (its headline; eigenspace models use the
+  // report's R_th), the share of boxes a proposal covers at IoU ≥ 0.5, proposals per photo.
+  std::optional<double> threshold, proposal_recall, mean_proposals;
+  double train_s = 0;  // trained here: seconds
 };
 
 struct PhotoDetectionReport {
@@ -54,6 +66,21 @@ PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
                                         const std::optional<vision::EigenModel>& given,
                                         const std::string& given_name,
                                         const PhotoEvalOptions& options);
+
+// A given cascade model, on the photos of options.given_half.
+PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
+                                        const vision::LitterCascadeModel& given,
+                                        const std::string& given_name,
+                                        const PhotoEvalOptions& options);
+
+// The default protocol: the cascade trained here on one half (options.cascade), scored on the
+// other; beside it the cascade whose verifier `sim` was trained on simulated street scenes
+// alone, run with the photo proposals (the sim→real gap; none when null), and the eigenspace
+// models. The headline model last.
+PhotoDetectionReport evaluate_cascade_protocol(const std::string& voc_dir,
+                                               const vision::LitterCascadeModel* sim,
+                                               const std::string& sim_name,
+                                               const PhotoEvalOptions& options);
 
 nlohmann::json to_json(const PhotoDetectionReport& report);
 

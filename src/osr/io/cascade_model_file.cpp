@@ -42,30 +42,33 @@ std::string read_all(const std::string& path) {
 nlohmann::json options_json(const vision::LitterCascadeModel& m) {
   const vision::ProposalOptions& p = m.options.proposals;
   const vision::VerifierOptions& v = m.verifier.options();
-  return {{"method", "cascade"},
-          {"trained_on", m.trained_on},
-          {"proposals",
-           {{"ground_windows", p.ground_windows},
-            {"lightness_contrast", p.lightness_contrast},
-            {"colour_contrast", p.colour_contrast},
-            {"work_width", p.work_width},
-            {"min_side", p.min_side},
-            {"max_side_fraction", p.max_side_fraction},
-            {"dedupe_iou", p.dedupe_iou},
-            {"stack_overlap", p.stack_overlap},
-            {"stack_gap", p.stack_gap},
-            {"join_sideways", p.join_sideways}}},
-          {"cascade",
-           {{"min_confidence", m.options.min_confidence},
-            {"nms_iou", m.options.nms_iou},
-            {"nms_cover", m.options.nms_cover},
-            {"max_detections", m.options.max_detections}}},
-          {"verifier_options",
-           {{"crop_size", v.crop_size},
-            {"context", v.context},
-            {"trees", v.trees},
-            {"max_depth", v.max_depth},
-            {"min_sample_count", v.min_sample_count}}}};
+  nlohmann::json j = {{"method", "cascade"},
+                      {"trained_on", m.trained_on},
+                      {"proposals",
+                       {{"ground_windows", p.ground_windows},
+                        {"lightness_contrast", p.lightness_contrast},
+                        {"colour_contrast", p.colour_contrast},
+                        {"work_width", p.work_width},
+                        {"min_side", p.min_side},
+                        {"max_side_fraction", p.max_side_fraction},
+                        {"dedupe_iou", p.dedupe_iou},
+                        {"stack_overlap", p.stack_overlap},
+                        {"stack_gap", p.stack_gap},
+                        {"join_sideways", p.join_sideways}}},
+                      {"cascade",
+                       {{"min_confidence", m.options.min_confidence},
+                        {"nms_iou", m.options.nms_iou},
+                        {"nms_cover", m.options.nms_cover},
+                        {"max_detections", m.options.max_detections}}},
+                      {"verifier_options",
+                       {{"crop_size", v.crop_size},
+                        {"context", v.context},
+                        {"trees", v.trees},
+                        {"max_depth", v.max_depth},
+                        {"min_sample_count", v.min_sample_count}}}};
+  // Only photo models resize the frame; street model files stay as they were.
+  if (m.options.frame_width != 0) j["cascade"]["frame_width"] = m.options.frame_width;
+  return j;
 }
 
 }  // namespace
@@ -141,6 +144,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     m.options.nms_iou = c.at("nms_iou").get<double>();
     m.options.nms_cover = c.value("nms_cover", 1.0);
     m.options.max_detections = c.at("max_detections").get<int>();
+    m.options.frame_width = c.value("frame_width", 0);
     const auto& v = j.at("verifier_options");
     vision::VerifierOptions vo;
     vo.crop_size = v.at("crop_size").get<int>();

@@ -1,6 +1,8 @@
 #include "osr/vision/litter_cascade.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "osr/core/error.hpp"
 #include "osr/vision/subspace_detector.hpp"
@@ -13,6 +15,7 @@ std::string CascadeOptions::validate() const {
   if (!(nms_iou > 0 && nms_iou <= 1)) return "nms_iou must lie in (0, 1]";
   if (!(nms_cover > 0 && nms_cover <= 1)) return "nms_cover must lie in (0, 1]";
   if (max_detections < 1) return "max_detections must be >= 1";
+  if (frame_width != 0 && frame_width < 16) return "frame_width must be 0 or >= 16";
   return {};
 }
 
@@ -48,10 +51,33 @@ std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
   return kept;
 }
 
+std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                       const CascadeOptions& o) {
+  require_valid(o, "score_proposals");
+  if (o.frame_width == 0 || o.frame_width == bgr.cols)
+    return score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier);
+  OSR_CHECK(bgr.type() == CV_8UC3 && !bgr.empty(), "score_proposals: a BGR 8-bit frame");
+  const double s = static_cast<double>(o.frame_width) / bgr.cols;
+  cv::Mat work;
+  cv::resize(bgr, work,
+             cv::Size(o.frame_width, std::max(1, static_cast<int>(std::lround(bgr.rows * s)))), 0,
+             0, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  std::vector<ScoredBox> scored = score_boxes(work, litter_proposals(work, o.proposals), verifier);
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  for (ScoredBox& b : scored) {
+    const cv::Rect& r = b.box;
+    b.box = cv::Rect(static_cast<int>(std::lround(r.x / s)), static_cast<int>(std::lround(r.y / s)),
+                     static_cast<int>(std::lround(r.width / s)),
+                     static_cast<int>(std::lround(r.height / s))) &
+            frame;
+  }
+  return scored;
+}
+
 std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
                                            const CascadeOptions& o) {
   require_valid(o, "detect_litter");
-  return select_detections(score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier), o);
+  return select_detections(score_proposals(bgr, verifier, o), o);
 }
 
 }  // namespace osr::vision

@@ -23,6 +23,10 @@ struct CascadeOptions {
   // shadow): dropped (1 = off; files written before it have 1).
   double nms_cover = 0.7;
   int max_detections = 50;
+  // The frame is resized to this width (aspect kept) before proposals and verifier, and the
+  // boxes scaled back, so that every pixel size above is relative to the image (0 = the frame
+  // as it is: the street models, whose sizes are in pixels of the 640×480 head camera).
+  int frame_width = 0;
   std::string validate() const;
 };
 
@@ -48,6 +52,11 @@ struct ScoredBox {
 // The verifier's verdict on each box of a CV_8UC3 BGR frame, in the boxes' order.
 std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
                                    const LitterVerifier& verifier);
+
+// The proposals of a CV_8UC3 BGR frame with the verifier's verdicts, in frame pixels (at
+// options.frame_width when set, boxes scaled back).
+std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                       const CascadeOptions& options);
 
 // The scored boxes at min_confidence or more, most confident first, after NMS.
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,

@@ -1,0 +1,218 @@
+#include "osr/eval/photo_cascade.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <set>
+
+#include "osr/core/error.hpp"
+#include "osr/io/config_error.hpp"
+#include "osr/io/image_files.hpp"
+#include "osr/vision/subspace_detector.hpp"
+
+namespace osr::eval {
+namespace {
+
+using PhotoClock = std::chrono::steady_clock;
+
+const std::vector<double> kPhotoConfidences = {0.1, 0.15, 0.2, 0.25, 0.3, 0.4,
+                                               0.5, 0.6,  0.7, 0.8,  0.9};
+
+// The photo's boxes in the pixels of its image as read (the VOC size may differ from it).
+std::vector<cv::Rect> photo_boxes(const io::VocAnnotation& a, cv::Size image) {
+  const double sx = static_cast<double>(image.width) / a.width;
+  const double sy = static_cast<double>(image.height) / a.height;
+  std::vector<cv::Rect> out;
+  for (const io::VocObject& ob : a.objects)
+    out.push_back(
+        cv::Rect(cv::Rect2d(ob.box.x * sx, ob.box.y * sy, ob.box.width * sx, ob.box.height * sy)) &
+        cv::Rect(0, 0, image.width, image.height));
+  return out;
+}
+
+cv::Rect scaled(const cv::Rect& r, double s) {
+  return cv::Rect(cv::Rect2d(r.x * s, r.y * s, r.width * s, r.height * s));
+}
+
+// Brightness and per-channel gains of at most ±jitter (channels ±jitter / 2).
+cv::Mat colour_jittered(const cv::Mat& bgr, double jitter, std::mt19937_64& rng) {
+  if (jitter <= 0) return bgr;
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double gain = 1 + jitter * u(rng);
+  std::vector<cv::Mat> ch;
+  cv::split(bgr, ch);
+  for (cv::Mat& c : ch) c.convertTo(c, CV_8U, gain * (1 + 0.5 * jitter * u(rng)));
+  cv::Mat out;
+  cv::merge(ch, out);
+  return out;
+}
+
+}  // namespace
+
+vision::CascadeOptions photo_cascade_options() {
+  vision::CascadeOptions c;
+  c.frame_width = 320;
+  vision::ProposalOptions& p = c.proposals;
+  p.ground_windows = {96, 320};
+  p.max_side_fraction = 1.0;
+  p.min_side = 12;
+  p.join_sideways = true;
+  return c;
+}
+
+std::string PhotoCascadeOptions::validate() const {
+  if (std::string bad = cascade.validate(); !bad.empty()) return "cascade: " + bad;
+  if (std::string bad = verifier.validate(); !bad.empty()) return "verifier: " + bad;
+  if (variants < 1 || variants > 8) return "variants must lie in 1 … 8";
+  if (box_copies < 0) return "box_copies must be >= 0";
+  if (!(box_jitter >= 0 && box_jitter < 0.5)) return "box_jitter must lie in [0, 0.5)";
+  if (!(colour_jitter >= 0 && colour_jitter < 1)) return "colour_jitter must lie in [0, 1)";
+  if (negatives_per_photo < 1) return "negatives_per_photo must be >= 1";
+  return {};
+}
+
+cv::Mat dihedral_image(const cv::Mat& image, int v) {
+  cv::Mat flipped, out;
+  if (v >= 4)
+    cv::flip(image, flipped, 1);
+  else
+    flipped = image;
+  static constexpr cv::RotateFlags kTurn[] = {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180,
+                                              cv::ROTATE_90_COUNTERCLOCKWISE};
+  if (v % 4 == 0) return v >= 4 ? flipped : image.clone();
+  cv::rotate(flipped, out, kTurn[v % 4 - 1]);  // never in place: `image` is the caller's
+  return out;
+}
+
+cv::Rect dihedral_box(const cv::Rect& box, cv::Size image, int v) {
+  cv::Rect b = box;
+  if (v >= 4) b.x = image.width - b.x - b.width;
+  const int w = image.width, h = image.height;
+  switch (v % 4) {
+    case 1:  // (x, y) → (h − 1 − y, x)
+      return {h - b.y - b.height, b.x, b.height, b.width};
+    case 2:
+      return {w - b.x - b.width, h - b.y - b.height, b.width, b.height};
+    case 3:  // (x, y) → (y, w − 1 − x)
+      return {b.y, w - b.x - b.width, b.height, b.width};
+    default:
+      return b;
+  }
+}
+
+PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation>& photos,
+                                             const PhotoCascadeOptions& o) {
+  require_valid(o, "train_cascade_on_photos");
+  const auto t0 = PhotoClock::now();
+  PhotoCascadeTraining report;
+  cv::Mat rows;
+  std::vector<int> labels;
+  auto add = [&](const cv::Mat& bgr, const cv::Rect& box, vision::LitterKind k) {
+    rows.push_back(vision::LitterVerifier::features(bgr, box, o.verifier));
+    labels.push_back(static_cast<int>(k));
+    ++report.samples[vision::to_string(k)];
+  };
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto lying = vision::LitterKind::kBottleLying;
+  std::size_t boxes = 0;
+  for (const io::VocAnnotation& a : photos) {
+    const cv::Mat photo = io::read_colour_image(a.image_path);
+    const std::vector<cv::Rect> truth0 = photo_boxes(a, photo.size());
+    boxes += a.objects.size();
+    for (int v = 0; v < o.variants; ++v) {
+      cv::Mat img = dihedral_image(photo, v);
+      const double s =
+          o.cascade.frame_width ? static_cast<double>(o.cascade.frame_width) / img.cols : 1.0;
+      if (s != 1.0)
+        cv::resize(img, img, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+      if (v > 0) img = colour_jittered(img, o.colour_jitter, rng);
+      const cv::Rect frame(0, 0, img.cols, img.rows);
+      std::vector<cv::Rect> truth;
+      for (const cv::Rect& b : truth0)
+        truth.push_back(scaled(dihedral_box(b, photo.size(), v), s) & frame);
+      for (const cv::Rect& t : truth) {
+        if (t.width < 4 || t.height < 4) continue;
+        add(img, t, lying);
+        for (int j = 0; j < o.box_copies; ++j) {
+          const double j_ = o.box_jitter;
+          const double sc = 1 + j_ * u(rng);
+          const cv::Rect b =
+              cv::Rect(cv::Rect2d(t.x + j_ * u(rng) * t.width, t.y + j_ * u(rng) * t.height,
+                                  t.width * sc, t.height * sc)) &
+              frame;
+          if (b.width >= 4 && b.height >= 4) add(img, b, lying);
+        }
+      }
+      // Proposals on a bottle are positives as the cascade will see them; those that miss
+      // every bottle are the hard negatives (soil, leaves, paving joints, shadows, pieces).
+      std::vector<cv::Rect> negatives;
+      for (const cv::Rect& p : vision::litter_proposals(img, o.cascade.proposals)) {
+        double best = 0;
+        for (const cv::Rect& t : truth)
+          best = std::max(best, vision::intersection_over_union(p, t));
+        if (best >= 0.6)
+          add(img, p, lying);
+        else if (best < 0.4)
+          negatives.push_back(p);
+      }
+      std::shuffle(negatives.begin(), negatives.end(), rng);
+      if (static_cast<int>(negatives.size()) > o.negatives_per_photo)
+        negatives.resize(o.negatives_per_photo);
+      for (const cv::Rect& n : negatives) add(img, n, vision::LitterKind::kBackground);
+    }
+  }
+  if (boxes == 0) throw io::InputError("", "", "no boxes in the photos to train on");
+  report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
+  report.model.options = o.cascade;
+  report.model.trained_on = std::to_string(photos.size()) + " annotated photos (" +
+                            std::to_string(boxes) + " boxes) × " + std::to_string(o.variants) +
+                            " flips/turns, " + std::to_string(labels.size()) + " samples";
+  report.train_s = std::chrono::duration<double>(PhotoClock::now() - t0).count();
+  return report;
+}
+
+PhotoCascadeScore score_cascade_on_photos(const vision::LitterVerifier& verifier,
+                                          const vision::CascadeOptions& options,
+                                          const std::vector<io::VocAnnotation>& photos) {
+  require_valid(options, "score_cascade_on_photos");
+  PhotoCascadeScore r;
+  std::set<double> thresholds(kPhotoConfidences.begin(), kPhotoConfidences.end());
+  thresholds.insert(options.min_confidence);
+  std::size_t boxes = 0, covered = 0, proposals = 0;
+  double ms = 0;
+  for (const io::VocAnnotation& a : photos) {
+    const cv::Mat photo = io::read_colour_image(a.image_path);
+    std::vector<cv::Rect2d> truth;
+    for (const cv::Rect& b : photo_boxes(a, photo.size())) truth.emplace_back(b);
+    const auto t0 = PhotoClock::now();
+    const auto scored = vision::score_proposals(photo, verifier, options);
+    ms += std::chrono::duration<double, std::milli>(PhotoClock::now() - t0).count();
+    proposals += scored.size();
+    boxes += truth.size();
+    for (const cv::Rect2d& t : truth)
+      covered += std::any_of(scored.begin(), scored.end(), [&](const vision::ScoredBox& s) {
+        return vision::intersection_over_union(cv::Rect2d(s.box), t) >= 0.5;
+      });
+    for (double th : thresholds) {
+      vision::CascadeOptions at = options;
+      at.min_confidence = th;
+      std::vector<vision::Detection> dets;
+      for (const vision::LitterDetection& d : vision::select_detections(scored, at)) {
+        vision::Detection det;
+        det.box = d.box;
+        det.score = d.confidence;
+        dets.push_back(det);
+      }
+      r.at[th] += vision::match_detections(dets, truth, 0.5);
+    }
+  }
+  r.proposal_recall = boxes ? static_cast<double>(covered) / boxes : 1.0;
+  r.mean_proposals = photos.empty() ? 0 : static_cast<double>(proposals) / photos.size();
+  r.mean_ms = photos.empty() ? 0 : ms / photos.size();
+  return r;
+}
+
+}  // namespace osr::eval
