@@ -210,7 +210,7 @@ TEST_F(CliVisionTest, TrainFromPhotosMakesACascadeThatEvalScores) {
   }
   const std::string model = dir_ + "/photos.osr";
   const auto t = run_osr("train --from-voc " + voc + " --out " + model +
-                         " --trees 10 --max-depth 6 --variants 2 --json");
+                         " --trees 10 --max-depth 6 --variants 2 --crop-size 16 --mined 0 --json");
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_EQ(nlohmann::json::parse(t.out)["method"], "cascade");
   const auto r = run_osr("eval detect --voc " + voc + " --model " + model + " --json");

@@ -22,6 +22,35 @@
 
 namespace osr::tools {
 
+namespace {
+
+// Writes a trained cascade and prints what made it (render_s: street scenes only).
+void write_and_print(const vision::LitterCascadeModel& model,
+                     const std::map<std::string, int>& samples, std::optional<double> render_s,
+                     double train_s, const std::string& out, bool json) {
+  io::write_cascade_model(model, out);
+  const auto bytes = std::filesystem::file_size(out);
+  if (json) {
+    nlohmann::json j = {{"model", out},
+                        {"method", "cascade"},
+                        {"trained_on", model.trained_on},
+                        {"samples", samples}};
+    if (render_s) j["render_s"] = *render_s;
+    j["train_s"] = train_s;
+    j["model_bytes"] = bytes;
+    j["peak_memory_mib"] = eval::peak_memory_mib();
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("trained %s (cascade): %s\n", out.c_str(), model.trained_on.c_str());
+  for (const auto& [name, n] : samples) std::printf("  %-16s %6d samples\n", name.c_str(), n);
+  if (render_s) std::printf("rendering %.1f s, ", *render_s);
+  std::printf("training %.1f s, model %.1f KiB, peak memory %.0f MiB\n", train_s, bytes / 1024.0,
+              eval::peak_memory_mib());
+}
+
+}  // namespace
+
 void run_train_cascade(const CascadeTrainArgs& a) {
   io::check_output_file(a.out, a.force, "--out");
   eval::CascadeTrainingOptions o;
@@ -38,24 +67,7 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.verifier.trees = a.trees;
   o.verifier.max_depth = a.max_depth;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
-  io::write_cascade_model(r.model, a.out);
-  const auto bytes = std::filesystem::file_size(a.out);
-  if (a.json) {
-    nlohmann::json j = {{"model", a.out},
-                        {"method", "cascade"},
-                        {"trained_on", r.model.trained_on},
-                        {"samples", r.samples},
-                        {"render_s", r.render_s},
-                        {"train_s", r.train_s},
-                        {"model_bytes", bytes},
-                        {"peak_memory_mib", eval::peak_memory_mib()}};
-    std::printf("%s\n", j.dump(2).c_str());
-    return;
-  }
-  std::printf("trained %s (cascade): %s\n", a.out.c_str(), r.model.trained_on.c_str());
-  for (const auto& [name, n] : r.samples) std::printf("  %-16s %6d samples\n", name.c_str(), n);
-  std::printf("rendering %.1f s, training %.1f s, model %.1f KiB, peak memory %.0f MiB\n",
-              r.render_s, r.train_s, bytes / 1024.0, eval::peak_memory_mib());
+  write_and_print(r.model, r.samples, r.render_s, r.train_s, a.out, a.json);
 }
 
 void run_train_photo_cascade(const PhotoTrainArgs& a) {
@@ -73,8 +85,10 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
   if (a.variants) o.variants = *a.variants;
   if (a.negatives) o.negatives_per_photo = *a.negatives;
   if (a.crop_size) o.verifier.crop_size = *a.crop_size;
+  if (a.mined) o.mined_per_photo = *a.mined;
   if (a.context) o.verifier.context = *a.context;
   if (a.max_detections) o.cascade.max_detections = *a.max_detections;
+  if (a.relative_confidence) o.cascade.relative_confidence = *a.relative_confidence;
   const auto all = io::read_voc_folder(a.voc_dir);
   const auto photos = a.half < 0 ? all : io::voc_half(all, a.half);
   eval::PhotoCascadeTraining r = eval::train_cascade_on_photos(photos, o);
@@ -83,30 +97,17 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
                         : a.half   ? " (odd half)"
                                    : " (even half)") +
                        ": " + r.model.trained_on;
-  io::write_cascade_model(r.model, a.out);
-  const auto bytes = std::filesystem::file_size(a.out);
-  if (a.json) {
-    nlohmann::json j = {{"model", a.out},
-                        {"method", "cascade"},
-                        {"trained_on", r.model.trained_on},
-                        {"samples", r.samples},
-                        {"train_s", r.train_s},
-                        {"model_bytes", bytes},
-                        {"peak_memory_mib", eval::peak_memory_mib()}};
-    std::printf("%s\n", j.dump(2).c_str());
-    return;
-  }
-  std::printf("trained %s (cascade): %s\n", a.out.c_str(), r.model.trained_on.c_str());
-  for (const auto& [name, n] : r.samples) std::printf("  %-16s %6d samples\n", name.c_str(), n);
-  std::printf("training %.1f s, model %.1f KiB, peak memory %.0f MiB\n", r.train_s, bytes / 1024.0,
-              eval::peak_memory_mib());
+  write_and_print(r.model, r.samples, std::nullopt, r.train_s, a.out, a.json);
 }
 
 eval::PhotoDetectionReport photo_cascade_report(const PhotoEvalArgs& a) {
   eval::PhotoEvalOptions o;
   if (!a.model.empty()) {
     o.given_half = a.half;
-    return eval::evaluate_on_photos(a.voc_dir, io::read_cascade_model(a.model), a.model, o);
+    vision::LitterCascadeModel m = io::read_cascade_model(a.model);
+    if (a.max_detections) m.options.max_detections = *a.max_detections;
+    if (a.relative_confidence) m.options.relative_confidence = *a.relative_confidence;
+    return eval::evaluate_on_photos(a.voc_dir, m, a.model, o);
   }
   o.train_half = a.train_half;
   o.eigenspace_too = a.eigenspace_too;

@@ -42,8 +42,8 @@ struct PhotoTrainArgs {
   std::optional<double> lightness_contrast, colour_contrast, stack_overlap, min_confidence,
       nms_cover;
   std::optional<std::vector<int>> ground_windows;
-  std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections;
-  std::optional<double> context;
+  std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections, mined;
+  std::optional<double> context, relative_confidence;
 };
 void run_train_photo_cascade(const PhotoTrainArgs& a);
 
@@ -57,6 +57,9 @@ struct PhotoEvalArgs {
   std::string cache;
   bool eigenspace_too = true;
   bool json = false;
+  // With a model: its detection settings overridden (to try them without retraining).
+  std::optional<int> max_detections;
+  std::optional<double> relative_confidence;
 };
 // The report; the caller prints it as the eigenspace photo report.
 eval::PhotoDetectionReport photo_cascade_report(const PhotoEvalArgs& a);

@@ -47,6 +47,8 @@ struct EvalOptions {
   bool no_eigenspace = false;
   std::string montage;
   bool force = false;
+  int max_detections = 0;            // --voc --model cascade: override (0: the model's)
+  double relative_confidence = -1;   // likewise (< 0: the model's)
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -140,6 +142,8 @@ void run(const EvalOptions& o) {
     a.sim_scenes = o.sim_scenes;
     a.cache = o.cache;
     a.eigenspace_too = !o.no_eigenspace;
+    if (o.max_detections > 0) a.max_detections = o.max_detections;
+    if (o.relative_confidence >= 0) a.relative_confidence = o.relative_confidence;
     const eval::PhotoDetectionReport r = photo_cascade_report(a);
     if (o.json)
       std::printf("%s\n", eval::to_json(r).dump(2).c_str());
@@ -263,6 +267,14 @@ void add_eval_detect_command(CLI::App& eval) {
                   "cascade on (0: no gap figure)")
       ->check(CLI::Range(0, 999))
       ->capture_default_str();
+  cmd->add_option("--max-detections", o->max_detections,
+                  "--voc with a cascade --model: at most this many detections per photo instead "
+                  "of the model's")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--relative-confidence", o->relative_confidence,
+                  "--voc with a cascade --model: drop detections below this share of the "
+                  "photo's most confident one, instead of the model's setting")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-eigenspace", o->no_eigenspace,
                 "--voc without --model: skip the eigenspace models");
   cmd->add_option("--montage", o->montage,

@@ -35,8 +35,9 @@ struct TrainOptions {
   std::string method;  // "": cascade with --from-voc, eigenspace with --templates, --synthetic
   CascadeTrainArgs cascade;  // --method cascade
   std::string half = "all";  // --from-voc cascade: which photos train
-  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0;  // --from-voc (0: default)
-  double context = -1;
+  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0,
+      mined = -1;  // --from-voc (0: default)
+  double context = -1, relative_confidence = -1;
   bool force = false;
 };
 
@@ -227,12 +228,20 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--negatives", o->negatives,
                   "--from-voc cascade: hard negatives (proposals missing every box) per photo copy")
       ->check(CLI::Range(1, 10000));
+  cmd->add_option("--mined", o->mined,
+                  "--from-voc cascade: misses the first forest scores highest, added as negatives "
+                  "per photo copy before a second forest (0 = one forest)")
+      ->check(CLI::Range(0, 10000));
   cmd->add_option("--crop-size", o->crop_size,
                   "--from-voc cascade: the verifier's HOG crop side (a multiple of 8)")
       ->check(CLI::Range(16, 256));
   cmd->add_option("--context", o->context,
                   "--from-voc cascade: the verifier's crop margin, share of the box")
       ->check(CLI::Range(0.0, 2.0));
+  cmd->add_option("--relative-confidence", o->relative_confidence,
+                  "--from-voc cascade: drop detections below this share of the photo's most "
+                  "confident one")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--max-detections", o->max_detections,
                   "--from-voc cascade: at most this many detections per photo")
       ->check(CLI::Range(1, 1000));
@@ -304,8 +313,10 @@ void add_train_command(CLI::App& app) {
       if (o->variants > 0) a.variants = o->variants;
       if (o->negatives > 0) a.negatives = o->negatives;
       if (o->crop_size > 0) a.crop_size = o->crop_size;
+      if (o->mined >= 0) a.mined = o->mined;
       if (o->context >= 0) a.context = o->context;
       if (o->max_detections > 0) a.max_detections = o->max_detections;
+      if (o->relative_confidence >= 0) a.relative_confidence = o->relative_confidence;
       run_train_photo_cascade(a);
       return;
     }

@@ -55,11 +55,20 @@ vision::CascadeOptions photo_cascade_options() {
   vision::CascadeOptions c;
   c.frame_width = 320;
   vision::ProposalOptions& p = c.proposals;
-  p.ground_windows = {96, 320};
+  p.ground_windows = {64, 160, 320};
   p.max_side_fraction = 1.0;
   p.min_side = 12;
   p.join_sideways = true;
+  c.max_detections = 3;
+  c.relative_confidence = 0.7;
+  c.min_confidence = 0.3;
   return c;
+}
+
+vision::VerifierOptions photo_verifier_options() {
+  vision::VerifierOptions v;
+  v.crop_size = 48;
+  return v;
 }
 
 std::string PhotoCascadeOptions::validate() const {
@@ -70,6 +79,7 @@ std::string PhotoCascadeOptions::validate() const {
   if (!(box_jitter >= 0 && box_jitter < 0.5)) return "box_jitter must lie in [0, 0.5)";
   if (!(colour_jitter >= 0 && colour_jitter < 1)) return "colour_jitter must lie in [0, 1)";
   if (negatives_per_photo < 1) return "negatives_per_photo must be >= 1";
+  if (mined_per_photo < 0) return "mined_per_photo must be >= 0";
   return {};
 }
 
@@ -102,22 +112,42 @@ cv::Rect dihedral_box(const cv::Rect& box, cv::Size image, int v) {
   }
 }
 
+namespace {
+
+// Feature rows with their labels, counted per label name.
+struct SampleRows {
+  cv::Mat rows;
+  std::vector<int> labels;
+  std::map<std::string, int> per_label;
+  void add(const cv::Mat& row, vision::LitterKind kind) {
+    rows.push_back(row);
+    labels.push_back(static_cast<int>(kind));
+    ++per_label[vision::to_string(kind)];
+  }
+};
+
+// One flipped/turned, colour-jittered copy of a training photo and its proposals that miss
+// every box (IoU < 0.4), kept for mining.
+struct PhotoCopy {
+  cv::Mat bgr;
+  std::vector<cv::Rect> misses;
+};
+
+}  // namespace
+
 PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation>& photos,
                                              const PhotoCascadeOptions& o) {
   require_valid(o, "train_cascade_on_photos");
   const auto t0 = PhotoClock::now();
-  PhotoCascadeTraining report;
-  cv::Mat rows;
-  std::vector<int> labels;
+  SampleRows samples;
   auto add = [&](const cv::Mat& bgr, const cv::Rect& box, vision::LitterKind k) {
-    rows.push_back(vision::LitterVerifier::features(bgr, box, o.verifier));
-    labels.push_back(static_cast<int>(k));
-    ++report.samples[vision::to_string(k)];
+    samples.add(vision::LitterVerifier::features(bgr, box, o.verifier), k);
   };
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(-1, 1);
   const auto lying = vision::LitterKind::kBottleLying;
   std::size_t boxes = 0;
+  std::vector<PhotoCopy> copies;
   for (const io::VocAnnotation& a : photos) {
     const cv::Mat photo = io::read_colour_image(a.image_path);
     const std::vector<cv::Rect> truth0 = photo_boxes(a, photo.size());
@@ -148,7 +178,7 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
       }
       // Proposals on a bottle are positives as the cascade will see them; those that miss
       // every bottle are the hard negatives (soil, leaves, paving joints, shadows, pieces).
-      std::vector<cv::Rect> negatives;
+      PhotoCopy copy{img, {}};
       for (const cv::Rect& p : vision::litter_proposals(img, o.cascade.proposals)) {
         double best = 0;
         for (const cv::Rect& t : truth)
@@ -156,20 +186,40 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
         if (best >= 0.6)
           add(img, p, lying);
         else if (best < 0.4)
-          negatives.push_back(p);
+          copy.misses.push_back(p);
       }
+      std::vector<cv::Rect> negatives = copy.misses;
       std::shuffle(negatives.begin(), negatives.end(), rng);
       if (static_cast<int>(negatives.size()) > o.negatives_per_photo)
         negatives.resize(o.negatives_per_photo);
       for (const cv::Rect& n : negatives) add(img, n, vision::LitterKind::kBackground);
+      if (o.mined_per_photo > 0) copies.push_back(std::move(copy));
     }
   }
   if (boxes == 0) throw io::InputError("", "", "no boxes in the photos to train on");
-  report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
+  vision::LitterVerifier verifier =
+      vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
+  // One round of mining: the misses the first forest likes best become negatives too.
+  for (const PhotoCopy& c : copies) {
+    std::vector<std::pair<double, cv::Rect>> ranked;
+    for (const cv::Rect& m : c.misses) {
+      const double conf = verifier.classify(c.bgr, m).confidence;
+      if (conf > 0) ranked.emplace_back(conf, m);
+    }
+    std::sort(ranked.begin(), ranked.end(),
+              [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (static_cast<int>(ranked.size()) > o.mined_per_photo) ranked.resize(o.mined_per_photo);
+    for (const auto& [conf, m] : ranked) add(c.bgr, m, vision::LitterKind::kBackground);
+  }
+  if (!copies.empty())
+    verifier = vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
+  PhotoCascadeTraining report;
+  report.samples = samples.per_label;
+  report.model.verifier = std::move(verifier);
   report.model.options = o.cascade;
   report.model.trained_on = std::to_string(photos.size()) + " annotated photos (" +
                             std::to_string(boxes) + " boxes) × " + std::to_string(o.variants) +
-                            " flips/turns, " + std::to_string(labels.size()) + " samples";
+                            " flips/turns, " + std::to_string(samples.labels.size()) + " samples";
   report.train_s = std::chrono::duration<double>(PhotoClock::now() - t0).count();
   return report;
 }

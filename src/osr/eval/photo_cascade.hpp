@@ -19,15 +19,20 @@ namespace osr::eval {
 // The cascade options of a photo model: every size relative to a frame 320 px wide, ground
 // windows large enough for bottles that fill half the photo, no cap on a box's size.
 vision::CascadeOptions photo_cascade_options();
+// The verifier of a photo model: a finer HOG crop (48²) than the street's 32².
+vision::VerifierOptions photo_verifier_options();
 
 struct PhotoCascadeOptions {
   vision::CascadeOptions cascade = photo_cascade_options();
-  vision::VerifierOptions verifier;
+  vision::VerifierOptions verifier = photo_verifier_options();
   int variants = 8;              // augmented copies of each photo (1 … 8: the dihedral group)
   int box_copies = 3;            // jittered copies of each box per copy of the photo (and itself)
   double box_jitter = 0.08;      // shift and scale of a jittered box, share of its size
   double colour_jitter = 0.2;    // brightness gain ±this, channel gains ±this / 2
   int negatives_per_photo = 40;  // proposals with IoU < 0.4 to every box, per photo copy
+  // Then a second forest, with the misses the first one scores highest added as negatives
+  // (at most this many per photo copy; 0 = one forest).
+  int mined_per_photo = 10;
   std::uint64_t seed = 1;
   std::string validate() const;
 };

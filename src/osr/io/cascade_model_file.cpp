@@ -68,6 +68,8 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
                         {"min_sample_count", v.min_sample_count}}}};
   // Only photo models resize the frame; street model files stay as they were.
   if (m.options.frame_width != 0) j["cascade"]["frame_width"] = m.options.frame_width;
+  if (m.options.relative_confidence != 0)
+    j["cascade"]["relative_confidence"] = m.options.relative_confidence;
   return j;
 }
 
@@ -145,6 +147,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     m.options.nms_cover = c.value("nms_cover", 1.0);
     m.options.max_detections = c.at("max_detections").get<int>();
     m.options.frame_width = c.value("frame_width", 0);
+    m.options.relative_confidence = c.value("relative_confidence", 0.0);
     const auto& v = j.at("verifier_options");
     vision::VerifierOptions vo;
     vo.crop_size = v.at("crop_size").get<int>();

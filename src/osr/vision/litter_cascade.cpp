@@ -16,6 +16,8 @@ std::string CascadeOptions::validate() const {
   if (!(nms_cover > 0 && nms_cover <= 1)) return "nms_cover must lie in (0, 1]";
   if (max_detections < 1) return "max_detections must be >= 1";
   if (frame_width != 0 && frame_width < 16) return "frame_width must be 0 or >= 16";
+  if (!(relative_confidence >= 0 && relative_confidence <= 1))
+    return "relative_confidence must lie in [0, 1]";
   return {};
 }
 
@@ -31,9 +33,12 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
                                                const CascadeOptions& o) {
   require_valid(o, "select_detections");
+  double top = 0;
+  for (const ScoredBox& s : in) top = std::max(top, s.verdict.confidence);
+  const double floor = std::max(o.min_confidence, o.relative_confidence * top);
   std::vector<LitterDetection> scored;
   for (const ScoredBox& s : in)
-    if (s.verdict.confidence >= o.min_confidence)
+    if (s.verdict.confidence >= floor)
       scored.push_back({s.box, s.verdict.kind, s.verdict.confidence});
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& a, const auto& b) { return a.confidence > b.confidence; });

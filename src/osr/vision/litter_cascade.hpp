@@ -27,6 +27,9 @@ struct CascadeOptions {
   // boxes scaled back, so that every pixel size above is relative to the image (0 = the frame
   // as it is: the street models, whose sizes are in pixels of the 640×480 head camera).
   int frame_width = 0;
+  // A frame's detections below this share of its most confident one are dropped: in a photo
+  // of one bottle its pieces and loose boxes score lower than the bottle (0 = off: street).
+  double relative_confidence = 0;
   std::string validate() const;
 };
 
