@@ -47,8 +47,8 @@ struct EvalOptions {
   bool no_eigenspace = false;
   std::string montage;
   bool force = false;
-  int max_detections = 0;            // --voc --model cascade: override (0: the model's)
-  double relative_confidence = -1;   // likewise (< 0: the model's)
+  int max_detections = 0;           // --voc --model cascade: override (0: the model's)
+  double relative_confidence = -1;  // likewise (< 0: the model's)
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {

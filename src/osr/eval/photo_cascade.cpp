@@ -55,7 +55,7 @@ vision::CascadeOptions photo_cascade_options() {
   vision::CascadeOptions c;
   c.frame_width = 320;
   vision::ProposalOptions& p = c.proposals;
-  p.ground_windows = {64, 160, 320};
+  p.ground_windows = {96, 320};
   p.max_side_fraction = 1.0;
   p.min_side = 12;
   p.join_sideways = true;

@@ -116,6 +116,40 @@ TEST_F(PhotoCascadeTest, PhotoModelFileRoundTrips) {
   }
 }
 
+TEST(PhotoCascadeSelection, RelativeConfidenceDropsTheWeakerOnes) {
+  // Three separate boxes at 0.9, 0.7 and 0.5: at 0.7 of the best, the 0.5 one goes.
+  const std::vector<vision::ScoredBox> scored = {
+      {{0, 0, 10, 10}, {vision::LitterKind::kBottleLying, 0.9}},
+      {{50, 0, 10, 10}, {vision::LitterKind::kBottleLying, 0.7}},
+      {{100, 0, 10, 10}, {vision::LitterKind::kBottleLying, 0.5}}};
+  vision::CascadeOptions o;
+  o.min_confidence = 0.1;
+  EXPECT_EQ(vision::select_detections(scored, o).size(), 3u);
+  o.relative_confidence = 0.7;
+  const auto kept = vision::select_detections(scored, o);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_DOUBLE_EQ(kept[1].confidence, 0.7);
+}
+
+TEST_F(PhotoCascadeTest, FrameWidthScalesTheBoxesBack) {
+  // A model at frame width 96 sees a photo shown at twice its size as it sees the photo: the
+  // same proposals, at twice the coordinates.
+  const auto photos = io::read_voc_folder(dir_);
+  const PhotoCascadeTraining t = train_cascade_on_photos(photos, tiny());
+  const cv::Mat photo = cv::imread(photos[1].image_path, cv::IMREAD_COLOR);
+  cv::Mat big;
+  cv::resize(photo, big, cv::Size(), 2, 2, cv::INTER_NEAREST);
+  const auto small = vision::score_proposals(photo, t.model.verifier, t.model.options);
+  const auto large = vision::score_proposals(big, t.model.verifier, t.model.options);
+  ASSERT_EQ(small.size(), large.size());
+  ASSERT_FALSE(small.empty());
+  for (size_t i = 0; i < small.size(); ++i) {
+    const cv::Rect& a = small[i].box;
+    EXPECT_EQ(large[i].box, cv::Rect(2 * a.x, 2 * a.y, 2 * a.width, 2 * a.height) &
+                                cv::Rect(0, 0, big.cols, big.rows));
+  }
+}
+
 TEST(PhotoCascadeOptions, StreetModelsKeepTheFrameAsItIs) {
   // The street defaults have no frame resize, so their files need no new field.
   EXPECT_EQ(vision::CascadeOptions{}.frame_width, 0);
