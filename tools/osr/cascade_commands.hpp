@@ -42,7 +42,9 @@ struct PhotoTrainArgs {
   std::optional<double> lightness_contrast, colour_contrast, stack_overlap, min_confidence,
       nms_cover;
   std::optional<std::vector<int>> ground_windows;
-  std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections, mined;
+  std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections, mined,
+      mix_scenes;
+  std::string cache;
   std::optional<double> context, relative_confidence;
 };
 void run_train_photo_cascade(const PhotoTrainArgs& a);

@@ -35,8 +35,8 @@ struct TrainOptions {
   std::string method;  // "": cascade with --from-voc, eigenspace with --templates, --synthetic
   CascadeTrainArgs cascade;  // --method cascade
   std::string half = "all";  // --from-voc cascade: which photos train
-  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0,
-      mined = -1;  // --from-voc (0: default)
+  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0, mined = -1,
+      mix_scenes = -1;  // --from-voc (0: default)
   double context = -1, relative_confidence = -1;
   bool force = false;
 };
@@ -228,6 +228,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--negatives", o->negatives,
                   "--from-voc cascade: hard negatives (proposals missing every box) per photo copy")
       ->check(CLI::Range(1, 10000));
+  cmd->add_option("--mix-scenes", o->mix_scenes,
+                  "--from-voc cascade: simulated street scenes (seeds 1 …) mixed into the "
+                  "training (0 = photos only)")
+      ->check(CLI::Range(0, 999));
   cmd->add_option("--mined", o->mined,
                   "--from-voc cascade: misses the first forest scores highest, added as negatives "
                   "per photo copy before a second forest (0 = one forest)")
@@ -314,6 +318,8 @@ void add_train_command(CLI::App& app) {
       if (o->negatives > 0) a.negatives = o->negatives;
       if (o->crop_size > 0) a.crop_size = o->crop_size;
       if (o->mined >= 0) a.mined = o->mined;
+      if (o->mix_scenes >= 0) a.mix_scenes = o->mix_scenes;
+      a.cache = o->cascade.cache;
       if (o->context >= 0) a.context = o->context;
       if (o->max_detections > 0) a.max_detections = o->max_detections;
       if (o->relative_confidence >= 0) a.relative_confidence = o->relative_confidence;

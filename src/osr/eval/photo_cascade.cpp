@@ -8,6 +8,7 @@
 #include <set>
 
 #include "osr/core/error.hpp"
+#include "osr/eval/detect_cascade.hpp"
 #include "osr/io/config_error.hpp"
 #include "osr/io/image_files.hpp"
 #include "osr/vision/subspace_detector.hpp"
@@ -80,6 +81,7 @@ std::string PhotoCascadeOptions::validate() const {
   if (!(colour_jitter >= 0 && colour_jitter < 1)) return "colour_jitter must lie in [0, 1)";
   if (negatives_per_photo < 1) return "negatives_per_photo must be >= 1";
   if (mined_per_photo < 0) return "mined_per_photo must be >= 0";
+  if (sim_scenes < 0) return "sim_scenes must be >= 0";
   return {};
 }
 
@@ -197,6 +199,30 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
     }
   }
   if (boxes == 0) throw io::InputError("", "", "no boxes in the photos to train on");
+  for (int i = 0; i < o.sim_scenes; ++i) {
+    const LabelledScene scene = labelled_street_scene(o.sim_first_seed + i, o.sim_cache_dir);
+    cv::Mat img = scene.bgr;
+    const double s =
+        o.cascade.frame_width ? static_cast<double>(o.cascade.frame_width) / img.cols : 1.0;
+    if (s != 1.0) cv::resize(img, img, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    std::vector<cv::Rect> litter;
+    for (const LitterTruth& t : scene.litter) {
+      const cv::Rect b = scaled(cv::Rect(t.box), s) & cv::Rect(0, 0, img.cols, img.rows);
+      litter.push_back(b);
+      if (t.inside && t.visible_pixels >= 0.5 * t.box.area() && b.width >= 8 && b.height >= 8)
+        add(img, b, t.kind);
+    }
+    std::vector<cv::Rect> misses;
+    for (const cv::Rect& p : vision::litter_proposals(img, o.cascade.proposals)) {
+      double best = 0;
+      for (const cv::Rect& t : litter) best = std::max(best, vision::intersection_over_union(p, t));
+      if (best < 0.4) misses.push_back(p);
+    }
+    std::shuffle(misses.begin(), misses.end(), rng);
+    if (static_cast<int>(misses.size()) > o.negatives_per_photo)
+      misses.resize(o.negatives_per_photo);
+    for (const cv::Rect& n : misses) add(img, n, vision::LitterKind::kBackground);
+  }
   vision::LitterVerifier verifier =
       vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
   // One round of mining: the misses the first forest likes best become negatives too.

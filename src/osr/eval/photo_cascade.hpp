@@ -33,6 +33,11 @@ struct PhotoCascadeOptions {
   // Then a second forest, with the misses the first one scores highest added as negatives
   // (at most this many per photo copy; 0 = one forest).
   int mined_per_photo = 10;
+  // Simulated street scenes mixed in (seeds sim_first_seed …, at the frame width): their
+  // litter boxes as positives, their proposals that miss all litter as negatives (0 = none).
+  int sim_scenes = 0;
+  std::uint64_t sim_first_seed = 1;
+  std::string sim_cache_dir;
   std::uint64_t seed = 1;
   std::string validate() const;
 };
