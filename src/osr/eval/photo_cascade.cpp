@@ -243,9 +243,11 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   report.samples = samples.per_label;
   report.model.verifier = std::move(verifier);
   report.model.options = o.cascade;
-  report.model.trained_on = std::to_string(photos.size()) + " annotated photos (" +
-                            std::to_string(boxes) + " boxes) × " + std::to_string(o.variants) +
-                            " flips/turns, " + std::to_string(samples.labels.size()) + " samples";
+  report.model.trained_on =
+      std::to_string(photos.size()) + " annotated photos (" + std::to_string(boxes) + " boxes) × " +
+      std::to_string(o.variants) + " flips/turns" +
+      (o.sim_scenes > 0 ? " + " + std::to_string(o.sim_scenes) + " street scenes" : std::string()) +
+      ", " + std::to_string(samples.labels.size()) + " samples";
   report.train_s = std::chrono::duration<double>(PhotoClock::now() - t0).count();
   return report;
 }
