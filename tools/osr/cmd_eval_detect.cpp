@@ -152,7 +152,7 @@ void run(const EvalOptions& o) {
     return;
   }
   if (cascade) {
-    if (o.scenes <= 0) throw CLI::RequiredError("--scenes (the cascade is scored on scenes)");
+    if (o.scenes <= 0) throw CLI::RequiredError("--scenes or --voc");
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse});
     return;
   }
