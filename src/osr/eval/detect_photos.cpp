@@ -101,9 +101,9 @@ std::vector<ModelResult> eigenspace_results(const std::string& voc_dir,
   return results;
 }
 
-PhotoDetectionReport report_of(const std::string& voc_dir, const std::string& protocol,
-                               std::size_t in_folder, const std::vector<io::VocAnnotation>& test,
-                               std::vector<ModelResult> results, const PhotoEvalOptions& o) {
+PhotoDetectionReport photo_report(const std::string& voc_dir, const std::string& protocol,
+                                  std::size_t in_folder, const std::vector<io::VocAnnotation>& test,
+                                  std::vector<ModelResult> results, const PhotoEvalOptions& o) {
   PhotoDetectionReport report;
   report.data = voc_dir;
   report.protocol = protocol;
@@ -154,8 +154,8 @@ PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
     results.push_back(evaluate("given_model", given_name, *given, test, o));
   else
     results = eigenspace_results(voc_dir, train, test, o);
-  return report_of(voc_dir, given ? "all_photos" : "odd_half", all.size(), test, std::move(results),
-                   o);
+  return photo_report(voc_dir, given ? "all_photos" : "odd_half", all.size(), test,
+                      std::move(results), o);
 }
 
 PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
@@ -167,7 +167,7 @@ PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
   std::vector<ModelResult> results;
   results.push_back(cascade_result("given_model", given_name + ": " + given.trained_on,
                                    given.verifier, given.options, test));
-  return report_of(voc_dir, half_name(o.given_half), all.size(), test, std::move(results), o);
+  return photo_report(voc_dir, half_name(o.given_half), all.size(), test, std::move(results), o);
 }
 
 PhotoDetectionReport evaluate_cascade_protocol(const std::string& voc_dir,
@@ -194,8 +194,8 @@ PhotoDetectionReport evaluate_cascade_protocol(const std::string& voc_dir,
                                     trained.model.options, test);
   main.train_s = trained.train_s;
   results.push_back(std::move(main));
-  return report_of(voc_dir, o.train_half ? "even_half" : "odd_half", all.size(), test,
-                   std::move(results), o);
+  return photo_report(voc_dir, o.train_half ? "even_half" : "odd_half", all.size(), test,
+                      std::move(results), o);
 }
 
 nlohmann::json to_json(const PhotoDetectionReport& r) {

@@ -10,7 +10,7 @@
 namespace osr::eval {
 namespace {
 
-constexpr int kGap = 4, kLabel = 44;
+constexpr int kMontageGap = 4, kMontageLabel = 44;
 
 // A square crop around `box` (its longer side plus 15 %), grey beyond the image, at side².
 cv::Mat square_crop(const cv::Mat& bgr, const cv::Rect2d& box, int side) {
@@ -57,18 +57,19 @@ cv::Mat sim_vs_real_montage(const std::vector<io::VocAnnotation>& photos, const 
     real.push_back(
         square_crop(photo, cv::Rect2d(b.x * sx, b.y * sy, b.width * sx, b.height * sy), o.side));
   }
-  const int cols = kLabel + o.per_row * (o.side + kGap) + kGap;
-  const int rows = 2 * (o.side + kGap) + kGap;
+  const int cols = kMontageLabel + o.per_row * (o.side + kMontageGap) + kMontageGap;
+  const int rows = 2 * (o.side + kMontageGap) + kMontageGap;
   cv::Mat sheet(rows, cols, CV_8UC3, cv::Scalar(255, 255, 255));
   const std::vector<std::pair<const char*, const std::vector<cv::Mat>*>> lines = {{"sim", &sim},
                                                                                   {"real", &real}};
   for (std::size_t r = 0; r < lines.size(); ++r) {
-    const int y = kGap + static_cast<int>(r) * (o.side + kGap);
+    const int y = kMontageGap + static_cast<int>(r) * (o.side + kMontageGap);
     cv::putText(sheet, lines[r].first, cv::Point(4, y + o.side / 2 + 5), cv::FONT_HERSHEY_SIMPLEX,
                 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     for (std::size_t c = 0; c < lines[r].second->size(); ++c)
-      (*lines[r].second)[c].copyTo(sheet(
-          cv::Rect(kLabel + kGap + static_cast<int>(c) * (o.side + kGap), y, o.side, o.side)));
+      (*lines[r].second)[c].copyTo(
+          sheet(cv::Rect(kMontageLabel + kMontageGap + static_cast<int>(c) * (o.side + kMontageGap),
+                         y, o.side, o.side)));
   }
   return sheet;
 }
