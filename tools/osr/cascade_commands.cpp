@@ -86,6 +86,7 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
   if (a.negatives) o.negatives_per_photo = *a.negatives;
   if (a.crop_size) o.verifier.crop_size = *a.crop_size;
   if (a.mined) o.mined_per_photo = *a.mined;
+  if (a.box_copies) o.box_copies = *a.box_copies;
   if (a.mix_scenes) o.sim_scenes = *a.mix_scenes;
   o.sim_cache_dir = a.cache;
   if (a.context) o.verifier.context = *a.context;

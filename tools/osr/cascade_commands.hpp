@@ -43,7 +43,7 @@ struct PhotoTrainArgs {
       nms_cover;
   std::optional<std::vector<int>> ground_windows;
   std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections, mined,
-      mix_scenes;
+      mix_scenes, box_copies;
   std::string cache;
   std::optional<double> context, relative_confidence;
 };

@@ -35,8 +35,8 @@ struct TrainOptions {
   std::string method;  // "": cascade with --from-voc, eigenspace with --templates, --synthetic
   CascadeTrainArgs cascade;  // --method cascade
   std::string half = "all";  // --from-voc cascade: which photos train
-  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0, mined = -1,
-      mix_scenes = -1;  // --from-voc (0: default)
+  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0, mined = -1, mix_scenes = -1,
+      box_copies = -1;  // --from-voc (0 / -1: the default)
   double context = -1, relative_confidence = -1;
   bool force = false;
 };
@@ -232,6 +232,9 @@ void add_train_command(CLI::App& app) {
                   "--from-voc cascade: simulated street scenes (seeds 1 …) mixed into the "
                   "training (0 = photos only)")
       ->check(CLI::Range(0, 999));
+  cmd->add_option("--box-copies", o->box_copies,
+                  "--from-voc cascade: jittered copies of each box per photo copy")
+      ->check(CLI::Range(0, 100));
   cmd->add_option("--mined", o->mined,
                   "--from-voc cascade: misses the first forest scores highest, added as negatives "
                   "per photo copy before a second forest (0 = one forest)")
@@ -318,6 +321,7 @@ void add_train_command(CLI::App& app) {
       if (o->negatives > 0) a.negatives = o->negatives;
       if (o->crop_size > 0) a.crop_size = o->crop_size;
       if (o->mined >= 0) a.mined = o->mined;
+      if (o->box_copies >= 0) a.box_copies = o->box_copies;
       if (o->mix_scenes >= 0) a.mix_scenes = o->mix_scenes;
       a.cache = o->cascade.cache;
       if (o->context >= 0) a.context = o->context;
