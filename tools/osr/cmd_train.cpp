@@ -1,5 +1,6 @@
 // osr train: an eigenspace model (ALGORITHMS.md §3.2) from a folder of templates, from
-// annotated photos (Pascal-VOC), or from the built-in synthetic bottles.
+// annotated photos (Pascal-VOC), or from the built-in synthetic bottles; or a litter cascade
+// (issue 11) from simulated street scenes or, the default with --from-voc, from the photos.
 
 #include <cstdio>
 #include <memory>
@@ -31,8 +32,12 @@ struct TrainOptions {
   std::vector<int> size = {150, 110};
   double threshold = 0.7;
   bool json = false;
-  std::string method = "eigenspace";
+  std::string method;  // "": cascade with --from-voc, eigenspace with --templates, --synthetic
   CascadeTrainArgs cascade;  // --method cascade
+  std::string half = "all";  // --from-voc cascade: which photos train
+  int variants = 0, negatives = 0, crop_size = 0, max_detections = 0, mined = -1, mix_scenes = -1,
+      box_copies = -1;  // --from-voc (0 / -1: the default)
+  double context = -1, relative_confidence = -1;
   bool force = false;
 };
 
@@ -178,7 +183,9 @@ void run(const TrainOptions& o) {
 void add_train_command(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "train", "Train the eigenspace bottle model (KL expansion, Eq. 11–16) from templates");
+      "train",
+      "Train a litter model: the cascade (proposals + verifier) from annotated photos or "
+      "street scenes, or the eigenspace model (KL expansion, Eq. 11–16) from templates");
   auto* tdir = cmd->add_option("--templates", o->templates_dirs,
                                "folder of template images (PNG/JPEG/…), resized to --size; "
                                "repeat to train on several folders together");
@@ -207,10 +214,45 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--montage", o->montage, "PNG of eigen-images and reconstructions to write");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_option("--method", o->method,
-                  "eigenspace (the chapter's KL model) or cascade (proposals + a verifier "
-                  "trained on simulated street scenes)")
-      ->check(CLI::IsMember({"eigenspace", "cascade"}))
+                  "eigenspace (the chapter's KL model) or cascade (proposals + a trained "
+                  "verifier: on the --from-voc photos, else on simulated street scenes); "
+                  "default: cascade with --from-voc, eigenspace with --templates / --synthetic")
+      ->check(CLI::IsMember({"eigenspace", "cascade"}));
+  cmd->add_option("--half", o->half,
+                  "--from-voc cascade: train on all photos, or the even- or odd-numbered half")
+      ->check(CLI::IsMember({"all", "even", "odd"}))
       ->capture_default_str();
+  cmd->add_option("--variants", o->variants,
+                  "--from-voc cascade: flips and quarter turns of each photo trained on (1 … 8)")
+      ->check(CLI::Range(1, 8));
+  cmd->add_option("--negatives", o->negatives,
+                  "--from-voc cascade: hard negatives (proposals missing every box) per photo copy")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--mix-scenes", o->mix_scenes,
+                  "--from-voc cascade: simulated street scenes (seeds 1 …) mixed into the "
+                  "training (0 = photos only)")
+      ->check(CLI::Range(0, 999));
+  cmd->add_option("--box-copies", o->box_copies,
+                  "--from-voc cascade: jittered copies of each box per photo copy")
+      ->check(CLI::Range(0, 100));
+  cmd->add_option("--mined", o->mined,
+                  "--from-voc cascade: misses the first forest scores highest, added as negatives "
+                  "per photo copy before a second forest (0 = one forest)")
+      ->check(CLI::Range(0, 10000));
+  cmd->add_option("--crop-size", o->crop_size,
+                  "cascade: the verifier's HOG crop side (a multiple of 8; default 32 for "
+                  "street scenes, 48 for photos)")
+      ->check(CLI::Range(16, 256));
+  cmd->add_option("--context", o->context,
+                  "--from-voc cascade: the verifier's crop margin, share of the box")
+      ->check(CLI::Range(0.0, 2.0));
+  cmd->add_option("--relative-confidence", o->relative_confidence,
+                  "--from-voc cascade: drop detections below this share of the photo's most "
+                  "confident one")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--max-detections", o->max_detections,
+                  "--from-voc cascade: at most this many detections per photo")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--scenes", o->cascade.scenes, "cascade: training street scenes")
       ->check(CLI::Range(1, 999))
       ->capture_default_str();
@@ -260,20 +302,49 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--chroma-hog", o->cascade.chroma_hog,
                   "cascade verifier: also HOG of the crop's chroma (true/false)")
       ->capture_default_str();
-  cmd->add_option("--crop-size", o->cascade.crop_size,
-                  "cascade verifier: side of the crop HOG describes (a multiple of 8)")
-      ->check(CLI::Range(16, 256))
-      ->capture_default_str();
   cmd->add_option("--work-width", o->cascade.work_width,
                   "cascade proposals: the frame is searched at this width")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
+    const bool photos = !o->voc_dir.empty();
+    if (photos && o->method != "eigenspace") {
+      PhotoTrainArgs a;
+      a.out = o->out;
+      a.voc_dir = o->voc_dir;
+      a.half = o->half == "all" ? -1 : o->half == "odd" ? 1 : 0;
+      a.json = o->json;
+      a.force = o->force;
+      auto given = [&](const char* name) { return cmd->get_option(name)->count() > 0; };
+      if (given("--lightness-contrast")) a.lightness_contrast = o->cascade.lightness_contrast;
+      if (given("--colour-contrast")) a.colour_contrast = o->cascade.colour_contrast;
+      if (given("--stack-overlap")) a.stack_overlap = o->cascade.stack_overlap;
+      if (given("--ground-windows")) a.ground_windows = o->cascade.ground_windows;
+      if (given("--min-confidence")) a.min_confidence = o->cascade.min_confidence;
+      if (given("--nms-cover")) a.nms_cover = o->cascade.nms_cover;
+      if (given("--trees")) a.trees = o->cascade.trees;
+      if (given("--max-depth")) a.max_depth = o->cascade.max_depth;
+      if (given("--chroma-hog")) a.chroma_hog = o->cascade.chroma_hog;
+      if (o->variants > 0) a.variants = o->variants;
+      if (o->negatives > 0) a.negatives = o->negatives;
+      if (o->crop_size > 0) a.crop_size = o->crop_size;
+      if (o->mined >= 0) a.mined = o->mined;
+      if (o->box_copies >= 0) a.box_copies = o->box_copies;
+      if (o->mix_scenes >= 0) a.mix_scenes = o->mix_scenes;
+      a.cache = o->cascade.cache;
+      if (o->context >= 0) a.context = o->context;
+      if (o->max_detections > 0) a.max_detections = o->max_detections;
+      if (o->relative_confidence >= 0) a.relative_confidence = o->relative_confidence;
+      run_train_photo_cascade(a);
+      return;
+    }
     if (o->method == "cascade") {
       if (!o->templates_dirs.empty() || !o->voc_dir.empty() || o->synthetic)
         throw CLI::ValidationError("--method cascade",
-                                   "trains on simulated street scenes (--scenes), not templates");
+                                   "trains on photos (--from-voc) or simulated street scenes "
+                                   "(--scenes), not templates");
+      if (o->crop_size > 0) o->cascade.crop_size = o->crop_size;
       o->cascade.out = o->out;
       o->cascade.json = o->json;
       o->cascade.force = o->force;
@@ -282,7 +353,6 @@ void add_train_command(CLI::App& app) {
     }
     if (o->templates_dirs.empty() && o->voc_dir.empty() && !o->synthetic)
       throw CLI::RequiredError("one of --templates, --from-voc, --synthetic");
-    (void)cmd;
     run(*o);
   });
 }

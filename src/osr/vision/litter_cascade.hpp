@@ -24,6 +24,13 @@ struct CascadeOptions {
   // shadow): dropped (1 = off; files written before it have 1).
   double nms_cover = 0.7;
   int max_detections = 50;
+  // The frame is resized to this width (aspect kept) before proposals and verifier, and the
+  // boxes scaled back, so that every pixel size above is relative to the image (0 = the frame
+  // as it is: the street models, whose sizes are in pixels of the 640×480 head camera).
+  int frame_width = 0;
+  // A frame's detections below this share of its most confident one are dropped: in a photo
+  // of one bottle its pieces and loose boxes score lower than the bottle (0 = off: street).
+  double relative_confidence = 0;
   std::string validate() const;
 };
 
@@ -57,6 +64,11 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
 std::vector<size_t> suppress_overlaps(
     const std::vector<cv::Rect2d>& boxes_strongest_first, const CascadeOptions& options,
     const std::function<bool(size_t, size_t)>& distinct = nullptr);
+
+// The proposals of a CV_8UC3 BGR frame with the verifier's verdicts, in frame pixels (at
+// options.frame_width when set, boxes scaled back).
+std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                       const CascadeOptions& options);
 
 // The scored boxes at min_confidence or more, most confident first, after NMS.
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,
