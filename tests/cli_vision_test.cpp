@@ -153,6 +153,9 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   EXPECT_EQ(run_osr("detect --model m").exit_code, 2);
   EXPECT_EQ(run_osr("detect --model m --image i --threshold 2").exit_code, 2);
   EXPECT_EQ(run_osr("train --synthetic --out x.osr --k 5 --cumulative 0.5").exit_code, 2);
+  // The fusion's options need --fuse, and in range.
+  EXPECT_EQ(run_osr("eval detect --scenes 1 --fusion-match-iou 0.5").exit_code, 2);
+  EXPECT_EQ(run_osr("eval detect --scenes 1 --fuse --fusion-keep-unconfirmed 2").exit_code, 2);
 }
 
 TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {

@@ -260,6 +260,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   o.first_seed = a.first_seed;
   o.cache_dir = a.cache;
   o.fuse = a.fuse;
+  o.fusion = a.fusion;
   if (!a.draw.empty()) o.on_scene = scene_drawer(a.draw, a.force);
   const eval::CascadeSceneReport r = eval::evaluate_cascade_on_scenes(model, name, o);
   if (a.json) {

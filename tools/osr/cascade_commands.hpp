@@ -85,9 +85,10 @@ struct CascadeEvalArgs {
   int train_scenes = 200;
   std::string cache;
   bool json = false;
-  bool fuse = false;   // also score the cascade fused with a simulated tilt scan
-  std::string draw;    // folder to write each scene's picture to (draw/litter_view.hpp)
-  bool force = false;  // replace pictures in --draw
+  bool fuse = false;             // also score the cascade fused with a simulated tilt scan
+  std::string draw;              // folder to write each scene's picture to (draw/litter_view.hpp)
+  bool force = false;            // replace pictures in --draw
+  vision::FusionOptions fusion;  // with fuse
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

@@ -40,6 +40,7 @@ struct EvalOptions {
   int train_scenes = 200;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
   bool fuse = false;
+  vision::FusionOptions fusion;
   std::string draw;
   std::string half = "all";         // --voc with a cascade --model: the photos scored
   std::string train_half = "even";  // --voc without --model: the half the cascade trains on
@@ -155,7 +156,7 @@ void run(const EvalOptions& o) {
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes or --voc");
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse,
-                      o.draw, o.force});
+                      o.draw, o.force, o.fusion});
     return;
   }
   const bool given = !o.model.empty();
@@ -253,6 +254,23 @@ void add_eval_detect_command(CLI::App& eval) {
   cmd->add_flag("--fuse", o->fuse,
                 "cascade: also run a tilt scan per scene and score the fused detections inside "
                 "the LRF's reach");
+  auto* fuse = cmd->get_option("--fuse");
+  cmd->add_option("--fusion-min-confidence", o->fusion.lrf_min_confidence,
+                  "--fuse: the vote share at which an LRF body's box is kept as litter")
+      ->check(CLI::Range(0.0, 1.0))
+      ->needs(fuse)
+      ->capture_default_str();
+  cmd->add_option("--fusion-match-iou", o->fusion.match_iou,
+                  "--fuse: IoU of a detection and a body's box that makes them one object")
+      ->check(CLI::Range(0.01, 1.0))
+      ->needs(fuse)
+      ->capture_default_str();
+  cmd->add_option("--fusion-keep-unconfirmed", o->fusion.keep_unconfirmed,
+                  "--fuse: a detection inside the LRF's reach that no body confirms is kept "
+                  "only at this vote share")
+      ->check(CLI::Range(0.0, 1.0))
+      ->needs(fuse)
+      ->capture_default_str();
   cmd->add_option("--draw", o->draw,
                   "cascade: folder to write each scene's picture to (truth green, proposals "
                   "blue, detections yellow when right and red when false)");
