@@ -368,8 +368,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   for (int i = 0; i < o.scenes; ++i) {
     const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
     const auto t0 = Clock::now();
-    const auto scored = vision::score_boxes(
-        s.bgr, vision::litter_proposals(s.bgr, model.options.proposals), model.verifier);
+    const auto scored = vision::score_proposals(s.bgr, model.verifier, model.options);
     const auto found = vision::select_detections(scored, model.options);
     ms += 1000 * seconds_since(t0);
     {

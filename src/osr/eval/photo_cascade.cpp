@@ -159,11 +159,9 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
     const std::vector<cv::Rect> truth0 = photo_boxes(a, photo.size());
     boxes += a.objects.size();
     for (int v = 0; v < o.variants; ++v) {
-      cv::Mat img = dihedral_image(photo, v);
-      const double s =
-          o.cascade.frame_width ? static_cast<double>(o.cascade.frame_width) / img.cols : 1.0;
-      if (s != 1.0)
-        cv::resize(img, img, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+      const cv::Mat turned = dihedral_image(photo, v);
+      const double s = vision::frame_scale(o.cascade, turned.cols);
+      cv::Mat img = vision::at_frame_width(turned, o.cascade);
       if (v > 0) img = colour_jittered(img, o.colour_jitter, rng);
       const cv::Rect frame(0, 0, img.cols, img.rows);
       std::vector<cv::Rect> truth;
@@ -205,10 +203,8 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   if (boxes == 0) throw io::InputError("", "", "no boxes in the photos to train on");
   for (int i = 0; i < o.sim_scenes; ++i) {
     const LabelledScene scene = labelled_street_scene(o.sim_first_seed + i, o.sim_cache_dir);
-    cv::Mat img = scene.bgr;
-    const double s =
-        o.cascade.frame_width ? static_cast<double>(o.cascade.frame_width) / img.cols : 1.0;
-    if (s != 1.0) cv::resize(img, img, cv::Size(), s, s, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    const double s = vision::frame_scale(o.cascade, scene.bgr.cols);
+    const cv::Mat img = vision::at_frame_width(scene.bgr, o.cascade);
     std::vector<cv::Rect> litter;
     for (const LitterTruth& t : scene.litter) {
       const cv::Rect b = scaled(cv::Rect(t.box), s) & cv::Rect(0, 0, img.cols, img.rows);

@@ -34,16 +34,8 @@ std::vector<size_t> suppress_overlaps(const std::vector<cv::Rect2d>& boxes, cons
                                       const std::function<bool(size_t, size_t)>& distinct) {
   require_valid(o, "suppress_overlaps");
   auto same = [&](size_t i, size_t k) { return !distinct || !distinct(i, k); };
-  std::vector<size_t> survivors;  // of NMS
-  for (size_t i = 0; i < boxes.size(); ++i) {
-    if (static_cast<int>(survivors.size()) >= o.max_detections) break;
-    if (std::none_of(survivors.begin(), survivors.end(), [&](size_t k) {
-          return same(i, k) && intersection_over_union(boxes[i], boxes[k]) > o.nms_iou;
-        }))
-      survivors.push_back(i);
-  }
   std::vector<size_t> kept;
-  for (size_t i : survivors) {
+  for (size_t i : greedy_suppression(boxes, o.nms_iou, o.max_detections, distinct)) {
     const cv::Rect2d& b = boxes[i];
     const bool piece = o.nms_cover < 1 && std::any_of(kept.begin(), kept.end(), [&](size_t k) {
                          return same(i, k) && (b & boxes[k]).area() >=
@@ -73,17 +65,27 @@ std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
   return kept;
 }
 
-std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                       const CascadeOptions& o) {
-  require_valid(o, "score_proposals");
-  if (o.frame_width == 0 || o.frame_width == bgr.cols)
-    return score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier);
-  OSR_CHECK(bgr.type() == CV_8UC3 && !bgr.empty(), "score_proposals: a BGR 8-bit frame");
-  const double s = static_cast<double>(o.frame_width) / bgr.cols;
+double frame_scale(const CascadeOptions& o, int frame_cols) {
+  return o.frame_width == 0 ? 1.0 : static_cast<double>(o.frame_width) / frame_cols;
+}
+
+cv::Mat at_frame_width(const cv::Mat& bgr, const CascadeOptions& o) {
+  const double s = frame_scale(o, bgr.cols);
+  if (s == 1.0) return bgr;
   cv::Mat work;
   cv::resize(bgr, work,
              cv::Size(o.frame_width, std::max(1, static_cast<int>(std::lround(bgr.rows * s)))), 0,
              0, s < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return work;
+}
+
+std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
+                                       const CascadeOptions& o) {
+  require_valid(o, "score_proposals");
+  const double s = frame_scale(o, bgr.cols);
+  if (s == 1.0) return score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier);
+  OSR_CHECK(bgr.type() == CV_8UC3 && !bgr.empty(), "score_proposals: a BGR 8-bit frame");
+  const cv::Mat work = at_frame_width(bgr, o);
   std::vector<ScoredBox> scored = score_boxes(work, litter_proposals(work, o.proposals), verifier);
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   for (ScoredBox& b : scored) {

@@ -65,6 +65,11 @@ std::vector<size_t> suppress_overlaps(
     const std::vector<cv::Rect2d>& boxes_strongest_first, const CascadeOptions& options,
     const std::function<bool(size_t, size_t)>& distinct = nullptr);
 
+// The factor from a frame `frame_cols` wide to options.frame_width (1 when that is 0), and the
+// frame brought to that width (the frame itself when the factor is 1).
+double frame_scale(const CascadeOptions& options, int frame_cols);
+cv::Mat at_frame_width(const cv::Mat& bgr, const CascadeOptions& options);
+
 // The proposals of a CV_8UC3 BGR frame with the verifier's verdicts, in frame pixels (at
 // options.frame_width when set, boxes scaled back).
 std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,

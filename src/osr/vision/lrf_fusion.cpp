@@ -135,7 +135,7 @@ FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifie
   const cv::Size image = bgr.size();
   FusionScores out;
   out.reach = scan_reach_in_left_image(scan, head, angles, image);
-  out.scored = score_boxes(bgr, litter_proposals(bgr, cascade.proposals), verifier);
+  out.scored = score_proposals(bgr, verifier, cascade);
   for (const LrfBody& body : bodies) {
     out.body_boxes.push_back(body_box_in_left_image(body, head, angles, image));
     out.body_confidence.push_back(0);

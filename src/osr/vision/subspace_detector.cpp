@@ -474,12 +474,14 @@ double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b) {
 }
 
 std::vector<size_t> greedy_suppression(const std::vector<cv::Rect2d>& boxes_strongest_first,
-                                       double iou, int max_keep) {
+                                       double iou, int max_keep,
+                                       const std::function<bool(size_t, size_t)>& distinct) {
   std::vector<size_t> kept;
   for (size_t i = 0; i < boxes_strongest_first.size(); ++i) {
     if (static_cast<int>(kept.size()) >= max_keep) break;
     const bool suppressed = std::any_of(kept.begin(), kept.end(), [&](size_t k) {
-      return intersection_over_union(boxes_strongest_first[i], boxes_strongest_first[k]) > iou;
+      return !(distinct && distinct(i, k)) &&
+             intersection_over_union(boxes_strongest_first[i], boxes_strongest_first[k]) > iou;
     });
     if (!suppressed) kept.push_back(i);
   }

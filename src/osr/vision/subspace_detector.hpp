@@ -7,6 +7,7 @@
 // Σp² from integral images so the mean subtraction is exact. Then the threshold R_th, local
 // maxima, an image pyramid for scale (§12.6) and non-maximum suppression across levels.
 
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -112,9 +113,11 @@ TemplateMatch nearest_template(const EigenModel& model, const cv::Mat& gray, int
 std::vector<Detection> non_maximum_suppression(std::vector<Detection> detections, double iou,
                                                int max_keep);
 // The same rule on boxes already sorted strongest first: the indices of those kept, in order
-// (every detector's suppression goes through it).
-std::vector<size_t> greedy_suppression(const std::vector<cv::Rect2d>& boxes_strongest_first,
-                                       double iou, int max_keep);
+// (every detector's suppression goes through it). Two boxes that `distinct` says are different
+// objects (it gets the weaker's index, then the stronger's) never suppress each other.
+std::vector<size_t> greedy_suppression(
+    const std::vector<cv::Rect2d>& boxes_strongest_first, double iou, int max_keep,
+    const std::function<bool(size_t, size_t)>& distinct = nullptr);
 
 double intersection_over_union(const cv::Rect2d& a, const cv::Rect2d& b);
 cv::Point2d box_centre(const cv::Rect2d& box);
