@@ -71,7 +71,12 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.verifier.chroma_hog = a.chroma_hog;
   o.verifier.crop_size = a.crop_size;
   o.cascade.proposals.work_width = a.work_width;
-  const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
+  o.refine = a.refine;
+  o.cascade.refine_from = a.refine_from;
+  o.refiner.ridge = a.ridge;
+  o.refined_samples_per_scene = a.refined_samples;
+  eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
+  r.samples["refiner"] = r.refiner_samples;
   write_and_print(r.model, r.samples, r.render_s, r.train_s, a.out, a.json);
 }
 
@@ -98,6 +103,7 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
   if (a.context) o.verifier.context = *a.context;
   if (a.max_detections) o.cascade.max_detections = *a.max_detections;
   if (a.relative_confidence) o.cascade.relative_confidence = *a.relative_confidence;
+  if (a.refine) o.refine = *a.refine;
   const auto all = io::read_voc_folder(a.voc_dir);
   const auto photos = a.half < 0 ? all : io::voc_half(all, a.half);
   eval::PhotoCascadeTraining r = eval::train_cascade_on_photos(photos, o);
@@ -141,7 +147,7 @@ void run_detect_cascade(const CascadeDetectArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<vision::FusedDetection> dets;
   if (a.scan.empty()) {
-    for (const auto& d : vision::detect_litter(bgr, model.verifier, model.options))
+    for (const auto& d : vision::detect_litter(bgr, model))
       dets.push_back({d, std::nullopt, false});
   } else {
     // The scan as `osr sim scene` writes it: Σr, taken at the standard head angles.
@@ -149,7 +155,7 @@ void run_detect_cascade(const CascadeDetectArgs& a) {
     const PointGrid grid = io::read_pcd(a.scan);
     dets = vision::detect_litter_fused(bgr, model.verifier, model.options,
                                        eval::measured_bodies(grid, geo), grid, geo,
-                                       geometry::kStandardHeadAngles);
+                                       geometry::kStandardHeadAngles, {}, &model.refiner);
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -255,6 +261,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
     model = eval::train_cascade_on_scenes(t).model;
     name = "trained here: " + model.trained_on;
   }
+  if (a.refine_from) model.options.refine_from = *a.refine_from;
   eval::CascadeEvalOptions o;
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;

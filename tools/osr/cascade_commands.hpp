@@ -32,6 +32,10 @@ struct CascadeTrainArgs {
   bool chroma_hog = vision::VerifierOptions{}.chroma_hog;
   int crop_size = vision::VerifierOptions{}.crop_size;
   int work_width = vision::ProposalOptions{}.work_width;
+  bool refine = eval::CascadeTrainingOptions{}.refine;  // also learn a box refiner
+  double refine_from = vision::CascadeOptions{}.refine_from;
+  double ridge = vision::BoxRefinerOptions{}.ridge;
+  int refined_samples = eval::CascadeTrainingOptions{}.refined_samples_per_scene;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 
@@ -49,6 +53,7 @@ struct PhotoTrainArgs {
       mix_scenes, box_copies;
   std::string cache;
   std::optional<double> context, relative_confidence;
+  std::optional<bool> refine;
   std::optional<bool> chroma_hog;
 };
 void run_train_photo_cascade(const PhotoTrainArgs& a);
@@ -89,6 +94,7 @@ struct CascadeEvalArgs {
   std::string draw;              // folder to write each scene's picture to (draw/litter_view.hpp)
   bool force = false;            // replace pictures in --draw
   vision::FusionOptions fusion;  // with fuse
+  std::optional<double> refine_from;  // instead of the model's
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

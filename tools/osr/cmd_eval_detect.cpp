@@ -51,6 +51,7 @@ struct EvalOptions {
   bool force = false;
   int max_detections = 0;           // --voc --model cascade: override (0: the model's)
   double relative_confidence = -1;  // likewise (< 0: the model's)
+  double refine_from = -1;          // --scenes with a cascade --model: override (< 0: the model's)
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -156,7 +157,8 @@ void run(const EvalOptions& o) {
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes or --voc");
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse,
-                      o.draw, o.force, o.fusion});
+                      o.draw, o.force, o.fusion,
+                      o.refine_from >= 0 ? std::optional<double>(o.refine_from) : std::nullopt});
     return;
   }
   const bool given = !o.model.empty();
@@ -297,6 +299,10 @@ void add_eval_detect_command(CLI::App& eval) {
   cmd->add_option("--relative-confidence", o->relative_confidence,
                   "--voc with a cascade --model: drop detections below this share of the "
                   "photo's most confident one, instead of the model's setting")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--refine-from", o->refine_from,
+                  "--scenes with a cascade --model: refine the boxes the verifier gives this "
+                  "confidence or more, instead of the model's setting (1: hardly any)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-eigenspace", o->no_eigenspace,
                 "--voc without --model: skip the eigenspace models");

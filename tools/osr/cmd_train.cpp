@@ -306,6 +306,22 @@ void add_train_command(CLI::App& app) {
                   "cascade proposals: the frame is searched at this width")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
+  cmd->add_option("--refine", o->cascade.refine,
+                  "cascade: also learn a box refiner that moves a loose proposal onto its object "
+                  "(true/false)")
+      ->capture_default_str();
+  cmd->add_option("--refine-from", o->cascade.refine_from,
+                  "cascade: proposals the verifier gives this confidence or more are refined")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--ridge", o->cascade.ridge, "cascade box refiner: ridge λ")
+      ->check(CLI::Range(1e-6, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--refined-samples", o->cascade.refined_samples,
+                  "cascade: refined boxes per scene a second forest also learns from (0 = one "
+                  "forest)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
   cmd->add_flag("--force", o->force, "replace --out and --montage when they exist");
   cmd->callback([o, cmd] {
     const bool photos = !o->voc_dir.empty();
@@ -326,6 +342,7 @@ void add_train_command(CLI::App& app) {
       if (given("--trees")) a.trees = o->cascade.trees;
       if (given("--max-depth")) a.max_depth = o->cascade.max_depth;
       if (given("--chroma-hog")) a.chroma_hog = o->cascade.chroma_hog;
+      if (given("--refine")) a.refine = o->cascade.refine;
       if (o->variants > 0) a.variants = o->variants;
       if (o->negatives > 0) a.negatives = o->negatives;
       if (o->crop_size > 0) a.crop_size = o->crop_size;

@@ -31,15 +31,14 @@ BenchReport bench_cascade(const vision::LitterCascadeModel& model,
   size_t next = 0;
   auto frame = [&]() -> const cv::Mat& { return frames[next++ % frames.size()]; };
   size_t found = 0;
-  report.time_case("cascade_640x480", [&] {
-    found += vision::detect_litter(frame(), model.verifier, model.options).size();
-  });
+  report.time_case("cascade_640x480",
+                   [&] { found += vision::detect_litter(frame(), model).size(); });
   const std::vector<cv::Rect> windows = sliding_windows(frames.front().size());
   double kept = 0;
   report.time_case("verifier_full_frame", [&] {
-    const cv::Mat& f = frame();
-    for (const cv::Rect& w : windows)
-      if (model.verifier.classify(f, w).confidence >= model.options.min_confidence) kept += 1;
+    // On all cores, as the cascade scores its boxes.
+    for (const vision::ScoredBox& s : vision::score_boxes(frame(), windows, model.verifier))
+      if (s.verdict.confidence >= model.options.min_confidence) kept += 1;
   });
   report.add_ratio("verifier_full_frame", "cascade_640x480");
   for (const auto& c : report.cases())

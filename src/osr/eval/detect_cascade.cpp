@@ -140,6 +140,9 @@ std::string CascadeTrainingOptions::validate() const {
   for (size_t k = 1; k < copies_per_kind.size(); ++k)
     if (copies_per_kind[k] < 1) return "copies_per_kind must be >= 1 for every litter kind";
   if (!(max_distance_m > 0)) return "max_distance_m must be > 0";
+  if (std::string bad = refiner.validate(); !bad.empty()) return "refiner: " + bad;
+  if (!(refine_min_iou > 0 && refine_min_iou < 1)) return "refine_min_iou must lie in (0, 1)";
+  if (refined_samples_per_scene < 0) return "refined_samples_per_scene must be >= 0";
   return {};
 }
 
@@ -153,12 +156,19 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     labels.push_back(static_cast<int>(k));
     ++report.samples[vision::to_string(k)];
   };
-  const cv::Rect2d none;
+  cv::Mat refine_rows;
+  std::vector<cv::Rect2d> refine_boxes, refine_truths;
+  auto add_refinement = [&](const cv::Mat& bgr, const cv::Rect& box, const cv::Rect2d& truth) {
+    refine_rows.push_back(vision::LitterVerifier::features(bgr, box, o.verifier));
+    refine_boxes.emplace_back(box);
+    refine_truths.push_back(truth);
+  };
   double render_s = 0;
+  std::vector<LabelledScene> scenes;  // kept for the second forest (refined boxes)
   for (int i = 0; i < o.scenes; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
     const auto t0 = Clock::now();
-    const LabelledScene s = labelled_street_scene(seed, o.cache_dir);
+    LabelledScene s = labelled_street_scene(seed, o.cache_dir);
     render_s += seconds_since(t0);
     const cv::Rect frame(0, 0, s.bgr.cols, s.bgr.rows);
     std::mt19937_64 rng(seed);
@@ -176,6 +186,11 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
             frame;
         if (box.width >= 4 && box.height >= 4) add(s.bgr, box, t.kind);
       }
+      // The refiner also learns from the box moved and stretched well beyond the jitter.
+      for (int j = 0; o.refine && j < 2; ++j) {
+        const cv::Rect box = cv::Rect(vision::randomly_moved(t.box, rng)) & frame;
+        if (box.width >= 4 && box.height >= 4) add_refinement(s.bgr, box, t.box);
+      }
     }
     // Proposals: those on litter are positives, the rest hard negatives (legs, leaves, paper,
     // kerbs, shadows, loose boxes around litter and its shadow).
@@ -187,7 +202,9 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
         const double iou = vision::intersection_over_union(p, t.box);
         if (iou > best) best = iou, hit = &t;
       }
-      if (best >= 0.6 && hit->inside && hit->distance_m <= o.max_distance_m)
+      const bool positive = hit && hit->inside && hit->distance_m <= o.max_distance_m;
+      if (o.refine && positive && best >= o.refine_min_iou) add_refinement(s.bgr, p, hit->box);
+      if (best >= 0.6 && positive)
         add(s.bgr, p, hit->kind);
       else if (best < 0.4)
         negatives.push_back(p);
@@ -196,10 +213,45 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     if (static_cast<int>(negatives.size()) > o.negatives_per_scene)
       negatives.resize(o.negatives_per_scene);
     for (const cv::Rect& n : negatives) add(s.bgr, n, vision::LitterKind::kBackground);
+    if (o.refine && o.refined_samples_per_scene > 0) scenes.push_back(std::move(s));
   }
-  (void)none;
   const auto t1 = Clock::now();
   report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
+  report.refiner_samples = refine_rows.rows;
+  if (o.refine && refine_rows.rows >= 2)
+    report.model.refiner =
+        vision::BoxRefiner::train(refine_rows, refine_boxes, refine_truths, o.refiner);
+  // The cascade scores the refined boxes too, and a background blob moved by the refiner can
+  // look more like litter than it did: a second forest learns from the refined boxes of the
+  // training scenes (on litter: positives; elsewhere: hard negatives).
+  if (report.model.refiner.trained() && !scenes.empty()) {
+    for (const LabelledScene& s : scenes) {
+      std::mt19937_64 rng(s.seed + 7919);
+      const std::vector<cv::Rect> proposals = vision::litter_proposals(s.bgr, o.cascade.proposals);
+      const auto scored = vision::score_boxes(s.bgr, proposals, report.model.verifier,
+                                              &report.model.refiner, o.cascade.refine_from);
+      // score_boxes appends the refined boxes after the proposals.
+      std::vector<std::pair<cv::Rect, vision::LitterKind>> refined;
+      for (size_t k = proposals.size(); k < scored.size(); ++k) {
+        const vision::ScoredBox& b = scored[k];
+        double best = 0;
+        const LitterTruth* hit = nullptr;
+        for (const LitterTruth& t : s.litter) {
+          const double iou = vision::intersection_over_union(b.box, t.box);
+          if (iou > best) best = iou, hit = &t;
+        }
+        if (best >= 0.6 && hit->inside && hit->distance_m <= o.max_distance_m)
+          refined.emplace_back(b.box, hit->kind);
+        else if (best < 0.4 && b.verdict.confidence > 0)
+          refined.emplace_back(b.box, vision::LitterKind::kBackground);
+      }
+      std::shuffle(refined.begin(), refined.end(), rng);
+      if (static_cast<int>(refined.size()) > o.refined_samples_per_scene)
+        refined.resize(o.refined_samples_per_scene);
+      for (const auto& [box, kind] : refined) add(s.bgr, box, kind);
+    }
+    report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
+  }
   report.train_s = seconds_since(t1);
   report.render_s = render_s;
   report.model.options = o.cascade;
@@ -324,8 +376,9 @@ void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
   OSR_CHECK(cv::norm(c.bgr, cached.bgr, cv::NORM_INF) == 0,
             "score_fused: the scene rendered again differs from the cached one");
   const auto bodies = measured_bodies(*c.scan, geo, cached.seed);
-  const vision::FusionScores fs = vision::score_with_bodies(
-      c.bgr, model.verifier, model.options, bodies, *c.scan, geo, c.truth.angles, o.fusion);
+  const vision::FusionScores fs =
+      vision::score_with_bodies(c.bgr, model.verifier, model.options, bodies, *c.scan, geo,
+                                c.truth.angles, o.fusion, &model.refiner);
   const auto fused = vision::confirm_with_bodies(fs, bodies, model.options, o.fusion);
   const std::vector<cv::Point2f>& reach = fs.reach;
   auto in_reach = [&](const LitterTruth& t) {
@@ -368,7 +421,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   for (int i = 0; i < o.scenes; ++i) {
     const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
     const auto t0 = Clock::now();
-    const auto scored = vision::score_proposals(s.bgr, model.verifier, model.options);
+    const auto scored = vision::score_proposals(s.bgr, model);
     const auto found = vision::select_detections(scored, model.options);
     ms += 1000 * seconds_since(t0);
     {

@@ -60,12 +60,21 @@ struct CascadeTrainingOptions {
   // forest votes by counts, so the rarer kinds get more copies.
   std::array<int, vision::kLitterLabels> copies_per_kind = {0, 3, 8, 6};
   double max_distance_m = 4.5;  // litter farther away is not a positive
+  // Also learn a box refiner (vision/box_refiner.hpp) from every proposal that overlaps a
+  // positive's truth box by refine_min_iou or more, and from truth boxes moved at random.
+  bool refine = true;
+  vision::BoxRefinerOptions refiner;
+  double refine_min_iou = 0.25;
+  // Then a second forest that also learns from up to this many refined boxes per scene (0 =
+  // one forest).
+  int refined_samples_per_scene = 40;
   std::string validate() const;
 };
 
 struct CascadeTrainingReport {
   vision::LitterCascadeModel model;
   std::map<std::string, int> samples;  // per label name
+  int refiner_samples = 0;
   double render_s = 0, train_s = 0;
 };
 

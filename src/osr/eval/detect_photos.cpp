@@ -122,8 +122,9 @@ PhotoDetectionReport photo_report(const std::string& voc_dir, const std::string&
 ModelResult cascade_result(const std::string& name, const std::string& trained_on,
                            const vision::LitterVerifier& verifier,
                            const vision::CascadeOptions& options,
-                           const std::vector<io::VocAnnotation>& test) {
-  const PhotoCascadeScore s = score_cascade_on_photos(verifier, options, test);
+                           const std::vector<io::VocAnnotation>& test,
+                           const vision::BoxRefiner* refiner = nullptr) {
+  const PhotoCascadeScore s = score_cascade_on_photos(verifier, options, test, refiner);
   ModelResult m;
   m.name = name;
   m.trained_on = trained_on;
@@ -166,7 +167,7 @@ PhotoDetectionReport evaluate_on_photos(const std::string& voc_dir,
   const auto test = o.given_half < 0 ? all : io::voc_half(all, o.given_half);
   std::vector<ModelResult> results;
   results.push_back(cascade_result("given_model", given_name + ": " + given.trained_on,
-                                   given.verifier, given.options, test));
+                                   given.verifier, given.options, test, &given.refiner));
   return photo_report(voc_dir, half_name(o.given_half), all.size(), test, std::move(results), o);
 }
 
@@ -191,7 +192,7 @@ PhotoDetectionReport evaluate_cascade_protocol(const std::string& voc_dir,
   }
   const PhotoCascadeTraining trained = train_cascade_on_photos(train, o.cascade);
   ModelResult main = cascade_result("cascade", trained.model.trained_on, trained.model.verifier,
-                                    trained.model.options, test);
+                                    trained.model.options, test, &trained.model.refiner);
   main.train_s = trained.train_s;
   results.push_back(std::move(main));
   return photo_report(voc_dir, o.train_half ? "even_half" : "odd_half", all.size(), test,

@@ -86,6 +86,9 @@ std::string PhotoCascadeOptions::validate() const {
   if (negatives_per_photo < 1) return "negatives_per_photo must be >= 1";
   if (mined_per_photo < 0) return "mined_per_photo must be >= 0";
   if (sim_scenes < 0) return "sim_scenes must be >= 0";
+  if (std::string bad = refiner.validate(); !bad.empty()) return "refiner: " + bad;
+  if (!(refine_min_iou > 0 && refine_min_iou < 1)) return "refine_min_iou must lie in (0, 1)";
+  if (refined_per_photo < 0) return "refined_per_photo must be >= 0";
   return {};
 }
 
@@ -137,6 +140,18 @@ struct SampleRows {
 struct PhotoCopy {
   cv::Mat bgr;
   std::vector<cv::Rect> misses;
+  std::vector<cv::Rect> truth;
+};
+
+// Feature rows of boxes with the true boxes they should become (the refiner's samples).
+struct RefinerRows {
+  cv::Mat rows;
+  std::vector<cv::Rect2d> boxes, truths;
+  void add(const cv::Mat& row, const cv::Rect& box, const cv::Rect& truth) {
+    rows.push_back(row);
+    boxes.emplace_back(box);
+    truths.emplace_back(truth);
+  }
 };
 
 }  // namespace
@@ -154,6 +169,7 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   const auto lying = vision::LitterKind::kBottleLying;
   std::size_t boxes = 0;
   std::vector<PhotoCopy> copies;
+  RefinerRows moves;
   for (const io::VocAnnotation& a : photos) {
     const cv::Mat photo = io::read_colour_image(a.image_path);
     const std::vector<cv::Rect> truth0 = photo_boxes(a, photo.size());
@@ -179,14 +195,24 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
               frame;
           if (b.width >= 4 && b.height >= 4) add(img, b, lying);
         }
+        // The refiner also learns from the box moved and stretched well beyond the jitter.
+        for (int j = 0; o.refine && j < 2; ++j) {
+          const cv::Rect b = cv::Rect(vision::randomly_moved(cv::Rect2d(t), rng)) & frame;
+          if (b.width >= 4 && b.height >= 4)
+            moves.add(vision::LitterVerifier::features(img, b, o.verifier), b, t);
+        }
       }
       // Proposals on a bottle are positives as the cascade will see them; those that miss
       // every bottle are the hard negatives (soil, leaves, paving joints, shadows, pieces).
-      PhotoCopy copy{img, {}};
+      PhotoCopy copy{img, {}, truth};
       for (const cv::Rect& p : vision::litter_proposals(img, o.cascade.proposals)) {
         double best = 0;
+        cv::Rect hit;
         for (const cv::Rect& t : truth)
-          best = std::max(best, vision::intersection_over_union(p, t));
+          if (const double iou = vision::intersection_over_union(p, t); iou > best)
+            best = iou, hit = t;
+        if (o.refine && best >= o.refine_min_iou)
+          moves.add(vision::LitterVerifier::features(img, p, o.verifier), p, hit);
         if (best >= 0.6)
           add(img, p, lying);
         else if (best < 0.4)
@@ -197,7 +223,7 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
       if (static_cast<int>(negatives.size()) > o.negatives_per_photo)
         negatives.resize(o.negatives_per_photo);
       for (const cv::Rect& n : negatives) add(img, n, vision::LitterKind::kBackground);
-      if (o.mined_per_photo > 0) copies.push_back(std::move(copy));
+      if (o.mined_per_photo > 0 || o.refine) copies.push_back(std::move(copy));
     }
   }
   if (boxes == 0) throw io::InputError("", "", "no boxes in the photos to train on");
@@ -225,8 +251,34 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   }
   vision::LitterVerifier verifier =
       vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
-  // One round of mining: the misses the first forest likes best become negatives too.
+  vision::BoxRefiner refiner;
+  if (o.refine && moves.rows.rows >= 2)
+    refiner = vision::BoxRefiner::train(moves.rows, moves.boxes, moves.truths, o.refiner);
+  // One round of mining: the misses the first forest likes best become negatives too, and the
+  // refined boxes (a moved blob may look more like a bottle than it did) become samples.
+  bool retrain = false;
   for (const PhotoCopy& c : copies) {
+    if (!refiner.trained() || o.refined_per_photo == 0) break;
+    const std::vector<cv::Rect> proposals = vision::litter_proposals(c.bgr, o.cascade.proposals);
+    const auto scored =
+        vision::score_boxes(c.bgr, proposals, verifier, &refiner, o.cascade.refine_from);
+    std::vector<std::pair<cv::Rect, vision::LitterKind>> refined;
+    for (size_t k = proposals.size(); k < scored.size(); ++k) {  // the refined boxes
+      double best = 0;
+      for (const cv::Rect& t : c.truth)
+        best = std::max(best, vision::intersection_over_union(scored[k].box, t));
+      if (best >= 0.6)
+        refined.emplace_back(scored[k].box, lying);
+      else if (best < 0.4)
+        refined.emplace_back(scored[k].box, vision::LitterKind::kBackground);
+    }
+    std::shuffle(refined.begin(), refined.end(), rng);
+    if (static_cast<int>(refined.size()) > o.refined_per_photo) refined.resize(o.refined_per_photo);
+    for (const auto& [box, kind] : refined) add(c.bgr, box, kind);
+    retrain = retrain || !refined.empty();
+  }
+  for (const PhotoCopy& c : copies) {
+    if (o.mined_per_photo == 0) break;
     std::vector<std::pair<double, cv::Rect>> ranked;
     for (const cv::Rect& m : c.misses) {
       const double conf = verifier.classify(c.bgr, m).confidence;
@@ -236,12 +288,14 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
               [](const auto& x, const auto& y) { return x.first > y.first; });
     if (static_cast<int>(ranked.size()) > o.mined_per_photo) ranked.resize(o.mined_per_photo);
     for (const auto& [conf, m] : ranked) add(c.bgr, m, vision::LitterKind::kBackground);
+    retrain = true;
   }
-  if (!copies.empty())
-    verifier = vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
+  if (retrain) verifier = vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
   PhotoCascadeTraining report;
   report.samples = samples.per_label;
+  if (refiner.trained()) report.samples["refiner"] = moves.rows.rows;
   report.model.verifier = std::move(verifier);
+  report.model.refiner = std::move(refiner);
   report.model.options = o.cascade;
   report.model.trained_on =
       std::to_string(photos.size()) + " annotated photos (" + std::to_string(boxes) + " boxes) × " +
@@ -254,7 +308,8 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
 
 PhotoCascadeScore score_cascade_on_photos(const vision::LitterVerifier& verifier,
                                           const vision::CascadeOptions& options,
-                                          const std::vector<io::VocAnnotation>& photos) {
+                                          const std::vector<io::VocAnnotation>& photos,
+                                          const vision::BoxRefiner* refiner) {
   require_valid(options, "score_cascade_on_photos");
   PhotoCascadeScore r;
   std::set<double> thresholds(kPhotoConfidences.begin(), kPhotoConfidences.end());
@@ -266,7 +321,7 @@ PhotoCascadeScore score_cascade_on_photos(const vision::LitterVerifier& verifier
     std::vector<cv::Rect2d> truth;
     for (const cv::Rect& b : photo_boxes(a, photo.size())) truth.emplace_back(b);
     const auto t0 = PhotoClock::now();
-    const auto scored = vision::score_proposals(photo, verifier, options);
+    const auto scored = vision::score_proposals(photo, verifier, options, refiner);
     ms += std::chrono::duration<double, std::milli>(PhotoClock::now() - t0).count();
     proposals += scored.size();
     boxes += truth.size();

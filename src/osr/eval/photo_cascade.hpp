@@ -33,6 +33,14 @@ struct PhotoCascadeOptions {
   // Then a second forest, with the misses the first one scores highest added as negatives
   // (at most this many per photo copy; 0 = one forest).
   int mined_per_photo = 10;
+  // A box refiner (vision/box_refiner.hpp) learnt from the proposals overlapping a box by
+  // refine_min_iou or more and from boxes moved at random; the second forest then also learns
+  // from up to refined_per_photo refined boxes per photo copy. Off: on the photos it cost
+  // P 0.745 → 0.642 and R 0.530 → 0.515 (docs/vision.md), where the street gains.
+  bool refine = false;
+  vision::BoxRefinerOptions refiner;
+  double refine_min_iou = 0.25;
+  int refined_per_photo = 10;
   // Simulated street scenes mixed in (seeds sim_first_seed …, at the frame width): their
   // litter boxes as positives, their proposals that miss all litter as negatives (0 = none).
   int sim_scenes = 0;
@@ -64,7 +72,8 @@ struct PhotoCascadeScore {
 
 PhotoCascadeScore score_cascade_on_photos(const vision::LitterVerifier& verifier,
                                           const vision::CascadeOptions& options,
-                                          const std::vector<io::VocAnnotation>& photos);
+                                          const std::vector<io::VocAnnotation>& photos,
+                                          const vision::BoxRefiner* refiner = nullptr);
 
 // The flips and quarter turns of an image: variant v in 0 … 7 (0 = as it is), and where a box
 // goes under it.

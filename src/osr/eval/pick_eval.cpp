@@ -78,7 +78,8 @@ vision::BoxDetector cascade_detector(const vision::LitterCascadeModel& cascade,
   options.min_confidence = min_confidence;
   return [&cascade, options](const cv::Mat& bgr) {
     std::vector<cv::Rect2d> boxes;
-    for (const vision::LitterDetection& d : vision::detect_litter(bgr, cascade.verifier, options))
+    for (const vision::LitterDetection& d :
+         vision::detect_litter(bgr, cascade.verifier, options, &cascade.refiner))
       boxes.push_back(d.box);
     return boxes;
   };

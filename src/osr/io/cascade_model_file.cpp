@@ -1,5 +1,7 @@
 #include "osr/io/cascade_model_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -71,7 +73,35 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
   if (m.options.frame_width != 0) j["cascade"]["frame_width"] = m.options.frame_width;
   if (m.options.relative_confidence != 0)
     j["cascade"]["relative_confidence"] = m.options.relative_confidence;
+  // Files of models without a box refiner stay as they were.
+  if (m.refiner.trained()) {
+    j["cascade"]["refine_from"] = m.options.refine_from;
+    j["refiner"] = {{"ridge", m.refiner.options().ridge},
+                    {"max_offset", m.refiner.options().max_offset},
+                    {"feature_length", m.refiner.feature_length()},
+                    {"weights", m.refiner.weights()}};
+  }
   return j;
+}
+
+// The box refiner of a file's JSON; it must take the verifier's feature rows.
+vision::BoxRefiner refiner_from(const nlohmann::json& r, const vision::VerifierOptions& vo,
+                                const std::string& file) {
+  vision::BoxRefinerOptions ro;
+  ro.ridge = r.at("ridge").get<double>();
+  ro.max_offset = r.at("max_offset").get<double>();
+  if (const std::string bad = ro.validate(); !bad.empty()) throw InputError(file, "refiner", bad);
+  const int length = r.at("feature_length").get<int>();
+  if (length != vision::LitterVerifier::feature_length(vo))
+    throw InputError(file, "refiner.feature_length",
+                     std::to_string(length) + ", but the verifier's features are " +
+                         std::to_string(vision::LitterVerifier::feature_length(vo)) + " long");
+  auto weights = r.at("weights").get<std::vector<float>>();
+  if (weights.size() != static_cast<size_t>(4 * (length + 1)) ||
+      !std::all_of(weights.begin(), weights.end(), [](float w) { return std::isfinite(w); }))
+    throw InputError(file, "refiner.weights",
+                     "expected " + std::to_string(4 * (length + 1)) + " finite numbers");
+  return vision::BoxRefiner::from_weights(std::move(weights), length, ro);
 }
 
 }  // namespace
@@ -149,6 +179,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     m.options.max_detections = c.at("max_detections").get<int>();
     m.options.frame_width = c.value("frame_width", 0);
     m.options.relative_confidence = c.value("relative_confidence", 0.0);
+    m.options.refine_from = c.value("refine_from", m.options.refine_from);
     const auto& v = j.at("verifier_options");
     vision::VerifierOptions vo;
     vo.crop_size = v.at("crop_size").get<int>();
@@ -162,6 +193,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     if (const std::string bad = vo.validate(); !bad.empty())
       throw InputError(file, "verifier_options", bad);
     m.verifier = vision::LitterVerifier::deserialise(j.at("verifier").get<std::string>(), vo);
+    if (j.contains("refiner")) m.refiner = refiner_from(j.at("refiner"), vo, file);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "body", std::string("bad model body: ") + e.what());
   } catch (const std::runtime_error& e) {

@@ -67,6 +67,33 @@ TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
                    m.verifier.classify_features(row).confidence);
 }
 
+// A box refiner on random rows: its weights and refine_from come back, and a refiner whose
+// feature length is not the verifier's is refused with the key named.
+TEST(CascadeModelFileTest, TheBoxRefinerRoundTripsAndAMismatchedOneIsRefused) {
+  vision::LitterCascadeModel m = tiny_model();
+  const int len = vision::LitterVerifier::feature_length(m.verifier.options());
+  cv::Mat rows(30, len, CV_32F);
+  cv::randu(rows, 0, 1);
+  std::vector<cv::Rect2d> boxes, truths;
+  for (int i = 0; i < rows.rows; ++i) {
+    boxes.emplace_back(10, 10, 20, 20);
+    truths.emplace_back(10 + rows.at<float>(i, 0), 10, 20 + 5 * rows.at<float>(i, 1), 20);
+  }
+  m.refiner = vision::BoxRefiner::train(rows, boxes, truths, {});
+  m.options.refine_from = 0.35;
+  const vision::LitterCascadeModel back = decode_cascade_model(encode_cascade_model(m), "m.osr");
+  ASSERT_TRUE(back.refiner.trained());
+  EXPECT_EQ(back.options.refine_from, 0.35);
+  EXPECT_EQ(back.refiner.weights(), m.refiner.weights());
+  // Without a refiner the file has none, and reads back without one.
+  EXPECT_FALSE(decode_cascade_model(encode_cascade_model(tiny_model()), "m.osr").refiner.trained());
+  // A refiner for other features.
+  cv::Mat short_rows = rows.colRange(0, 10).clone();
+  m.refiner = vision::BoxRefiner::train(short_rows, boxes, truths, {});
+  EXPECT_NE(cascade_decode_error(encode_cascade_model(m)).find("refiner.feature_length"),
+            std::string::npos);
+}
+
 TEST(CascadeModelFileTest, CorruptTruncatedAndWrongMethodFilesGiveOneClearError) {
   const std::string bytes = encode_cascade_model(tiny_model());
   EXPECT_NE(cascade_decode_error(bytes.substr(0, bytes.size() / 2)).find("truncated"),

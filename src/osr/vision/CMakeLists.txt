@@ -10,6 +10,7 @@ osr_add_library(vision
     template_cutting.cpp
     litter_proposals.cpp
     litter_verifier.cpp
+    box_refiner.cpp
     litter_cascade.cpp
     lrf_fusion.cpp
     hue_model.cpp
@@ -31,6 +32,7 @@ osr_add_test(vision_test
     eigen_model_test.cpp
     subspace_detector_test.cpp
     template_cutting_test.cpp
+    box_refiner_test.cpp
     litter_cascade_test.cpp
     lrf_fusion_test.cpp
     hue_model_test.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "osr/core/error.hpp"
@@ -18,15 +19,45 @@ std::string CascadeOptions::validate() const {
   if (frame_width != 0 && frame_width < 16) return "frame_width must be 0 or >= 16";
   if (!(relative_confidence >= 0 && relative_confidence <= 1))
     return "relative_confidence must lie in [0, 1]";
+  if (!(refine_from >= 0 && refine_from <= 1)) return "refine_from must lie in [0, 1]";
   return {};
 }
 
 std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
-                                   const LitterVerifier& verifier) {
+                                   const LitterVerifier& verifier, const BoxRefiner* refiner,
+                                   double refine_from) {
   OSR_CHECK(verifier.trained(), "score_boxes: the verifier must be trained");
-  std::vector<ScoredBox> out;
-  out.reserve(boxes.size());
-  for (const cv::Rect& box : boxes) out.push_back({box, verifier.classify(bgr, box)});
+  const bool refine = refiner && refiner->trained();
+  OSR_CHECK(
+      !refine || refiner->feature_length() == LitterVerifier::feature_length(verifier.options()),
+      "score_boxes: the refiner must take the verifier's features");
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  // Checked here, not in the parallel loop, so that a bad box is an error, not a lost thread.
+  OSR_CHECK(bgr.type() == CV_8UC3, "score_boxes: a BGR 8-bit frame");
+  for (const cv::Rect& box : boxes)
+    OSR_CHECK((box & frame).area() > 0, "score_boxes: every box must overlap the frame");
+  const int n = static_cast<int>(boxes.size());
+  std::vector<ScoredBox> out(boxes.size());
+  std::vector<cv::Rect> moved(boxes.size());  // empty: not moved
+  // Boxes are independent: score them on all cores (the forest and HOG are read-only here).
+  cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      const cv::Rect& box = boxes[static_cast<size_t>(i)];
+      const cv::Mat row = LitterVerifier::features(bgr, box, verifier.options());
+      out[static_cast<size_t>(i)] = {box, verifier.classify_features(row)};
+      if (!refine || out[static_cast<size_t>(i)].verdict.confidence < refine_from) continue;
+      const cv::Rect m = cv::Rect(refiner->refine(box, row)) & frame;
+      // A box hardly moved would only repeat its verdict.
+      if (m.width >= 4 && m.height >= 4 && intersection_over_union(m, box) < 0.9)
+        moved[static_cast<size_t>(i)] = m;
+    }
+  });
+  std::vector<cv::Rect> to_score;
+  for (const cv::Rect& m : moved)
+    if (!m.empty()) to_score.push_back(m);
+  if (to_score.empty()) return out;
+  const std::vector<ScoredBox> second = score_boxes(bgr, to_score, verifier);
+  out.insert(out.end(), second.begin(), second.end());
   return out;
 }
 
@@ -80,13 +111,15 @@ cv::Mat at_frame_width(const cv::Mat& bgr, const CascadeOptions& o) {
 }
 
 std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                       const CascadeOptions& o) {
+                                       const CascadeOptions& o, const BoxRefiner* refiner) {
   require_valid(o, "score_proposals");
   const double s = frame_scale(o, bgr.cols);
-  if (s == 1.0) return score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier);
+  if (s == 1.0)
+    return score_boxes(bgr, litter_proposals(bgr, o.proposals), verifier, refiner, o.refine_from);
   OSR_CHECK(bgr.type() == CV_8UC3 && !bgr.empty(), "score_proposals: a BGR 8-bit frame");
   const cv::Mat work = at_frame_width(bgr, o);
-  std::vector<ScoredBox> scored = score_boxes(work, litter_proposals(work, o.proposals), verifier);
+  std::vector<ScoredBox> scored =
+      score_boxes(work, litter_proposals(work, o.proposals), verifier, refiner, o.refine_from);
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   for (ScoredBox& b : scored) {
     const cv::Rect& r = b.box;
@@ -98,10 +131,18 @@ std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier&
   return scored;
 }
 
+std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterCascadeModel& model) {
+  return score_proposals(bgr, model.verifier, model.options, &model.refiner);
+}
+
 std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                           const CascadeOptions& o) {
+                                           const CascadeOptions& o, const BoxRefiner* refiner) {
   require_valid(o, "detect_litter");
-  return select_detections(score_proposals(bgr, verifier, o), o);
+  return select_detections(score_proposals(bgr, verifier, o, refiner), o);
+}
+
+std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterCascadeModel& model) {
+  return detect_litter(bgr, model.verifier, model.options, &model.refiner);
 }
 
 }  // namespace osr::vision

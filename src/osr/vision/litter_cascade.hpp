@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/vision/box_refiner.hpp"
 #include "osr/vision/litter_proposals.hpp"
 #include "osr/vision/litter_verifier.hpp"
 
@@ -31,6 +32,9 @@ struct CascadeOptions {
   // A frame's detections below this share of its most confident one are dropped: in a photo
   // of one bottle its pieces and loose boxes score lower than the bottle (0 = off: street).
   double relative_confidence = 0;
+  // A box the verifier gives at least this confidence is moved by the model's box refiner (when
+  // it has one) and the moved box is scored too; NMS then keeps the better of the two.
+  double refine_from = 0.2;
   std::string validate() const;
 };
 
@@ -44,6 +48,7 @@ struct LitterDetection {
 struct LitterCascadeModel {
   CascadeOptions options;
   LitterVerifier verifier;  // trained, with its VerifierOptions
+  BoxRefiner refiner;       // untrained in files written before it: boxes are not moved
   std::string trained_on;   // for a person: which data made it
 };
 
@@ -53,9 +58,11 @@ struct ScoredBox {
   Verdict verdict;
 };
 
-// The verifier's verdict on each box of a CV_8UC3 BGR frame, in the boxes' order.
+// The verifier's verdict on each box of a CV_8UC3 BGR frame, in the boxes' order; then, with a
+// trained refiner, each box at refine_from or more moved by it and scored (appended).
 std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rect>& boxes,
-                                   const LitterVerifier& verifier);
+                                   const LitterVerifier& verifier,
+                                   const BoxRefiner* refiner = nullptr, double refine_from = 1);
 
 // The boxes that survive NMS (IoU above nms_iou with a stronger survivor) and then the piece
 // rule (nms_cover), strongest first: their indices, at most max_detections. Two boxes that
@@ -73,7 +80,9 @@ cv::Mat at_frame_width(const cv::Mat& bgr, const CascadeOptions& options);
 // The proposals of a CV_8UC3 BGR frame with the verifier's verdicts, in frame pixels (at
 // options.frame_width when set, boxes scaled back).
 std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                       const CascadeOptions& options);
+                                       const CascadeOptions& options,
+                                       const BoxRefiner* refiner = nullptr);
+std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterCascadeModel& model);
 
 // The scored boxes at min_confidence or more, most confident first, after NMS.
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,
@@ -81,6 +90,9 @@ std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& sco
 
 // Detections in a CV_8UC3 BGR frame, most confident first. The verifier must be trained.
 std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterVerifier& verifier,
-                                           const CascadeOptions& options);
+                                           const CascadeOptions& options,
+                                           const BoxRefiner* refiner = nullptr);
+// The same with the model's verifier, options and refiner.
+std::vector<LitterDetection> detect_litter(const cv::Mat& bgr, const LitterCascadeModel& model);
 
 }  // namespace osr::vision

@@ -129,13 +129,14 @@ std::vector<cv::Point2f> scan_reach_in_left_image(const PointGrid& scan,
 FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifier,
                                const CascadeOptions& cascade, const std::vector<LrfBody>& bodies,
                                const PointGrid& scan, const geometry::HeadGeometry& head,
-                               const geometry::MotorAngles& angles, const FusionOptions& o) {
+                               const geometry::MotorAngles& angles, const FusionOptions& o,
+                               const BoxRefiner* refiner) {
   require_valid(o, "score_with_bodies");
   require_valid(cascade, "score_with_bodies");
   const cv::Size image = bgr.size();
   FusionScores out;
   out.reach = scan_reach_in_left_image(scan, head, angles, image);
-  out.scored = score_proposals(bgr, verifier, cascade);
+  out.scored = score_proposals(bgr, verifier, cascade, refiner);
   for (const LrfBody& body : bodies) {
     out.body_boxes.push_back(body_box_in_left_image(body, head, angles, image));
     out.body_confidence.push_back(0);
@@ -218,9 +219,10 @@ std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
 std::vector<FusedDetection> detect_litter_fused(
     const cv::Mat& bgr, const LitterVerifier& verifier, const CascadeOptions& cascade,
     const std::vector<LrfBody>& bodies, const PointGrid& scan, const geometry::HeadGeometry& head,
-    const geometry::MotorAngles& angles, const FusionOptions& o) {
+    const geometry::MotorAngles& angles, const FusionOptions& o, const BoxRefiner* refiner) {
   return confirm_with_bodies(
-      score_with_bodies(bgr, verifier, cascade, bodies, scan, head, angles, o), bodies, cascade, o);
+      score_with_bodies(bgr, verifier, cascade, bodies, scan, head, angles, o, refiner), bodies,
+      cascade, o);
 }
 
 }  // namespace osr::vision

@@ -108,7 +108,8 @@ FusionScores score_with_bodies(const cv::Mat& bgr, const LitterVerifier& verifie
                                const CascadeOptions& cascade, const std::vector<LrfBody>& bodies,
                                const PointGrid& scan, const geometry::HeadGeometry& head,
                                const geometry::MotorAngles& angles,
-                               const FusionOptions& options = {});
+                               const FusionOptions& options = {},
+                               const BoxRefiner* refiner = nullptr);
 // (2) The detections. A body whose box some scored box at the camera's threshold overlaps (at
 // match_iou or more) confirms it: one detection with the body's centre, fused_kind, the most
 // confident such box's confidence, and the body's box (box_from_body) or that box. The scored
@@ -125,6 +126,7 @@ std::vector<FusedDetection> confirm_with_bodies(const FusionScores& scores,
 std::vector<FusedDetection> detect_litter_fused(
     const cv::Mat& bgr, const LitterVerifier& verifier, const CascadeOptions& cascade,
     const std::vector<LrfBody>& bodies, const PointGrid& scan, const geometry::HeadGeometry& head,
-    const geometry::MotorAngles& angles, const FusionOptions& options = {});
+    const geometry::MotorAngles& angles, const FusionOptions& options = {},
+    const BoxRefiner* refiner = nullptr);
 
 }  // namespace osr::vision
