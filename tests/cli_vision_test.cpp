@@ -156,6 +156,11 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   // The fusion's options need --fuse, and in range.
   EXPECT_EQ(run_osr("eval detect --scenes 1 --fusion-match-iou 0.5").exit_code, 2);
   EXPECT_EQ(run_osr("eval detect --scenes 1 --fuse --fusion-keep-unconfirmed 2").exit_code, 2);
+  // The box refiner's options.
+  EXPECT_EQ(run_osr("eval detect --scenes 1 --refine-from 2").exit_code, 2);
+  EXPECT_EQ(run_osr("train --method cascade --refine maybe --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("train --method cascade --refine-from 1.5 --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("train --method cascade --ridge 0 --out x.osr").exit_code, 2);
 }
 
 TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {

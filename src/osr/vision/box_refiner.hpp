@@ -16,8 +16,10 @@
 namespace osr::vision {
 
 struct BoxRefinerOptions {
-  // λ of the ridge on standardised features: W minimises ‖XW − T‖²/n + λ‖W‖².
-  double ridge = 0.1;
+  // λ of the ridge on standardised features: W minimises ‖XW − T‖²/n + λ‖W‖². Tuning seeds
+  // 500–539: λ 1: P 0.884 / R 0.830; 0.1: 0.898 / 0.868; 0.01: 0.907 / 0.877; 0.001: 0.908 /
+  // 0.882 (2–4 m R 0.663, 0.750, 0.717, 0.772).
+  double ridge = 0.001;
   // Offsets larger than this (|t_x|, |t_y|, |t_w|, |t_h|) are clipped: a linear model far from
   // its training data should not throw a box across the frame.
   double max_offset = 1.0;
