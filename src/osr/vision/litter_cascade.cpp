@@ -53,10 +53,15 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
     }
   });
   std::vector<cv::Rect> to_score;
-  for (const cv::Rect& m : moved)
-    if (!m.empty()) to_score.push_back(m);
+  std::vector<int> from;
+  for (int i = 0; i < n; ++i)
+    if (!moved[static_cast<size_t>(i)].empty()) {
+      to_score.push_back(moved[static_cast<size_t>(i)]);
+      from.push_back(i);
+    }
   if (to_score.empty()) return out;
-  const std::vector<ScoredBox> second = score_boxes(bgr, to_score, verifier);
+  std::vector<ScoredBox> second = score_boxes(bgr, to_score, verifier);
+  for (size_t k = 0; k < second.size(); ++k) second[k].refined_from = from[k];
   out.insert(out.end(), second.begin(), second.end());
   return out;
 }
@@ -83,10 +88,21 @@ std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& in,
   double top = 0;
   for (const ScoredBox& s : in) top = std::max(top, s.verdict.confidence);
   const double floor = std::max(o.min_confidence, o.relative_confidence * top);
+  // A refined box and its source are one object: the less confident of the two steps aside
+  // (ties keep the source), even where they overlap too little for NMS to tell.
+  std::vector<bool> aside(in.size(), false);
+  for (size_t i = 0; i < in.size(); ++i) {
+    const int f = in[i].refined_from;
+    if (f < 0 || static_cast<size_t>(f) >= in.size()) continue;
+    if (in[i].verdict.confidence > in[static_cast<size_t>(f)].verdict.confidence)
+      aside[static_cast<size_t>(f)] = true;
+    else
+      aside[i] = true;
+  }
   std::vector<LitterDetection> scored;
-  for (const ScoredBox& s : in)
-    if (s.verdict.confidence >= floor)
-      scored.push_back({s.box, s.verdict.kind, s.verdict.confidence});
+  for (size_t i = 0; i < in.size(); ++i)
+    if (!aside[i] && in[i].verdict.confidence >= floor)
+      scored.push_back({in[i].box, in[i].verdict.kind, in[i].verdict.confidence});
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& a, const auto& b) { return a.confidence > b.confidence; });
   std::vector<cv::Rect2d> boxes;

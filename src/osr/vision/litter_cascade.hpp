@@ -56,6 +56,9 @@ struct LitterCascadeModel {
 struct ScoredBox {
   cv::Rect box;
   Verdict verdict;
+  // A refined box: the index of the box it was moved from (the same object: detection keeps
+  // the more confident of the two); -1 for a proposal.
+  int refined_from = -1;
 };
 
 // The verifier's verdict on each box of a CV_8UC3 BGR frame, in the boxes' order; then, with a
@@ -84,7 +87,8 @@ std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterVerifier&
                                        const BoxRefiner* refiner = nullptr);
 std::vector<ScoredBox> score_proposals(const cv::Mat& bgr, const LitterCascadeModel& model);
 
-// The scored boxes at min_confidence or more, most confident first, after NMS.
+// The scored boxes at min_confidence or more, most confident first, after NMS; of a refined
+// box and the box it was moved from only the more confident takes part.
 std::vector<LitterDetection> select_detections(const std::vector<ScoredBox>& scored,
                                                const CascadeOptions& options);
 

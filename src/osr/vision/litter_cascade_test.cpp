@@ -156,6 +156,28 @@ TEST(LitterCascadeTest, APieceInsideAMoreConfidentBoxIsDropped) {
   EXPECT_EQ(select_detections(scored, o).size(), 3u);
 }
 
+// A refined box and the proposal it was moved from are one object, even when they overlap too
+// little for NMS (here IoU 0.25): only the more confident is a detection.
+TEST(LitterCascadeTest, ARefinedBoxAndItsSourceGiveOneDetection) {
+  const Verdict v{LitterKind::kBottleLying, 0.7};
+  std::vector<ScoredBox> scored = {{{100, 100, 60, 20}, v},               // the proposal
+                                   {{300, 300, 30, 30}, {v.kind, 0.9}}};  // another object
+  ScoredBox moved{{130, 96, 60, 28}, {v.kind, 0.8}};
+  moved.refined_from = 0;
+  scored.push_back(moved);
+  ASSERT_LT(intersection_over_union(scored[0].box, moved.box), 0.3);
+  CascadeOptions o;
+  auto kept = select_detections(scored, o);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[1].box, cv::Rect2d(moved.box));  // the refined box, more confident
+  scored[2].verdict.confidence = 0.65;            // now the proposal is
+  kept = select_detections(scored, o);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[1].box, cv::Rect2d(scored[0].box));
+  scored[2].refined_from = -1;  // two unrelated boxes: both stay
+  EXPECT_EQ(select_detections(scored, o).size(), 3u);
+}
+
 // An orange patch of the ground's own grey level (0.299 R + 0.587 G + 0.114 B = 128: a faded
 // label, a cap in the shade) has no edge in the grey image: only the chroma HOG describes it.
 TEST(LitterVerifierTest, ChromaHogSeesAColourEdgeThatLightnessLacks) {
