@@ -30,6 +30,10 @@ PickModel pick_model(const std::string& path, const std::string& cache) {
   t.first_seed = 1;
   t.verifier.trees = 60;
   t.verifier.max_depth = 12;
+  // No box refiner: on the tuning streets 2–6 it collected 35 of 40 (λ 0.1) and 32 of 40
+  // (λ 0.001, the street model's: 2 000 samples of 40 scenes are too few for it) against 36
+  // without (docs/pipeline.md).
+  t.refine = false;
   const std::filesystem::path dir = std::filesystem::path(cache).parent_path();
   t.cache_dir = (dir / "street").string();
   m.model = eval::train_cascade_on_scenes(t).model;
