@@ -36,6 +36,7 @@ void write_and_print(const vision::LitterCascadeModel& model,
     nlohmann::json j = {{"model", out},
                         {"method", "cascade"},
                         {"trained_on", model.trained_on},
+                        {"classifier", model.verifier.options().classifier},
                         {"samples", samples}};
     if (render_s) j["render_s"] = *render_s;
     j["train_s"] = train_s;
@@ -71,6 +72,10 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.verifier.chroma_hog = a.chroma_hog;
   o.verifier.crop_size = a.crop_size;
   o.cascade.proposals.work_width = a.work_width;
+  o.verifier.classifier = a.classifier;
+  o.verifier.svm_c = a.svm_c;
+  o.verifier.svm_gamma = a.svm_gamma;
+  o.verifier.svm_max_background = a.svm_max_background;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
   write_and_print(r.model, r.samples, r.render_s, r.train_s, a.out, a.json);
 }
@@ -98,6 +103,10 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
   if (a.context) o.verifier.context = *a.context;
   if (a.max_detections) o.cascade.max_detections = *a.max_detections;
   if (a.relative_confidence) o.cascade.relative_confidence = *a.relative_confidence;
+  if (a.classifier) o.verifier.classifier = *a.classifier;
+  if (a.svm_c) o.verifier.svm_c = *a.svm_c;
+  if (a.svm_gamma) o.verifier.svm_gamma = *a.svm_gamma;
+  if (a.svm_max_background) o.verifier.svm_max_background = *a.svm_max_background;
   const auto all = io::read_voc_folder(a.voc_dir);
   const auto photos = a.half < 0 ? all : io::voc_half(all, a.half);
   eval::PhotoCascadeTraining r = eval::train_cascade_on_photos(photos, o);

@@ -32,6 +32,10 @@ struct CascadeTrainArgs {
   bool chroma_hog = vision::VerifierOptions{}.chroma_hog;
   int crop_size = vision::VerifierOptions{}.crop_size;
   int work_width = vision::ProposalOptions{}.work_width;
+  std::string classifier = vision::VerifierOptions{}.classifier;
+  double svm_c = vision::VerifierOptions{}.svm_c;
+  double svm_gamma = vision::VerifierOptions{}.svm_gamma;
+  int svm_max_background = vision::VerifierOptions{}.svm_max_background;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 
@@ -50,6 +54,9 @@ struct PhotoTrainArgs {
   std::string cache;
   std::optional<double> context, relative_confidence;
   std::optional<bool> chroma_hog;
+  std::optional<std::string> classifier;
+  std::optional<double> svm_c, svm_gamma;
+  std::optional<int> svm_max_background;
 };
 void run_train_photo_cascade(const PhotoTrainArgs& a);
 

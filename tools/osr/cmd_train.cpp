@@ -302,6 +302,24 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--chroma-hog", o->cascade.chroma_hog,
                   "cascade verifier: also HOG of the crop's chroma (true/false)")
       ->capture_default_str();
+  cmd->add_option("--classifier", o->cascade.classifier,
+                  "cascade verifier: rtrees (a random forest), svm (linear) or svm_rbf (OpenCV "
+                  "ml; docs/vision.md \"Why RTrees\" measures them)")
+      ->check(CLI::IsMember({"rtrees", "svm", "svm_rbf"}))
+      ->capture_default_str();
+  cmd->add_option("--svm-c", o->cascade.svm_c, "cascade verifier, svm / svm_rbf: the margin's C")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--svm-gamma", o->cascade.svm_gamma,
+                  "cascade verifier, svm_rbf: the kernel's gamma on standardised features "
+                  "(0 = 1 / feature count)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--svm-background", o->cascade.svm_max_background,
+                  "cascade verifier, svm / svm_rbf: at most this many background samples, a "
+                  "random subset (0 = all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--work-width", o->cascade.work_width,
                   "cascade proposals: the frame is searched at this width")
       ->check(CLI::Range(64, 4096))
@@ -326,6 +344,10 @@ void add_train_command(CLI::App& app) {
       if (given("--trees")) a.trees = o->cascade.trees;
       if (given("--max-depth")) a.max_depth = o->cascade.max_depth;
       if (given("--chroma-hog")) a.chroma_hog = o->cascade.chroma_hog;
+      if (given("--classifier")) a.classifier = o->cascade.classifier;
+      if (given("--svm-c")) a.svm_c = o->cascade.svm_c;
+      if (given("--svm-gamma")) a.svm_gamma = o->cascade.svm_gamma;
+      if (given("--svm-background")) a.svm_max_background = o->cascade.svm_max_background;
       if (o->variants > 0) a.variants = o->variants;
       if (o->negatives > 0) a.negatives = o->negatives;
       if (o->crop_size > 0) a.crop_size = o->crop_size;

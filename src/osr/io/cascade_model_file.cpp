@@ -71,6 +71,13 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
   if (m.options.frame_width != 0) j["cascade"]["frame_width"] = m.options.frame_width;
   if (m.options.relative_confidence != 0)
     j["cascade"]["relative_confidence"] = m.options.relative_confidence;
+  // Only SVM verifiers name their classifier; a file without the key holds a forest.
+  if (v.classifier != "rtrees") {
+    j["verifier_options"]["classifier"] = v.classifier;
+    j["verifier_options"]["svm_c"] = v.svm_c;
+    j["verifier_options"]["svm_gamma"] = v.svm_gamma;
+    j["verifier_options"]["svm_max_background"] = v.svm_max_background;
+  }
   return j;
 }
 
@@ -157,6 +164,10 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     vo.trees = v.at("trees").get<int>();
     vo.max_depth = v.at("max_depth").get<int>();
     vo.min_sample_count = v.at("min_sample_count").get<int>();
+    vo.classifier = v.value("classifier", std::string("rtrees"));  // files before it: a forest
+    vo.svm_c = v.value("svm_c", vo.svm_c);
+    vo.svm_gamma = v.value("svm_gamma", vo.svm_gamma);
+    vo.svm_max_background = v.value("svm_max_background", vo.svm_max_background);
     if (const std::string bad = m.options.validate(); !bad.empty())
       throw InputError(file, "cascade", bad);
     if (const std::string bad = vo.validate(); !bad.empty())

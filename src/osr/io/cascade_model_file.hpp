@@ -7,6 +7,8 @@
 //   12      8      u64 n: length of the body
 //   20      n      body: JSON {"method": "cascade", the proposal and cascade options, the
 //                  verifier's options, "trained_on", "verifier": the forest as OpenCV YAML}
+//                  (an SVM verifier: "classifier" and its SVM options among the verifier's
+//                  options, and the SVMs as OpenCV YAML; without "classifier", a forest)
 //   20+n    8      u64 FNV-1a hash of every byte before it
 //
 // A truncated, foreign or corrupt file, or one of another method (an eigenspace model), gives

@@ -14,19 +14,15 @@
 namespace osr::io {
 namespace {
 
-// A verifier trained on random rows: enough to test the file, not detection.
-vision::LitterCascadeModel tiny_model() {
-  vision::VerifierOptions o;
-  o.trees = 5;
-  o.max_depth = 4;
-  o.chroma_hog = true;
-  const int n = 40, len = vision::LitterVerifier::feature_length(o);
-  cv::Mat rows(n, len, CV_32F);
+// A verifier trained on n random rows, labels cycling 0 … 3 and written into column 0: enough
+// to test the file, not detection.
+vision::LitterCascadeModel tiny_model(const vision::VerifierOptions& o, int n = 40) {
+  cv::Mat rows(n, vision::LitterVerifier::feature_length(o), CV_32F);
   cv::randu(rows, 0, 1);
   std::vector<int> labels(n);
   for (int i = 0; i < n; ++i) {
     labels[i] = i % 4;
-    rows.at<float>(i, 0) = static_cast<float>(labels[i]);
+    rows.at<float>(i, 0) = static_cast<float>(3 * labels[i]);
   }
   vision::LitterCascadeModel m;
   m.verifier = vision::LitterVerifier::train(rows, labels, o);
@@ -34,6 +30,38 @@ vision::LitterCascadeModel tiny_model() {
   m.options.min_confidence = 0.4;
   m.options.proposals.ground_windows = {40, 120};
   return m;
+}
+
+vision::LitterCascadeModel tiny_model() {
+  vision::VerifierOptions o;
+  o.trees = 5;
+  o.max_depth = 4;
+  o.chroma_hog = true;
+  return tiny_model(o);
+}
+
+// The same with a linear SVM verifier: the classifier and its options travel in the file.
+TEST(CascadeModelFileTest, AnSvmVerifierRoundTripsWithItsClassifier) {
+  vision::VerifierOptions o;
+  o.classifier = "svm";
+  o.svm_c = 0.5;
+  const vision::LitterCascadeModel m = tiny_model(o, 60);
+  const vision::LitterCascadeModel back = decode_cascade_model(encode_cascade_model(m), "m.osr");
+  EXPECT_EQ(back.verifier.options().classifier, "svm");
+  EXPECT_EQ(back.verifier.options().svm_c, 0.5);
+  cv::Mat row(1, vision::LitterVerifier::feature_length(o), CV_32F);
+  for (int label = 0; label < 4; ++label) {
+    cv::randu(row, 0, 1);
+    row.at<float>(0, 0) = static_cast<float>(3 * label);
+    const vision::Verdict a = m.verifier.classify_features(row);
+    const vision::Verdict b = back.verifier.classify_features(row);
+    EXPECT_DOUBLE_EQ(b.confidence, a.confidence);
+    EXPECT_EQ(b.kind, a.kind);
+  }
+  // A forest's file names no classifier (as files before the choice) and reads as rtrees.
+  const std::string forest = encode_cascade_model(tiny_model());
+  EXPECT_EQ(forest.find("\"classifier\""), std::string::npos);
+  EXPECT_EQ(decode_cascade_model(forest, "m.osr").verifier.options().classifier, "rtrees");
 }
 
 std::string cascade_decode_error(const std::string& bytes) {

@@ -9,6 +9,8 @@ osr_add_library(vision
     subspace_detector.cpp
     template_cutting.cpp
     litter_proposals.cpp
+    platt_scaling.cpp
+    litter_svm.cpp
     litter_verifier.cpp
     litter_cascade.cpp
     lrf_fusion.cpp
@@ -32,6 +34,7 @@ osr_add_test(vision_test
     subspace_detector_test.cpp
     template_cutting_test.cpp
     litter_cascade_test.cpp
+    litter_svm_test.cpp
     lrf_fusion_test.cpp
     hue_model_test.cpp
     camshift_tracker_test.cpp

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "osr/core/error.hpp"
+#include "osr/vision/litter_svm.hpp"
 
 namespace osr::vision {
 
@@ -30,6 +31,11 @@ std::string VerifierOptions::validate() const {
   if (trees < 1) return "trees must be >= 1";
   if (max_depth < 1) return "max_depth must be >= 1";
   if (min_sample_count < 1) return "min_sample_count must be >= 1";
+  if (classifier != "rtrees" && classifier != "svm" && classifier != "svm_rbf")
+    return "classifier must be rtrees, svm or svm_rbf";
+  if (!(svm_c > 0)) return "svm_c must be > 0";
+  if (!(svm_gamma >= 0)) return "svm_gamma must be >= 0";
+  if (svm_max_background < 0) return "svm_max_background must be >= 0";
   return {};
 }
 
@@ -40,6 +46,17 @@ constexpr int kExtraFeatures = 9;  // Lab contrast (3), Lab spread (3), log aspe
 cv::HOGDescriptor hog_for(int size) {
   return cv::HOGDescriptor(cv::Size(size, size), cv::Size(16, 16), cv::Size(8, 8), cv::Size(8, 8),
                            9);
+}
+
+bool uses_svm(const VerifierOptions& o) { return o.classifier != "rtrees"; }
+
+LitterSvmOptions svm_options(const VerifierOptions& o) {
+  LitterSvmOptions s;
+  s.rbf = o.classifier == "svm_rbf";
+  s.c = o.svm_c;
+  s.gamma = o.svm_gamma;
+  s.max_background = o.svm_max_background;
+  return s;
 }
 
 // The box grown by `share` of its size on each side, clipped to the frame.
@@ -53,7 +70,8 @@ cv::Rect grown_box(const cv::Rect& box, double share, const cv::Rect& frame) {
 
 struct LitterVerifier::Impl {
   VerifierOptions options;
-  cv::Ptr<cv::ml::RTrees> forest;
+  cv::Ptr<cv::ml::RTrees> forest;  // classifier rtrees
+  LitterSvm svm;                   // the others
 };
 
 LitterVerifier::LitterVerifier() : impl_(std::make_unique<Impl>()) {}
@@ -124,6 +142,10 @@ LitterVerifier LitterVerifier::train(const cv::Mat& features, const std::vector<
             "LitterVerifier::train: needs background and litter samples");
   LitterVerifier v;
   v.impl_->options = o;
+  if (uses_svm(o)) {
+    v.impl_->svm = LitterSvm::train(features, labels, svm_options(o));
+    return v;
+  }
   auto forest = cv::ml::RTrees::create();
   forest->setMaxDepth(o.max_depth);
   forest->setMinSampleCount(o.min_sample_count);
@@ -136,11 +158,18 @@ LitterVerifier LitterVerifier::train(const cv::Mat& features, const std::vector<
   return v;
 }
 
-bool LitterVerifier::trained() const { return impl_->forest && impl_->forest->isTrained(); }
+bool LitterVerifier::trained() const {
+  if (uses_svm(impl_->options)) return impl_->svm.trained();
+  return impl_->forest && impl_->forest->isTrained();
+}
 const VerifierOptions& LitterVerifier::options() const { return impl_->options; }
 
 Verdict LitterVerifier::classify_features(const cv::Mat& row) const {
   OSR_CHECK(trained(), "LitterVerifier::classify: the verifier is not trained");
+  if (uses_svm(impl_->options)) {
+    const LitterSvmVerdict s = impl_->svm.classify(row);
+    return {static_cast<LitterKind>(s.kind), s.confidence};
+  }
   cv::Mat votes;
   impl_->forest->getVotes(row, votes, 0);
   // Row 0 holds the class labels, row 1 the votes for each.
@@ -168,9 +197,11 @@ Verdict LitterVerifier::classify(const cv::Mat& bgr, const cv::Rect& box) const 
 std::string LitterVerifier::serialise() const {
   OSR_CHECK(trained(), "LitterVerifier::serialise: the verifier is not trained");
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-  fs << "forest"
-     << "{";
-  impl_->forest->write(fs);
+  fs << (uses_svm(impl_->options) ? "svm" : "forest") << "{";
+  if (uses_svm(impl_->options))
+    impl_->svm.write(fs);
+  else
+    impl_->forest->write(fs);
   fs << "}";
   return fs.releaseAndGetString();
 }
@@ -181,6 +212,12 @@ LitterVerifier LitterVerifier::deserialise(const std::string& text, const Verifi
   v.impl_->options = o;
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (uses_svm(o)) {
+      const cv::FileNode svm = fs["svm"];
+      if (svm.empty()) throw std::runtime_error("no SVM in the verifier text");
+      v.impl_->svm = LitterSvm::read(svm);
+      return v;
+    }
     const cv::FileNode node = fs["forest"];
     if (node.empty()) throw std::runtime_error("no forest in the verifier text");
     auto forest = cv::ml::RTrees::create();
@@ -188,7 +225,8 @@ LitterVerifier LitterVerifier::deserialise(const std::string& text, const Verifi
     if (!forest->isTrained()) throw std::runtime_error("the forest is not trained");
     v.impl_->forest = forest;
   } catch (const cv::Exception& e) {
-    throw std::runtime_error(std::string("unreadable forest: ") + e.what());
+    throw std::runtime_error(std::string(uses_svm(o) ? "unreadable SVM: " : "unreadable forest: ") +
+                             e.what());
   }
   return v;
 }

@@ -3,7 +3,8 @@
 // described by a HOG descriptor of its crop with some context (OpenCV objdetect), its colour
 // contrast against the ring around it, its shape and where it lies in the frame; a random
 // forest (OpenCV ml RTrees) trained on simulator street scenes says background, lying bottle,
-// standing bottle or can, and its vote share is the confidence.
+// standing bottle or can, and its vote share is the confidence. The alternatives measured
+// against it (docs/vision.md "Why RTrees"): OpenCV ml SVMs, linear or RBF (litter_svm.hpp).
 
 #include <memory>
 #include <opencv2/core.hpp>
@@ -26,6 +27,12 @@ struct VerifierOptions {
   int trees = 120;           // RTrees: trees in the forest
   int max_depth = 18;        // RTrees: depth of each tree (14 before; docs/vision.md)
   int min_sample_count = 3;  // RTrees: fewest samples in a split node
+  // The classifier: "rtrees" (the forest), "svm" (linear) or "svm_rbf" (model files before
+  // the choice read as rtrees).
+  std::string classifier = "rtrees";
+  double svm_c = 0.1;          // SVMs: the soft margin's C
+  double svm_gamma = 0;        // svm_rbf: the kernel's gamma on standardised features (0 = 1/n)
+  int svm_max_background = 0;  // SVMs: background samples trained on, a random subset (0 = all)
   std::string validate() const;
 };
 
@@ -35,9 +42,11 @@ struct VerifierSample {
   LitterKind label = LitterKind::kBackground;
 };
 
+// The forest's: the most voted litter kind and the share of trees voting any litter kind. The
+// SVMs': the kind SVM's label and the litter SVM's Platt-scaled P(litter).
 struct Verdict {
-  LitterKind kind = LitterKind::kBackground;  // the most voted litter kind (never background)
-  double confidence = 0;                      // share of trees voting for any litter kind
+  LitterKind kind = LitterKind::kBackground;  // the litter kind (never background)
+  double confidence = 0;                      // in [0, 1]: how sure it is litter
 };
 
 class LitterVerifier {
@@ -61,7 +70,8 @@ class LitterVerifier {
   Verdict classify(const cv::Mat& bgr, const cv::Rect& box) const;
   Verdict classify_features(const cv::Mat& row) const;
 
-  // The forest as OpenCV's YAML text, and back (throws std::runtime_error on bad text).
+  // The forest (or the SVMs) as OpenCV's YAML text, and back (throws std::runtime_error on
+  // bad text); the options say which classifier the text holds.
   std::string serialise() const;
   static LitterVerifier deserialise(const std::string& text, const VerifierOptions& options);
 
