@@ -5,6 +5,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "osr/core/error.hpp"
@@ -138,6 +139,27 @@ void LitterSvm::write(cv::FileStorage& fs) const {
     kind_->write(fs);
     fs << "}";
   }
+}
+
+std::string LitterSvm::without_uncompressed_vectors(const std::string& yaml) {
+  // OpenCV's block YAML: a key's value runs until a line indented no deeper than the key.
+  std::istringstream in(yaml);
+  std::string out, line;
+  size_t skip_deeper_than = std::string::npos;
+  while (std::getline(in, line)) {
+    const size_t indent = line.find_first_not_of(' ');
+    if (skip_deeper_than != std::string::npos && indent != std::string::npos &&
+        indent > skip_deeper_than)
+      continue;
+    skip_deeper_than = std::string::npos;
+    if (indent != std::string::npos && line.compare(indent, 13, "uncompressed_") == 0) {
+      skip_deeper_than = indent;
+      continue;
+    }
+    out += line;
+    out += '\n';
+  }
+  return out;
 }
 
 LitterSvm LitterSvm::read(const cv::FileNode& node) {

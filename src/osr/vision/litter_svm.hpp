@@ -33,8 +33,12 @@ class LitterSvm {
                          const LitterSvmOptions& o);
   bool trained() const;
   LitterSvmVerdict classify(const cv::Mat& row) const;
-  void write(cv::FileStorage& fs) const;            // inside an open map
+  // Inside an open map. OpenCV also writes a linear SVM's support vectors beside the weight
+  // vector it predicts with (for getUncompressedSupportVectors), 99 % of the text:
+  // without_uncompressed_vectors drops them from the text; reading does without them.
+  void write(cv::FileStorage& fs) const;
   static LitterSvm read(const cv::FileNode& node);  // throws std::runtime_error when bad
+  static std::string without_uncompressed_vectors(const std::string& yaml);
 
  private:
   cv::Mat mean_, inverse_spread_;  // 1 × columns: (x - mean) · inverse_spread standardises

@@ -66,6 +66,8 @@ TEST(LitterVerifierTest, TheSvmClassifiersSeparateASeparableSetAndRoundTrip) {
     const LitterVerifier v = LitterVerifier::train(rows, labels, o);
     ASSERT_TRUE(v.trained()) << classifier;
     separable_rows(60, 2, o, test, truth);
+    // The text holds no uncompressed support vectors, and reads back to the same verdicts.
+    EXPECT_EQ(v.serialise().find("uncompressed"), std::string::npos) << classifier;
     const LitterVerifier back = LitterVerifier::deserialise(v.serialise(), o);
     for (int i = 0; i < test.rows; ++i) {
       const Verdict d = v.classify_features(test.row(i));

@@ -203,7 +203,8 @@ std::string LitterVerifier::serialise() const {
   else
     impl_->forest->write(fs);
   fs << "}";
-  return fs.releaseAndGetString();
+  const std::string text = fs.releaseAndGetString();
+  return uses_svm(impl_->options) ? LitterSvm::without_uncompressed_vectors(text) : text;
 }
 
 LitterVerifier LitterVerifier::deserialise(const std::string& text, const VerifierOptions& o) {
