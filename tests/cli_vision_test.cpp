@@ -155,7 +155,7 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   EXPECT_EQ(run_osr("train --synthetic --out x.osr --k 5 --cumulative 0.5").exit_code, 2);
   // The verifier's classifier is one of those OpenCV ml offers here.
   EXPECT_EQ(run_osr("train --method cascade --classifier boost --out x.osr").exit_code, 2);
-  EXPECT_EQ(run_osr("train --method cascade --classifier svm --svm-c 0 --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("train --method cascade --classifier svm --svm-c -1 --out x.osr").exit_code, 2);
   // The fusion's options need --fuse, and in range.
   EXPECT_EQ(run_osr("eval detect --scenes 1 --fusion-match-iou 0.5").exit_code, 2);
   EXPECT_EQ(run_osr("eval detect --scenes 1 --fuse --fusion-keep-unconfirmed 2").exit_code, 2);

@@ -307,8 +307,10 @@ void add_train_command(CLI::App& app) {
                   "ml; docs/vision.md \"Why RTrees\" measures them)")
       ->check(CLI::IsMember({"rtrees", "svm", "svm_rbf"}))
       ->capture_default_str();
-  cmd->add_option("--svm-c", o->cascade.svm_c, "cascade verifier, svm / svm_rbf: the margin's C")
-      ->check(CLI::PositiveNumber)
+  cmd->add_option("--svm-c", o->cascade.svm_c,
+                  "cascade verifier, svm / svm_rbf: the margin's C (0 = the best on the tuning "
+                  "seeds: 0.1 linear, 3 RBF)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--svm-gamma", o->cascade.svm_gamma,
                   "cascade verifier, svm_rbf: the kernel's gamma on standardised features "

@@ -92,7 +92,7 @@ TEST(LitterVerifierTest, TheSvmClassifiersSeparateASeparableSetAndRoundTrip) {
   bad.classifier = "boost";
   EXPECT_FALSE(bad.validate().empty());
   bad = {};
-  bad.svm_c = 0;
+  bad.svm_c = -1;
   EXPECT_FALSE(bad.validate().empty());
 }
 

@@ -33,7 +33,7 @@ std::string VerifierOptions::validate() const {
   if (min_sample_count < 1) return "min_sample_count must be >= 1";
   if (classifier != "rtrees" && classifier != "svm" && classifier != "svm_rbf")
     return "classifier must be rtrees, svm or svm_rbf";
-  if (!(svm_c > 0)) return "svm_c must be > 0";
+  if (!(svm_c >= 0)) return "svm_c must be >= 0 (0: the default for the kernel)";
   if (!(svm_gamma >= 0)) return "svm_gamma must be >= 0";
   if (svm_max_background < 0) return "svm_max_background must be >= 0";
   return {};
@@ -53,7 +53,7 @@ bool uses_svm(const VerifierOptions& o) { return o.classifier != "rtrees"; }
 LitterSvmOptions svm_options(const VerifierOptions& o) {
   LitterSvmOptions s;
   s.rbf = o.classifier == "svm_rbf";
-  s.c = o.svm_c;
+  s.c = o.svm_c > 0 ? o.svm_c : s.rbf ? 3.0 : 0.1;  // docs/vision.md "Why RTrees"
   s.gamma = o.svm_gamma;
   s.max_background = o.svm_max_background;
   return s;

@@ -30,7 +30,8 @@ struct VerifierOptions {
   // The classifier: "rtrees" (the forest), "svm" (linear) or "svm_rbf" (model files before
   // the choice read as rtrees).
   std::string classifier = "rtrees";
-  double svm_c = 0.1;          // SVMs: the soft margin's C
+  // SVMs: the soft margin's C; 0 = the best on the tuning seeds, 0.1 linear, 3 RBF
+  double svm_c = 0;
   double svm_gamma = 0;        // svm_rbf: the kernel's gamma on standardised features (0 = 1/n)
   int svm_max_background = 0;  // SVMs: background samples trained on, a random subset (0 = all)
   std::string validate() const;
