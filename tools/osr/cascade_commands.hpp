@@ -36,6 +36,10 @@ struct CascadeTrainArgs {
   double refine_from = vision::CascadeOptions{}.refine_from;
   double ridge = vision::BoxRefinerOptions{}.ridge;
   int refined_samples = eval::CascadeTrainingOptions{}.refined_samples_per_scene;
+  std::string classifier = vision::VerifierOptions{}.classifier;
+  double svm_c = vision::VerifierOptions{}.svm_c;
+  double svm_gamma = vision::VerifierOptions{}.svm_gamma;
+  int svm_max_background = vision::VerifierOptions{}.svm_max_background;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 
@@ -55,6 +59,9 @@ struct PhotoTrainArgs {
   std::optional<double> context, relative_confidence;
   std::optional<bool> refine;
   std::optional<bool> chroma_hog;
+  std::optional<std::string> classifier;
+  std::optional<double> svm_c, svm_gamma;
+  std::optional<int> svm_max_background;
 };
 void run_train_photo_cascade(const PhotoTrainArgs& a);
 
