@@ -428,7 +428,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
       vision::CascadeOptions low = model.options;
       low.min_confidence = 0.2;
       const auto loose = vision::select_detections(scored, low);
-      for (double th : {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
+      for (double th : {0.2, 0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8}) {
         std::vector<vision::LitterDetection> kept;
         for (const auto& d : loose)
           if (d.confidence >= th) kept.push_back(d);
