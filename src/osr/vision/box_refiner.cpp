@@ -44,6 +44,10 @@ BoxRefiner BoxRefiner::train(const cv::Mat& features, const std::vector<cv::Rect
   OSR_CHECK(features.type() == CV_32F && features.rows == static_cast<int>(boxes.size()) &&
                 boxes.size() == truths.size() && features.rows >= 2,
             "BoxRefiner::train: one feature row and one true box per box, at least 2");
+  auto sized = [](const cv::Rect2d& b) { return b.width > 0 && b.height > 0; };
+  OSR_CHECK(std::all_of(boxes.begin(), boxes.end(), sized) &&
+                std::all_of(truths.begin(), truths.end(), sized),
+            "BoxRefiner::train: every box and true box must have a positive size");
   const int n = features.rows, f = features.cols;
   Eigen::MatrixXd x(n, f);
   for (int i = 0; i < n; ++i)

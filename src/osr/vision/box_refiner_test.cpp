@@ -54,6 +54,9 @@ TEST(BoxRefinerTest, LearnsALinearMapFromFeaturesToOffsets) {
   // Bad input.
   EXPECT_THROW(r.offsets(cv::Mat(1, f + 1, CV_32F, cv::Scalar(0))), ContractViolation);
   EXPECT_THROW(BoxRefiner::train(rows, boxes, {}, o), ContractViolation);
+  std::vector<cv::Rect2d> flat = truths;
+  flat[3].height = 0;
+  EXPECT_THROW(BoxRefiner::train(rows, boxes, flat, o), ContractViolation);
   o.ridge = 0;
   EXPECT_THROW(BoxRefiner::train(rows, boxes, truths, o), InvalidOptions);
 }
