@@ -138,6 +138,18 @@ TEST(LitterVerifierTest, RejectsTheHardNegativesOfAFixedSceneAndKeepsTheLitter) 
   }
   EXPECT_EQ(bottles, 1);
   EXPECT_EQ(cans, 1);
+  // score_boxes scores on all cores: the same verdicts, in the boxes' order, as one by one.
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> x(0, 300), y(0, 220), side(4, 80);
+  std::vector<cv::Rect> boxes;
+  for (int i = 0; i < 300; ++i) boxes.emplace_back(x(rng), y(rng), side(rng), side(rng));
+  const auto scored = score_boxes(test.bgr, boxes, v);
+  ASSERT_EQ(scored.size(), boxes.size());
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    EXPECT_EQ(scored[i].box, boxes[i]);
+    EXPECT_EQ(scored[i].verdict.confidence, v.classify(test.bgr, boxes[i]).confidence) << i;
+    EXPECT_EQ(scored[i].refined_from, -1);
+  }
 }
 
 // A cap or a label scored on its own lies inside the whole bottle's box: one detection, the
