@@ -80,8 +80,7 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.verifier.svm_c = a.svm_c;
   o.verifier.svm_gamma = a.svm_gamma;
   o.verifier.svm_max_background = a.svm_max_background;
-  eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
-  r.samples["refiner"] = r.refiner_samples;
+  const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
   write_and_print(r.model, r.samples, r.render_s, r.train_s, a.out, a.json);
 }
 

@@ -146,6 +146,33 @@ std::string CascadeTrainingOptions::validate() const {
   return {};
 }
 
+void RefinerSamples::add(const cv::Mat& row, const cv::Rect& box, const cv::Rect2d& truth) {
+  rows.push_back(row);
+  boxes.emplace_back(box);
+  truths.push_back(truth);
+}
+
+std::vector<std::pair<cv::Rect, vision::LitterKind>> refined_training_boxes(
+    const std::vector<vision::ScoredBox>& scored, const std::vector<TrainingTruth>& truths, int max,
+    std::mt19937_64& rng) {
+  std::vector<std::pair<cv::Rect, vision::LitterKind>> out;
+  for (const vision::ScoredBox& b : scored) {
+    if (b.refined_from < 0) continue;
+    double best = 0;
+    const TrainingTruth* hit = nullptr;
+    for (const TrainingTruth& t : truths)
+      if (const double iou = vision::intersection_over_union(b.box, t.box); iou > best)
+        best = iou, hit = &t;
+    if (best >= 0.6 && hit->kind)
+      out.emplace_back(b.box, *hit->kind);
+    else if (best < 0.4 && b.verdict.confidence > 0)
+      out.emplace_back(b.box, vision::LitterKind::kBackground);
+  }
+  std::shuffle(out.begin(), out.end(), rng);
+  if (static_cast<int>(out.size()) > max) out.resize(static_cast<size_t>(std::max(0, max)));
+  return out;
+}
+
 CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
   require_valid(o, "train_cascade_on_scenes");
   CascadeTrainingReport report;
@@ -156,15 +183,13 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     labels.push_back(static_cast<int>(k));
     ++report.samples[vision::to_string(k)];
   };
-  cv::Mat refine_rows;
-  std::vector<cv::Rect2d> refine_boxes, refine_truths;
+  RefinerSamples moves;
   auto add_refinement = [&](const cv::Mat& bgr, const cv::Rect& box, const cv::Rect2d& truth) {
-    refine_rows.push_back(vision::LitterVerifier::features(bgr, box, o.verifier));
-    refine_boxes.emplace_back(box);
-    refine_truths.push_back(truth);
+    moves.add(vision::LitterVerifier::features(bgr, box, o.verifier), box, truth);
   };
   double render_s = 0;
-  std::vector<LabelledScene> scenes;  // kept for the second forest (refined boxes)
+  // Kept for the second forest: each scene with its proposals.
+  std::vector<std::pair<LabelledScene, std::vector<cv::Rect>>> scenes;
   for (int i = 0; i < o.scenes; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
     const auto t0 = Clock::now();
@@ -195,7 +220,8 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     // Proposals: those on litter are positives, the rest hard negatives (legs, leaves, paper,
     // kerbs, shadows, loose boxes around litter and its shadow).
     std::vector<cv::Rect> negatives;
-    for (const cv::Rect& p : vision::litter_proposals(s.bgr, o.cascade.proposals)) {
+    std::vector<cv::Rect> proposals = vision::litter_proposals(s.bgr, o.cascade.proposals);
+    for (const cv::Rect& p : proposals) {
       double best = 0;
       const LitterTruth* hit = nullptr;
       for (const LitterTruth& t : s.litter) {
@@ -213,42 +239,32 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     if (static_cast<int>(negatives.size()) > o.negatives_per_scene)
       negatives.resize(o.negatives_per_scene);
     for (const cv::Rect& n : negatives) add(s.bgr, n, vision::LitterKind::kBackground);
-    if (o.refine && o.refined_samples_per_scene > 0) scenes.push_back(std::move(s));
+    if (o.refine && o.refined_samples_per_scene > 0)
+      scenes.emplace_back(std::move(s), std::move(proposals));
   }
   const auto t1 = Clock::now();
   report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
-  report.refiner_samples = refine_rows.rows;
-  if (o.refine && refine_rows.rows >= 2)
+  if (o.refine && moves.rows.rows >= 2) {
     report.model.refiner =
-        vision::BoxRefiner::train(refine_rows, refine_boxes, refine_truths, o.refiner);
+        vision::BoxRefiner::train(moves.rows, moves.boxes, moves.truths, o.refiner);
+    report.samples["refiner"] = moves.rows.rows;
+  }
   // The cascade scores the refined boxes too, and a background blob moved by the refiner can
   // look more like litter than it did: a second forest learns from the refined boxes of the
   // training scenes (on litter: positives; elsewhere: hard negatives).
   if (report.model.refiner.trained() && !scenes.empty()) {
-    for (const LabelledScene& s : scenes) {
+    for (const auto& [s, proposals] : scenes) {
       std::mt19937_64 rng(s.seed + 7919);
-      const std::vector<cv::Rect> proposals = vision::litter_proposals(s.bgr, o.cascade.proposals);
+      std::vector<TrainingTruth> truths;
+      for (const LitterTruth& t : s.litter)
+        truths.push_back({t.box, t.inside && t.distance_m <= o.max_distance_m
+                                     ? std::optional<vision::LitterKind>(t.kind)
+                                     : std::nullopt});
       const auto scored = vision::score_boxes(s.bgr, proposals, report.model.verifier,
                                               &report.model.refiner, o.cascade.refine_from);
-      // score_boxes appends the refined boxes after the proposals.
-      std::vector<std::pair<cv::Rect, vision::LitterKind>> refined;
-      for (size_t k = proposals.size(); k < scored.size(); ++k) {
-        const vision::ScoredBox& b = scored[k];
-        double best = 0;
-        const LitterTruth* hit = nullptr;
-        for (const LitterTruth& t : s.litter) {
-          const double iou = vision::intersection_over_union(b.box, t.box);
-          if (iou > best) best = iou, hit = &t;
-        }
-        if (best >= 0.6 && hit->inside && hit->distance_m <= o.max_distance_m)
-          refined.emplace_back(b.box, hit->kind);
-        else if (best < 0.4 && b.verdict.confidence > 0)
-          refined.emplace_back(b.box, vision::LitterKind::kBackground);
-      }
-      std::shuffle(refined.begin(), refined.end(), rng);
-      if (static_cast<int>(refined.size()) > o.refined_samples_per_scene)
-        refined.resize(o.refined_samples_per_scene);
-      for (const auto& [box, kind] : refined) add(s.bgr, box, kind);
+      for (const auto& [box, kind] :
+           refined_training_boxes(scored, truths, o.refined_samples_per_scene, rng))
+        add(s.bgr, box, kind);
     }
     report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
   }

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -71,10 +72,30 @@ struct CascadeTrainingOptions {
   std::string validate() const;
 };
 
+// Training samples of a box refiner: feature rows of boxes and the true boxes they should become.
+struct RefinerSamples {
+  cv::Mat rows;
+  std::vector<cv::Rect2d> boxes, truths;
+  void add(const cv::Mat& row, const cv::Rect& box, const cv::Rect2d& truth);
+};
+
+// A truth box for labelling training boxes: `kind` when a box on it may be a positive, nullopt
+// when it may not (too far, cut by the frame), though a box on it is no background either.
+struct TrainingTruth {
+  cv::Rect2d box;
+  std::optional<vision::LitterKind> kind;
+};
+
+// The boxes the refiner moved among `scored` (score_boxes appends them after the proposals),
+// labelled for a second forest: on a positive truth at IoU ≥ 0.6, its kind; at IoU < 0.4 with
+// every truth and given any litter vote, background; at most `max` of them, drawn at random.
+std::vector<std::pair<cv::Rect, vision::LitterKind>> refined_training_boxes(
+    const std::vector<vision::ScoredBox>& scored, const std::vector<TrainingTruth>& truths, int max,
+    std::mt19937_64& rng);
+
 struct CascadeTrainingReport {
   vision::LitterCascadeModel model;
-  std::map<std::string, int> samples;  // per label name
-  int refiner_samples = 0;
+  std::map<std::string, int> samples;  // per label name, and "refiner" for the box refiner
   double render_s = 0, train_s = 0;
 };
 

@@ -140,18 +140,8 @@ struct SampleRows {
 struct PhotoCopy {
   cv::Mat bgr;
   std::vector<cv::Rect> misses;
-  std::vector<cv::Rect> truth;
-};
-
-// Feature rows of boxes with the true boxes they should become (the refiner's samples).
-struct RefinerRows {
-  cv::Mat rows;
-  std::vector<cv::Rect2d> boxes, truths;
-  void add(const cv::Mat& row, const cv::Rect& box, const cv::Rect& truth) {
-    rows.push_back(row);
-    boxes.emplace_back(box);
-    truths.emplace_back(truth);
-  }
+  std::vector<cv::Rect> proposals;  // kept for the refined boxes of the second forest
+  std::vector<TrainingTruth> truth;
 };
 
 }  // namespace
@@ -169,7 +159,7 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   const auto lying = vision::LitterKind::kBottleLying;
   std::size_t boxes = 0;
   std::vector<PhotoCopy> copies;
-  RefinerRows moves;
+  RefinerSamples moves;
   for (const io::VocAnnotation& a : photos) {
     const cv::Mat photo = io::read_colour_image(a.image_path);
     const std::vector<cv::Rect> truth0 = photo_boxes(a, photo.size());
@@ -204,8 +194,9 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
       }
       // Proposals on a bottle are positives as the cascade will see them; those that miss
       // every bottle are the hard negatives (soil, leaves, paving joints, shadows, pieces).
-      PhotoCopy copy{img, {}, truth};
-      for (const cv::Rect& p : vision::litter_proposals(img, o.cascade.proposals)) {
+      PhotoCopy copy{img, {}, vision::litter_proposals(img, o.cascade.proposals), {}};
+      for (const cv::Rect& t : truth) copy.truth.push_back({cv::Rect2d(t), lying});
+      for (const cv::Rect& p : copy.proposals) {
         double best = 0;
         cv::Rect hit;
         for (const cv::Rect& t : truth)
@@ -257,39 +248,25 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   // One round of mining: the misses the first forest likes best become negatives too, and the
   // refined boxes (a moved blob may look more like a bottle than it did) become samples.
   bool retrain = false;
-  for (const PhotoCopy& c : copies) {
-    if (!refiner.trained() || o.refined_per_photo == 0) break;
-    const std::vector<cv::Rect> proposals = vision::litter_proposals(c.bgr, o.cascade.proposals);
-    const auto scored =
-        vision::score_boxes(c.bgr, proposals, verifier, &refiner, o.cascade.refine_from);
-    std::vector<std::pair<cv::Rect, vision::LitterKind>> refined;
-    for (size_t k = proposals.size(); k < scored.size(); ++k) {  // the refined boxes
-      double best = 0;
-      for (const cv::Rect& t : c.truth)
-        best = std::max(best, vision::intersection_over_union(scored[k].box, t));
-      if (best >= 0.6)
-        refined.emplace_back(scored[k].box, lying);
-      else if (best < 0.4)
-        refined.emplace_back(scored[k].box, vision::LitterKind::kBackground);
+  if (refiner.trained() && o.refined_per_photo > 0)
+    for (const PhotoCopy& c : copies) {
+      const auto scored =
+          vision::score_boxes(c.bgr, c.proposals, verifier, &refiner, o.cascade.refine_from);
+      const auto refined = refined_training_boxes(scored, c.truth, o.refined_per_photo, rng);
+      for (const auto& [box, kind] : refined) add(c.bgr, box, kind);
+      retrain = retrain || !refined.empty();
     }
-    std::shuffle(refined.begin(), refined.end(), rng);
-    if (static_cast<int>(refined.size()) > o.refined_per_photo) refined.resize(o.refined_per_photo);
-    for (const auto& [box, kind] : refined) add(c.bgr, box, kind);
-    retrain = retrain || !refined.empty();
-  }
-  for (const PhotoCopy& c : copies) {
-    if (o.mined_per_photo == 0) break;
-    std::vector<std::pair<double, cv::Rect>> ranked;
-    for (const cv::Rect& m : c.misses) {
-      const double conf = verifier.classify(c.bgr, m).confidence;
-      if (conf > 0) ranked.emplace_back(conf, m);
+  if (o.mined_per_photo > 0)
+    for (const PhotoCopy& c : copies) {
+      std::vector<std::pair<double, cv::Rect>> ranked;
+      for (const vision::ScoredBox& m : vision::score_boxes(c.bgr, c.misses, verifier))
+        if (m.verdict.confidence > 0) ranked.emplace_back(m.verdict.confidence, m.box);
+      std::sort(ranked.begin(), ranked.end(),
+                [](const auto& x, const auto& y) { return x.first > y.first; });
+      if (static_cast<int>(ranked.size()) > o.mined_per_photo) ranked.resize(o.mined_per_photo);
+      for (const auto& [conf, m] : ranked) add(c.bgr, m, vision::LitterKind::kBackground);
+      retrain = true;
     }
-    std::sort(ranked.begin(), ranked.end(),
-              [](const auto& x, const auto& y) { return x.first > y.first; });
-    if (static_cast<int>(ranked.size()) > o.mined_per_photo) ranked.resize(o.mined_per_photo);
-    for (const auto& [conf, m] : ranked) add(c.bgr, m, vision::LitterKind::kBackground);
-    retrain = true;
-  }
   if (retrain) verifier = vision::LitterVerifier::train(samples.rows, samples.labels, o.verifier);
   PhotoCascadeTraining report;
   report.samples = samples.per_label;
