@@ -164,6 +164,9 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   EXPECT_EQ(run_osr("train --method cascade --refine maybe --out x.osr").exit_code, 2);
   EXPECT_EQ(run_osr("train --method cascade --refine-from 1.5 --out x.osr").exit_code, 2);
   EXPECT_EQ(run_osr("train --method cascade --ridge 0 --out x.osr").exit_code, 2);
+  // The street's wear is a share.
+  EXPECT_EQ(run_osr("eval detect --scenes 1 --worn 1.5").exit_code, 2);
+  EXPECT_EQ(run_osr("train --method cascade --worn -0.2 --out x.osr").exit_code, 2);
 }
 
 TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {

@@ -60,6 +60,7 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;
   o.cache_dir = a.cache;
+  o.look = a.look;
   o.cascade.proposals.lightness_contrast = a.lightness_contrast;
   o.cascade.proposals.colour_contrast = a.colour_contrast;
   o.cascade.proposals.ground_windows = a.ground_windows;
@@ -103,6 +104,7 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
   if (a.mined) o.mined_per_photo = *a.mined;
   if (a.box_copies) o.box_copies = *a.box_copies;
   if (a.mix_scenes) o.sim_scenes = *a.mix_scenes;
+  o.sim_look = a.mix_look;
   o.sim_cache_dir = a.cache;
   if (a.context) o.verifier.context = *a.context;
   if (a.max_detections) o.cascade.max_detections = *a.max_detections;
@@ -142,6 +144,7 @@ eval::PhotoDetectionReport photo_cascade_report(const PhotoEvalArgs& a) {
     eval::CascadeTrainingOptions t;
     t.scenes = a.sim_scenes;
     t.cache_dir = a.cache;
+    t.look = a.sim_look;
     sim = eval::train_cascade_on_scenes(t).model;
     sim_name = "trained here";
   }
@@ -266,6 +269,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
     eval::CascadeTrainingOptions t;
     t.scenes = a.train_scenes;
     t.cache_dir = a.cache;
+    t.look = a.look;
     model = eval::train_cascade_on_scenes(t).model;
     name = "trained here: " + model.trained_on;
   }
@@ -274,6 +278,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;
   o.cache_dir = a.cache;
+  o.look = a.look;
   o.fuse = a.fuse;
   o.fusion = a.fusion;
   if (!a.draw.empty()) o.on_scene = scene_drawer(a.draw, a.force);

@@ -18,6 +18,7 @@ struct CascadeTrainArgs {
   int scenes = 200;
   std::uint64_t first_seed = 1;
   std::string cache;  // rendered scenes kept here
+  eval::StreetLook look;
   bool json = false;
   bool force = false;  // replace --out
   double lightness_contrast = vision::ProposalOptions{}.lightness_contrast;
@@ -55,6 +56,7 @@ struct PhotoTrainArgs {
   std::optional<std::vector<int>> ground_windows;
   std::optional<int> trees, max_depth, variants, negatives, crop_size, max_detections, mined,
       mix_scenes, box_copies;
+  eval::StreetLook mix_look;  // of the mixed-in scenes
   std::string cache;
   std::optional<double> context, relative_confidence;
   std::optional<bool> refine;
@@ -68,10 +70,11 @@ void run_train_photo_cascade(const PhotoTrainArgs& a);
 // `osr eval detect --voc DIR` with a cascade model, or without a model (the default method).
 struct PhotoEvalArgs {
   std::string voc_dir, model;
-  int half = -1;          // with a model: the photos scored (-1 all, 0 even, 1 odd)
-  int train_half = 0;     // without: the half the cascade trains on
-  std::string sim_model;  // a street cascade model for the sim→real gap ("": train one)
-  int sim_scenes = 40;    // …on seeds 1 … this (0: no gap figure)
+  int half = -1;              // with a model: the photos scored (-1 all, 0 even, 1 odd)
+  int train_half = 0;         // without: the half the cascade trains on
+  std::string sim_model;      // a street cascade model for the sim→real gap ("": train one)
+  int sim_scenes = 40;        // …on seeds 1 … this (0: no gap figure)
+  eval::StreetLook sim_look;  // …of this look
   std::string cache;
   bool eigenspace_too = true;
   bool json = false;
@@ -96,6 +99,7 @@ struct CascadeEvalArgs {
   std::uint64_t first_seed = 1000;
   int train_scenes = 200;
   std::string cache;
+  eval::StreetLook look;  // of the scenes scored (and trained on, without a model)
   bool json = false;
   bool fuse = false;             // also score the cascade fused with a simulated tilt scan
   std::string draw;              // folder to write each scene's picture to (draw/litter_view.hpp)

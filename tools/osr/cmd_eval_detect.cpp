@@ -18,6 +18,7 @@
 #include "osr/io/image_files.hpp"
 #include "osr/io/output_path.hpp"
 #include "osr/io/voc_annotation.hpp"
+#include "street_look_options.hpp"
 
 namespace osr::tools {
 namespace {
@@ -39,6 +40,7 @@ struct EvalOptions {
   std::string method;      // "" : the model file's, else cascade for --scenes, eigenspace for --voc
   int train_scenes = 200;  // cascade without --model: trained on seeds 1 … this
   std::string cache;
+  eval::StreetLook look;
   bool fuse = false;
   vision::FusionOptions fusion;
   std::string draw;
@@ -127,6 +129,7 @@ void run(const EvalOptions& o) {
     io::check_output_file(o.montage, o.force, "--montage");
     eval::MontageOptions mo;
     mo.cache_dir = o.cache;
+    mo.look = o.look;
     io::write_image(eval::sim_vs_real_montage(io::read_voc_folder(o.voc_dir), mo), o.montage);
     std::printf("montage: %s\n", o.montage.c_str());
     return;
@@ -143,6 +146,7 @@ void run(const EvalOptions& o) {
     a.train_half = o.train_half == "odd" ? 1 : 0;
     a.sim_model = o.sim_model;
     a.sim_scenes = o.sim_scenes;
+    a.sim_look = o.look;
     a.cache = o.cache;
     a.eigenspace_too = !o.no_eigenspace;
     if (o.max_detections > 0) a.max_detections = o.max_detections;
@@ -156,8 +160,8 @@ void run(const EvalOptions& o) {
   }
   if (cascade) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes or --voc");
-    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.json, o.fuse,
-                      o.draw, o.force, o.fusion,
+    run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.look, o.json,
+                      o.fuse, o.draw, o.force, o.fusion,
                       o.refine_from >= 0 ? std::optional<double>(o.refine_from) : std::nullopt});
     return;
   }
@@ -253,6 +257,8 @@ void add_eval_detect_command(CLI::App& eval) {
       ->check(CLI::Range(1, 999))
       ->capture_default_str();
   cmd->add_option("--cache", o->cache, "cascade: folder to keep rendered scenes in");
+  add_street_look_options(*cmd, o->look.worn_share, o->look.rough_ground,
+                          "cascade: ", "; --voc: of the simulated scenes");
   cmd->add_flag("--fuse", o->fuse,
                 "cascade: also run a tilt scan per scene and score the fused detections inside "
                 "the LRF's reach");

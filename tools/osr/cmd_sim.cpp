@@ -25,6 +25,7 @@
 #include "osr/sim/simulated_head.hpp"
 #include "osr/sim/templates.hpp"
 #include "osr/sim/truth.hpp"
+#include "street_look_options.hpp"
 
 namespace osr::tools {
 namespace {
@@ -67,6 +68,8 @@ struct SceneCmd {
   HeadOptions head;
   std::string scene = "street";
   std::uint64_t seed = 1;
+  double worn_share = 0.0;
+  bool rough_ground = false;
   std::string out;
   bool force = false;
   double tilt_from_deg = 0, tilt_to_deg = 40;
@@ -80,7 +83,7 @@ void run_scene(const SceneCmd& o) {
   const geometry::MotorAngles angles = image_angles(o.head, geo);
   sim::Scene scene;
   try {
-    scene = sim::make_named_scene(o.scene, o.seed);
+    scene = sim::make_named_scene(o.scene, o.seed, o.worn_share, o.rough_ground);
   } catch (const osr::InvalidOptions& e) {
     throw io::InputError("--scene", o.scene, e.what());
   }
@@ -232,6 +235,7 @@ void add_sim_command(CLI::App& app) {
   for (const auto& n : sim::scene_names()) names += (names.empty() ? "" : "|") + n;
   scene->add_option("--scene", s->scene, "scene: " + names)->capture_default_str();
   scene->add_option("--seed", s->seed, "scene and noise seed")->capture_default_str();
+  add_street_look_options(*scene, s->worn_share, s->rough_ground, "street: ");
   scene->add_option("--out", s->out, "output folder")->required();
   scene->add_option("--tilt-from", s->tilt_from_deg, "tilt sweep start, degrees")
       ->capture_default_str();

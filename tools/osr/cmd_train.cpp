@@ -17,6 +17,7 @@
 #include "osr/io/template_folder.hpp"
 #include "osr/io/voc_annotation.hpp"
 #include "osr/synthetic/synthetic_bottles.hpp"
+#include "street_look_options.hpp"
 
 namespace osr::tools {
 namespace {
@@ -260,6 +261,8 @@ void add_train_command(CLI::App& app) {
                   "cascade: seed of the first training scene (keep scenes below 1000)")
       ->capture_default_str();
   cmd->add_option("--cache", o->cascade.cache, "cascade: folder to keep rendered scenes in");
+  add_street_look_options(*cmd, o->cascade.look.worn_share, o->cascade.look.rough_ground,
+                          "cascade: ", "; --from-voc: of --mix-scenes");
   cmd->add_option("--lightness-contrast", o->cascade.lightness_contrast,
                   "cascade proposals: |ΔL*| against the ground that marks a pixel")
       ->check(CLI::PositiveNumber)
@@ -374,6 +377,7 @@ void add_train_command(CLI::App& app) {
       if (o->box_copies >= 0) a.box_copies = o->box_copies;
       if (o->mix_scenes >= 0) a.mix_scenes = o->mix_scenes;
       a.cache = o->cascade.cache;
+      a.mix_look = o->cascade.look;
       if (o->context >= 0) a.context = o->context;
       if (o->max_detections > 0) a.max_detections = o->max_detections;
       if (o->relative_confidence >= 0) a.relative_confidence = o->relative_confidence;

@@ -36,6 +36,7 @@ osr_add_test(eval_test
     stereo_eval_test.cpp
     detect_split_test.cpp
     photo_cascade_test.cpp
+    street_look_test.cpp
   DEPS osr_eval)
 
 # The track loop's detector adapter, its JSON, and the tracking evaluation (issue 12).

@@ -115,15 +115,17 @@ LabelledScene labelled_scene(std::uint64_t seed, const StreetCapture& capture) {
   return from_capture(seed, capture);
 }
 
-LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir) {
+LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir,
+                                    const StreetLook& look) {
   const std::string stem =
       cache_dir.empty()
           ? ""
-          : (std::filesystem::path(cache_dir) / ("street_" + std::to_string(seed))).string();
+          : (std::filesystem::path(cache_dir) / ("street_" + std::to_string(seed) + look.tag()))
+                .string();
   if (!stem.empty())
     if (auto cached = read_cached(seed, stem)) return std::move(*cached);
   static const geometry::HeadGeometry geo = io::default_head_geometry();
-  LabelledScene s = from_capture(seed, capture_street_scene(seed, geo));
+  LabelledScene s = from_capture(seed, capture_street_scene(seed, geo, false, look));
   if (!stem.empty()) {
     std::filesystem::create_directories(cache_dir);
     io::write_image(s.bgr, stem + ".png");
@@ -134,6 +136,7 @@ LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache
 
 std::string CascadeTrainingOptions::validate() const {
   if (scenes < 1) return "scenes must be >= 1";
+  if (std::string bad = look.validate(); !bad.empty()) return "look: " + bad;
   if (std::string bad = verifier.validate(); !bad.empty()) return "verifier: " + bad;
   if (std::string bad = cascade.validate(); !bad.empty()) return "cascade: " + bad;
   if (negatives_per_scene < 1) return "negatives_per_scene must be >= 1";
@@ -193,7 +196,7 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
   for (int i = 0; i < o.scenes; ++i) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(i);
     const auto t0 = Clock::now();
-    LabelledScene s = labelled_street_scene(seed, o.cache_dir);
+    LabelledScene s = labelled_street_scene(seed, o.cache_dir, o.look);
     render_s += seconds_since(t0);
     const cv::Rect frame(0, 0, s.bgr.cols, s.bgr.rows);
     std::mt19937_64 rng(seed);
@@ -272,13 +275,15 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
   report.render_s = render_s;
   report.model.options = o.cascade;
   report.model.trained_on = "simulated street scenes, seeds " + std::to_string(o.first_seed) + "–" +
-                            std::to_string(o.first_seed + o.scenes - 1) + " (" +
+                            std::to_string(o.first_seed + o.scenes - 1) +
+                            (o.look.plain() ? "" : " (" + o.look.tag().substr(1) + ")") + " (" +
                             std::to_string(labels.size()) + " samples)";
   return report;
 }
 
 std::string CascadeEvalOptions::validate() const {
   if (scenes < 1) return "scenes must be >= 1";
+  if (std::string bad = look.validate(); !bad.empty()) return "look: " + bad;
   if (min_visible_pixels < 0) return "min_visible_pixels must be >= 0";
   if (std::string bad = fusion.validate(); !bad.empty()) return "fusion: " + bad;
   return {};
@@ -388,7 +393,7 @@ void score_fused(CascadeSceneReport& r, const LabelledScene& cached,
                  const std::vector<vision::LitterDetection>& camera, const CascadeEvalOptions& o,
                  Near near) {
   static const geometry::HeadGeometry geo = io::default_head_geometry();
-  const StreetCapture c = capture_street_scene(cached.seed, geo, true);
+  const StreetCapture c = capture_street_scene(cached.seed, geo, true, o.look);
   OSR_CHECK(cv::norm(c.bgr, cached.bgr, cv::NORM_INF) == 0,
             "score_fused: the scene rendered again differs from the cached one");
   const auto bodies = measured_bodies(*c.scan, geo, cached.seed);
@@ -427,6 +432,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   CascadeSceneReport r;
   r.scenes = o.scenes;
   r.first_seed = o.first_seed;
+  r.look = o.look;
   r.model = model_name;
   r.min_confidence = model.options.min_confidence;
   r.to_find = "litter (bottles lying and standing, cans) wholly in the image, >= " +
@@ -435,7 +441,7 @@ CascadeSceneReport evaluate_cascade_on_scenes(const vision::LitterCascadeModel& 
   auto near = [](const LitterTruth& t) { return t.distance_m >= 0.5 && t.distance_m <= 2.0; };
   double ms = 0, proposals_total = 0;
   for (int i = 0; i < o.scenes; ++i) {
-    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
+    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir, o.look);
     const auto t0 = Clock::now();
     const auto scored = vision::score_proposals(s.bgr, model);
     const auto found = vision::select_detections(scored, model.options);
@@ -526,6 +532,7 @@ nlohmann::json to_json(const CascadeSceneReport& r) {
   return {{"what", "detect"},
           {"method", "cascade"},
           {"data", kStreetSceneData},
+          {"street", {{"worn_share", r.look.worn_share}, {"rough_ground", r.look.rough_ground}}},
           {"scenes", r.scenes},
           {"first_seed", r.first_seed},
           {"model", r.model},

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "osr/core/point_grid.hpp"
+#include "osr/eval/detect_scenes.hpp"
 #include "osr/geometry/head_geometry.hpp"
 #include "osr/vision/detection_metrics.hpp"
 #include "osr/vision/litter_cascade.hpp"
@@ -41,18 +42,20 @@ struct LabelledScene {
   std::vector<cv::Rect2d> pedestrians;
 };
 
-struct StreetCapture;
 // The labelled scene of a capture of street scene `seed` (detect_scenes.hpp).
 LabelledScene labelled_scene(std::uint64_t seed, const StreetCapture& capture);
 
 // Street scene `seed` as `osr eval detect --scenes` renders it; with a cache folder, read from
 // it when it holds the scene (street_<seed>.png and .json) and written to it otherwise.
-LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir = "");
+// `look` other than plain: the street worn and rough like the photos (StreetLook).
+LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir = "",
+                                    const StreetLook& look = {});
 
 struct CascadeTrainingOptions {
   int scenes = 200;  // training scenes, seeds first_seed … (keep below 1000: tuning seeds)
   std::uint64_t first_seed = 1;
   std::string cache_dir;  // rendered scenes kept here ("" = none)
+  StreetLook look;        // the plain street, or worn litter and rough grounds
   vision::VerifierOptions verifier;
   vision::CascadeOptions cascade;
   int negatives_per_scene = 80;  // hard negatives kept per scene (random among the proposals)
@@ -105,6 +108,7 @@ struct CascadeEvalOptions {
   int scenes = 50;
   std::uint64_t first_seed = 1000;
   std::string cache_dir;
+  StreetLook look;               // the plain street, or worn litter and rough grounds
   int min_visible_pixels = 100;  // fewer: don't care
   // Also run a tilt scan per scene (rendered afresh, not cached) and score the fused cascade
   // (vision/lrf_fusion.hpp) inside the LRF's reach.
@@ -132,6 +136,7 @@ struct CascadeSlice {
 struct CascadeSceneReport {
   int scenes = 0;
   std::uint64_t first_seed = 0;
+  StreetLook look;
   std::string model;
   double min_confidence = 0;
   std::string to_find;

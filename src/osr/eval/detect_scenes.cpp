@@ -53,10 +53,26 @@ std::string SceneEvalOptions::validate() const {
   return {};
 }
 
+std::string StreetLook::tag() const {
+  if (plain()) return "";
+  std::string t;
+  if (worn_share > 0) t += "_worn" + short_number(worn_share);
+  if (rough_ground) t += "_rough";
+  return t;
+}
+
+std::string StreetLook::validate() const {
+  if (!(worn_share >= 0 && worn_share <= 1)) return "worn_share must lie in [0, 1]";
+  return {};
+}
+
 StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo,
-                                   bool with_scan) {
+                                   bool with_scan, const StreetLook& look) {
+  require_valid(look, "capture_street_scene");
   sim::SceneOptions so;
   so.light = seed % 2 ? sim::Light::kSunny : sim::Light::kOvercast;
+  so.worn_share = look.worn_share;
+  so.rough_ground = look.rough_ground;
   sim::SimulatedHeadOptions ho;
   ho.seed = seed;
   sim::SimulatedHead head(sim::make_street_scene(seed, so), geo, {}, ho);

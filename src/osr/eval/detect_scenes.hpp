@@ -69,8 +69,18 @@ struct StreetCapture {
   sim::SceneTruth truth;
   std::optional<PointGrid> scan;  // with_scan: the default tilt sweep after the stereo pair (Σr)
 };
+// How the street scenes look beyond what the seed draws: litter worn like the photos' and
+// their rough grounds (sim::SceneOptions::worn_share, rough_ground). Default: the plain street.
+struct StreetLook {
+  double worn_share = 0.0;
+  bool rough_ground = false;
+  bool plain() const { return worn_share == 0 && !rough_ground; }
+  // "" for the plain street, else e.g. "_worn0.7_rough" (cached scenes' names carry it).
+  std::string tag() const;
+  std::string validate() const;
+};
 StreetCapture capture_street_scene(std::uint64_t seed, const geometry::HeadGeometry& geo,
-                                   bool with_scan = false);
+                                   bool with_scan = false, const StreetLook& look = {});
 
 // The report's JSON (`osr eval detect --scenes N --json`).
 nlohmann::json to_json(const SceneDetectionReport& report);

@@ -219,7 +219,8 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
   }
   if (boxes == 0) throw io::InputError("", "", "no boxes in the photos to train on");
   for (int i = 0; i < o.sim_scenes; ++i) {
-    const LabelledScene scene = labelled_street_scene(o.sim_first_seed + i, o.sim_cache_dir);
+    const LabelledScene scene =
+        labelled_street_scene(o.sim_first_seed + i, o.sim_cache_dir, o.sim_look);
     const double s = vision::frame_scale(o.cascade, scene.bgr.cols);
     const cv::Mat img = vision::at_frame_width(scene.bgr, o.cascade);
     std::vector<cv::Rect> litter;

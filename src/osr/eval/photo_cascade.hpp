@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/eval/detect_scenes.hpp"
 #include "osr/io/voc_annotation.hpp"
 #include "osr/vision/detection_metrics.hpp"
 #include "osr/vision/litter_cascade.hpp"
@@ -46,6 +47,7 @@ struct PhotoCascadeOptions {
   int sim_scenes = 0;
   std::uint64_t sim_first_seed = 1;
   std::string sim_cache_dir;
+  StreetLook sim_look;
   std::uint64_t seed = 1;
   std::string validate() const;
 };

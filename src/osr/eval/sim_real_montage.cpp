@@ -38,7 +38,7 @@ cv::Mat sim_vs_real_montage(const std::vector<io::VocAnnotation>& photos, const 
   require_valid(o, "sim_vs_real_montage");
   std::vector<cv::Mat> sim, real;
   for (int i = 0; i < o.max_scenes && static_cast<int>(sim.size()) < o.per_row; ++i) {
-    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
+    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir, o.look);
     for (const LitterTruth& t : s.litter)
       if (t.inside && t.visible_pixels >= 0.5 * t.box.area() &&
           std::max(t.box.width, t.box.height) >= 32) {

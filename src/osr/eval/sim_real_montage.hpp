@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "osr/eval/detect_scenes.hpp"
 #include "osr/io/voc_annotation.hpp"
 
 namespace osr::eval {
@@ -17,6 +18,7 @@ struct MontageOptions {
   std::uint64_t first_seed = 1;  // street scenes searched from this seed on (tuning seeds)
   int max_scenes = 60;           // at most this many scenes are rendered
   std::string cache_dir;         // rendered scenes kept here ("" = none)
+  StreetLook look;               // the plain street, or worn litter and rough grounds
   std::string validate() const;
 };
 

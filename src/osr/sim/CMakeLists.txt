@@ -3,6 +3,7 @@ osr_add_library(sim
     camera_renderer.cpp
     detail/appearance.cpp
     litter_catalog.cpp
+    litter_wear.cpp
     lrf_simulator.cpp
     pedestrian_avoidance.cpp
     ray_cast.cpp
@@ -19,6 +20,7 @@ osr_add_test(sim_test
   SOURCES
     sim_bad_options_test.cpp
     camera_renderer_test.cpp
+    litter_wear_test.cpp
     lrf_simulator_test.cpp
     ray_cast_test.cpp
     scene_test.cpp

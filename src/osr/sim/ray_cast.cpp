@@ -53,8 +53,9 @@ double hit_box(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::
   return t_near;
 }
 
+// Hits above z_top (a lost cap) do not count, nor does the top disc then: the neck is open.
 double hit_revolution(const LitterKind& k, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                      Eigen::Vector3d& n) {
+                      Eigen::Vector3d& n, double z_top) {
   double best = std::numeric_limits<double>::infinity();
   const auto& p = k.profile;
   for (std::size_t i = 1; i < p.size(); ++i) {
@@ -83,7 +84,7 @@ double hit_revolution(const LitterKind& k, const Eigen::Vector3d& o, const Eigen
       const double t = roots[j];
       if (t < kEps || t >= best) continue;
       const double z = o.z() + t * d.z();
-      if (z < z0 || z > z1) continue;
+      if (z < z0 || z > z1 || z > z_top) continue;
       const double r = a + slope * z;
       if (r <= 0) continue;
       best = t;
@@ -94,6 +95,7 @@ double hit_revolution(const LitterKind& k, const Eigen::Vector3d& o, const Eigen
   }
   // The closing discs at both ends.
   for (int end = 0; end < 2; ++end) {
+    if (end == 1 && z_top < p.back().x()) continue;
     const Eigen::Vector2d& knot = end == 0 ? p.front() : p.back();
     if (std::abs(d.z()) < 1e-15) continue;
     const double t = (knot.x() - o.z()) / d.z();
@@ -145,20 +147,34 @@ inline void test_primitive(const Scene& scene, int index, const Ray& ray, Hit& b
   if (!passes_bound(p, ray, best.t)) return;
   const Eigen::Matrix3d& rot = p.world_from_local_rotation;
   switch (p.shape) {
-    case Shape::kBox:
-    case Shape::kRevolution: {
+    case Shape::kBox: {
       const Eigen::Vector3d o = rot.transpose() * (ray.origin - p.world_from_local_translation);
       const Eigen::Vector3d d = rot.transpose() * ray.direction;
       Eigen::Vector3d n;
-      const double t =
-          p.shape == Shape::kBox
-              ? hit_box(o, d, p.size, n)
-              : hit_revolution(litter_catalog()[static_cast<std::size_t>(p.kind)], o, d, n);
+      const double t = hit_box(o, d, p.size, n);
       if (t < best.t) {
         best.t = t;
         best.primitive = index;
         best.local = o + t * d;
         best.normal = rot * n;
+      }
+      break;
+    }
+    case Shape::kRevolution: {
+      const LitterKind& k = litter_catalog()[static_cast<std::size_t>(p.kind)];
+      const LitterWear* wear = worn_litter(scene, p);
+      Eigen::Vector3d o = rot.transpose() * (ray.origin - p.world_from_local_translation);
+      Eigen::Vector3d d = rot.transpose() * ray.direction;
+      // A crushed body is the round one stretched: intersect the round one, same t.
+      if (wear) o = wear->unsquash(o), d = wear->unsquash(d);
+      const double z_top = wear && wear->cap_off ? k.cap_z0 : k.length;
+      Eigen::Vector3d n;
+      const double t = hit_revolution(k, o, d, n, z_top);
+      if (t < best.t) {
+        best.t = t;
+        best.primitive = index;
+        best.local = o + t * d;  // the round shape's point: labels and caps keep their place
+        best.normal = rot * (wear ? wear->worn_normal(n) : n);
       }
       break;
     }
@@ -272,8 +288,11 @@ double surface_distance(const Scene& scene, int primitive, const Eigen::Vector3d
       return std::abs((l - Eigen::Vector3d(0, 0, z)).norm() - p.size.x());
     }
     case Shape::kRevolution: {
+      // Worn: measured on the round shape, so within a factor `crush` of the true distance.
+      const LitterWear* wear = worn_litter(scene, p);
+      const Eigen::Vector3d r = wear ? wear->unsquash(l) : l;
       const auto& prof = litter_catalog()[static_cast<std::size_t>(p.kind)].profile;
-      const Eigen::Vector2d pt(l.z(), std::hypot(l.x(), l.y()));
+      const Eigen::Vector2d pt(r.z(), std::hypot(r.x(), r.y()));
       double best = segment_distance_2d(pt, {prof.front().x(), 0.0}, prof.front());
       best = std::min(best, segment_distance_2d(pt, prof.back(), {prof.back().x(), 0.0}));
       for (std::size_t i = 1; i < prof.size(); ++i)

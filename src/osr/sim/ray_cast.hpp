@@ -24,7 +24,8 @@ struct Hit {
   double t = std::numeric_limits<double>::infinity();  // m along the ray
   int primitive = kNoPrimitive;  // index into Scene::primitives, or kGroundPrimitive
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // Σw, unit, facing against the ray
-  Eigen::Vector3d local = Eigen::Vector3d::Zero();    // hit point in the primitive's frame
+  // Hit point in the primitive's frame (worn litter: the matching point of its round shape).
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
   bool hit() const { return primitive != kNoPrimitive; }
 };
 

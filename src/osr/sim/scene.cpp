@@ -233,6 +233,31 @@ LitterObject place_litter_object(int kind, const SceneOptions& o,
   return obj;
 }
 
+// The photos' grounds (SceneOptions::rough_ground), drawn from `rng` (the wear's stream): half
+// the streets get soil or gravel, with its colour, instead of their paving.
+void draw_rough_ground(Scene& s, std::mt19937_64& rng) {
+  if (uniform(rng, 0, 1) >= 0.5) return;
+  const bool soil = uniform(rng, 0, 1) < 0.5;
+  s.ground = soil ? Ground::kSoil : Ground::kGravel;
+  const double v = soil ? uniform(rng, 85, 125) : uniform(rng, 120, 160);
+  const double warm = soil ? uniform(rng, 18, 34) : uniform(rng, 2, 12);
+  s.ground_colour = srgb(v, v - 0.55 * warm, v - warm);
+}
+
+// Wear for each litter object with probability `share` (drawn from `rng`, the wear's stream);
+// a crushed lying object is lowered so that it still lies on the ground.
+void wear_litter(Scene& s, double share, std::mt19937_64& rng) {
+  for (LitterObject& obj : s.litter) {
+    if (uniform(rng, 0, 1) >= share) continue;
+    const LitterKind& k = litter_catalog()[static_cast<std::size_t>(obj.kind)];
+    const Eigen::Matrix3d r =
+        frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d up_local = r.transpose() * Eigen::Vector3d::UnitZ();
+    obj.wear = draw_litter_wear(k.cls == LitterClass::kCan, obj.standing, up_local, rng);
+    if (!obj.standing) obj.base_world.z() = k.radius * obj.wear.crush;
+  }
+}
+
 // The surface of revolution of litter object i.
 Primitive make_litter_primitive(const LitterObject& obj, std::size_t i) {
   Primitive p;
@@ -324,7 +349,19 @@ void Primitive::update_bound() {
   }
 }
 
-const char* to_string(Ground g) { return g == Ground::kTiles ? "tiles" : "asphalt"; }
+const char* to_string(Ground g) {
+  switch (g) {
+    case Ground::kTiles:
+      return "tiles";
+    case Ground::kAsphalt:
+      return "asphalt";
+    case Ground::kSoil:
+      return "soil";
+    case Ground::kGravel:
+      return "gravel";
+  }
+  return "tiles";
+}
 const char* to_string(Light l) { return l == Light::kSunny ? "sunny" : "overcast"; }
 
 Eigen::Vector3d LitterObject::centre_world() const {
@@ -359,6 +396,7 @@ std::string SceneOptions::validate() const {
     return "need 0.1 < litter_near_m and litter_far_m > litter_near_m + 0.2";
   if (!(litter_half_angle > 0 && litter_half_angle < 1.5)) return "litter_half_angle in (0, 1.5)";
   if (!(standing_fraction >= 0 && standing_fraction <= 1)) return "standing_fraction in [0, 1]";
+  if (!(worn_share >= 0 && worn_share <= 1)) return "worn_share in [0, 1]";
   if (!(wall_left_y > 1.0 && kerb_right_y < -0.5))
     return "need wall_left_y > 1, kerb_right_y < -0.5";
   if (!(street_end_x > litter_far_m + 1)) return "street_end_x must lie beyond the litter";
@@ -388,6 +426,9 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
   for (int kind : draw_litter_kinds(o, rng)) {
     s.litter.push_back(place_litter_object(kind, o, footprints, rng));
   }
+  std::mt19937_64 wear_rng(seed ^ 0x9E3779B97F4A7C15ULL);  // the wear's own stream
+  if (o.rough_ground && !o.ground) draw_rough_ground(s, wear_rng);
+  if (o.worn_share > 0) wear_litter(s, o.worn_share, wear_rng);
   for (std::size_t i = 0; i < s.litter.size(); ++i) {
     s.primitives.push_back(make_litter_primitive(s.litter[i], i));
   }
@@ -403,8 +444,11 @@ const std::vector<std::string>& scene_names() {
   return names;
 }
 
-Scene make_named_scene(const std::string& name, std::uint64_t seed) {
+Scene make_named_scene(const std::string& name, std::uint64_t seed, double worn_share,
+                       bool rough_ground) {
   SceneOptions o;
+  o.worn_share = worn_share;
+  o.rough_ground = rough_ground;
   if (name == "street") return make_street_scene(seed, o);
   if (name == "street-sunny" || name == "street-overcast") {
     o.light = name == "street-sunny" ? Light::kSunny : Light::kOvercast;
@@ -422,6 +466,14 @@ Scene make_named_scene(const std::string& name, std::uint64_t seed) {
   std::string known;
   for (const auto& n : scene_names()) known += (known.empty() ? "" : ", ") + n;
   throw InvalidOptions("make_named_scene: unknown scene '" + name + "' (known: " + known + ")");
+}
+
+const LitterWear* worn_litter(const Scene& scene, const Primitive& p) {
+  if (p.shape != Shape::kRevolution || p.owner < 0 ||
+      static_cast<std::size_t>(p.owner) >= scene.litter.size())
+    return nullptr;
+  const LitterWear& w = scene.litter[static_cast<std::size_t>(p.owner)].wear;
+  return w.plain() ? nullptr : &w;
 }
 
 const Primitive* litter_primitive(const Scene& scene, int k) {

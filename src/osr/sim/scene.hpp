@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "osr/sim/litter_catalog.hpp"
+#include "osr/sim/litter_wear.hpp"
 
 namespace osr::sim {
 
@@ -50,10 +51,11 @@ struct Primitive {
   void update_bound();
 };
 
-enum class Ground { kTiles, kAsphalt };
+// Paving the street has, and the rough grounds of the real photos (SceneOptions::rough_ground).
+enum class Ground { kTiles, kAsphalt, kSoil, kGravel };
 enum class Light { kSunny, kOvercast };
 
-// "tiles" | "asphalt", "sunny" | "overcast".
+// "tiles" | "asphalt" | "soil" | "gravel", "sunny" | "overcast".
 const char* to_string(Ground g);
 const char* to_string(Light l);
 
@@ -74,6 +76,7 @@ struct LitterObject {
   Eigen::Vector3d base_world = Eigen::Vector3d::Zero();   // Σw, centre of the base disc
   Eigen::Vector3d axis_world = Eigen::Vector3d::UnitZ();  // Σw, unit, base → cap
   double roll = 0.0;                     // rad, turn about its own axis (label print)
+  LitterWear wear;                       // plain unless SceneOptions::worn_share draws it worn
   Eigen::Vector3d centre_world() const;  // midpoint of the axis segment
 };
 
@@ -124,6 +127,12 @@ struct SceneOptions {
   double street_end_x = 12.0;       // m, the building closing the street
   std::optional<Ground> ground;     // unset: chosen by the seed
   std::optional<Light> light;       // unset: chosen by the seed
+  // Toward the real photos: this share of the litter is worn (litter_wear.hpp), and with
+  // rough_ground half the streets (by the seed) have soil or gravel with grass edges instead
+  // of their paving. Both are drawn from a stream of their own: the rest of the scene (layout,
+  // light, clutter) is the same as without them.
+  double worn_share = 0.0;
+  bool rough_ground = false;
   std::string validate() const;
 };
 
@@ -161,8 +170,13 @@ Scene make_street_scene(std::uint64_t seed, const SceneOptions& options = {});
 // "street-sunny", "street-overcast", "plane-cylinder" (floor and one standing can: the
 // ALGORITHMS.md §5.4.3 check scene), "empty" (floor, kerb and walls only).
 const std::vector<std::string>& scene_names();
-// nullopt-like: throws osr::InvalidOptions("unknown scene 'x' (known: …)").
-Scene make_named_scene(const std::string& name, std::uint64_t seed);
+// nullopt-like: throws osr::InvalidOptions("unknown scene 'x' (known: …)"). The street scenes
+// take SceneOptions' worn_share and rough_ground.
+Scene make_named_scene(const std::string& name, std::uint64_t seed, double worn_share = 0.0,
+                       bool rough_ground = false);
+
+// The wear of litter primitive `p` (Shape::kRevolution); nullptr when it is plain.
+const LitterWear* worn_litter(const Scene& scene, const Primitive& p);
 
 // The primitive that carries litter object k.
 const Primitive* litter_primitive(const Scene& scene, int k);

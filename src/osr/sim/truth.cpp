@@ -12,18 +12,19 @@
 namespace osr::sim {
 namespace {
 
-std::optional<Box> project_box(const LitterKind& k, const Primitive& p,
+std::optional<Box> project_box(const LitterKind& k, const Primitive& p, const LitterWear& wear,
                                const geometry::PinholeCamera& camera,
                                const geometry::Transform& camera_from_world) {
   const auto& in = camera.intrinsics();
   double umin = 1e18, umax = -1e18, vmin = 1e18, vmax = -1e18;
   const int levels = 48, around = 48;
+  const double top = wear.cap_off ? k.cap_z0 : k.length;
   for (int i = 0; i <= levels; ++i) {
-    const double z = k.length * i / levels;
-    const double r = std::max(profile_radius(k, z), i == 0 || i == levels ? 0.0 : 0.0);
+    const double z = top * i / levels;
+    const double r = profile_radius(k, z);
     for (int j = 0; j < around; ++j) {
       const double a = 2 * std::numbers::pi * j / around;
-      const Eigen::Vector3d local(r * std::cos(a), r * std::sin(a), z);
+      const Eigen::Vector3d local = wear.squash({r * std::cos(a), r * std::sin(a), z});
       const Eigen::Vector3d w =
           p.world_from_local_rotation * local + p.world_from_local_translation;
       const geometry::Projection pr = camera.project_unbounded(camera_from_world * w);
@@ -121,12 +122,13 @@ ObjectTruth object_truth(const Scene& scene, const Primitive& p,
   o.radius = k.radius;
   o.length = k.length;
   o.standing = obj.standing;
+  o.wear = obj.wear;
   o.visible_pixels_left = visible_left;
   o.visible_pixels_right = visible_right;
   if (o.visible_pixels_left > 0)
-    o.box_left = project_box(k, p, left.camera, left.camera_from_world);
+    o.box_left = project_box(k, p, obj.wear, left.camera, left.camera_from_world);
   if (o.visible_pixels_right > 0)
-    o.box_right = project_box(k, p, right.camera, right.camera_from_world);
+    o.box_right = project_box(k, p, obj.wear, right.camera, right.camera_from_world);
   return o;
 }
 
@@ -209,6 +211,12 @@ nlohmann::json truth_to_json(const SceneTruth& t) {
                             {"box_right", box_json(o.box_right)},
                             {"visible_pixels_left", o.visible_pixels_left},
                             {"visible_pixels_right", o.visible_pixels_right}});
+    if (!o.wear.plain())
+      j["objects"].back()["wear"] = {{"crush", o.wear.crush},
+                                     {"cap_off", o.wear.cap_off},
+                                     {"dents", o.wear.dents},
+                                     {"label_left", o.wear.label_left},
+                                     {"dirt", o.wear.dirt}};
   }
   j["pedestrians"] = nlohmann::json::array();
   for (const auto& p : t.pedestrians)

@@ -30,6 +30,7 @@ struct ObjectTruth {
   Eigen::Vector3d centre_world, axis_world;  // Σw
   double radius = 0, length = 0;             // m, largest body radius, base to cap top
   bool standing = false;                     // pose: standing | lying
+  LitterWear wear;                           // how it is worn (plain: as the catalogue's)
   // The projection of the whole object (its surface, occluded parts included) clipped to the
   // image; nullopt when none of its pixels is visible in that image.
   std::optional<Box> box_left, box_right;

@@ -223,6 +223,42 @@ TEST(TruthTest, BoxOfAnUnoccludedObjectIsTheExtentOfItsRenderedPixels) {
   }
 }
 
+// A crushed bottle without its cap: the box follows the worn shape, not the catalogue's.
+TEST(TruthTest, BoxOfAWornObjectIsTheExtentOfItsRenderedPixels) {
+  HandScene s;
+  const geometry::HeadGeometry head = io::default_head_geometry();
+  const LitterKind& k = litter_catalog()[kBottle];
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, 1, 0).normalized();
+  const double crush = 0.45;
+  Eigen::Vector3d base = ground_seen_at(head, Eigen::Vector2d(260, 300)) +
+                         Eigen::Vector3d(0, 0, k.radius * crush) - axis * (k.length / 2);
+  const int prim = s.add_litter(0, kBottle, base, axis);
+  LitterWear& w = s.scene.litter[0].wear;
+  w.crush = crush;
+  const Eigen::Vector3d up =
+      s.scene.primitives[static_cast<std::size_t>(prim)].world_from_local_rotation.transpose() *
+      Eigen::Vector3d::UnitZ();
+  w.crush_direction = up.head<2>().normalized();
+  w.cap_off = true;
+  CameraOptions o;
+  o.threads = 1;
+  const StereoImages im =
+      render_stereo(s.scene, head, geometry::Transform::Identity(), kAngles, o, 1);
+  const SceneTruth t = compute_truth(s.scene, head, kAngles, geometry::Transform::Identity(), im);
+  ASSERT_EQ(t.objects.size(), 1u);
+  const cv::Mat mask = im.left.primitive == prim;
+  ASSERT_GT(cv::countNonZero(mask), 100);
+  const cv::Rect r = cv::boundingRect(mask);
+  const auto& box = t.objects[0].box_left;
+  ASSERT_TRUE(box.has_value());
+  EXPECT_NEAR((*box)[0], r.x, kBoxSlack);
+  EXPECT_NEAR((*box)[1], r.y, kBoxSlack);
+  EXPECT_NEAR((*box)[0] + (*box)[2], r.x + r.width - 1, kBoxSlack);
+  EXPECT_NEAR((*box)[1] + (*box)[3], r.y + r.height - 1, kBoxSlack);
+  EXPECT_FALSE(t.objects[0].wear.plain());
+  EXPECT_TRUE(truth_to_json(t)["objects"][0].contains("wear"));
+}
+
 TEST(TruthTest, BoxIsClippedToTheImageAndMissingBehindTheCamera) {
   HandScene s;
   const geometry::HeadGeometry head = io::default_head_geometry();

@@ -26,6 +26,80 @@ float hash01(std::uint64_t a, std::uint64_t b, std::uint64_t seed) {
   return static_cast<float>(mix64(a * 0x100000001B3ULL ^ mix64(b ^ seed)) >> 40) / 16777216.0f;
 }
 
+// Grass over the rough grounds, in patches: its share 0 … 1 at (x, y).
+float grass_share(const Scene& s, double x, double y) {
+  const float patch =
+      noise_at(s, x / 0.6 + 57, y / 0.6 + 211) + 0.35f * noise_at(s, x / 0.08 + 5, y / 0.08 + 9);
+  return std::clamp((patch - 0.3f) * 3.0f, 0.0f, 1.0f);
+}
+
+// Grass: tufts a centimetre across with dark gaps between them, green and dry.
+Eigen::Vector3f grass_albedo(const Scene& s, double x, double y) {
+  const float tuft = noise_at(s, x / 0.008 + 3, y / 0.008 + 7);
+  const float dry = std::clamp(0.5f + 1.5f * noise_at(s, x / 0.07 + 19, y / 0.07 + 23), 0.0f, 1.0f);
+  const Eigen::Vector3f green(0.045f, 0.10f, 0.025f), straw(0.22f, 0.18f, 0.08f);
+  return (green * (1 - dry) + straw * dry) * std::clamp(0.9f + 1.4f * tuft, 0.25f, 1.6f);
+}
+
+// A round stone of a sparse field of them (cells of `cell` m, one stone in a share `density`
+// of the cells): its brightness factor at (x, y), or 0 off the stones.
+float stone_at(const Scene& s, double x, double y, double cell, float density, std::uint64_t salt) {
+  const double gx = x / cell, gy = y / cell;
+  const auto cx = static_cast<std::uint64_t>(std::floor(gx) + 1e7),
+             cy = static_cast<std::uint64_t>(std::floor(gy) + 1e7);
+  if (hash01(cx, cy, s.seed + salt) >= density) return 0.0f;
+  const double px = std::floor(gx) + 0.3 + 0.4 * hash01(cx, cy, s.seed + salt + 1);
+  const double py = std::floor(gy) + 0.3 + 0.4 * hash01(cx, cy, s.seed + salt + 2);
+  const double r = 0.15 + 0.2 * hash01(cx, cy, s.seed + salt + 3);
+  const double d = std::hypot(gx - px, gy - py) / r;
+  if (d >= 1) return 0.0f;
+  return (0.6f + 0.9f * hash01(cx, cy, s.seed + salt + 4)) * static_cast<float>(1.0 - 0.3 * d * d);
+}
+
+// Soil: crumbs, clods, damp patches, sparse pebbles, grass.
+Eigen::Vector3f soil_albedo(const Scene& s, double x, double y, float fine, float mid) {
+  const float crumb = hash01(static_cast<std::uint64_t>(std::floor(x / 0.002) + 1e7),
+                             static_cast<std::uint64_t>(std::floor(y / 0.002) + 1e7), s.seed);
+  const float clod = noise_at(s, x / 0.03 + 31, y / 0.03 + 47);
+  const float damp = std::clamp(noise_at(s, x / 0.25 + 77, y / 0.25 + 3) * 2.0f, 0.0f, 0.45f);
+  Eigen::Vector3f c = s.ground_colour * (0.75f + 0.25f * crumb + 0.15f * fine + 0.2f * mid) *
+                      (1.0f + 0.3f * clod) * (1.0f - damp);
+  if (const float stone = stone_at(s, x, y, 0.02, 0.12f, 11); stone > 0)
+    c = Eigen::Vector3f(0.16f, 0.15f, 0.13f) * stone;
+  const float g = grass_share(s, x, y);
+  return g > 0 ? Eigen::Vector3f(c * (1 - g) + grass_albedo(s, x, y) * g) : c;
+}
+
+// Gravel: stones 1–3 cm of many greys, dark gaps between them, grass at the edges.
+Eigen::Vector3f gravel_albedo(const Scene& s, double x, double y, float fine) {
+  const double cell = 0.018;
+  const double gx = x / cell, gy = y / cell;
+  const double fx = std::floor(gx), fy = std::floor(gy);
+  // The nearest of the jittered stone centres of the 3×3 cells around (Worley noise).
+  double best = 1e9, second = 1e9;
+  float shade_of = 1;
+  for (int j = -1; j <= 1; ++j)
+    for (int i = -1; i <= 1; ++i) {
+      const auto cx = static_cast<std::uint64_t>(fx + i + 1e7),
+                 cy = static_cast<std::uint64_t>(fy + j + 1e7);
+      const double px = fx + i + hash01(cx, cy, s.seed + 2),
+                   py = fy + j + hash01(cx, cy, s.seed + 3);
+      const double d = std::hypot(gx - px, gy - py);
+      if (d < best) {
+        second = best;
+        best = d;
+        shade_of = hash01(cx, cy, s.seed + 4);
+      } else if (d < second) {
+        second = d;
+      }
+    }
+  const float gap = static_cast<float>(std::clamp((second - best) * 6.0, 0.0, 1.0));
+  Eigen::Vector3f c =
+      s.ground_colour * (0.55f + 0.75f * shade_of + 0.08f * fine) * (0.35f + 0.65f * gap);
+  const float g = grass_share(s, x, y);
+  return g > 0 ? Eigen::Vector3f(c * (1 - g) + grass_albedo(s, x, y) * g) : c;
+}
+
 Eigen::Vector3f ground_albedo(const Scene& s, double x, double y) {
   const float fine = noise_at(s, x / 0.003, y / 0.003);
   const float mid = noise_at(s, x / 0.021 + 91, y / 0.021 + 37);
@@ -54,6 +128,10 @@ Eigen::Vector3f ground_albedo(const Scene& s, double x, double y) {
       c = s.ground_colour * (0.80f + 0.28f * tile + 0.10f * fine + 0.06f * mid + 0.14f * grain) *
           bevel;
     }
+  } else if (s.ground == Ground::kSoil && !road) {
+    c = soil_albedo(s, x, y, fine, mid);
+  } else if (s.ground == Ground::kGravel && !road) {
+    c = gravel_albedo(s, x, y, fine);
   } else {
     // Aggregate: light and dark stones a few mm across.
     const float stone = hash01(static_cast<std::uint64_t>(std::floor(x / 0.004) + 1e7),
@@ -118,8 +196,26 @@ struct LitterSurface {
   float shininess;
 };
 
-LitterSurface litter_surface(const Primitive& p, const Eigen::Vector3d& local) {
-  const LitterKind& k = litter_catalog()[static_cast<std::size_t>(p.kind)];
+// Dirt smeared on worn litter: 0 … 1 at `local` (the round shape's point).
+float dirt_at(const Scene& s, const LitterWear& w, const Eigen::Vector3d& local) {
+  if (w.dirt <= 0) return 0.0f;
+  const double off = (w.pattern & 0xFF) * 1.7;
+  const float n = noise_at(s, (local.x() + local.y()) / 0.015 + off, local.z() / 0.02 + off);
+  return std::clamp((2.0f * n + 2.0f * w.dirt - 1.0f) * 1.5f, 0.0f, 1.0f) * 0.85f;
+}
+
+// Whether the label is still there at angle share a (0 … 1 around the axis) and height z: a
+// torn label keeps label_left of the circumference, with a ragged edge.
+bool label_left_at(const Scene& s, const LitterWear& w, double a, double z) {
+  if (w.label_left >= 1) return true;
+  const double start = (w.pattern >> 8 & 0xFF) / 255.0;
+  const double ragged = 0.05 * noise_at(s, z / 0.004 + (w.pattern & 0xFF), 5.0);
+  return std::fmod(a - start + 2.0, 1.0) < w.label_left + ragged;
+}
+
+// The surface of the catalogue's kind at `local`, with a torn label when worn.
+LitterSurface catalogue_surface(const Scene& s, const LitterKind& k, const Eigen::Vector3d& local,
+                                const LitterWear* wear) {
   const double z = local.z();
   const double phi = std::atan2(local.y(), local.x());
   LitterSurface out{k.body_colour, k.transparency, k.metallic ? 0.9f : 0.55f,
@@ -128,7 +224,9 @@ LitterSurface litter_surface(const Primitive& p, const Eigen::Vector3d& local) {
     // Cap: ribbed side, flat top.
     const float rib = 0.85f + 0.15f * static_cast<float>(std::cos(phi * 60));
     out = {k.cap_colour * rib, 0.0f, k.metallic ? 0.8f : 0.25f, 30.0f};
-  } else if (k.label_z1 > k.label_z0 && z >= k.label_z0 && z <= k.label_z1) {
+  } else if (k.label_z1 > k.label_z0 && z >= k.label_z0 && z <= k.label_z1 &&
+             (!wear ||
+              label_left_at(s, *wear, (phi + std::numbers::pi) / (2 * std::numbers::pi), z))) {
     // Label: base colour, a printed band and "text" blocks.
     const double u = (z - k.label_z0) / (k.label_z1 - k.label_z0);
     const double a = (phi + std::numbers::pi) / (2 * std::numbers::pi);
@@ -143,6 +241,20 @@ LitterSurface litter_surface(const Primitive& p, const Eigen::Vector3d& local) {
     const float ring =
         0.5f + 0.5f * static_cast<float>(std::cos(2 * std::numbers::pi * z / k.ring_pitch));
     out.transparency *= 1.0f - 0.35f * ring * ring;
+  }
+  return out;
+}
+
+// The surface of litter primitive p at `local`: its kind's, worn and dirty if so.
+LitterSurface litter_surface(const Scene& s, const Primitive& p, const Eigen::Vector3d& local) {
+  const LitterKind& k = litter_catalog()[static_cast<std::size_t>(p.kind)];
+  const LitterWear* wear = worn_litter(s, p);
+  LitterSurface out = catalogue_surface(s, k, local, wear);
+  if (const float d = wear ? dirt_at(s, *wear, local) : 0.0f; d > 0) {
+    const Eigen::Vector3f mud(0.12f, 0.09f, 0.05f);
+    out.albedo = out.albedo * (1 - d) + mud * d;
+    out.transparency *= 1 - d;
+    out.specular *= 1 - 0.8f * d;
   }
   return out;
 }
@@ -254,7 +366,7 @@ Material material_at(const Scene& scene, const Primitive* prim, const Hit& hit,
                                       : prim->colour;
       break;
     case Surface::kLitter: {
-      const LitterSurface ls = litter_surface(*prim, hit.local);
+      const LitterSurface ls = litter_surface(scene, *prim, hit.local);
       m.albedo = ls.albedo;
       m.transparency = ls.transparency;
       m.specular = ls.specular;
@@ -314,6 +426,20 @@ void add_reflections(const Lighting& light, const Material& m, const Eigen::Vect
   colour += light.sky_colour * static_cast<float>(light.sky) * (m.specular * fresnel * 0.8f);
 }
 
+// The normal of a dented surface: the smooth normal tilted by a crumple pattern that moves
+// with the object (from `local`, the round shape's point), kept facing the viewer `v`.
+Eigen::Vector3d dented_normal(const Scene& s, const LitterWear& w, const Eigen::Vector3d& local,
+                              const Eigen::Vector3d& n, const Eigen::Vector3d& v) {
+  const double off = (w.pattern >> 16 & 0xFF) * 2.3;
+  const double a = std::atan2(local.y(), local.x()) * 0.03 / 0.011;  // ≈ 11 mm crumples
+  const double z = local.z() / 0.011;
+  const Eigen::Vector3d tilt(noise_at(s, a + off, z), noise_at(s, a + off + 71, z + 13),
+                             noise_at(s, a + off + 143, z + 29));
+  Eigen::Vector3d d = (n + 1.8 * w.dents * tilt).normalized();
+  if (d.dot(v) < 0.05) d = n;
+  return d;
+}
+
 }  // namespace
 
 Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const ShadowGrid* grid,
@@ -321,9 +447,11 @@ Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const 
   const Lighting& light = scene.lighting;
   if (!hit.hit()) return sky_radiance(light, ray);
   const Eigen::Vector3d p = ray.origin + hit.t * ray.direction;
-  const Eigen::Vector3d& n = hit.normal;
   const Primitive* prim =
       hit.primitive >= 0 ? &scene.primitives[static_cast<std::size_t>(hit.primitive)] : nullptr;
+  Eigen::Vector3d n = hit.normal;
+  const LitterWear* wear = prim ? worn_litter(scene, *prim) : nullptr;
+  if (wear && wear->dents > 0) n = dented_normal(scene, *wear, hit.local, n, -ray.direction);
   const Material m = material_at(scene, prim, hit, p);
   const float sun = sun_term(scene, p, n, prim, grid, shadows);
   Eigen::Vector3f colour = diffuse_radiance(light, m, n, sun);
@@ -333,7 +461,9 @@ Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const 
   if (m.transparency > 0 && depth < 2) {
     // See-through: what lies behind, filtered by the albedo, more of it seen head-on.
     const float t_eff = m.transparency * static_cast<float>(0.15 + 0.85 * std::pow(cos_v, 0.6));
-    const Ray through{p + ray.direction * 1e-4, ray.direction};
+    // Crumpled walls bend what is seen through them (a smooth thin wall hardly does).
+    const Ray through{p + ray.direction * 1e-4,
+                      (ray.direction - 0.6 * (n - hit.normal)).normalized()};
     const Hit behind = cast_ray(scene, through, 1e3, {}, false, hit.primitive);
     const Eigen::Vector3f back = shade(scene, through, behind, grid, shadows, depth + 1);
     colour = colour * (1.0f - 0.5f * t_eff) + back.cwiseProduct(m.albedo) * t_eff;
