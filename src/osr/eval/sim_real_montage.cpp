@@ -36,15 +36,23 @@ std::string MontageOptions::validate() const {
 
 cv::Mat sim_vs_real_montage(const std::vector<io::VocAnnotation>& photos, const MontageOptions& o) {
   require_valid(o, "sim_vs_real_montage");
-  std::vector<cv::Mat> sim, real;
+  std::vector<cv::Mat> sim, worn, real;
+  const bool with_worn = !o.look.plain();
   for (int i = 0; i < o.max_scenes && static_cast<int>(sim.size()) < o.per_row; ++i) {
-    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir, o.look);
-    for (const LitterTruth& t : s.litter)
+    const LabelledScene s = labelled_street_scene(o.first_seed + i, o.cache_dir);
+    // The same object in the same scene with the look asked for: its litter is listed alike.
+    const LabelledScene w =
+        with_worn ? labelled_street_scene(o.first_seed + i, o.cache_dir, o.look) : LabelledScene{};
+    if (with_worn && w.litter.size() != s.litter.size()) continue;
+    for (std::size_t k = 0; k < s.litter.size(); ++k) {
+      const LitterTruth& t = s.litter[k];
       if (t.inside && t.visible_pixels >= 0.5 * t.box.area() &&
           std::max(t.box.width, t.box.height) >= 32) {
         sim.push_back(square_crop(s.bgr, t.box, o.side));
+        if (with_worn) worn.push_back(square_crop(w.bgr, w.litter[k].box, o.side));
         break;
       }
+    }
   }
   const std::size_t n = photos.size();
   for (int i = 0; i < o.per_row && n > 0; ++i) {
@@ -58,10 +66,11 @@ cv::Mat sim_vs_real_montage(const std::vector<io::VocAnnotation>& photos, const 
         square_crop(photo, cv::Rect2d(b.x * sx, b.y * sy, b.width * sx, b.height * sy), o.side));
   }
   const int cols = kMontageLabel + o.per_row * (o.side + kMontageGap) + kMontageGap;
-  const int rows = 2 * (o.side + kMontageGap) + kMontageGap;
+  std::vector<std::pair<const char*, const std::vector<cv::Mat>*>> lines = {{"sim", &sim}};
+  if (with_worn) lines.emplace_back("worn", &worn);
+  lines.emplace_back("real", &real);
+  const int rows = static_cast<int>(lines.size()) * (o.side + kMontageGap) + kMontageGap;
   cv::Mat sheet(rows, cols, CV_8UC3, cv::Scalar(255, 255, 255));
-  const std::vector<std::pair<const char*, const std::vector<cv::Mat>*>> lines = {{"sim", &sim},
-                                                                                  {"real", &real}};
   for (std::size_t r = 0; r < lines.size(); ++r) {
     const int y = kMontageGap + static_cast<int>(r) * (o.side + kMontageGap);
     cv::putText(sheet, lines[r].first, cv::Point(4, y + o.side / 2 + 5), cv::FONT_HERSHEY_SIMPLEX,

@@ -18,15 +18,15 @@ struct MontageOptions {
   std::uint64_t first_seed = 1;  // street scenes searched from this seed on (tuning seeds)
   int max_scenes = 60;           // at most this many scenes are rendered
   std::string cache_dir;         // rendered scenes kept here ("" = none)
-  StreetLook look;               // the plain street, or worn litter and rough grounds
+  StreetLook look;               // not plain: a row of the same objects with this look too
   std::string validate() const;
 };
 
-// Two rows of square crops (the box and a margin, grey beyond the image) on a white sheet:
-// the top row simulated litter from street scenes' truth boxes (wholly in view, mostly
-// visible, the nearer ones: one per scene), the bottom row the photos' boxes (photos evenly
-// spaced through the list). Throws InvalidOptions on bad options, io::InputError on an
-// unreadable photo.
+// Rows of square crops (the box and a margin, grey beyond the image) on a white sheet: the
+// top row simulated litter from street scenes' truth boxes (wholly in view, mostly visible,
+// the nearer ones: one per scene); with a look, below it the same objects with that look
+// (worn); the bottom row the photos' boxes (photos evenly spaced through the list). Throws
+// InvalidOptions on bad options, io::InputError on an unreadable photo.
 cv::Mat sim_vs_real_montage(const std::vector<io::VocAnnotation>& photos,
                             const MontageOptions& options);
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "osr/eval/detect_cascade.hpp"
+#include "osr/eval/sim_real_montage.hpp"
 
 namespace osr::eval {
 namespace {
@@ -36,6 +37,22 @@ TEST(StreetLookTest, WornScenesAreCachedUnderTheirOwnNames) {
   for (std::size_t i = 0; i < a.litter.size(); ++i)
     EXPECT_LT((a.litter[i].centre_robot - plain.litter[i].centre_robot).head<2>().norm(), 1e-9);
   fs::remove_all(dir);
+}
+
+// With a look the montage gains a row: the same objects, worn.
+TEST(StreetLookTest, MontageShowsTheWornObjectsBelowThePlainOnes) {
+  MontageOptions o;
+  o.per_row = 1;
+  o.side = 32;
+  const cv::Mat plain = sim_vs_real_montage({}, o);
+  o.look = {1.0, false};
+  const cv::Mat worn = sim_vs_real_montage({}, o);
+  EXPECT_EQ(plain.rows, 2 * (32 + 4) + 4);
+  EXPECT_EQ(worn.rows, 3 * (32 + 4) + 4);
+  // The first rows are the same crop; the second row of `worn` is another.
+  const cv::Rect first(plain.cols - 36, 4, 32, 32), second(plain.cols - 36, 40, 32, 32);
+  EXPECT_EQ(cv::norm(plain(first), worn(first), cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(worn(first), worn(second), cv::NORM_L1), 0);
 }
 
 }  // namespace
