@@ -144,7 +144,6 @@ eval::PhotoDetectionReport photo_cascade_report(const PhotoEvalArgs& a) {
     eval::CascadeTrainingOptions t;
     t.scenes = a.sim_scenes;
     t.cache_dir = a.cache;
-    t.look = a.sim_look;
     sim = eval::train_cascade_on_scenes(t).model;
     sim_name = "trained here";
   }
@@ -269,7 +268,6 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
     eval::CascadeTrainingOptions t;
     t.scenes = a.train_scenes;
     t.cache_dir = a.cache;
-    t.look = a.look;
     model = eval::train_cascade_on_scenes(t).model;
     name = "trained here: " + model.trained_on;
   }

@@ -18,7 +18,7 @@ struct CascadeTrainArgs {
   int scenes = 200;
   std::uint64_t first_seed = 1;
   std::string cache;  // rendered scenes kept here
-  eval::StreetLook look;
+  eval::StreetLook look = eval::CascadeTrainingOptions{}.look;
   bool json = false;
   bool force = false;  // replace --out
   double lightness_contrast = vision::ProposalOptions{}.lightness_contrast;
@@ -70,11 +70,10 @@ void run_train_photo_cascade(const PhotoTrainArgs& a);
 // `osr eval detect --voc DIR` with a cascade model, or without a model (the default method).
 struct PhotoEvalArgs {
   std::string voc_dir, model;
-  int half = -1;              // with a model: the photos scored (-1 all, 0 even, 1 odd)
-  int train_half = 0;         // without: the half the cascade trains on
-  std::string sim_model;      // a street cascade model for the sim→real gap ("": train one)
-  int sim_scenes = 40;        // …on seeds 1 … this (0: no gap figure)
-  eval::StreetLook sim_look;  // …of this look
+  int half = -1;          // with a model: the photos scored (-1 all, 0 even, 1 odd)
+  int train_half = 0;     // without: the half the cascade trains on
+  std::string sim_model;  // a street cascade model for the sim→real gap ("": train one)
+  int sim_scenes = 40;    // …on seeds 1 … this (0: no gap figure)
   std::string cache;
   bool eigenspace_too = true;
   bool json = false;
@@ -99,7 +98,7 @@ struct CascadeEvalArgs {
   std::uint64_t first_seed = 1000;
   int train_scenes = 200;
   std::string cache;
-  eval::StreetLook look;  // of the scenes scored (and trained on, without a model)
+  eval::StreetLook look;  // of the scenes scored
   bool json = false;
   bool fuse = false;             // also score the cascade fused with a simulated tilt scan
   std::string draw;              // folder to write each scene's picture to (draw/litter_view.hpp)

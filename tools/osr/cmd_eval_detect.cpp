@@ -146,7 +146,6 @@ void run(const EvalOptions& o) {
     a.train_half = o.train_half == "odd" ? 1 : 0;
     a.sim_model = o.sim_model;
     a.sim_scenes = o.sim_scenes;
-    a.sim_look = o.look;
     a.cache = o.cache;
     a.eigenspace_too = !o.no_eigenspace;
     if (o.max_detections > 0) a.max_detections = o.max_detections;
@@ -257,8 +256,9 @@ void add_eval_detect_command(CLI::App& eval) {
       ->check(CLI::Range(1, 999))
       ->capture_default_str();
   cmd->add_option("--cache", o->cache, "cascade: folder to keep rendered scenes in");
-  add_street_look_options(*cmd, o->look.worn_share, o->look.rough_ground,
-                          "cascade: ", "; --voc: of the simulated scenes");
+  add_street_look_options(
+      *cmd, o->look.worn_share, o->look.rough_ground,
+      "cascade --scenes: of the scenes scored; --montage: a row of them worn; ");
   cmd->add_flag("--fuse", o->fuse,
                 "cascade: also run a tilt scan per scene and score the fused detections inside "
                 "the LRF's reach");

@@ -55,7 +55,10 @@ struct CascadeTrainingOptions {
   int scenes = 200;  // training scenes, seeds first_seed … (keep below 1000: tuning seeds)
   std::uint64_t first_seed = 1;
   std::string cache_dir;  // rendered scenes kept here ("" = none)
-  StreetLook look;        // the plain street, or worn litter and rough grounds
+  // The plain street: trained with half its litter worn (--worn 0.5) the verifier gains recall
+  // on worn litter and on the real photos but loses on the plain street, by which the issue's
+  // goals are measured (tuning seeds: P / R 0.912 / 0.882 → 0.898 / 0.868; docs/vision.md).
+  StreetLook look;
   vision::VerifierOptions verifier;
   vision::CascadeOptions cascade;
   int negatives_per_scene = 80;  // hard negatives kept per scene (random among the proposals)
