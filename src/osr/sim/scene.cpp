@@ -411,7 +411,8 @@ void Scene::set_time(double t_s) {
 }
 
 // The street scene, drawn from `seed` in this order: ground and light, the ground's look, the
-// walls and kerb, the litter, the clutter, the pedestrians (posed at t = 0).
+// walls and kerb, the litter, the clutter, the pedestrians (posed at t = 0); the rough ground
+// and the litter's wear from a second stream, so that asking for them moves nothing else.
 Scene make_street_scene(std::uint64_t seed, const SceneOptions& o) {
   require_valid(o, "make_street_scene");
   std::mt19937_64 rng(seed);

@@ -70,7 +70,7 @@ Eigen::Vector3f soil_albedo(const Scene& s, double x, double y, float fine, floa
   return g > 0 ? Eigen::Vector3f(c * (1 - g) + grass_albedo(s, x, y) * g) : c;
 }
 
-// Gravel: stones 1–3 cm of many greys, dark gaps between them, grass at the edges.
+// Gravel: stones 1–3 cm of many greys, dark gaps between them, patches of grass.
 Eigen::Vector3f gravel_albedo(const Scene& s, double x, double y, float fine) {
   const double cell = 0.018;
   const double gx = x / cell, gy = y / cell;
@@ -93,9 +93,13 @@ Eigen::Vector3f gravel_albedo(const Scene& s, double x, double y, float fine) {
         second = d;
       }
     }
-  const float gap = static_cast<float>(std::clamp((second - best) * 6.0, 0.0, 1.0));
-  Eigen::Vector3f c =
-      s.ground_colour * (0.55f + 0.75f * shade_of + 0.08f * fine) * (0.35f + 0.65f * gap);
+  // Rounded stones: darker toward their rims, dark gaps where two cells meet.
+  const float gap = static_cast<float>(std::clamp((second - best) * 3.0, 0.0, 1.0));
+  const float round = static_cast<float>(std::max(0.3, 1.0 - 0.9 * best * best));
+  const Eigen::Vector3f tint(1.0f + 0.12f * (shade_of - 0.5f), 1.0f,
+                             1.0f - 0.12f * (shade_of - 0.5f));
+  Eigen::Vector3f c = s.ground_colour.cwiseProduct(tint) *
+                      (0.45f + 0.85f * shade_of + 0.08f * fine) * round * (0.2f + 0.8f * gap);
   const float g = grass_share(s, x, y);
   return g > 0 ? Eigen::Vector3f(c * (1 - g) + grass_albedo(s, x, y) * g) : c;
 }
