@@ -77,6 +77,14 @@ struct HandScene {
     scene.primitives.push_back(p);  // dynamic parts come last
     return static_cast<int>(scene.primitives.size()) - 1;
   }
+  // Renders the scene (one thread, the robot at Σw's origin, the head at kAngles) into `images`
+  // and returns its truth.
+  SceneTruth capture(const geometry::HeadGeometry& head, StereoImages& images) const {
+    CameraOptions o;
+    o.threads = 1;
+    images = render_stereo(scene, head, geometry::Transform::Identity(), kAngles, o, 1);
+    return compute_truth(scene, head, kAngles, geometry::Transform::Identity(), images);
+  }
 
  private:
   int push(const Primitive& p) {
@@ -190,6 +198,17 @@ TEST(TruthTest, VisibilityAndBoxesComeFromThePixelsEachImageShows) {
   EXPECT_GT(b[2], 10.0);
 }
 
+// The box reaches the extent of the object's rendered pixels (`mask`, well in view).
+void expect_box_is_pixel_extent(const std::optional<Box>& box, const cv::Mat& mask) {
+  ASSERT_GT(cv::countNonZero(mask), 100) << "the object is in view";
+  const cv::Rect r = cv::boundingRect(mask);  // pixel centres r.x … r.x + r.width − 1
+  ASSERT_TRUE(box.has_value());
+  EXPECT_NEAR((*box)[0], r.x, kBoxSlack);
+  EXPECT_NEAR((*box)[1], r.y, kBoxSlack);
+  EXPECT_NEAR((*box)[0] + (*box)[2], r.x + r.width - 1, kBoxSlack);
+  EXPECT_NEAR((*box)[1] + (*box)[3], r.y + r.height - 1, kBoxSlack);
+}
+
 TEST(TruthTest, BoxOfAnUnoccludedObjectIsTheExtentOfItsRenderedPixels) {
   HandScene s;
   const geometry::HeadGeometry head = io::default_head_geometry();
@@ -203,22 +222,13 @@ TEST(TruthTest, BoxOfAnUnoccludedObjectIsTheExtentOfItsRenderedPixels) {
     Eigen::Vector3d base = ground_seen_at(head, pixel) + Eigen::Vector3d(0, 0, lift);
     base -= axis.normalized() * (axis.z() > 0.99 ? 0.0 : litter_catalog()[kind].length / 2);
     const int prim = s.add_litter(0, kind, base, axis);
-    CameraOptions o;
-    o.threads = 1;
-    const StereoImages im =
-        render_stereo(s.scene, head, geometry::Transform::Identity(), kAngles, o, 1);
-    const SceneTruth t = compute_truth(s.scene, head, kAngles, geometry::Transform::Identity(), im);
+    StereoImages im;
+    const SceneTruth t = s.capture(head, im);
     ASSERT_EQ(t.objects.size(), 1u);
     for (const auto& [ids, box] : {std::pair{&im.left.primitive, t.objects[0].box_left},
                                    std::pair{&im.right.primitive, t.objects[0].box_right}}) {
-      cv::Mat mask = *ids == prim;
-      ASSERT_GT(cv::countNonZero(mask), 100) << "kind " << kind << " is in view";
-      const cv::Rect r = cv::boundingRect(mask);  // pixel centres r.x … r.x + r.width − 1
-      ASSERT_TRUE(box.has_value());
-      EXPECT_NEAR((*box)[0], r.x, kBoxSlack) << "kind " << kind;
-      EXPECT_NEAR((*box)[1], r.y, kBoxSlack) << "kind " << kind;
-      EXPECT_NEAR((*box)[0] + (*box)[2], r.x + r.width - 1, kBoxSlack) << "kind " << kind;
-      EXPECT_NEAR((*box)[1] + (*box)[3], r.y + r.height - 1, kBoxSlack) << "kind " << kind;
+      SCOPED_TRACE("kind " + std::to_string(kind));
+      expect_box_is_pixel_extent(box, *ids == prim);
     }
   }
 }
@@ -240,21 +250,10 @@ TEST(TruthTest, BoxOfAWornObjectIsTheExtentOfItsRenderedPixels) {
       Eigen::Vector3d::UnitZ();
   w.crush_direction = up.head<2>().normalized();
   w.cap_off = true;
-  CameraOptions o;
-  o.threads = 1;
-  const StereoImages im =
-      render_stereo(s.scene, head, geometry::Transform::Identity(), kAngles, o, 1);
-  const SceneTruth t = compute_truth(s.scene, head, kAngles, geometry::Transform::Identity(), im);
+  StereoImages im;
+  const SceneTruth t = s.capture(head, im);
   ASSERT_EQ(t.objects.size(), 1u);
-  const cv::Mat mask = im.left.primitive == prim;
-  ASSERT_GT(cv::countNonZero(mask), 100);
-  const cv::Rect r = cv::boundingRect(mask);
-  const auto& box = t.objects[0].box_left;
-  ASSERT_TRUE(box.has_value());
-  EXPECT_NEAR((*box)[0], r.x, kBoxSlack);
-  EXPECT_NEAR((*box)[1], r.y, kBoxSlack);
-  EXPECT_NEAR((*box)[0] + (*box)[2], r.x + r.width - 1, kBoxSlack);
-  EXPECT_NEAR((*box)[1] + (*box)[3], r.y + r.height - 1, kBoxSlack);
+  expect_box_is_pixel_extent(t.objects[0].box_left, im.left.primitive == prim);
   EXPECT_FALSE(t.objects[0].wear.plain());
   EXPECT_TRUE(truth_to_json(t)["objects"][0].contains("wear"));
 }
