@@ -167,6 +167,7 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   // The street's wear is a share.
   EXPECT_EQ(run_osr("eval detect --scenes 1 --worn 1.5").exit_code, 2);
   EXPECT_EQ(run_osr("train --method cascade --worn -0.2 --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("eval detect --scenes 1 --texture-gain -1").exit_code, 2);
 }
 
 TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {

@@ -65,6 +65,7 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.cascade.proposals.colour_contrast = a.colour_contrast;
   o.cascade.proposals.ground_windows = a.ground_windows;
   o.cascade.proposals.stack_overlap = a.stack_overlap;
+  o.cascade.proposals.texture_gain = a.texture_gain;
   for (size_t k = 0; k < 3 && k < a.copies.size(); ++k) o.copies_per_kind[k + 1] = a.copies[k];
   o.cascade.min_confidence = a.min_confidence;
   o.cascade.nms_cover = a.nms_cover;
@@ -272,6 +273,7 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
     name = "trained here: " + model.trained_on;
   }
   if (a.refine_from) model.options.refine_from = *a.refine_from;
+  if (a.texture_gain) model.options.proposals.texture_gain = *a.texture_gain;
   eval::CascadeEvalOptions o;
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;

@@ -25,6 +25,7 @@ struct CascadeTrainArgs {
   double colour_contrast = vision::ProposalOptions{}.colour_contrast;
   std::vector<int> ground_windows = vision::ProposalOptions{}.ground_windows;
   double stack_overlap = vision::ProposalOptions{}.stack_overlap;
+  double texture_gain = vision::ProposalOptions{}.texture_gain;
   std::vector<int> copies = {3, 8, 6};  // lying, standing, can (CascadeTrainingOptions)
   double min_confidence = vision::CascadeOptions{}.min_confidence;
   double nms_cover = vision::CascadeOptions{}.nms_cover;
@@ -104,7 +105,8 @@ struct CascadeEvalArgs {
   std::string draw;              // folder to write each scene's picture to (draw/litter_view.hpp)
   bool force = false;            // replace pictures in --draw
   vision::FusionOptions fusion;  // with fuse
-  std::optional<double> refine_from;  // instead of the model's
+  std::optional<double> refine_from;   // instead of the model's
+  std::optional<double> texture_gain;  // the proposals', instead of the model's
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

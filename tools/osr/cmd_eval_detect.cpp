@@ -54,6 +54,7 @@ struct EvalOptions {
   int max_detections = 0;           // --voc --model cascade: override (0: the model's)
   double relative_confidence = -1;  // likewise (< 0: the model's)
   double refine_from = -1;          // --scenes with a cascade --model: override (< 0: the model's)
+  double texture_gain = -1;         // likewise
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -161,7 +162,8 @@ void run(const EvalOptions& o) {
     if (o.scenes <= 0) throw CLI::RequiredError("--scenes or --voc");
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.look, o.json,
                       o.fuse, o.draw, o.force, o.fusion,
-                      o.refine_from >= 0 ? std::optional<double>(o.refine_from) : std::nullopt});
+                      o.refine_from >= 0 ? std::optional<double>(o.refine_from) : std::nullopt,
+                      o.texture_gain >= 0 ? std::optional<double>(o.texture_gain) : std::nullopt});
     return;
   }
   const bool given = !o.model.empty();
@@ -310,6 +312,10 @@ void add_eval_detect_command(CLI::App& eval) {
                   "--scenes with a cascade --model: refine the boxes the verifier gives this "
                   "confidence or more, instead of the model's setting (1: hardly any)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--texture-gain", o->texture_gain,
+                  "--scenes with a cascade --model: the proposals' texture gain instead of the "
+                  "model's (0 = fixed contrast thresholds)")
+      ->check(CLI::Range(0.0, 100.0));
   cmd->add_flag("--no-eigenspace", o->no_eigenspace,
                 "--voc without --model: skip the eigenspace models");
   cmd->add_option("--montage", o->montage,

@@ -281,6 +281,11 @@ void add_train_command(CLI::App& app) {
          "union (0 = no unions)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--texture-gain", o->cascade.texture_gain,
+                  "cascade proposals (street): mark a pixel only where its contrast also reaches "
+                  "this × the ground's own around it (0 = fixed thresholds)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   cmd->add_option("--copies", o->cascade.copies,
                   "cascade training: samples per truth box of a lying bottle, a standing bottle "
                   "and a can (the box and jittered copies)")

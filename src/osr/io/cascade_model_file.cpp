@@ -56,7 +56,8 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
                         {"dedupe_iou", p.dedupe_iou},
                         {"stack_overlap", p.stack_overlap},
                         {"stack_gap", p.stack_gap},
-                        {"join_sideways", p.join_sideways}}},
+                        {"join_sideways", p.join_sideways},
+                        {"texture_gain", p.texture_gain}}},
                       {"cascade",
                        {{"min_confidence", m.options.min_confidence},
                         {"nms_iou", m.options.nms_iou},
@@ -179,6 +180,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     po.stack_overlap = p.value("stack_overlap", 0.0);
     po.stack_gap = p.value("stack_gap", po.stack_gap);
     po.join_sideways = p.value("join_sideways", false);
+    po.texture_gain = p.value("texture_gain", 0.0);  // files before it: off
     const auto& c = j.at("cascade");
     m.options.min_confidence = c.at("min_confidence").get<double>();
     m.options.nms_iou = c.at("nms_iou").get<double>();

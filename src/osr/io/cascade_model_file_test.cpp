@@ -95,6 +95,15 @@ TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
                    m.verifier.classify_features(row).confidence);
 }
 
+TEST(CascadeModelFileTest, TheProposalsTextureGainRoundTrips) {
+  vision::LitterCascadeModel m = tiny_model();
+  EXPECT_EQ(decode_cascade_model(encode_cascade_model(m), "m.osr").options.proposals.texture_gain,
+            0.0);
+  m.options.proposals.texture_gain = 2.5;
+  EXPECT_EQ(decode_cascade_model(encode_cascade_model(m), "m.osr").options.proposals.texture_gain,
+            2.5);
+}
+
 // A box refiner on random rows: its weights and refine_from come back, and a refiner whose
 // feature length is not the verifier's is refused with the key named.
 TEST(CascadeModelFileTest, TheBoxRefinerRoundTripsAndAMismatchedOneIsRefused) {

@@ -17,6 +17,16 @@ struct ToyScene {
   cv::Rect bottle, can, shadow;
 };
 
+// The bottle, its shadow and the can, drawn onto s.bgr.
+void draw_objects(ToyScene& s) {
+  cv::ellipse(
+      s.bgr,
+      cv::RotatedRect(cv::Point2f(s.bottle.x + 35.f, s.bottle.y + 11.f), cv::Size2f(69, 21), 0),
+      cv::Scalar(225, 230, 235), cv::FILLED);
+  cv::rectangle(s.bgr, s.shadow, cv::Scalar(55, 55, 55), cv::FILLED);
+  cv::rectangle(s.bgr, s.can, cv::Scalar(40, 40, 200), cv::FILLED);
+}
+
 ToyScene toy_scene(std::uint64_t seed, cv::Point shift = {0, 0}) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> grain(0, 6);
@@ -32,12 +42,7 @@ ToyScene toy_scene(std::uint64_t seed, cv::Point shift = {0, 0}) {
   s.bottle = cv::Rect(40 + shift.x, 60 + shift.y, 70, 22);
   s.shadow = cv::Rect(40 + shift.x, 84 + shift.y, 70, 14);
   s.can = cv::Rect(200 - shift.x, 150 - shift.y, 20, 30);
-  cv::ellipse(
-      s.bgr,
-      cv::RotatedRect(cv::Point2f(s.bottle.x + 35.f, s.bottle.y + 11.f), cv::Size2f(69, 21), 0),
-      cv::Scalar(225, 230, 235), cv::FILLED);
-  cv::rectangle(s.bgr, s.shadow, cv::Scalar(55, 55, 55), cv::FILLED);
-  cv::rectangle(s.bgr, s.can, cv::Scalar(40, 40, 200), cv::FILLED);
+  draw_objects(s);
   return s;
 }
 
@@ -90,6 +95,23 @@ TEST(LitterProposalsTest, PlainGroundGivesNoProposal) {
       s.bgr.at<cv::Vec3b>(r, c) =
           cv::Vec3b::all(cv::saturate_cast<uchar>(100 + 0.1 * r + grain(rng)));
   EXPECT_LE(litter_proposals(s.bgr).size(), 1u);
+}
+
+// Gravel: stones of 4–9 px, light and dark, over the whole toy ground, and the toy bottle and
+// can on it. Fixed thresholds mark the stones as objects; the texture gain keeps the litter.
+TEST(LitterProposalsTest, TextureGainSilencesGravelAndKeepsTheLitter) {
+  ToyScene s = toy_scene(5);
+  std::mt19937_64 rng(6);
+  std::uniform_int_distribution<int> x(0, 319), y(0, 239), r(2, 4), v(60, 150);
+  for (int i = 0; i < 2500; ++i)
+    cv::circle(s.bgr, {x(rng), y(rng)}, r(rng), cv::Scalar::all(v(rng)), cv::FILLED);
+  draw_objects(s);  // on top of the gravel
+  ProposalOptions textured;
+  textured.texture_gain = 3;
+  const auto fixed = litter_proposals(s.bgr), gained = litter_proposals(s.bgr, textured);
+  EXPECT_GT(fixed.size(), 4 * gained.size());  // 630 against 128 as written
+  EXPECT_GT(best_iou(gained, s.bottle), 0.7);
+  EXPECT_GT(best_iou(gained, s.can), 0.7);
 }
 
 // Features of the toy objects (labelled) and of ground and shadow boxes (background).

@@ -22,6 +22,7 @@ std::string ProposalOptions::validate() const {
   if (!(dedupe_iou > 0 && dedupe_iou <= 1)) return "dedupe_iou must lie in (0, 1]";
   if (!(stack_overlap >= 0 && stack_overlap <= 1)) return "stack_overlap must lie in [0, 1]";
   if (!(stack_gap >= 0)) return "stack_gap must be >= 0";
+  if (!(texture_gain >= 0)) return "texture_gain must be >= 0";
   return {};
 }
 
@@ -87,6 +88,25 @@ std::vector<cv::Rect> stacked_unions(const std::vector<cv::Rect>& boxes, cv::Siz
 
 }  // namespace
 
+namespace {
+
+// The ground's own contrast around each pixel: the local mean of `magnitude` (CV_32F, one
+// per pixel) over cells of `step` pixels, then the median of 13 × 13 cells (litter is rarer
+// than ground, so it hardly raises its own estimate), at full size.
+cv::Mat ground_texture(const cv::Mat& magnitude, int step) {
+  cv::Mat coarse, median, out;
+  cv::resize(magnitude, coarse,
+             cv::Size(std::max(1, magnitude.cols / step), std::max(1, magnitude.rows / step)), 0, 0,
+             cv::INTER_AREA);
+  coarse.convertTo(coarse, CV_8U);  // medianBlur's large kernels take 8 bits (contrast < 255)
+  cv::medianBlur(coarse, median, 13);
+  median.convertTo(median, CV_32F);
+  cv::resize(median, out, magnitude.size(), 0, 0, cv::INTER_LINEAR);
+  return out;
+}
+
+}  // namespace
+
 std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions& o) {
   require_valid(o, "litter_proposals");
   OSR_CHECK(bgr.type() == CV_8UC3 && !bgr.empty(), "litter_proposals: a BGR 8-bit frame");
@@ -123,7 +143,18 @@ std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions
     db.convertTo(db_f, CV_32F);
     cv::magnitude(da_f, db_f, chroma);
     const double l_th = o.lightness_contrast * 255.0 / 100.0;
-    std::vector<cv::Mat> masks = {dl >= l_th, dl <= -l_th, chroma >= o.colour_contrast};
+    std::vector<cv::Mat> masks;
+    if (o.texture_gain > 0) {
+      cv::Mat dl_f;
+      dl.convertTo(dl_f, CV_32F);
+      const cv::Mat th_l =
+          cv::max(o.texture_gain * ground_texture(cv::abs(dl_f), coarse_step), l_th);
+      const cv::Mat th_c =
+          cv::max(o.texture_gain * ground_texture(chroma, coarse_step), o.colour_contrast);
+      masks = {dl_f >= th_l, dl_f <= -th_l, chroma >= th_c};
+    } else {
+      masks = {dl >= l_th, dl <= -l_th, chroma >= o.colour_contrast};
+    }
     cv::Mat any = masks[0] | masks[2];  // object-like: brighter or more colourful
     masks.push_back(any);
     for (cv::Mat& m : masks) {

@@ -34,6 +34,10 @@ struct ProposalOptions {
   // rows overlapping by stack_overlap, columns at most stack_gap × the wider one apart. Off:
   // on tuning seeds 500–539 it cost P 0.845 → 0.793 and R 0.722 → 0.689 (more pieces).
   bool join_sideways = false;
+  // Textured ground (gravel, grass) contrasts with itself as litter does: a pixel is marked
+  // only where its contrast also reaches texture_gain × the ground's own mean |ΔL*| (and
+  // ‖Δ(a*, b*)‖) around it, a median over the same windows (0 = off, the fixed thresholds).
+  double texture_gain = 0.0;
   std::string validate() const;
 };
 
