@@ -97,6 +97,7 @@ TEST(CascadeModelFileTest, RoundTripKeepsOptionsAndVerdicts) {
 
 TEST(CascadeModelFileTest, TheProposalsTextureGainRoundTrips) {
   vision::LitterCascadeModel m = tiny_model();
+  m.options.proposals.texture_gain = 0;  // off
   EXPECT_EQ(decode_cascade_model(encode_cascade_model(m), "m.osr").options.proposals.texture_gain,
             0.0);
   m.options.proposals.texture_gain = 2.5;

@@ -106,9 +106,11 @@ TEST(LitterProposalsTest, TextureGainSilencesGravelAndKeepsTheLitter) {
   for (int i = 0; i < 2500; ++i)
     cv::circle(s.bgr, {x(rng), y(rng)}, r(rng), cv::Scalar::all(v(rng)), cv::FILLED);
   draw_objects(s);  // on top of the gravel
-  ProposalOptions textured;
+  ProposalOptions fixed_thresholds, textured;
+  fixed_thresholds.texture_gain = 0;
   textured.texture_gain = 3;
-  const auto fixed = litter_proposals(s.bgr), gained = litter_proposals(s.bgr, textured);
+  const auto fixed = litter_proposals(s.bgr, fixed_thresholds),
+             gained = litter_proposals(s.bgr, textured);
   EXPECT_GT(fixed.size(), 4 * gained.size());  // 630 against 128 as written
   EXPECT_GT(best_iou(gained, s.bottle), 0.7);
   EXPECT_GT(best_iou(gained, s.can), 0.7);
