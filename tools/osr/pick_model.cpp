@@ -34,8 +34,6 @@ PickModel pick_model(const std::string& path, const std::string& cache) {
   // (λ 0.001, the street model's: 2 000 samples of 40 scenes are too few for it) against 36
   // without (docs/pipeline.md).
   t.refine = false;
-  // The fixed contrast thresholds the pick figures (docs/pipeline.md) were measured with.
-  t.cascade.proposals.texture_gain = 0;
   const std::filesystem::path dir = std::filesystem::path(cache).parent_path();
   t.cache_dir = (dir / "street").string();
   m.model = eval::train_cascade_on_scenes(t).model;

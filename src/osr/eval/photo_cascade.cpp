@@ -60,7 +60,6 @@ vision::CascadeOptions photo_cascade_options() {
   p.max_side_fraction = 1.0;
   p.min_side = 12;
   p.join_sideways = true;
-  p.texture_gain = 0;  // the photo figures were measured with the fixed thresholds
   c.max_detections = 3;
   c.relative_confidence = 0.7;
   c.min_confidence = 0.3;

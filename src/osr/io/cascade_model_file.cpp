@@ -180,7 +180,7 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     po.stack_overlap = p.value("stack_overlap", 0.0);
     po.stack_gap = p.value("stack_gap", po.stack_gap);
     po.join_sideways = p.value("join_sideways", false);
-    po.texture_gain = p.value("texture_gain", 0.0);  // files before it: off, not the default
+    po.texture_gain = p.value("texture_gain", 0.0);  // files before it: off
     const auto& c = j.at("cascade");
     m.options.min_confidence = c.at("min_confidence").get<double>();
     m.options.nms_iou = c.at("nms_iou").get<double>();

@@ -37,10 +37,10 @@ struct ProposalOptions {
   // Textured ground (gravel, grass) contrasts with itself as litter does: a pixel is marked
   // only where its contrast also reaches texture_gain × the ground's own mean |ΔL*| (and
   // ‖Δ(a*, b*)‖) around it, a median over the same windows (0 = off, the fixed thresholds).
-  // Tuning seeds 500–539, the street model retrained with 2: P / R 0.912 / 0.882 → 0.907 /
-  // 0.877 on paving, 0.873 / 0.844 → 0.903 / 0.882 with soil and gravel, proposals there
-  // 691 → 468 a frame (docs/vision.md). Model files without the key read as 0.
-  double texture_gain = 2.0;
+  // Off: the street model retrained with 2 scored P / R 0.907 / 0.877 on the paved tuning
+  // seeds 500–539 (0.912 / 0.882 without), though 0.903 / 0.882 with soil and gravel (0.873 /
+  // 0.844) and a third fewer proposals there (docs/vision.md).
+  double texture_gain = 0.0;
   std::string validate() const;
 };
 
