@@ -246,13 +246,16 @@ void draw_rough_ground(Scene& s, std::mt19937_64& rng) {
 
 // Wear for each litter object with probability `share` (drawn from `rng`, the wear's stream);
 // a crushed lying object is lowered so that it still lies on the ground.
+// The pose of a litter object's surface of revolution: its axis, turned by its roll.
+Eigen::Matrix3d litter_rotation(const LitterObject& obj) {
+  return frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
+}
+
 void wear_litter(Scene& s, double share, std::mt19937_64& rng) {
   for (LitterObject& obj : s.litter) {
     if (uniform(rng, 0, 1) >= share) continue;
     const LitterKind& k = litter_catalog()[static_cast<std::size_t>(obj.kind)];
-    const Eigen::Matrix3d r =
-        frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
-    const Eigen::Vector3d up_local = r.transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up_local = litter_rotation(obj).transpose() * Eigen::Vector3d::UnitZ();
     obj.wear = draw_litter_wear(k.cls == LitterClass::kCan, obj.standing, up_local, rng);
     if (!obj.standing) obj.base_world.z() = k.radius * obj.wear.crush;
   }
@@ -264,8 +267,7 @@ Primitive make_litter_primitive(const LitterObject& obj, std::size_t i) {
   p.shape = Shape::kRevolution;
   p.surface = Surface::kLitter;
   p.kind = obj.kind;
-  p.world_from_local_rotation =
-      frame_with_z(obj.axis_world) * Eigen::AngleAxisd(obj.roll, Eigen::Vector3d::UnitZ());
+  p.world_from_local_rotation = litter_rotation(obj);
   p.world_from_local_translation = obj.base_world;
   p.label = kLabelObjectBase + static_cast<std::uint32_t>(i);
   p.owner = static_cast<int>(i);

@@ -86,21 +86,23 @@ std::vector<cv::Rect> stacked_unions(const std::vector<cv::Rect>& boxes, cv::Siz
   return out;
 }
 
-}  // namespace
-
-namespace {
-
-// The ground's own contrast around each pixel: the local mean of `magnitude` (CV_32F, one
-// per pixel) over cells of `step` pixels, then the median of 13 × 13 cells (litter is rarer
-// than ground, so it hardly raises its own estimate), at full size.
-cv::Mat ground_texture(const cv::Mat& magnitude, int step) {
-  cv::Mat coarse, median, out;
-  cv::resize(magnitude, coarse,
-             cv::Size(std::max(1, magnitude.cols / step), std::max(1, magnitude.rows / step)), 0, 0,
-             cv::INTER_AREA);
-  coarse.convertTo(coarse, CV_8U);  // medianBlur's large kernels take 8 bits (contrast < 255)
+// The median of 13 × 13 cells of `step` pixels (the local mean of `src` in each, 8 bits:
+// medianBlur's large kernels take no more), at the coarse size: a large median kernel on the
+// full image would be slow.
+cv::Mat coarse_median(const cv::Mat& src, int step) {
+  cv::Mat coarse, median;
+  cv::resize(src, coarse, cv::Size(std::max(1, src.cols / step), std::max(1, src.rows / step)), 0,
+             0, cv::INTER_AREA);
+  coarse.convertTo(coarse, CV_8U);  // a no-op for 8-bit input; contrasts stay below 255
   cv::medianBlur(coarse, median, 13);
-  median.convertTo(median, CV_32F);
+  return median;
+}
+
+// The ground's own contrast around each pixel: the coarse median of `magnitude` (CV_32F, one
+// per pixel; litter is rarer than ground, so it hardly raises its own estimate), at full size.
+cv::Mat ground_texture(const cv::Mat& magnitude, int step) {
+  cv::Mat median, out;
+  coarse_median(magnitude, step).convertTo(median, CV_32F);
   cv::resize(median, out, magnitude.size(), 0, 0, cv::INTER_LINEAR);
   return out;
 }
@@ -122,17 +124,11 @@ std::vector<cv::Rect> litter_proposals(const cv::Mat& bgr, const ProposalOptions
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
   std::vector<cv::Rect> boxes;
   for (int window : o.ground_windows) {
-    // Median of a coarser image (a large median kernel on 8-bit data would be slow).
     const int coarse_step = std::max(1, static_cast<int>(std::lround(window * to_work / 12.0)));
     std::vector<cv::Mat> ground(3);
     for (int c = 0; c < 3; ++c) {
-      cv::Mat coarse;
-      cv::resize(
-          ch[c], coarse,
-          cv::Size(std::max(1, small.cols / coarse_step), std::max(1, small.rows / coarse_step)), 0,
-          0, cv::INTER_AREA);
-      cv::medianBlur(coarse, coarse, 13);
-      cv::resize(coarse, ground[c], small.size(), 0, 0, cv::INTER_LINEAR);
+      cv::resize(coarse_median(ch[c], coarse_step), ground[c], small.size(), 0, 0,
+                 cv::INTER_LINEAR);
     }
     cv::Mat dl, da, db;
     cv::subtract(ch[0], ground[0], dl, cv::noArray(), CV_16S);

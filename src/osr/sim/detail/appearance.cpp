@@ -222,6 +222,7 @@ LitterSurface catalogue_surface(const Scene& s, const LitterKind& k, const Eigen
                                 const LitterWear* wear) {
   const double z = local.z();
   const double phi = std::atan2(local.y(), local.x());
+  const double a = (phi + std::numbers::pi) / (2 * std::numbers::pi);  // 0 … 1 around the axis
   LitterSurface out{k.body_colour, k.transparency, k.metallic ? 0.9f : 0.55f,
                     k.metallic ? 40.0f : 90.0f};
   if (z >= k.cap_z0 - 1e-4) {
@@ -229,11 +230,9 @@ LitterSurface catalogue_surface(const Scene& s, const LitterKind& k, const Eigen
     const float rib = 0.85f + 0.15f * static_cast<float>(std::cos(phi * 60));
     out = {k.cap_colour * rib, 0.0f, k.metallic ? 0.8f : 0.25f, 30.0f};
   } else if (k.label_z1 > k.label_z0 && z >= k.label_z0 && z <= k.label_z1 &&
-             (!wear ||
-              label_left_at(s, *wear, (phi + std::numbers::pi) / (2 * std::numbers::pi), z))) {
+             (!wear || label_left_at(s, *wear, a, z))) {
     // Label: base colour, a printed band and "text" blocks.
     const double u = (z - k.label_z0) / (k.label_z1 - k.label_z0);
-    const double a = (phi + std::numbers::pi) / (2 * std::numbers::pi);
     const bool band = u > 0.62 && u < 0.78;
     const bool text = u > 0.25 && u < 0.5 && std::fmod(a * 23.0, 1.0) < 0.6 && a > 0.1 && a < 0.45;
     const bool logo = std::abs(u - 0.4) < 0.22 && std::abs(a - 0.75) < 0.09;
@@ -249,10 +248,11 @@ LitterSurface catalogue_surface(const Scene& s, const LitterKind& k, const Eigen
   return out;
 }
 
-// The surface of litter primitive p at `local`: its kind's, worn and dirty if so.
-LitterSurface litter_surface(const Scene& s, const Primitive& p, const Eigen::Vector3d& local) {
+// The surface of litter primitive p at `local`: its kind's, worn and dirty if `wear` (its
+// worn_litter) is set.
+LitterSurface litter_surface(const Scene& s, const Primitive& p, const Eigen::Vector3d& local,
+                             const LitterWear* wear) {
   const LitterKind& k = litter_catalog()[static_cast<std::size_t>(p.kind)];
-  const LitterWear* wear = worn_litter(s, p);
   LitterSurface out = catalogue_surface(s, k, local, wear);
   if (const float d = wear ? dirt_at(s, *wear, local) : 0.0f; d > 0) {
     const Eigen::Vector3f mud(0.12f, 0.09f, 0.05f);
@@ -328,9 +328,10 @@ Eigen::Vector3f sky_radiance(const Lighting& light, const Ray& ray) {
 }
 
 // The material at world point `p` of `hit`: the ground's texture when `prim` is null, else the
-// texture of the primitive's surface kind (shop glass and litter also reflect and transmit).
-Material material_at(const Scene& scene, const Primitive* prim, const Hit& hit,
-                     const Eigen::Vector3d& p) {
+// texture of the primitive's surface kind (shop glass and litter also reflect and transmit);
+// `wear`: the primitive's worn_litter.
+Material material_at(const Scene& scene, const Primitive* prim, const LitterWear* wear,
+                     const Hit& hit, const Eigen::Vector3d& p) {
   Material m;
   if (!prim) {
     m.albedo = ground_albedo(scene, p.x(), p.y());
@@ -370,7 +371,7 @@ Material material_at(const Scene& scene, const Primitive* prim, const Hit& hit,
                                       : prim->colour;
       break;
     case Surface::kLitter: {
-      const LitterSurface ls = litter_surface(scene, *prim, hit.local);
+      const LitterSurface ls = litter_surface(scene, *prim, hit.local, wear);
       m.albedo = ls.albedo;
       m.transparency = ls.transparency;
       m.specular = ls.specular;
@@ -456,7 +457,7 @@ Eigen::Vector3f shade(const Scene& scene, const Ray& ray, const Hit& hit, const 
   Eigen::Vector3d n = hit.normal;
   const LitterWear* wear = prim ? worn_litter(scene, *prim) : nullptr;
   if (wear && wear->dents > 0) n = dented_normal(scene, *wear, hit.local, n, -ray.direction);
-  const Material m = material_at(scene, prim, hit, p);
+  const Material m = material_at(scene, prim, wear, hit, p);
   const float sun = sun_term(scene, p, n, prim, grid, shadows);
   Eigen::Vector3f colour = diffuse_radiance(light, m, n, sun);
   const Eigen::Vector3d v = -ray.direction;
