@@ -168,6 +168,10 @@ TEST_F(CliVisionTest, UsageErrorsExitTwo) {
   EXPECT_EQ(run_osr("eval detect --scenes 1 --worn 1.5").exit_code, 2);
   EXPECT_EQ(run_osr("train --method cascade --worn -0.2 --out x.osr").exit_code, 2);
   EXPECT_EQ(run_osr("eval detect --scenes 1 --texture-gain -1").exit_code, 2);
+  // The CNN's blend lies in [0, 1].
+  EXPECT_EQ(run_osr("train --method cascade --cnn-gate 1.5 --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("train --method cascade --cnn-epochs 0 --out x.osr").exit_code, 2);
+  EXPECT_EQ(run_osr("eval detect --scenes 1 --cnn-weight -0.1").exit_code, 2);
 }
 
 TEST_F(CliVisionTest, EvalOnAnnotatedPhotosPrintsPrecisionAndRecall) {

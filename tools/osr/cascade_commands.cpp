@@ -1,5 +1,6 @@
 #include "cascade_commands.hpp"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -82,6 +83,10 @@ void run_train_cascade(const CascadeTrainArgs& a) {
   o.verifier.svm_c = a.svm_c;
   o.verifier.svm_gamma = a.svm_gamma;
   o.verifier.svm_max_background = a.svm_max_background;
+  o.verifier.cnn_gate = a.cnn_gate;
+  o.verifier.cnn_weight = a.cnn_weight;
+  o.verifier.cnn_epochs = a.cnn_epochs;
+  o.verifier.cnn_width = a.cnn_width;
   const eval::CascadeTrainingReport r = eval::train_cascade_on_scenes(o);
   write_and_print(r.model, r.samples, r.render_s, r.train_s, a.out, a.json);
 }
@@ -115,6 +120,10 @@ void run_train_photo_cascade(const PhotoTrainArgs& a) {
   if (a.svm_c) o.verifier.svm_c = *a.svm_c;
   if (a.svm_gamma) o.verifier.svm_gamma = *a.svm_gamma;
   if (a.svm_max_background) o.verifier.svm_max_background = *a.svm_max_background;
+  if (a.cnn_gate) o.verifier.cnn_gate = *a.cnn_gate;
+  if (a.cnn_weight) o.verifier.cnn_weight = *a.cnn_weight;
+  if (a.cnn_epochs) o.verifier.cnn_epochs = *a.cnn_epochs;
+  if (a.cnn_width) o.verifier.cnn_width = *a.cnn_width;
   const auto all = io::read_voc_folder(a.voc_dir);
   const auto photos = a.half < 0 ? all : io::voc_half(all, a.half);
   eval::PhotoCascadeTraining r = eval::train_cascade_on_photos(photos, o);
@@ -274,6 +283,13 @@ void run_eval_cascade(const CascadeEvalArgs& a) {
   }
   if (a.refine_from) model.options.refine_from = *a.refine_from;
   if (a.texture_gain) model.options.proposals.texture_gain = *a.texture_gain;
+  if (a.cnn_gate || a.cnn_weight) {
+    const vision::VerifierOptions& v = model.verifier.options();
+    if (v.classifier != "rtrees_cnn")
+      throw CLI::ValidationError("--cnn-gate/--cnn-weight", "the model's verifier has no CNN");
+    model.verifier.set_cnn_blend(a.cnn_gate.value_or(v.cnn_gate),
+                                 a.cnn_weight.value_or(v.cnn_weight));
+  }
   eval::CascadeEvalOptions o;
   o.scenes = a.scenes;
   o.first_seed = a.first_seed;

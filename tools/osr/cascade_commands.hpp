@@ -38,10 +38,14 @@ struct CascadeTrainArgs {
   double refine_from = vision::CascadeOptions{}.refine_from;
   double ridge = vision::BoxRefinerOptions{}.ridge;
   int refined_samples = eval::CascadeTrainingOptions{}.refined_samples_per_scene;
-  std::string classifier = vision::VerifierOptions{}.classifier;
+  std::string classifier = eval::CascadeTrainingOptions{}.verifier.classifier;
   double svm_c = vision::VerifierOptions{}.svm_c;
   double svm_gamma = vision::VerifierOptions{}.svm_gamma;
   int svm_max_background = vision::VerifierOptions{}.svm_max_background;
+  double cnn_gate = vision::VerifierOptions{}.cnn_gate;
+  double cnn_weight = vision::VerifierOptions{}.cnn_weight;
+  int cnn_epochs = vision::VerifierOptions{}.cnn_epochs;
+  int cnn_width = vision::VerifierOptions{}.cnn_width;
 };
 void run_train_cascade(const CascadeTrainArgs& a);
 
@@ -65,6 +69,8 @@ struct PhotoTrainArgs {
   std::optional<std::string> classifier;
   std::optional<double> svm_c, svm_gamma;
   std::optional<int> svm_max_background;
+  std::optional<double> cnn_gate, cnn_weight;
+  std::optional<int> cnn_epochs, cnn_width;
 };
 void run_train_photo_cascade(const PhotoTrainArgs& a);
 
@@ -105,8 +111,9 @@ struct CascadeEvalArgs {
   std::string draw;              // folder to write each scene's picture to (draw/litter_view.hpp)
   bool force = false;            // replace pictures in --draw
   vision::FusionOptions fusion;  // with fuse
-  std::optional<double> refine_from;   // instead of the model's
-  std::optional<double> texture_gain;  // the proposals', instead of the model's
+  std::optional<double> refine_from;           // instead of the model's
+  std::optional<double> texture_gain;          // the proposals', instead of the model's
+  std::optional<double> cnn_gate, cnn_weight;  // an rtrees_cnn verifier's, instead of the model's
 };
 void run_eval_cascade(const CascadeEvalArgs& a);
 

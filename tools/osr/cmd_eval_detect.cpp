@@ -55,6 +55,7 @@ struct EvalOptions {
   double relative_confidence = -1;  // likewise (< 0: the model's)
   double refine_from = -1;          // --scenes with a cascade --model: override (< 0: the model's)
   double texture_gain = -1;         // likewise
+  double cnn_gate = -1, cnn_weight = -1;  // likewise, of an rtrees_cnn verifier
 };
 
 eval::SimulatorTemplates simulator_set(const EvalOptions& o) {
@@ -163,7 +164,9 @@ void run(const EvalOptions& o) {
     run_eval_cascade({o.model, o.scenes, o.first_seed, o.train_scenes, o.cache, o.look, o.json,
                       o.fuse, o.draw, o.force, o.fusion,
                       o.refine_from >= 0 ? std::optional<double>(o.refine_from) : std::nullopt,
-                      o.texture_gain >= 0 ? std::optional<double>(o.texture_gain) : std::nullopt});
+                      o.texture_gain >= 0 ? std::optional<double>(o.texture_gain) : std::nullopt,
+                      o.cnn_gate >= 0 ? std::optional<double>(o.cnn_gate) : std::nullopt,
+                      o.cnn_weight >= 0 ? std::optional<double>(o.cnn_weight) : std::nullopt});
     return;
   }
   const bool given = !o.model.empty();
@@ -316,6 +319,13 @@ void add_eval_detect_command(CLI::App& eval) {
                   "--scenes with a cascade --model: the proposals' texture gain instead of the "
                   "model's (0 = fixed contrast thresholds)")
       ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--cnn-gate", o->cnn_gate,
+                  "--scenes with an rtrees_cnn --model: ask the CNN from this forest confidence "
+                  "instead of the model's")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--cnn-weight", o->cnn_weight,
+                  "--scenes with an rtrees_cnn --model: the CNN's weight instead of the model's")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-eigenspace", o->no_eigenspace,
                 "--voc without --model: skip the eigenspace models");
   cmd->add_option("--montage", o->montage,

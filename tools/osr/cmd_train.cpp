@@ -312,8 +312,9 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--classifier", o->cascade.classifier,
                   "cascade verifier: rtrees (a random forest), svm (linear) or svm_rbf (OpenCV "
-                  "ml; docs/vision.md \"Why RTrees\" measures them)")
-      ->check(CLI::IsMember({"rtrees", "svm", "svm_rbf"}))
+                  "ml), or rtrees_cnn (the forest and a small dlib CNN on the crops; "
+                  "docs/vision.md \"Why RTrees\" measures them)")
+      ->check(CLI::IsMember({"rtrees", "svm", "svm_rbf", "rtrees_cnn"}))
       ->capture_default_str();
   cmd->add_option("--svm-c", o->cascade.svm_c,
                   "cascade verifier, svm / svm_rbf: the margin's C (0 = the best on the tuning "
@@ -329,6 +330,24 @@ void add_train_command(CLI::App& app) {
                   "cascade verifier, svm / svm_rbf: at most this many background samples, a "
                   "random subset (0 = all)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--cnn-gate", o->cascade.cnn_gate,
+                  "cascade verifier, rtrees_cnn: the CNN is asked about boxes the forest gives "
+                  "this confidence or more")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--cnn-weight", o->cascade.cnn_weight,
+                  "cascade verifier, rtrees_cnn: the CNN's weight against the forest's")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--cnn-epochs", o->cascade.cnn_epochs,
+                  "cascade verifier, rtrees_cnn: passes over the training crops")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--cnn-width", o->cascade.cnn_width,
+                  "cascade verifier, rtrees_cnn: filters of the CNN's first layer (8 keeps 30 "
+                  "frames/s on 2 cores; 16 is more accurate and slower)")
+      ->check(CLI::IsMember({8, 16}))
       ->capture_default_str();
   cmd->add_option("--work-width", o->cascade.work_width,
                   "cascade proposals: the frame is searched at this width")
@@ -375,6 +394,10 @@ void add_train_command(CLI::App& app) {
       if (given("--svm-c")) a.svm_c = o->cascade.svm_c;
       if (given("--svm-gamma")) a.svm_gamma = o->cascade.svm_gamma;
       if (given("--svm-background")) a.svm_max_background = o->cascade.svm_max_background;
+      if (given("--cnn-gate")) a.cnn_gate = o->cascade.cnn_gate;
+      if (given("--cnn-weight")) a.cnn_weight = o->cascade.cnn_weight;
+      if (given("--cnn-epochs")) a.cnn_epochs = o->cascade.cnn_epochs;
+      if (given("--cnn-width")) a.cnn_width = o->cascade.cnn_width;
       if (o->variants > 0) a.variants = o->variants;
       if (o->negatives > 0) a.negatives = o->negatives;
       if (o->crop_size > 0) a.crop_size = o->crop_size;

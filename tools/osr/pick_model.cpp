@@ -28,6 +28,7 @@ PickModel pick_model(const std::string& path, const std::string& cache) {
   eval::CascadeTrainingOptions t;
   t.scenes = 40;
   t.first_seed = 1;
+  t.verifier.classifier = "rtrees";  // the forest alone, as the pick cycle was measured with
   t.verifier.trees = 60;
   t.verifier.max_depth = 12;
   // No box refiner: on the tuning streets 2–6 it collected 35 of 40 (λ 0.1) and 32 of 40

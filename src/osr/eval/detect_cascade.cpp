@@ -188,7 +188,9 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
   };
   RefinerSamples moves;
   auto add_refinement = [&](const cv::Mat& bgr, const cv::Rect& box, const cv::Rect2d& truth) {
-    moves.add(vision::LitterVerifier::features(bgr, box, o.verifier), box, truth);
+    moves.add(vision::LitterVerifier::features(bgr, box, o.verifier)
+                  .colRange(0, vision::LitterVerifier::descriptor_length(o.verifier)),
+              box, truth);
   };
   double render_s = 0;
   // Kept for the second forest: each scene with its proposals.
@@ -246,7 +248,16 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
       scenes.emplace_back(std::move(s), std::move(proposals));
   }
   const auto t1 = Clock::now();
-  report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
+  // The first verifier only picks the boxes the refiner moves for the second: a forest (without
+  // the CNN, which would double the training) does that as well as it did before the CNN.
+  const bool second = o.refine && o.refined_samples_per_scene > 0;
+  vision::VerifierOptions first = o.verifier;
+  if (second && first.classifier == "rtrees_cnn") first.classifier = "rtrees";
+  report.model.verifier = vision::LitterVerifier::train(
+      first.classifier == o.verifier.classifier
+          ? rows
+          : rows.colRange(0, vision::LitterVerifier::feature_length(first)).clone(),
+      labels, first);
   if (o.refine && moves.rows.rows >= 2) {
     report.model.refiner =
         vision::BoxRefiner::train(moves.rows, moves.boxes, moves.truths, o.refiner);
@@ -271,6 +282,8 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
     }
     report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
   }
+  if (report.model.verifier.options().classifier != o.verifier.classifier)  // no second round
+    report.model.verifier = vision::LitterVerifier::train(rows, labels, o.verifier);
   report.train_s = seconds_since(t1);
   report.render_s = render_s;
   report.model.options = o.cascade;

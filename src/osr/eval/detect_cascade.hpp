@@ -51,6 +51,14 @@ LabelledScene labelled_scene(std::uint64_t seed, const StreetCapture& capture);
 LabelledScene labelled_street_scene(std::uint64_t seed, const std::string& cache_dir = "",
                                     const StreetLook& look = {});
 
+// The street verifier: the forest and, on the boxes it finds likely, a small CNN (tuning seeds
+// 500–539: P / R 0.912 / 0.882 with the forest alone; docs/vision.md "A CNN beside the forest").
+inline vision::VerifierOptions street_verifier_options() {
+  vision::VerifierOptions v;
+  v.classifier = "rtrees_cnn";
+  return v;
+}
+
 struct CascadeTrainingOptions {
   int scenes = 200;  // training scenes, seeds first_seed … (keep below 1000: tuning seeds)
   std::uint64_t first_seed = 1;
@@ -59,7 +67,7 @@ struct CascadeTrainingOptions {
   // on worn litter and on the real photos but loses on the plain street, by which the issue's
   // goals are measured (tuning seeds: P / R 0.912 / 0.882 → 0.898 / 0.868; docs/vision.md).
   StreetLook look;
-  vision::VerifierOptions verifier;
+  vision::VerifierOptions verifier = street_verifier_options();
   vision::CascadeOptions cascade;
   int negatives_per_scene = 80;  // hard negatives kept per scene (random among the proposals)
   // Samples per truth box, by kind (background, lying, standing, can): the box and jittered

@@ -82,17 +82,24 @@ nlohmann::json options_json(const vision::LitterCascadeModel& m) {
                     {"feature_length", m.refiner.feature_length()},
                     {"weights", m.refiner.weights()}};
   }
-  // Only SVM verifiers name their classifier; a file without the key holds a forest.
+  // Only other verifiers than the forest name their classifier; a file without the key holds a
+  // forest.
   if (v.classifier != "rtrees") {
     j["verifier_options"]["classifier"] = v.classifier;
     j["verifier_options"]["svm_c"] = v.svm_c;
     j["verifier_options"]["svm_gamma"] = v.svm_gamma;
     j["verifier_options"]["svm_max_background"] = v.svm_max_background;
   }
+  if (v.classifier == "rtrees_cnn") {
+    j["verifier_options"]["cnn_gate"] = v.cnn_gate;
+    j["verifier_options"]["cnn_weight"] = v.cnn_weight;
+    j["verifier_options"]["cnn_epochs"] = v.cnn_epochs;
+    j["verifier_options"]["cnn_width"] = v.cnn_width;
+  }
   return j;
 }
 
-// The box refiner of a file's JSON; it must take the verifier's feature rows.
+// The box refiner of a file's JSON; it must take the verifier's descriptors.
 vision::BoxRefiner refiner_from(const nlohmann::json& r, const vision::VerifierOptions& vo,
                                 const std::string& file) {
   vision::BoxRefinerOptions ro;
@@ -100,10 +107,10 @@ vision::BoxRefiner refiner_from(const nlohmann::json& r, const vision::VerifierO
   ro.max_offset = r.at("max_offset").get<double>();
   if (const std::string bad = ro.validate(); !bad.empty()) throw InputError(file, "refiner", bad);
   const int length = r.at("feature_length").get<int>();
-  if (length != vision::LitterVerifier::feature_length(vo))
+  if (length != vision::LitterVerifier::descriptor_length(vo))
     throw InputError(file, "refiner.feature_length",
-                     std::to_string(length) + ", but the verifier's features are " +
-                         std::to_string(vision::LitterVerifier::feature_length(vo)) + " long");
+                     std::to_string(length) + ", but the verifier's descriptors are " +
+                         std::to_string(vision::LitterVerifier::descriptor_length(vo)) + " long");
   auto weights = r.at("weights").get<std::vector<float>>();
   if (weights.size() != static_cast<size_t>(4 * (length + 1)) ||
       !std::all_of(weights.begin(), weights.end(), [](float w) { return std::isfinite(w); }))
@@ -201,6 +208,10 @@ vision::LitterCascadeModel decode_cascade_model(const std::string& bytes, const 
     vo.svm_c = v.value("svm_c", vo.svm_c);
     vo.svm_gamma = v.value("svm_gamma", vo.svm_gamma);
     vo.svm_max_background = v.value("svm_max_background", vo.svm_max_background);
+    vo.cnn_gate = v.value("cnn_gate", vo.cnn_gate);
+    vo.cnn_weight = v.value("cnn_weight", vo.cnn_weight);
+    vo.cnn_epochs = v.value("cnn_epochs", vo.cnn_epochs);
+    vo.cnn_width = v.value("cnn_width", vo.cnn_width);
     if (const std::string bad = m.options.validate(); !bad.empty())
       throw InputError(file, "cascade", bad);
     if (const std::string bad = vo.validate(); !bad.empty())

@@ -64,6 +64,32 @@ TEST(CascadeModelFileTest, AnSvmVerifierRoundTripsWithItsClassifier) {
   EXPECT_EQ(decode_cascade_model(forest, "m.osr").verifier.options().classifier, "rtrees");
 }
 
+// The forest with its CNN: the network travels in the verifier's text, the blend in the options.
+TEST(CascadeModelFileTest, AForestWithItsCnnRoundTrips) {
+  vision::VerifierOptions o;
+  o.classifier = "rtrees_cnn";
+  o.trees = 5;
+  o.max_depth = 4;
+  o.cnn_epochs = 1;
+  o.cnn_gate = 0.1;
+  o.cnn_weight = 0.7;
+  const vision::LitterCascadeModel m = tiny_model(o, 40);
+  const std::string bytes = encode_cascade_model(m);
+  const vision::LitterCascadeModel back = decode_cascade_model(bytes, "m.osr");
+  EXPECT_EQ(back.verifier.options().classifier, "rtrees_cnn");
+  EXPECT_EQ(back.verifier.options().cnn_gate, 0.1);
+  EXPECT_EQ(back.verifier.options().cnn_weight, 0.7);
+  cv::Mat row(1, vision::LitterVerifier::feature_length(o), CV_32F);
+  for (int label = 0; label < 4; ++label) {
+    cv::randu(row, 0, 255);
+    row.at<float>(0, 0) = static_cast<float>(3 * label);
+    const vision::Verdict a = m.verifier.classify_features(row);
+    const vision::Verdict b = back.verifier.classify_features(row);
+    EXPECT_DOUBLE_EQ(b.confidence, a.confidence);
+    EXPECT_EQ(b.kind, a.kind);
+  }
+}
+
 std::string cascade_decode_error(const std::string& bytes) {
   try {
     decode_cascade_model(bytes, "m.osr");

@@ -29,8 +29,9 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
   OSR_CHECK(verifier.trained(), "score_boxes: the verifier must be trained");
   const bool refine = refiner && refiner->trained();
   OSR_CHECK(
-      !refine || refiner->feature_length() == LitterVerifier::feature_length(verifier.options()),
-      "score_boxes: the refiner must take the verifier's features");
+      !refine || refiner->feature_length() == LitterVerifier::descriptor_length(verifier.options()),
+      "score_boxes: the refiner must take the verifier's descriptor");
+  const int descriptor = LitterVerifier::descriptor_length(verifier.options());
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   // Checked here, not in the parallel loop, so that a bad box is an error, not a lost thread.
   OSR_CHECK(bgr.type() == CV_8UC3, "score_boxes: a BGR 8-bit frame");
@@ -46,7 +47,7 @@ std::vector<ScoredBox> score_boxes(const cv::Mat& bgr, const std::vector<cv::Rec
       const cv::Mat row = LitterVerifier::features(bgr, box, verifier.options());
       out[static_cast<size_t>(i)] = {box, verifier.classify_features(row)};
       if (!refine || out[static_cast<size_t>(i)].verdict.confidence < refine_from) continue;
-      const cv::Rect m = cv::Rect(refiner->refine(box, row)) & frame;
+      const cv::Rect m = cv::Rect(refiner->refine(box, row.colRange(0, descriptor))) & frame;
       // A box hardly moved would only repeat its verdict.
       if (m.width >= 4 && m.height >= 4 && intersection_over_union(m, box) < 0.9)
         moved[static_cast<size_t>(i)] = m;

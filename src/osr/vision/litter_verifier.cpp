@@ -1,6 +1,7 @@
 #include "osr/vision/litter_verifier.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "osr/core/error.hpp"
+#include "osr/vision/litter_cnn.hpp"
 #include "osr/vision/litter_svm.hpp"
 
 namespace osr::vision {
@@ -31,11 +33,16 @@ std::string VerifierOptions::validate() const {
   if (trees < 1) return "trees must be >= 1";
   if (max_depth < 1) return "max_depth must be >= 1";
   if (min_sample_count < 1) return "min_sample_count must be >= 1";
-  if (classifier != "rtrees" && classifier != "svm" && classifier != "svm_rbf")
-    return "classifier must be rtrees, svm or svm_rbf";
+  if (classifier != "rtrees" && classifier != "svm" && classifier != "svm_rbf" &&
+      classifier != "rtrees_cnn")
+    return "classifier must be rtrees, svm, svm_rbf or rtrees_cnn";
   if (!(svm_c >= 0)) return "svm_c must be >= 0 (0: the default for the kernel)";
   if (!(svm_gamma >= 0)) return "svm_gamma must be >= 0";
   if (svm_max_background < 0) return "svm_max_background must be >= 0";
+  if (!(cnn_gate >= 0 && cnn_gate <= 1)) return "cnn_gate must lie in [0, 1]";
+  if (!(cnn_weight >= 0 && cnn_weight <= 1)) return "cnn_weight must lie in [0, 1]";
+  if (cnn_epochs < 1) return "cnn_epochs must be >= 1";
+  if (cnn_width != 8 && cnn_width != 16) return "cnn_width must be 8 or 16";
   return {};
 }
 
@@ -48,7 +55,10 @@ cv::HOGDescriptor hog_for(int size) {
                            9);
 }
 
-bool uses_svm(const VerifierOptions& o) { return o.classifier != "rtrees"; }
+bool uses_svm(const VerifierOptions& o) {
+  return o.classifier == "svm" || o.classifier == "svm_rbf";
+}
+bool uses_cnn(const VerifierOptions& o) { return o.classifier == "rtrees_cnn"; }
 
 LitterSvmOptions svm_options(const VerifierOptions& o) {
   LitterSvmOptions s;
@@ -71,7 +81,8 @@ cv::Rect grown_box(const cv::Rect& box, double share, const cv::Rect& frame) {
 struct LitterVerifier::Impl {
   VerifierOptions options;
   cv::Ptr<cv::ml::RTrees> forest;  // classifier rtrees
-  LitterSvm svm;                   // the others
+  LitterSvm svm;                   // svm, svm_rbf
+  LitterCnn cnn;                   // rtrees_cnn, beside the forest
 };
 
 LitterVerifier::LitterVerifier() : impl_(std::make_unique<Impl>()) {}
@@ -79,9 +90,13 @@ LitterVerifier::~LitterVerifier() = default;
 LitterVerifier::LitterVerifier(LitterVerifier&&) noexcept = default;
 LitterVerifier& LitterVerifier::operator=(LitterVerifier&&) noexcept = default;
 
-int LitterVerifier::feature_length(const VerifierOptions& o) {
+int LitterVerifier::descriptor_length(const VerifierOptions& o) {
   const int hog = static_cast<int>(hog_for(o.crop_size).getDescriptorSize());
   return hog * (o.chroma_hog ? 2 : 1) + kExtraFeatures;
+}
+
+int LitterVerifier::feature_length(const VerifierOptions& o) {
+  return descriptor_length(o) + (uses_cnn(o) ? LitterCnn::kPixelValues : 0);
 }
 
 cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
@@ -118,7 +133,7 @@ cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
   cv::meanStdDev(lab(cv::Rect(inner.x - outer.x, inner.y - outer.y, inner.width, inner.height)),
                  in_mean, in_std);
   const cv::Scalar ring_mean = cv::countNonZero(ring) > 0 ? cv::mean(lab, ring) : in_mean;
-  cv::Mat row(1, static_cast<int>(hog.size()) + kExtraFeatures, CV_32F);
+  cv::Mat row(1, feature_length(o), CV_32F);
   std::copy(hog.begin(), hog.end(), row.ptr<float>());
   float* extra = row.ptr<float>() + hog.size();
   for (int c = 0; c < 3; ++c) {
@@ -128,6 +143,13 @@ cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
   extra[6] = static_cast<float>(std::log(static_cast<double>(box.width) / box.height));
   extra[7] = static_cast<float>(std::log(std::sqrt(static_cast<double>(box.area())) / bgr.cols));
   extra[8] = static_cast<float>((box.y + box.height) / static_cast<double>(bgr.rows));
+  if (uses_cnn(o)) {
+    cv::Mat pixels = crop;
+    if (crop.rows != LitterCnn::kSide)
+      cv::resize(bgr(outer), pixels, cv::Size(LitterCnn::kSide, LitterCnn::kSide), 0, 0,
+                 cv::INTER_AREA);
+    LitterCnn::crop_values(pixels, extra + kExtraFeatures);
+  }
   return row;
 }
 
@@ -146,6 +168,13 @@ LitterVerifier LitterVerifier::train(const cv::Mat& features, const std::vector<
     v.impl_->svm = LitterSvm::train(features, labels, svm_options(o));
     return v;
   }
+  const int d = descriptor_length(o);
+  if (uses_cnn(o)) {
+    LitterCnnOptions c;
+    c.epochs = o.cnn_epochs;
+    c.width = o.cnn_width;
+    v.impl_->cnn = LitterCnn::train(features.colRange(d, features.cols).clone(), labels, c);
+  }
   auto forest = cv::ml::RTrees::create();
   forest->setMaxDepth(o.max_depth);
   forest->setMinSampleCount(o.min_sample_count);
@@ -153,16 +182,27 @@ LitterVerifier LitterVerifier::train(const cv::Mat& features, const std::vector<
   forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, o.trees, 0));
   cv::Mat response(static_cast<int>(labels.size()), 1, CV_32S);
   for (size_t i = 0; i < labels.size(); ++i) response.at<int>(static_cast<int>(i)) = labels[i];
-  forest->train(cv::ml::TrainData::create(features, cv::ml::ROW_SAMPLE, response));
+  forest->train(
+      cv::ml::TrainData::create(features.cols == d ? features : features.colRange(0, d).clone(),
+                                cv::ml::ROW_SAMPLE, response));
   v.impl_->forest = forest;
   return v;
 }
 
 bool LitterVerifier::trained() const {
   if (uses_svm(impl_->options)) return impl_->svm.trained();
-  return impl_->forest && impl_->forest->isTrained();
+  return impl_->forest && impl_->forest->isTrained() &&
+         (!uses_cnn(impl_->options) || impl_->cnn.trained());
 }
 const VerifierOptions& LitterVerifier::options() const { return impl_->options; }
+
+void LitterVerifier::set_cnn_blend(double cnn_gate, double cnn_weight) {
+  VerifierOptions o = impl_->options;
+  o.cnn_gate = cnn_gate;
+  o.cnn_weight = cnn_weight;
+  require_valid(o, "LitterVerifier::set_cnn_blend");
+  impl_->options = o;
+}
 
 Verdict LitterVerifier::classify_features(const cv::Mat& row) const {
   OSR_CHECK(trained(), "LitterVerifier::classify: the verifier is not trained");
@@ -170,23 +210,34 @@ Verdict LitterVerifier::classify_features(const cv::Mat& row) const {
     const LitterSvmVerdict s = impl_->svm.classify(row);
     return {static_cast<LitterKind>(s.kind), s.confidence};
   }
+  const VerifierOptions& o = impl_->options;
+  const int d = descriptor_length(o);
   cv::Mat votes;
-  impl_->forest->getVotes(row, votes, 0);
+  impl_->forest->getVotes(row.cols == d ? row : row.colRange(0, d), votes, 0);
   // Row 0 holds the class labels, row 1 the votes for each.
-  Verdict v;
-  double total = 0, litter = 0, best = -1;
+  std::array<double, kLitterLabels> share{};
+  double total = 0;
   for (int c = 0; c < votes.cols; ++c) {
     const int label = votes.at<int>(0, c);
-    const double n = votes.at<int>(1, c);
-    total += n;
-    if (label == 0) continue;
-    litter += n;
-    if (n > best) {
-      best = n;
+    if (label < 0 || label >= kLitterLabels) continue;
+    share[static_cast<size_t>(label)] = votes.at<int>(1, c);
+    total += votes.at<int>(1, c);
+  }
+  for (double& s : share) s = total > 0 ? s / total : 0;
+  if (uses_cnn(o) && 1 - share[0] >= o.cnn_gate) {
+    const std::array<double, 4> p = impl_->cnn.probabilities(row.ptr<float>() + d);
+    for (size_t k = 0; k < share.size(); ++k)
+      share[k] = (1 - o.cnn_weight) * share[k] + o.cnn_weight * p[k];
+  }
+  Verdict v;
+  double best = -1;
+  for (int label = 1; label < kLitterLabels; ++label) {
+    v.confidence += share[static_cast<size_t>(label)];
+    if (share[static_cast<size_t>(label)] > best) {
+      best = share[static_cast<size_t>(label)];
       v.kind = static_cast<LitterKind>(label);
     }
   }
-  v.confidence = total > 0 ? litter / total : 0;
   return v;
 }
 
@@ -203,6 +254,7 @@ std::string LitterVerifier::serialise() const {
   else
     impl_->forest->write(fs);
   fs << "}";
+  if (uses_cnn(impl_->options)) fs << "cnn" << cv::Mat(impl_->cnn.bytes(), true);
   const std::string text = fs.releaseAndGetString();
   return uses_svm(impl_->options) ? LitterSvm::without_uncompressed_vectors(text) : text;
 }
@@ -225,6 +277,14 @@ LitterVerifier LitterVerifier::deserialise(const std::string& text, const Verifi
     forest->read(node);
     if (!forest->isTrained()) throw std::runtime_error("the forest is not trained");
     v.impl_->forest = forest;
+    if (uses_cnn(o)) {
+      cv::Mat bytes;
+      fs["cnn"] >> bytes;
+      if (bytes.empty() || bytes.type() != CV_8UC1)
+        throw std::runtime_error("no CNN in the verifier text");
+      v.impl_->cnn = LitterCnn::from_bytes(
+          std::vector<std::uint8_t>(bytes.begin<uchar>(), bytes.end<uchar>()), o.cnn_width);
+    }
   } catch (const cv::Exception& e) {
     throw std::runtime_error(std::string(uses_svm(o) ? "unreadable SVM: " : "unreadable forest: ") +
                              e.what());

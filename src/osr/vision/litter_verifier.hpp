@@ -27,13 +27,22 @@ struct VerifierOptions {
   int trees = 120;           // RTrees: trees in the forest
   int max_depth = 18;        // RTrees: depth of each tree (14 before; docs/vision.md)
   int min_sample_count = 3;  // RTrees: fewest samples in a split node
-  // The classifier: "rtrees" (the forest), "svm" (linear) or "svm_rbf" (model files before
-  // the choice read as rtrees).
+  // The classifier: "rtrees" (the forest), "svm" (linear), "svm_rbf", or "rtrees_cnn" (the
+  // forest, and a small CNN on the crop of each box the forest finds likely; model files
+  // before the choice read as rtrees).
   std::string classifier = "rtrees";
   // SVMs: the soft margin's C; 0 = the best on the tuning seeds, 0.1 linear, 3 RBF
   double svm_c = 0;
   double svm_gamma = 0;        // svm_rbf: the kernel's gamma on standardised features (0 = 1/n)
   int svm_max_background = 0;  // SVMs: background samples trained on, a random subset (0 = all)
+  // rtrees_cnn: the CNN is asked about boxes the forest gives at least cnn_gate, and its class
+  // probabilities weigh cnn_weight against the forest's vote shares.
+  double cnn_gate = 0.4;
+  double cnn_weight = 0.5;
+  int cnn_epochs = 12;
+  // rtrees_cnn: filters of the CNN's first layer, 8 or 16 (16: more accurate, too slow for the
+  // cascade's 30 frames/s here; docs/vision.md).
+  int cnn_width = 8;
   std::string validate() const;
 };
 
@@ -44,7 +53,8 @@ struct VerifierSample {
 };
 
 // The forest's: the most voted litter kind and the share of trees voting any litter kind. The
-// SVMs': the kind SVM's label and the litter SVM's Platt-scaled P(litter).
+// SVMs': the kind SVM's label and the litter SVM's Platt-scaled P(litter). rtrees_cnn's: the
+// forest's shares and the CNN's probabilities, weighed, where the forest reaches cnn_gate.
 struct Verdict {
   LitterKind kind = LitterKind::kBackground;  // the litter kind (never background)
   double confidence = 0;                      // in [0, 1]: how sure it is litter
@@ -57,9 +67,12 @@ class LitterVerifier {
   LitterVerifier(LitterVerifier&&) noexcept;
   LitterVerifier& operator=(LitterVerifier&&) noexcept;
 
-  // The feature row of a box of a CV_8UC3 BGR frame (CV_32F, 1 × feature_length()).
+  // The feature row of a box of a CV_8UC3 BGR frame (CV_32F, 1 × feature_length()): the
+  // descriptor (HOG and colour cues, descriptor_length() values: what the box refiner reads),
+  // then for rtrees_cnn the crop's pixels.
   static cv::Mat features(const cv::Mat& bgr, const cv::Rect& box, const VerifierOptions& o);
   static int feature_length(const VerifierOptions& o);
+  static int descriptor_length(const VerifierOptions& o);
 
   // Trains on feature rows (CV_32F, n × feature_length) with labels (LitterKind, n of them).
   // Throws InvalidOptions on bad options; OSR_CHECK on mismatched sizes or a single class.
@@ -68,6 +81,9 @@ class LitterVerifier {
 
   bool trained() const;
   const VerifierOptions& options() const;
+  // rtrees_cnn: where the CNN is asked and how much it weighs, changed after training (throws
+  // InvalidOptions outside [0, 1]).
+  void set_cnn_blend(double cnn_gate, double cnn_weight);
   Verdict classify(const cv::Mat& bgr, const cv::Rect& box) const;
   Verdict classify_features(const cv::Mat& row) const;
 
