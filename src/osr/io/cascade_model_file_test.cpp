@@ -40,6 +40,21 @@ vision::LitterCascadeModel tiny_model() {
   return tiny_model(o);
 }
 
+// A model read back gives the same verdicts as the one written, on random rows of values in
+// [0, high) (255: the CNN's pixels) with the label in column 0, as tiny_model's.
+void expect_same_verdicts(const vision::LitterCascadeModel& m,
+                          const vision::LitterCascadeModel& back, double high) {
+  cv::Mat row(1, vision::LitterVerifier::feature_length(m.verifier.options()), CV_32F);
+  for (int label = 0; label < 4; ++label) {
+    cv::randu(row, 0, high);
+    row.at<float>(0, 0) = static_cast<float>(3 * label);
+    const vision::Verdict a = m.verifier.classify_features(row);
+    const vision::Verdict b = back.verifier.classify_features(row);
+    EXPECT_DOUBLE_EQ(b.confidence, a.confidence);
+    EXPECT_EQ(b.kind, a.kind);
+  }
+}
+
 // The same with a linear SVM verifier: the classifier and its options travel in the file.
 TEST(CascadeModelFileTest, AnSvmVerifierRoundTripsWithItsClassifier) {
   vision::VerifierOptions o;
@@ -49,15 +64,7 @@ TEST(CascadeModelFileTest, AnSvmVerifierRoundTripsWithItsClassifier) {
   const vision::LitterCascadeModel back = decode_cascade_model(encode_cascade_model(m), "m.osr");
   EXPECT_EQ(back.verifier.options().classifier, "svm");
   EXPECT_EQ(back.verifier.options().svm_c, 0.5);
-  cv::Mat row(1, vision::LitterVerifier::feature_length(o), CV_32F);
-  for (int label = 0; label < 4; ++label) {
-    cv::randu(row, 0, 1);
-    row.at<float>(0, 0) = static_cast<float>(3 * label);
-    const vision::Verdict a = m.verifier.classify_features(row);
-    const vision::Verdict b = back.verifier.classify_features(row);
-    EXPECT_DOUBLE_EQ(b.confidence, a.confidence);
-    EXPECT_EQ(b.kind, a.kind);
-  }
+  expect_same_verdicts(m, back, 1);
   // A forest's file names no classifier (as files before the choice) and reads as rtrees.
   const std::string forest = encode_cascade_model(tiny_model());
   EXPECT_EQ(forest.find("\"classifier\""), std::string::npos);
@@ -79,15 +86,7 @@ TEST(CascadeModelFileTest, AForestWithItsCnnRoundTrips) {
   EXPECT_EQ(back.verifier.options().classifier, "rtrees_cnn");
   EXPECT_EQ(back.verifier.options().cnn_gate, 0.1);
   EXPECT_EQ(back.verifier.options().cnn_weight, 0.7);
-  cv::Mat row(1, vision::LitterVerifier::feature_length(o), CV_32F);
-  for (int label = 0; label < 4; ++label) {
-    cv::randu(row, 0, 255);
-    row.at<float>(0, 0) = static_cast<float>(3 * label);
-    const vision::Verdict a = m.verifier.classify_features(row);
-    const vision::Verdict b = back.verifier.classify_features(row);
-    EXPECT_DOUBLE_EQ(b.confidence, a.confidence);
-    EXPECT_EQ(b.kind, a.kind);
-  }
+  expect_same_verdicts(m, back, 255);
 }
 
 std::string cascade_decode_error(const std::string& bytes) {
