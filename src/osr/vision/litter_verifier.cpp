@@ -211,6 +211,8 @@ Verdict LitterVerifier::classify_features(const cv::Mat& row) const {
     return {static_cast<LitterKind>(s.kind), s.confidence};
   }
   const VerifierOptions& o = impl_->options;
+  OSR_CHECK(row.type() == CV_32F && row.rows == 1 && row.cols == feature_length(o),
+            "LitterVerifier::classify: a CV_32F row of the options' feature length");
   const int d = descriptor_length(o);
   cv::Mat votes;
   impl_->forest->getVotes(row.cols == d ? row : row.colRange(0, d), votes, 0);
