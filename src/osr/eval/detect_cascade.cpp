@@ -188,9 +188,7 @@ CascadeTrainingReport train_cascade_on_scenes(const CascadeTrainingOptions& o) {
   };
   RefinerSamples moves;
   auto add_refinement = [&](const cv::Mat& bgr, const cv::Rect& box, const cv::Rect2d& truth) {
-    moves.add(vision::LitterVerifier::features(bgr, box, o.verifier)
-                  .colRange(0, vision::LitterVerifier::descriptor_length(o.verifier)),
-              box, truth);
+    moves.add(vision::LitterVerifier::descriptor(bgr, box, o.verifier), box, truth);
   };
   double render_s = 0;
   // Kept for the second forest: each scene with its proposals.

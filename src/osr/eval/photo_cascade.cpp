@@ -189,9 +189,7 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
         for (int j = 0; o.refine && j < 2; ++j) {
           const cv::Rect b = cv::Rect(vision::randomly_moved(cv::Rect2d(t), rng)) & frame;
           if (b.width >= 4 && b.height >= 4)
-            moves.add(vision::LitterVerifier::features(img, b, o.verifier)
-                          .colRange(0, vision::LitterVerifier::descriptor_length(o.verifier)),
-                      b, t);
+            moves.add(vision::LitterVerifier::descriptor(img, b, o.verifier), b, t);
         }
       }
       // Proposals on a bottle are positives as the cascade will see them; those that miss
@@ -205,9 +203,7 @@ PhotoCascadeTraining train_cascade_on_photos(const std::vector<io::VocAnnotation
           if (const double iou = vision::intersection_over_union(p, t); iou > best)
             best = iou, hit = t;
         if (o.refine && best >= o.refine_min_iou)
-          moves.add(vision::LitterVerifier::features(img, p, o.verifier)
-                        .colRange(0, vision::LitterVerifier::descriptor_length(o.verifier)),
-                    p, hit);
+          moves.add(vision::LitterVerifier::descriptor(img, p, o.verifier), p, hit);
         if (best >= 0.6)
           add(img, p, lying);
         else if (best < 0.4)

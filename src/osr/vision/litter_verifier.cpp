@@ -99,6 +99,13 @@ int LitterVerifier::feature_length(const VerifierOptions& o) {
   return descriptor_length(o) + (uses_cnn(o) ? LitterCnn::kPixelValues : 0);
 }
 
+cv::Mat LitterVerifier::descriptor(const cv::Mat& bgr, const cv::Rect& box,
+                                   const VerifierOptions& o) {
+  VerifierOptions forest = o;  // the forest's row is the descriptor
+  if (uses_cnn(o)) forest.classifier = "rtrees";
+  return features(bgr, box, forest);
+}
+
 cv::Mat LitterVerifier::features(const cv::Mat& bgr, const cv::Rect& box,
                                  const VerifierOptions& o) {
   OSR_CHECK(bgr.type() == CV_8UC3, "LitterVerifier::features: a BGR 8-bit frame");
@@ -173,7 +180,7 @@ LitterVerifier LitterVerifier::train(const cv::Mat& features, const std::vector<
     LitterCnnOptions c;
     c.epochs = o.cnn_epochs;
     c.width = o.cnn_width;
-    v.impl_->cnn = LitterCnn::train(features.colRange(d, features.cols).clone(), labels, c);
+    v.impl_->cnn = LitterCnn::train(features.colRange(d, features.cols), labels, c);  // in place
   }
   auto forest = cv::ml::RTrees::create();
   forest->setMaxDepth(o.max_depth);

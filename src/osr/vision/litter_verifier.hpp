@@ -71,6 +71,8 @@ class LitterVerifier {
   // descriptor (HOG and colour cues, descriptor_length() values: what the box refiner reads),
   // then for rtrees_cnn the crop's pixels.
   static cv::Mat features(const cv::Mat& bgr, const cv::Rect& box, const VerifierOptions& o);
+  // The descriptor alone (1 × descriptor_length()), without the pixels: the box refiner's row.
+  static cv::Mat descriptor(const cv::Mat& bgr, const cv::Rect& box, const VerifierOptions& o);
   static int feature_length(const VerifierOptions& o);
   static int descriptor_length(const VerifierOptions& o);
 
